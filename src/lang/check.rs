@@ -1,0 +1,288 @@
+//! Structural checks of a flat model: what a solver would otherwise find late.
+//!
+//! - A static NLP (`var`) has an objective and no dynamics; a dynamic model has no
+//!   `minimize` (its objectives are scenario settings over costs).
+//! - As many equations as states plus algebraics; every state has a derivative.
+//! - Structural DAE index at most 1: the equations can be matched one-to-one to the
+//!   unknowns `der(x)` and `z` they contain (Jacobian w.r.t. `(xdot, z)` structurally
+//!   nonsingular).
+//! - Controls without bounds are allowed but warned about.
+
+use crate::lang::diag::Diagnostic;
+use crate::model::{Expr, Model, VarId, VarKind};
+
+pub fn check(model: &Model) -> Vec<Diagnostic> {
+    let mut diags = Vec::new();
+    let dynamic = model.vars.iter().any(|v| {
+        matches!(
+            v.kind,
+            VarKind::State | VarKind::Algebraic | VarKind::Control
+        )
+    });
+    if model.is_static_nlp() {
+        check_static(model, &mut diags);
+        if dynamic {
+            if let Some(v) = model.vars.iter().find(|v| {
+                matches!(
+                    v.kind,
+                    VarKind::State | VarKind::Algebraic | VarKind::Control
+                )
+            }) {
+                diags.push(
+                    Diagnostic::error(v.span, format!("`{}` is a {} in a model with `var` decision variables", v.name, v.kind.keyword()))
+                        .with_label("dynamic variable in a static NLP")
+                        .with_hint("a model is either a static NLP (`var`, `minimize`, `subject to`) or a DAE (`state`, `control`, ...)"),
+                );
+            }
+        }
+        return diags;
+    }
+    if let Some(o) = &model.objective {
+        diags.push(
+            Diagnostic::error(
+                o.span,
+                "`minimize`/`maximize` is for static NLPs with `var` variables",
+            )
+            .with_label("objective in a dynamic model")
+            .with_hint(
+                "declare `cost NAME = ...` and choose it in a scenario with `objective = NAME`",
+            ),
+        );
+    }
+    check_equations(model, &mut diags);
+    for v in model.vars.iter().filter(|v| v.kind == VarKind::Control) {
+        if v.lo == f64::NEG_INFINITY && v.hi == f64::INFINITY {
+            diags.push(
+                Diagnostic::warning(v.span, format!("control `{}` has no bounds", v.name))
+                    .with_label("unbounded control")
+                    .with_hint("real actuators saturate: give `in [lo, hi]`"),
+            );
+        }
+    }
+    diags
+}
+
+fn check_static(model: &Model, diags: &mut Vec<Diagnostic>) {
+    if model.objective.is_none() {
+        diags.push(
+            Diagnostic::error(model.span, "this NLP has no objective")
+                .with_label("model declared here")
+                .with_hint(
+                    "add `minimize NAME = expression` (a constant for a feasibility problem)",
+                ),
+        );
+    }
+    if let Some(eq) = model.equations.first() {
+        diags.push(
+            Diagnostic::error(
+                eq.span,
+                "an NLP with `var` variables states its equalities as constraints",
+            )
+            .with_label("bare equation")
+            .with_hint("write it as a constraint: `subject to NAME: lhs = rhs`"),
+        );
+    }
+}
+
+fn check_equations(model: &Model, diags: &mut Vec<Diagnostic>) {
+    let states: Vec<VarId> = model.vars_of(VarKind::State).map(|(id, _)| id).collect();
+    let algebraics: Vec<VarId> = model
+        .vars_of(VarKind::Algebraic)
+        .map(|(id, _)| id)
+        .collect();
+    let unknowns = states.len() + algebraics.len();
+    // Column of each variable among the unknowns; states count through der(x) only.
+    let mut der_col = vec![None; model.vars.len()];
+    let mut alg_col = vec![None; model.vars.len()];
+    for (k, s) in states.iter().enumerate() {
+        der_col[s.index()] = Some(k);
+    }
+    for (k, a) in algebraics.iter().enumerate() {
+        alg_col[a.index()] = Some(states.len() + k);
+    }
+    let mut has_der = vec![false; model.vars.len()];
+    let mut rows: Vec<Vec<usize>> = Vec::with_capacity(model.equations.len());
+    for eq in &model.equations {
+        let mut cols = Vec::new();
+        for side in [&eq.lhs, &eq.rhs] {
+            side.visit(&mut |node| {
+                let c = match node {
+                    Expr::Der(v) => {
+                        has_der[v.index()] = true;
+                        der_col[v.index()]
+                    }
+                    Expr::Var(v) => alg_col[v.index()],
+                    _ => None,
+                };
+                if let Some(c) = c {
+                    if !cols.contains(&c) {
+                        cols.push(c);
+                    }
+                }
+            });
+        }
+        rows.push(cols);
+    }
+    let mut missing_der = 0;
+    for s in &states {
+        if !has_der[s.index()] {
+            missing_der += 1;
+            if missing_der <= 5 {
+                let v = model.var(*s);
+                diags.push(
+                    Diagnostic::error(
+                        v.span,
+                        format!("state `{}` has no equation with `der({})`", v.name, v.name),
+                    )
+                    .with_label("no derivative")
+                    .with_hint(
+                        "write `der(x) = ...`, or declare it `algebraic` if it has no dynamics",
+                    ),
+                );
+            }
+        }
+    }
+    if model.equations.len() != unknowns {
+        let (more, hint) = if model.equations.len() > unknowns {
+            (
+                "too many equations",
+                "remove an equation, or declare the variable it determines",
+            )
+        } else {
+            ("too few equations", "add the missing equations, or turn a variable the model does not determine into a `control`, `disturbance` or `param`")
+        };
+        diags.push(
+            Diagnostic::error(
+                model.span,
+                format!(
+                    "{more}: {} equations for {} unknowns ({} states, {} algebraics)",
+                    model.equations.len(),
+                    unknowns,
+                    states.len(),
+                    algebraics.len()
+                ),
+            )
+            .with_label("in this model")
+            .with_hint(hint),
+        );
+        return;
+    }
+    if missing_der > 0 {
+        return;
+    }
+    let matching = maximum_matching(&rows, unknowns);
+    let unmatched: Vec<usize> = (0..rows.len())
+        .filter(|r| matching.row_to_col[*r].is_none())
+        .collect();
+    if unmatched.is_empty() {
+        return;
+    }
+    let unmatched_cols: Vec<String> = (0..unknowns)
+        .filter(|c| matching.col_to_row[*c].is_none())
+        .take(5)
+        .map(|c| {
+            if c < states.len() {
+                format!("der({})", model.var(states[c]).name)
+            } else {
+                model.var(algebraics[c - states.len()]).name.clone()
+            }
+        })
+        .collect();
+    for &r in unmatched.iter().take(3) {
+        let eq = &model.equations[r];
+        diags.push(
+            Diagnostic::error(
+                eq.span,
+                format!(
+                    "structural index above 1: equation `{}` determines no derivative or algebraic variable that the other equations leave free",
+                    eq.name
+                ),
+            )
+            .with_label("cannot be solved for (der(x), z)")
+            .with_hint(format!(
+                "undetermined unknowns: {}; differentiate the constraint or make a state algebraic (nmpcc handles DAEs of index 1)",
+                unmatched_cols.join(", ")
+            )),
+        );
+    }
+}
+
+struct Matching {
+    row_to_col: Vec<Option<usize>>,
+    col_to_row: Vec<Option<usize>>,
+}
+
+/// Maximum bipartite matching (augmenting paths, iterative so that large models
+/// cannot overflow the stack).
+fn maximum_matching(rows: &[Vec<usize>], ncols: usize) -> Matching {
+    let mut row_to_col = vec![None; rows.len()];
+    let mut col_to_row: Vec<Option<usize>> = vec![None; ncols];
+    // Cheap greedy start.
+    for (r, cols) in rows.iter().enumerate() {
+        if let Some(&c) = cols.iter().find(|c| col_to_row[**c].is_none()) {
+            row_to_col[r] = Some(c);
+            col_to_row[c] = Some(r);
+        }
+    }
+    let mut visited = vec![usize::MAX; ncols];
+    for start in 0..rows.len() {
+        if row_to_col[start].is_some() {
+            continue;
+        }
+        // DFS over alternating paths: stack of (row, next edge position).
+        let mut stack: Vec<(usize, usize)> = vec![(start, 0)];
+        let mut path_cols: Vec<usize> = Vec::new();
+        let mut found = false;
+        while let Some(&mut (r, ref mut pos)) = stack.last_mut() {
+            if *pos >= rows[r].len() {
+                stack.pop();
+                path_cols.pop();
+                continue;
+            }
+            let c = rows[r][*pos];
+            *pos += 1;
+            if visited[c] == start {
+                continue;
+            }
+            visited[c] = start;
+            path_cols.push(c);
+            match col_to_row[c] {
+                None => {
+                    found = true;
+                    break;
+                }
+                Some(r2) => stack.push((r2, 0)),
+            }
+        }
+        if found {
+            // Rows on the stack and columns on the path alternate: flip them.
+            for (k, &(r, _)) in stack.iter().enumerate() {
+                let c = path_cols[k];
+                row_to_col[r] = Some(c);
+                col_to_row[c] = Some(r);
+            }
+        }
+    }
+    Matching {
+        row_to_col,
+        col_to_row,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn matching_finds_augmenting_paths() {
+        // r0: {0,1}, r1: {0}: greedy gives r0-0, r1 unmatched; augment r1-0, r0-1.
+        let m = maximum_matching(&[vec![0, 1], vec![0]], 2);
+        assert_eq!(m.row_to_col, vec![Some(1), Some(0)]);
+    }
+
+    #[test]
+    fn matching_reports_deficiency() {
+        let m = maximum_matching(&[vec![0], vec![0], vec![1, 2]], 3);
+        assert_eq!(m.row_to_col.iter().filter(|c| c.is_none()).count(), 1);
+    }
+}

@@ -1,0 +1,848 @@
+//! Scenario settings: from `key [at K] = value` to a typed [`Scenario`].
+//!
+//! Invariant: every setting is checked against [`KEYS`]; an unknown key, a value of
+//! the wrong shape or out of range is an error at that setting, never ignored.
+
+use crate::lang::ast::{
+    self, CallArg, CallValue, ExprKind, Ident, SValue, ScenarioDecl, Setting, VarKind,
+};
+use crate::lang::diag::{closest, Diagnostic};
+use crate::lang::resolve::{Reported, ScenarioCx};
+use crate::model::{
+    Adaptive, CostSampling, Distribution, Noise, Scenario, Scheduled, SetpointSpec, Stabilizing,
+    Terminal, VarId,
+};
+use std::collections::HashMap;
+
+type R<T> = Result<T, Reported>;
+
+/// Every scenario key, with the shape of its value, for messages and docs.
+pub const KEYS: &[(&str, &str)] = &[
+    ("horizon", "number of sampling steps in the prediction horizon, e.g. `horizon = 25`"),
+    ("step", "sampling time (length of a finite element), e.g. `step = 1`"),
+    ("collocation", "Radau collocation points per element, 1 to 5, e.g. `collocation = 3`"),
+    ("steps", "closed-loop steps to simulate, e.g. `steps = 150`"),
+    ("seed", "seed of the random generator, e.g. `seed = 1`"),
+    ("objective", "a weighted sum of costs, e.g. `objective = economic + 0.5*tracking`"),
+    ("terminal", "`none`, `endpoint` or `qih(rho_x = 50, rho_u = 35, samples = 10000, sample_radius = 0.1, radius = 1)`"),
+    ("penalty", "penalty rho on soft-constraint slacks, e.g. `penalty = 1e4`"),
+    ("stabilizing", "eNMPC stabilizing constraint, e.g. `stabilizing = sc(tracking, delta = 0.99)`"),
+    ("setpoint", "`steady(COST)` (optimum of COST at steady state), `steady(COST, {d = value})` (with values fixed), `steady({u = value})` (the equilibrium at fixed values) or `{x = value, ...}`; may be scheduled: `setpoint at 50 = ...`"),
+    ("initial", "initial plant state: `{x = value, ...}` or `steady(COST, {d = value})`"),
+    ("reset", "scheduled state reset: `reset at 50 = {x1 = 40, x2 = 0}`"),
+    ("noise", "additive state noise: `normal(mean, sd)` or `uniform(lo, hi)`, optionally `relative = 1`"),
+    ("disturbance", "scheduled disturbance values: `disturbance at 20 = {F = 1.5}`"),
+    ("disturbance_noise", "random additive disturbance at every step: `{F = normal(0, 0.1)}`"),
+    ("adaptive", "adaptive horizon (Algorithm 48): `horizon(n_max = 25, n_safety = 5)`"),
+    ("stage_cost", "`quadrature` or `element_start` (as the thesis's AMPL models)"),
+];
+
+const SCHEDULED: &[&str] = &["setpoint", "reset", "disturbance"];
+
+/// Check the settings of a scenario (its own and those inherited with `extends`).
+pub(crate) fn scenario<'a>(
+    cx: &mut ScenarioCx<'_, 'a>,
+    sc: &'a ScenarioDecl,
+    settings: &[&'a Setting],
+) -> R<Scenario> {
+    let mut out = Scenario {
+        name: sc.name.name.clone(),
+        description: sc.description.clone(),
+        span: sc.span,
+        horizon: None,
+        step: None,
+        collocation: None,
+        steps: None,
+        seed: None,
+        objective: Vec::new(),
+        terminal: None,
+        penalty: None,
+        stabilizing: None,
+        setpoints: Vec::new(),
+        initial: None,
+        resets: Vec::new(),
+        noise: None,
+        disturbance_noise: Vec::new(),
+        disturbance_steps: Vec::new(),
+        adaptive: None,
+        stage_cost: None,
+    };
+    let mut seen: HashMap<&str, &'a Setting> = HashMap::new();
+    let mut failed = false;
+    for &s in settings {
+        let key = s.key.name.as_str();
+        if !KEYS.iter().any(|(k, _)| *k == key) {
+            let mut d = Diagnostic::error(s.key.span, format!("unknown scenario setting `{key}`"))
+                .with_label("unknown key");
+            d = match closest(key, KEYS.iter().map(|(k, _)| *k)) {
+                Some(c) => d.with_hint(format!("did you mean `{c}`?")),
+                None => d.with_hint(format!(
+                    "the settings are: {}",
+                    KEYS.iter().map(|(k, _)| *k).collect::<Vec<_>>().join(", ")
+                )),
+            };
+            cx.error(d);
+            failed = true;
+            continue;
+        }
+        let scheduled = SCHEDULED.contains(&key);
+        if s.at.is_some() && !scheduled {
+            cx.error(
+                Diagnostic::error(s.key.span, format!("`{key}` cannot be scheduled with `at`"))
+                    .with_hint(format!("only {} take `at STEP`", SCHEDULED.join(", "))),
+            );
+            failed = true;
+            continue;
+        }
+        if !scheduled {
+            if let Some(prev) = seen.get(key) {
+                cx.error(
+                    Diagnostic::error(s.key.span, format!("`{key}` is set twice"))
+                        .with_note(prev.key.span, "first set here")
+                        .with_hint("keep one"),
+                );
+                failed = true;
+                continue;
+            }
+            seen.insert(key, s);
+        }
+        if setting(cx, s, &mut out).is_err() {
+            failed = true;
+        }
+    }
+    if failed {
+        return Err(Reported);
+    }
+    Ok(out)
+}
+
+fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) -> R<()> {
+    let key = s.key.name.as_str();
+    match key {
+        "horizon" => out.horizon = Some(integer(cx, s, 1, 100_000)?),
+        "steps" => out.steps = Some(integer(cx, s, 1, 10_000_000)?),
+        "collocation" => out.collocation = Some(integer(cx, s, 1, 5)?),
+        "seed" => out.seed = Some(integer(cx, s, 0, usize::MAX)? as u64),
+        "step" => out.step = Some(positive(cx, s)?),
+        "penalty" => out.penalty = Some(positive(cx, s)?),
+        "objective" => {
+            let e = expr(cx, s)?;
+            out.objective = objective(cx, e)?;
+        }
+        "terminal" => {
+            let e = expr(cx, s)?;
+            out.terminal = Some(terminal(cx, e)?);
+        }
+        "stabilizing" => {
+            let e = expr(cx, s)?;
+            out.stabilizing = Some(stabilizing(cx, e)?);
+        }
+        "setpoint" => {
+            let at = match &s.at {
+                Some(e) => step_index(cx, e)?,
+                None => 0,
+            };
+            let value = point_spec(cx, &s.value, key)?;
+            if out.setpoints.iter().any(|p| p.at == at) {
+                return Err(twice_at(cx, s, at));
+            }
+            out.setpoints.push(Scheduled {
+                at,
+                value,
+                span: s.span,
+            });
+            out.setpoints.sort_by_key(|p| p.at);
+        }
+        "initial" => out.initial = Some(point_spec(cx, &s.value, key)?),
+        "reset" => {
+            let Some(at) = &s.at else {
+                return Err(cx.error(
+                    Diagnostic::error(
+                        s.key.span,
+                        "a reset needs a step: `reset at STEP = {x = value}`",
+                    )
+                    .with_label("missing `at`"),
+                ));
+            };
+            let at = step_index(cx, at)?;
+            let values = values_map(cx, &s.value, Some(VarKind::State), "reset")?;
+            if out.resets.iter().any(|p| p.at == at) {
+                return Err(twice_at(cx, s, at));
+            }
+            out.resets.push(Scheduled {
+                at,
+                value: values,
+                span: s.span,
+            });
+            out.resets.sort_by_key(|p| p.at);
+        }
+        "noise" => {
+            let e = expr(cx, s)?;
+            out.noise = Some(noise(cx, e)?);
+        }
+        "disturbance" => {
+            let Some(at) = &s.at else {
+                return Err(cx.error(
+                    Diagnostic::error(s.key.span, "scheduled disturbance values need a step: `disturbance at STEP = {d = value}`")
+                        .with_label("missing `at`")
+                        .with_hint("random disturbances are `disturbance_noise = {d = normal(mean, sd)}`"),
+                ));
+            };
+            let at = step_index(cx, at)?;
+            let values = values_map(cx, &s.value, Some(VarKind::Disturbance), "disturbance")?;
+            if out.disturbance_steps.iter().any(|p| p.at == at) {
+                return Err(twice_at(cx, s, at));
+            }
+            out.disturbance_steps.push(Scheduled {
+                at,
+                value: values,
+                span: s.span,
+            });
+            out.disturbance_steps.sort_by_key(|p| p.at);
+        }
+        "disturbance_noise" => {
+            let SValue::Map(entries, span) = &s.value else {
+                return Err(shape(
+                    cx,
+                    s.value.span(),
+                    key,
+                    "a map `{F = normal(0, 0.1)}`",
+                ));
+            };
+            if entries.is_empty() {
+                return Err(shape(cx, *span, key, "a non-empty map"));
+            }
+            for (k, v) in entries {
+                let var = disturbance_var(cx, k)?;
+                let SValue::Expr(e) = v else {
+                    return Err(shape(
+                        cx,
+                        v.span(),
+                        key,
+                        "a distribution `normal(mean, sd)` or `uniform(lo, hi)`",
+                    ));
+                };
+                let (dist, _) = distribution(cx, e)?;
+                out.disturbance_noise.push((var, dist));
+            }
+        }
+        "adaptive" => {
+            let e = expr(cx, s)?;
+            out.adaptive = Some(adaptive(cx, e)?);
+        }
+        "stage_cost" => {
+            let e = expr(cx, s)?;
+            out.stage_cost = Some(match bare(e) {
+                Some("quadrature") => CostSampling::Quadrature,
+                Some("element_start") => CostSampling::ElementStart,
+                _ => return Err(shape(cx, e.span, key, "`quadrature` or `element_start`")),
+            });
+        }
+        _ => unreachable!("KEYS lists {key}"),
+    }
+    Ok(())
+}
+
+fn twice_at(cx: &mut ScenarioCx<'_, '_>, s: &Setting, at: usize) -> Reported {
+    cx.error(
+        Diagnostic::error(
+            s.span,
+            format!("`{}` is given twice for step {at}", s.key.name),
+        )
+        .with_label("second value for this step")
+        .with_hint("keep one"),
+    )
+}
+
+fn shape(
+    cx: &mut ScenarioCx<'_, '_>,
+    span: crate::lang::source::Span,
+    key: &str,
+    want: &str,
+) -> Reported {
+    let doc = KEYS.iter().find(|(k, _)| *k == key).map_or("", |(_, d)| *d);
+    cx.error(
+        Diagnostic::error(span, format!("`{key}` expects {want}"))
+            .with_label("unexpected value")
+            .with_hint(format!("{key}: {doc}")),
+    )
+}
+
+fn expr<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting) -> R<&'a ast::Expr> {
+    match &s.value {
+        SValue::Expr(e) => Ok(e),
+        other => Err(shape(
+            cx,
+            other.span(),
+            &s.key.name,
+            "a single value, not a map or list",
+        )),
+    }
+}
+
+fn bare(e: &ast::Expr) -> Option<&str> {
+    match &e.kind {
+        ExprKind::Ref(r) => r.bare_name().map(|n| n.name.as_str()),
+        _ => None,
+    }
+}
+
+fn integer<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, lo: usize, hi: usize) -> R<usize> {
+    let e = expr(cx, s)?;
+    let v = cx.number(e)?;
+    if v.fract() != 0.0 || v < lo as f64 || v > hi as f64 {
+        let range = if hi == usize::MAX {
+            format!("a whole number >= {lo}")
+        } else {
+            format!("a whole number from {lo} to {hi}")
+        };
+        return Err(shape(cx, e.span, &s.key.name, &range));
+    }
+    Ok(v as usize)
+}
+
+fn positive<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting) -> R<f64> {
+    let e = expr(cx, s)?;
+    let v = cx.number(e)?;
+    if !(v > 0.0 && v.is_finite()) {
+        return Err(shape(cx, e.span, &s.key.name, "a positive finite number"));
+    }
+    Ok(v)
+}
+
+fn step_index<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<usize> {
+    let v = cx.number(e)?;
+    if v.fract() != 0.0 || !(0.0..=1e9).contains(&v) {
+        return Err(cx.error(
+            Diagnostic::error(
+                e.span,
+                format!("`at` takes a step number (0, 1, 2, ...), this is {v}"),
+            )
+            .with_label("not a step"),
+        ));
+    }
+    Ok(v as usize)
+}
+
+/// `economic`, `economic + 0.5*tracking`, `2*tracking - economic`.
+fn objective<'a>(
+    cx: &mut ScenarioCx<'_, 'a>,
+    e: &'a ast::Expr,
+) -> R<Vec<(f64, crate::model::CostId)>> {
+    let mut terms = Vec::new();
+    objective_terms(cx, e, 1.0, &mut terms)?;
+    Ok(terms)
+}
+
+fn objective_terms<'a>(
+    cx: &mut ScenarioCx<'_, 'a>,
+    e: &'a ast::Expr,
+    weight: f64,
+    out: &mut Vec<(f64, crate::model::CostId)>,
+) -> R<()> {
+    use ast::BinOp;
+    match &e.kind {
+        ExprKind::Ref(r) if r.bare_name().is_some() => {
+            let name = r.bare_name().expect("checked");
+            let id = cx.cost(name)?;
+            out.push((weight, id));
+            Ok(())
+        }
+        ExprKind::Binary(BinOp::Add, a, b) => {
+            objective_terms(cx, a, weight, out)?;
+            objective_terms(cx, b, weight, out)
+        }
+        ExprKind::Binary(BinOp::Sub, a, b) => {
+            objective_terms(cx, a, weight, out)?;
+            objective_terms(cx, b, -weight, out)
+        }
+        ExprKind::Neg(a) => objective_terms(cx, a, -weight, out),
+        ExprKind::Binary(BinOp::Mul, a, b) => {
+            let (w, c) =
+                if matches!(a.kind, ExprKind::Ref(_)) && !matches!(b.kind, ExprKind::Ref(_)) {
+                    (b, a)
+                } else {
+                    (a, b)
+                };
+            let w = cx.number(w)?;
+            objective_terms(cx, c, weight * w, out)
+        }
+        _ => Err(shape(
+            cx,
+            e.span,
+            "objective",
+            "a weighted sum of cost names",
+        )),
+    }
+}
+
+/// Named arguments of a scenario call, each checked against `allowed`.
+fn named_args<'a>(
+    cx: &mut ScenarioCx<'_, 'a>,
+    fname: &Ident,
+    args: &'a [CallArg],
+    allowed: &[&str],
+) -> R<HashMap<&'a str, &'a ast::Expr>> {
+    let mut out = HashMap::new();
+    for a in args {
+        let Some(n) = &a.name else {
+            return Err(cx.error(
+                Diagnostic::error(
+                    fname.span,
+                    format!(
+                        "`{}` takes named arguments: {}",
+                        fname.name,
+                        allowed.join(", ")
+                    ),
+                )
+                .with_label("positional argument"),
+            ));
+        };
+        if !allowed.contains(&n.name.as_str()) {
+            let mut d = Diagnostic::error(
+                n.span,
+                format!("`{}` has no argument `{}`", fname.name, n.name),
+            )
+            .with_label("unknown argument");
+            d = match closest(&n.name, allowed.iter().copied()) {
+                Some(c) => d.with_hint(format!("did you mean `{c}`?")),
+                None => d.with_hint(format!("its arguments are: {}", allowed.join(", "))),
+            };
+            return Err(cx.error(d));
+        }
+        let CallValue::Expr(e) = &a.value else {
+            return Err(
+                cx.error(Diagnostic::error(n.span, "expected a number").with_label("not a number"))
+            );
+        };
+        if out.insert(n.name.as_str(), e).is_some() {
+            return Err(cx.error(Diagnostic::error(
+                n.span,
+                format!("`{}` is given twice", n.name),
+            )));
+        }
+    }
+    Ok(out)
+}
+
+fn nonneg<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr, what: &str) -> R<f64> {
+    let v = cx.number(e)?;
+    if !(v >= 0.0 && v.is_finite()) {
+        return Err(cx.error(
+            Diagnostic::error(
+                e.span,
+                format!("`{what}` must be a finite number >= 0, this is {v}"),
+            )
+            .with_label("out of range"),
+        ));
+    }
+    Ok(v)
+}
+
+fn terminal<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Terminal> {
+    match (&e.kind, bare(e)) {
+        (_, Some("none")) => Ok(Terminal::None),
+        (_, Some("endpoint")) => Ok(Terminal::Endpoint),
+        (ExprKind::Call { name, args }, _) if name.name == "qih" => {
+            let a = named_args(
+                cx,
+                name,
+                args,
+                &["rho_x", "rho_u", "samples", "sample_radius", "radius"],
+            )?;
+            let rho_x = match a.get("rho_x") {
+                Some(e) => nonneg(cx, e, "rho_x")?,
+                None => 0.0,
+            };
+            let rho_u = match a.get("rho_u") {
+                Some(e) => nonneg(cx, e, "rho_u")?,
+                None => 0.0,
+            };
+            let samples = match a.get("samples") {
+                Some(e) => {
+                    let v = nonneg(cx, e, "samples")?;
+                    if v.fract() != 0.0 || v < 1.0 {
+                        return Err(cx.error(
+                            Diagnostic::error(e.span, "`samples` is a whole number >= 1")
+                                .with_label("out of range"),
+                        ));
+                    }
+                    v as usize
+                }
+                None => 10_000,
+            };
+            let sample_radius = a
+                .get("sample_radius")
+                .map(|e| nonneg(cx, e, "sample_radius"))
+                .transpose()?;
+            let radius = a
+                .get("radius")
+                .map(|e| nonneg(cx, e, "radius"))
+                .transpose()?;
+            Ok(Terminal::Qih {
+                rho_x,
+                rho_u,
+                samples,
+                sample_radius,
+                radius,
+            })
+        }
+        _ => Err(shape(
+            cx,
+            e.span,
+            "terminal",
+            "`none`, `endpoint` or `qih(...)`",
+        )),
+    }
+}
+
+fn stabilizing<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Stabilizing> {
+    let ExprKind::Call { name, args } = &e.kind else {
+        return Err(shape(
+            cx,
+            e.span,
+            "stabilizing",
+            "`sc(COST, delta = value)`",
+        ));
+    };
+    if name.name != "sc" || args.is_empty() || args[0].name.is_some() {
+        return Err(shape(
+            cx,
+            e.span,
+            "stabilizing",
+            "`sc(COST, delta = value)`",
+        ));
+    }
+    let CallValue::Expr(cost_e) = &args[0].value else {
+        return Err(shape(
+            cx,
+            e.span,
+            "stabilizing",
+            "`sc(COST, delta = value)`",
+        ));
+    };
+    let Some(cost_name) = (match &cost_e.kind {
+        ExprKind::Ref(r) => r.bare_name(),
+        _ => None,
+    }) else {
+        return Err(shape(
+            cx,
+            cost_e.span,
+            "stabilizing",
+            "a cost name as first argument",
+        ));
+    };
+    let cost = cx.cost(cost_name)?;
+    let a = named_args(cx, name, &args[1..], &["delta"])?;
+    let Some(d) = a.get("delta") else {
+        return Err(cx.error(
+            Diagnostic::error(e.span, "`sc` needs `delta = value` (thesis eq. 5.6g)")
+                .with_label("missing delta"),
+        ));
+    };
+    let delta = cx.number(d)?;
+    if !(delta > 0.0 && delta.is_finite()) {
+        return Err(cx.error(
+            Diagnostic::error(d.span, format!("`delta` must be positive, this is {delta}"))
+                .with_label("out of range")
+                .with_hint(
+                    "the thesis uses delta in (0, 1]; values above 1 lose recursive feasibility",
+                ),
+        ));
+    }
+    Ok(Stabilizing { cost, delta })
+}
+
+fn adaptive<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Adaptive> {
+    let ExprKind::Call { name, args } = &e.kind else {
+        return Err(shape(
+            cx,
+            e.span,
+            "adaptive",
+            "`horizon(n_max = N, n_safety = N)`",
+        ));
+    };
+    if name.name != "horizon" {
+        return Err(shape(
+            cx,
+            e.span,
+            "adaptive",
+            "`horizon(n_max = N, n_safety = N)`",
+        ));
+    }
+    let a = named_args(cx, name, args, &["n_max", "n_safety"])?;
+    let (Some(nm), Some(ns)) = (a.get("n_max"), a.get("n_safety")) else {
+        return Err(cx.error(
+            Diagnostic::error(e.span, "`horizon` needs both `n_max` and `n_safety`")
+                .with_label("missing argument"),
+        ));
+    };
+    let n_max = nonneg(cx, nm, "n_max")?;
+    let n_safety = nonneg(cx, ns, "n_safety")?;
+    if n_max.fract() != 0.0
+        || n_safety.fract() != 0.0
+        || n_max < 1.0
+        || n_safety < 1.0
+        || n_safety > n_max
+    {
+        return Err(cx.error(
+            Diagnostic::error(
+                e.span,
+                "`n_max` and `n_safety` are whole numbers with 1 <= n_safety <= n_max",
+            )
+            .with_label("out of range"),
+        ));
+    }
+    Ok(Adaptive {
+        n_max: n_max as usize,
+        n_safety: n_safety as usize,
+    })
+}
+
+/// `normal(mean, sd)` or `uniform(lo, hi)`, with an optional `relative = 0|1`.
+fn distribution<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<(Distribution, bool)> {
+    let ExprKind::Call { name, args } = &e.kind else {
+        return Err(shape(
+            cx,
+            e.span,
+            "noise",
+            "`normal(mean, sd)` or `uniform(lo, hi)`",
+        ));
+    };
+    let mut pos = Vec::new();
+    let mut relative = false;
+    for a in args {
+        match (&a.name, &a.value) {
+            (None, CallValue::Expr(x)) => pos.push(cx.number(x)?),
+            (Some(n), CallValue::Expr(x)) if n.name == "relative" => {
+                relative = cx.number(x)? != 0.0
+            }
+            (Some(n), _) => {
+                return Err(cx.error(
+                    Diagnostic::error(
+                        n.span,
+                        format!("`{}` has no argument `{}`", name.name, n.name),
+                    )
+                    .with_hint("the only named argument is `relative`"),
+                ))
+            }
+            (None, CallValue::Map(_, span)) => {
+                return Err(cx.error(
+                    Diagnostic::error(*span, "expected a number").with_label("not a number"),
+                ))
+            }
+        }
+    }
+    let dist = match (name.name.as_str(), pos.as_slice()) {
+        ("normal", [mean, sd]) if *sd >= 0.0 && sd.is_finite() && mean.is_finite() => {
+            Distribution::Normal {
+                mean: *mean,
+                sd: *sd,
+            }
+        }
+        ("uniform", [lo, hi]) if lo <= hi && lo.is_finite() && hi.is_finite() => {
+            Distribution::Uniform { lo: *lo, hi: *hi }
+        }
+        ("normal", _) => {
+            return Err(shape(
+                cx,
+                e.span,
+                "noise",
+                "`normal(mean, sd)` with sd >= 0",
+            ))
+        }
+        ("uniform", _) => {
+            return Err(shape(
+                cx,
+                e.span,
+                "noise",
+                "`uniform(lo, hi)` with lo <= hi",
+            ))
+        }
+        _ => {
+            return Err(shape(
+                cx,
+                e.span,
+                "noise",
+                "`normal(mean, sd)` or `uniform(lo, hi)`",
+            ))
+        }
+    };
+    Ok((dist, relative))
+}
+
+fn noise<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Noise> {
+    let (dist, relative) = distribution(cx, e)?;
+    Ok(Noise { dist, relative })
+}
+
+fn disturbance_var<'a>(cx: &mut ScenarioCx<'_, 'a>, k: &'a ast::Expr) -> R<VarId> {
+    let var = cx.var(k)?;
+    if cx.var_kind(var) != VarKind::Disturbance {
+        let name = cx.var_name(var);
+        return Err(cx.error(
+            Diagnostic::error(k.span, format!("`{name}` is not a disturbance"))
+                .with_label("not a disturbance")
+                .with_hint("declare it with `disturbance NAME init VALUE`"),
+        ));
+    }
+    Ok(var)
+}
+
+/// `{x1 = 40, x2 = 0}`: variables (of `kind`, if given) to numbers.
+fn values_map<'a>(
+    cx: &mut ScenarioCx<'_, 'a>,
+    v: &'a SValue,
+    kind: Option<VarKind>,
+    key: &str,
+) -> R<Vec<(VarId, f64)>> {
+    let SValue::Map(entries, _) = v else {
+        return Err(shape(cx, v.span(), key, "a map `{name = value, ...}`"));
+    };
+    values_entries(cx, entries, kind, key)
+}
+
+fn values_entries<'a>(
+    cx: &mut ScenarioCx<'_, 'a>,
+    entries: &'a [(ast::Expr, SValue)],
+    kind: Option<VarKind>,
+    key: &str,
+) -> R<Vec<(VarId, f64)>> {
+    let mut out: Vec<(VarId, f64)> = Vec::with_capacity(entries.len());
+    for (k, val) in entries {
+        let var = cx.var(k)?;
+        if let Some(want) = kind {
+            if cx.var_kind(var) != want {
+                let name = cx.var_name(var);
+                return Err(cx.error(
+                    Diagnostic::error(k.span, format!("`{name}` is not a {}", want.keyword()))
+                        .with_label(format!("expected a {}", want.keyword())),
+                ));
+            }
+        }
+        let SValue::Expr(e) = val else {
+            return Err(shape(cx, val.span(), key, "numbers as values"));
+        };
+        let x = cx.number(e)?;
+        if !x.is_finite() {
+            return Err(cx.error(
+                Diagnostic::error(e.span, "expected a finite number").with_label("not finite"),
+            ));
+        }
+        if out.iter().any(|(v, _)| *v == var) {
+            let name = cx.var_name(var);
+            return Err(cx.error(Diagnostic::error(
+                k.span,
+                format!("`{name}` is given twice"),
+            )));
+        }
+        out.push((var, x));
+    }
+    Ok(out)
+}
+
+/// A setpoint or initial point: values, or `steady(COST[, {fixed values}])`.
+pub(crate) fn point_spec<'a>(
+    cx: &mut ScenarioCx<'_, 'a>,
+    v: &'a SValue,
+    key: &str,
+) -> R<SetpointSpec> {
+    if let SValue::Expr(e) = v {
+        if let Some(name) = match &e.kind {
+            ExprKind::Ref(r) => r.bare_name(),
+            _ => None,
+        } {
+            return match cx.point(name)? {
+                Some(value) => {
+                    let r = point_spec(cx, value, key);
+                    cx.leave();
+                    r
+                }
+                None => Err(shape(
+                    cx,
+                    e.span,
+                    key,
+                    "a point name, `steady(...)` or `{x = value, ...}`",
+                )),
+            };
+        }
+    }
+    match v {
+        SValue::Map(..) => Ok(SetpointSpec::Values(values_map(cx, v, None, key)?)),
+        SValue::Expr(e) => {
+            let ExprKind::Call { name, args } = &e.kind else {
+                return Err(shape(
+                    cx,
+                    e.span,
+                    key,
+                    "`steady(COST)` or `{x = value, ...}`",
+                ));
+            };
+            if name.name != "steady" || args.len() > 2 || args.iter().any(|a| a.name.is_some()) {
+                return Err(shape(
+                    cx,
+                    e.span,
+                    key,
+                    "`steady(COST)`, `steady(COST, {d = value})` or `steady({u = value})`",
+                ));
+            }
+            let mut cost = None;
+            let mut fixed = Vec::new();
+            for (k, arg) in args.iter().enumerate() {
+                match &arg.value {
+                    CallValue::Expr(c) if k == 0 => {
+                        let cost_name = match &c.kind {
+                            ExprKind::Ref(r) => r.bare_name(),
+                            _ => None,
+                        };
+                        let Some(cost_name) = cost_name else {
+                            return Err(shape(
+                                cx,
+                                c.span,
+                                key,
+                                "a cost name as the first argument of `steady`",
+                            ));
+                        };
+                        cost = Some(cx.cost(cost_name)?);
+                    }
+                    CallValue::Map(entries, _) if k + 1 == args.len() => {
+                        fixed = values_entries(cx, entries, None, key)?;
+                    }
+                    CallValue::Expr(x) => {
+                        return Err(shape(
+                            cx,
+                            x.span,
+                            key,
+                            "a map `{d = value}` as the last argument of `steady`",
+                        ))
+                    }
+                    CallValue::Map(_, span) => {
+                        return Err(shape(
+                            cx,
+                            *span,
+                            key,
+                            "a cost name before the map of fixed values",
+                        ))
+                    }
+                }
+            }
+            for (var, _) in &fixed {
+                let kind = cx.var_kind(*var);
+                if kind == VarKind::Algebraic {
+                    let name = cx.var_name(*var);
+                    cx.warn(
+                        Diagnostic::warning(e.span, format!("`{name}` is an algebraic variable; fixing it at steady state removes a degree of freedom the model determines"))
+                            .with_label("fixed algebraic"),
+                    );
+                }
+            }
+            Ok(SetpointSpec::Steady { cost, fixed })
+        }
+        SValue::List(_, span) => Err(shape(
+            cx,
+            *span,
+            key,
+            "`steady(COST)` or `{x = value, ...}`",
+        )),
+    }
+}

@@ -1,0 +1,5 @@
+//! nmpcc: a modelling language, compiler, solver and controller for nonlinear
+//! model predictive control of process plants. See `ARCHITECTURE.md`.
+
+pub mod lang;
+pub mod model;

@@ -1,0 +1,316 @@
+//! The flat model: every index expanded, every block instantiated, every name
+//! resolved. This is what the front end hands to every later stage.
+//!
+//! Invariants: ids index the vectors of [`Model`]; expressions contain only
+//! built-in functions (user functions are inlined); every variable, parameter,
+//! equation, cost and constraint keeps the span of the source that produced it.
+
+mod display;
+pub mod scenario;
+
+pub use crate::lang::ast::{Sense, VarKind};
+use crate::lang::source::Span;
+pub use scenario::*;
+use serde::Serialize;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub struct VarId(pub u32);
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub struct ParamId(pub u32);
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub struct CostId(pub u32);
+
+impl VarId {
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+impl ParamId {
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+impl CostId {
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct Var {
+    /// Flat name, e.g. `col2.x[41,A]`.
+    pub name: String,
+    pub kind: VarKind,
+    pub lo: f64,
+    pub hi: f64,
+    /// Initial value (states, controls), nominal value (disturbances) or guess.
+    pub init: Option<f64>,
+    /// `Some(penalty)` for soft bounds; `Some(None)` means the scenario's penalty.
+    pub soft: Option<Option<f64>>,
+    pub unit: Option<String>,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone)]
+pub struct Param {
+    pub name: String,
+    pub value: f64,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+pub enum Func {
+    Exp,
+    Log,
+    Log10,
+    Sqrt,
+    Sin,
+    Cos,
+    Tan,
+    Tanh,
+    Sinh,
+    Cosh,
+    Atan,
+}
+
+impl Func {
+    pub const ALL: [Func; 11] = [
+        Func::Exp,
+        Func::Log,
+        Func::Log10,
+        Func::Sqrt,
+        Func::Sin,
+        Func::Cos,
+        Func::Tan,
+        Func::Tanh,
+        Func::Sinh,
+        Func::Cosh,
+        Func::Atan,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Func::Exp => "exp",
+            Func::Log => "log",
+            Func::Log10 => "log10",
+            Func::Sqrt => "sqrt",
+            Func::Sin => "sin",
+            Func::Cos => "cos",
+            Func::Tan => "tan",
+            Func::Tanh => "tanh",
+            Func::Sinh => "sinh",
+            Func::Cosh => "cosh",
+            Func::Atan => "atan",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Func> {
+        Func::ALL.into_iter().find(|f| f.name() == name)
+    }
+
+    pub fn eval(self, x: f64) -> f64 {
+        match self {
+            Func::Exp => x.exp(),
+            Func::Log => x.ln(),
+            Func::Log10 => x.log10(),
+            Func::Sqrt => x.sqrt(),
+            Func::Sin => x.sin(),
+            Func::Cos => x.cos(),
+            Func::Tan => x.tan(),
+            Func::Tanh => x.tanh(),
+            Func::Sinh => x.sinh(),
+            Func::Cosh => x.cosh(),
+            Func::Atan => x.atan(),
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+pub enum BinOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Pow,
+}
+
+impl BinOp {
+    pub fn eval(self, a: f64, b: f64) -> f64 {
+        match self {
+            BinOp::Add => a + b,
+            BinOp::Sub => a - b,
+            BinOp::Mul => a * b,
+            BinOp::Div => a / b,
+            BinOp::Pow => a.powf(b),
+        }
+    }
+}
+
+/// A flat expression tree. The derivative stage turns these into a shared DAG.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Expr {
+    Const(f64),
+    Var(VarId),
+    /// The time derivative of a state.
+    Der(VarId),
+    Param(ParamId),
+    /// The setpoint value of a variable, `ss(x)`, supplied by the controller.
+    Setpoint(VarId),
+    Neg(Box<Expr>),
+    Binary(BinOp, Box<Expr>, Box<Expr>),
+    Call(Func, Box<Expr>),
+}
+
+impl Expr {
+    /// Calls `f` on every node, parents before children.
+    pub fn visit(&self, f: &mut impl FnMut(&Expr)) {
+        f(self);
+        match self {
+            Expr::Neg(a) | Expr::Call(_, a) => a.visit(f),
+            Expr::Binary(_, a, b) => {
+                a.visit(f);
+                b.visit(f);
+            }
+            _ => {}
+        }
+    }
+
+    pub fn as_const(&self) -> Option<f64> {
+        match self {
+            Expr::Const(c) => Some(*c),
+            _ => None,
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct Equation {
+    pub name: String,
+    pub lhs: Expr,
+    pub rhs: Expr,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone)]
+pub struct Cost {
+    /// Flat name: `tracking`, or `col1.tracking` for a block's cost.
+    pub name: String,
+    pub terminal: bool,
+    pub expr: Expr,
+    pub span: Span,
+}
+
+/// `lo <= expr <= hi`; one of the bounds may be infinite.
+#[derive(Debug, Clone)]
+pub struct Constraint {
+    pub name: String,
+    pub expr: Expr,
+    pub lo: f64,
+    pub hi: f64,
+    /// As for [`Var::soft`].
+    pub soft: Option<Option<f64>>,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone)]
+pub struct Objective {
+    pub name: String,
+    pub sense: Sense,
+    pub expr: Expr,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone)]
+pub struct Model {
+    pub name: String,
+    pub description: Option<String>,
+    /// The `model` line (or the file start), where model-wide problems are reported.
+    pub span: Span,
+    pub vars: Vec<Var>,
+    pub params: Vec<Param>,
+    pub equations: Vec<Equation>,
+    pub costs: Vec<Cost>,
+    pub constraints: Vec<Constraint>,
+    pub objective: Option<Objective>,
+    /// The model's default setpoint; scenarios may override it.
+    pub setpoint: Option<SetpointSpec>,
+    pub scenarios: Vec<Scenario>,
+}
+
+impl Model {
+    pub fn var(&self, id: VarId) -> &Var {
+        &self.vars[id.index()]
+    }
+
+    pub fn param(&self, id: ParamId) -> &Param {
+        &self.params[id.index()]
+    }
+
+    pub fn count(&self, kind: VarKind) -> usize {
+        self.vars.iter().filter(|v| v.kind == kind).count()
+    }
+
+    pub fn vars_of(&self, kind: VarKind) -> impl Iterator<Item = (VarId, &Var)> {
+        self.vars
+            .iter()
+            .enumerate()
+            .filter(move |(_, v)| v.kind == kind)
+            .map(|(i, v)| (VarId(i as u32), v))
+    }
+
+    pub fn var_by_name(&self, name: &str) -> Option<VarId> {
+        self.vars
+            .iter()
+            .position(|v| v.name == name)
+            .map(|i| VarId(i as u32))
+    }
+
+    pub fn cost_by_name(&self, name: &str) -> Option<CostId> {
+        self.costs
+            .iter()
+            .position(|c| c.name == name)
+            .map(|i| CostId(i as u32))
+    }
+
+    /// A model with decision variables (`var`) and no dynamics is a plain NLP.
+    pub fn is_static_nlp(&self) -> bool {
+        self.count(VarKind::Decision) > 0
+    }
+
+    pub fn summary(&self) -> Summary {
+        Summary {
+            model: self.name.clone(),
+            states: self.count(VarKind::State),
+            algebraics: self.count(VarKind::Algebraic),
+            controls: self.count(VarKind::Control),
+            disturbances: self.count(VarKind::Disturbance),
+            variables: self.count(VarKind::Decision),
+            parameters: self.params.len(),
+            equations: self.equations.len(),
+            constraints: self.constraints.len(),
+            costs: self.costs.iter().map(|c| c.name.clone()).collect(),
+            scenarios: self.scenarios.iter().map(|s| s.name.clone()).collect(),
+        }
+    }
+}
+
+/// Sizes of a model, as `nmpcc check --json` prints them.
+#[derive(Debug, Clone, Serialize, PartialEq, Eq)]
+pub struct Summary {
+    pub model: String,
+    pub states: usize,
+    pub algebraics: usize,
+    pub controls: usize,
+    pub disturbances: usize,
+    /// Decision variables of a static NLP.
+    pub variables: usize,
+    pub parameters: usize,
+    pub equations: usize,
+    pub constraints: usize,
+    pub costs: Vec<String>,
+    pub scenarios: Vec<String>,
+}

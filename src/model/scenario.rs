@@ -1,0 +1,109 @@
+//! Controller scenarios, typed and checked: what `scenario NAME { ... }` says.
+//!
+//! Invariant: every id refers to the model the scenario belongs to, and every
+//! number is in its documented range (checked by the front end).
+
+use super::{CostId, VarId};
+use crate::lang::source::Span;
+
+/// A value that takes effect at a sampling step (`key at K = ...`).
+#[derive(Debug, Clone)]
+pub struct Scheduled<T> {
+    pub at: usize,
+    pub value: T,
+    pub span: Span,
+}
+
+/// A point in the model's variables: given values, or the optimum of a cost at
+/// steady state (with some disturbances or parameters fixed to given values).
+#[derive(Debug, Clone)]
+pub enum SetpointSpec {
+    Values(Vec<(VarId, f64)>),
+    /// With no cost: the equilibrium at the fixed values (no degrees of freedom left).
+    Steady {
+        cost: Option<CostId>,
+        fixed: Vec<(VarId, f64)>,
+    },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Terminal {
+    /// No terminal conditions (thesis 2.17).
+    None,
+    /// `z_N = x_ss` (thesis 2.21).
+    Endpoint,
+    /// Quasi-infinite-horizon terminal cost and region from LQR (thesis 4.2.1, 6.2.1).
+    Qih {
+        rho_x: f64,
+        rho_u: f64,
+        samples: usize,
+        /// Radius of the ball around the setpoint in which initial states are sampled.
+        sample_radius: Option<f64>,
+        /// A given terminal radius, replacing the computed one (thesis 6.5.2 uses 1).
+        radius: Option<f64>,
+    },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Distribution {
+    Normal { mean: f64, sd: f64 },
+    Uniform { lo: f64, hi: f64 },
+}
+
+/// Additive noise on every state; `relative` scales it by |setpoint| per state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Noise {
+    pub dist: Distribution,
+    pub relative: bool,
+}
+
+/// eNMPC with a stabilizing constraint (thesis 5.6 and 5.37).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stabilizing {
+    pub cost: CostId,
+    pub delta: f64,
+}
+
+/// Adaptive horizons (thesis Algorithm 48).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Adaptive {
+    pub n_max: usize,
+    pub n_safety: usize,
+}
+
+/// How a stage cost enters the collocated NLP.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CostSampling {
+    /// Integrated with the collocation quadrature over each element.
+    Quadrature,
+    /// Sampled at the start of each element, as the thesis's AMPL models do.
+    ElementStart,
+}
+
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    pub name: String,
+    pub description: Option<String>,
+    pub span: Span,
+    pub horizon: Option<usize>,
+    pub step: Option<f64>,
+    pub collocation: Option<usize>,
+    pub steps: Option<usize>,
+    pub seed: Option<u64>,
+    /// A weighted sum of costs.
+    pub objective: Vec<(f64, CostId)>,
+    pub terminal: Option<Terminal>,
+    /// Penalty rho of soft constraints and slacks (thesis 3.2).
+    pub penalty: Option<f64>,
+    pub stabilizing: Option<Stabilizing>,
+    pub setpoints: Vec<Scheduled<SetpointSpec>>,
+    pub initial: Option<SetpointSpec>,
+    pub resets: Vec<Scheduled<Vec<(VarId, f64)>>>,
+    pub noise: Option<Noise>,
+    /// Random additive changes of disturbances at every step.
+    pub disturbance_noise: Vec<(VarId, Distribution)>,
+    /// Scheduled disturbance values.
+    pub disturbance_steps: Vec<Scheduled<Vec<(VarId, f64)>>>,
+    pub adaptive: Option<Adaptive>,
+    pub stage_cost: Option<CostSampling>,
+}

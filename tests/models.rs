@@ -1,0 +1,97 @@
+//! The model library: every file checks cleanly, and the flat DAE of each model
+//! is a snapshot.
+
+mod common;
+
+use nmpcc::lang::Options;
+
+#[test]
+fn every_model_and_library_file_checks_cleanly() {
+    let mut files = common::files_in("models", "nmpc");
+    files.extend(common::files_in("models/nlp", "nmpc"));
+    assert!(files.len() >= 7 + 25);
+    for rel in files {
+        let c = common::compile_repo_file(&rel, &Options::default());
+        assert!(c.diags.is_empty(), "{rel}:\n{}", common::rendered(&c));
+        assert!(c.model.is_some(), "{rel} produced no model");
+    }
+}
+
+#[test]
+fn stdlib_files_are_libraries_that_parse() {
+    for rel in common::files_in("stdlib", "nmpc") {
+        let text = std::fs::read_to_string(common::root().join(&rel)).unwrap();
+        let (file, diags) = nmpcc::lang::parse::parse_file(nmpcc::lang::source::FileId(0), &text);
+        assert!(diags.is_empty(), "{rel}: {diags:?}");
+        assert!(!file.items.is_empty(), "{rel} is empty");
+        // Used from a model, a library compiles with it.
+        let file = rel.trim_start_matches("stdlib/");
+        let model = format!(
+            "model uses_{} \"\"\nuse \"{file}\"\n",
+            file.trim_end_matches(".nmpc")
+        );
+        let c = common::compile_at("models/uses.nmpc", model, &Options::default());
+        assert!(
+            !c.diags.iter().any(|d| d.is_error()),
+            "{rel}:\n{}",
+            common::rendered(&c)
+        );
+    }
+}
+
+#[test]
+fn flat_dae_snapshots() {
+    for rel in common::files_in("models", "nmpc") {
+        let c = common::compile_repo_file(&rel, &Options::default());
+        let model = c.model.expect("compiles");
+        let name = rel
+            .trim_start_matches("models/")
+            .trim_end_matches(".nmpc")
+            .to_string();
+        insta::assert_snapshot!(format!("dae_{name}"), model.to_string());
+    }
+}
+
+#[test]
+fn distillation_train_has_the_thesis_size() {
+    let c = common::compile_repo_file("models/distillation_train.nmpc", &Options::default());
+    let s = c.model.expect("compiles").summary();
+    assert_eq!(s.states, 246);
+    assert_eq!(s.controls, 8);
+    // Per column: y 2*40, V 40, L 40.
+    assert_eq!(s.algebraics, 2 * 160);
+    assert_eq!(s.equations, s.states + s.algebraics);
+}
+
+#[test]
+fn hock_schittkowski_set_states_published_optima() {
+    let files = common::files_in("models/nlp", "nmpc");
+    let hs: Vec<&String> = files.iter().filter(|f| f.contains("/hs")).collect();
+    assert!(hs.len() >= 25, "{} HS problems", hs.len());
+    assert!(files.iter().any(|f| f.ends_with("/hs071.nmpc")));
+    for rel in hs {
+        let text = std::fs::read_to_string(common::root().join(rel)).unwrap();
+        let line = text
+            .lines()
+            .find(|l| l.contains("optimum:"))
+            .unwrap_or_else(|| panic!("{rel} states no optimum"));
+        let value = line.split("optimum:").nth(1).unwrap().trim();
+        assert!(
+            value.parse::<f64>().is_ok(),
+            "{rel}: optimum `{value}` is not a number"
+        );
+        let c = common::compile_repo_file(rel, &Options::default());
+        assert!(c.model.expect("compiles").objective.is_some(), "{rel}");
+    }
+}
+
+#[test]
+fn param_overrides_change_the_model() {
+    let opts = Options {
+        overrides: vec![("NT".to_string(), 11.0), ("NF".to_string(), 6.0)],
+    };
+    let c = common::compile_repo_file("models/distillation_train.nmpc", &opts);
+    let s = c.model.expect("compiles").summary();
+    // 2 columns * 11 stages * (M + 2 x).
+    assert_eq!(s.states, 2 * 11 * 3);
+}
