@@ -95,3 +95,23 @@ fn param_overrides_change_the_model() {
     // 2 columns * 11 stages * (M + 2 x).
     assert_eq!(s.states, 2 * 11 * 3);
 }
+
+#[test]
+fn every_example_in_the_language_reference_parses() {
+    let doc = std::fs::read_to_string(common::root().join("docs/language.md")).unwrap();
+    let mut blocks = 0;
+    let mut rest = doc.as_str();
+    while let Some(start) = rest.find("```nmpc\n") {
+        let body = &rest[start + 8..];
+        let end = body.find("```").expect("closed code block");
+        let code = &body[..end];
+        let (_, diags) = nmpcc::lang::parse::parse_file(nmpcc::lang::source::FileId(0), code);
+        assert!(
+            diags.is_empty(),
+            "example does not parse:\n{code}\n{diags:?}"
+        );
+        blocks += 1;
+        rest = &body[end..];
+    }
+    assert!(blocks >= 10, "{blocks} examples");
+}

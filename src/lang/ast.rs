@@ -16,6 +16,8 @@ pub struct File {
     pub items: Vec<Item>,
 }
 
+// Items are built once per file and walked a few times; their size is irrelevant.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum Item {
     Model(ModelDecl),

@@ -27,8 +27,45 @@ pub struct Compiled {
     pub diags: Vec<Diagnostic>,
 }
 
-/// Compile model text: parse, load libraries, resolve, check.
+/// Stack for the front end's thread: parsing and resolution recurse over
+/// expressions, whose depth the parser bounds (see [`parse::MAX_EXPR_NESTING`]).
+const STACK_BYTES: usize = 256 << 20;
+
+/// Compile model text: parse, load libraries, resolve, check. Runs on a thread
+/// with a large stack so that deeply nested input is an error, never a crash.
 pub fn compile_text(path: &str, text: String, opts: &Options) -> Compiled {
+    let (p, o) = (path.to_string(), opts.clone());
+    let worker = std::thread::Builder::new()
+        .name("nmpcc-front-end".into())
+        .stack_size(STACK_BYTES)
+        .spawn(move || compile_text_here(&p, text, &o));
+    match worker {
+        Ok(handle) => match handle.join() {
+            Ok(c) => c,
+            Err(panic) => std::panic::resume_unwind(panic),
+        },
+        Err(_) => unreachable_without_threads(),
+    }
+}
+
+#[cold]
+fn unreachable_without_threads() -> Compiled {
+    // Spawning fails only when the OS refuses a thread; there is no text left to
+    // compile here, so report that plainly.
+    let mut sources = Sources::new();
+    let id = sources.add("<nmpcc>", "");
+    Compiled {
+        sources,
+        model: None,
+        diags: vec![Diagnostic::error(
+            Span::new(id, 0, 0),
+            "cannot start the compiler thread (out of memory?)",
+        )],
+    }
+}
+
+/// [`compile_text`] on the current thread (whose stack must be large enough).
+pub fn compile_text_here(path: &str, text: String, opts: &Options) -> Compiled {
     let loaded = load::load(path, text);
     if has_errors(&loaded.diags) {
         return Compiled {

@@ -11,6 +11,7 @@ use crate::lang::source::{FileId, Span};
 use pest::iterators::{Pair, Pairs};
 use pest::pratt_parser::{Assoc, Op, PrattParser};
 use pest::Parser;
+use std::cell::{Cell, RefCell};
 use std::sync::OnceLock;
 
 #[derive(pest_derive::Parser)]
@@ -19,6 +20,10 @@ struct NmpcParser;
 
 /// Syntax errors reported for one file before giving up.
 const MAX_SYNTAX_ERRORS: usize = 10;
+/// Longest operator chain in one expression (`a + b + ...`) and deepest nesting of
+/// parentheses, calls and sums: later stages recurse over expressions.
+pub const MAX_EXPR_OPERATORS: usize = 10_000;
+pub const MAX_EXPR_NESTING: usize = 500;
 
 fn pratt() -> &'static PrattParser<Rule> {
     static PRATT: OnceLock<PrattParser<Rule>> = OnceLock::new();
@@ -74,15 +79,17 @@ pub fn parse_file(file: FileId, text: &str) -> (File, Vec<Diagnostic>) {
                     file,
                     offset: start,
                     text,
+                    depth: Cell::new(0),
+                    errors: RefCell::new(Vec::new()),
                 };
                 if let Some(file_pair) = pairs.next() {
-                    let b = Builder { text, ..b };
                     for p in file_pair.into_inner() {
                         if p.as_rule() != Rule::EOI {
                             items.push(b.item(p));
                         }
                     }
                 }
+                diags.extend(b.errors.into_inner());
                 break;
             }
             Err(err) => {
@@ -307,7 +314,7 @@ fn describe_expected(rules: &[Rule], tokens: Vec<String>) -> String {
 fn describe_rule(rule: Rule) -> Option<&'static str> {
     Some(match rule {
         Rule::EOI => "a declaration",
-        Rule::ident | Rule::word | Rule::set_name | Rule::set_name_only | Rule::label => "a name",
+        Rule::ident | Rule::word | Rule::set_name | Rule::label => "a name",
         Rule::string => "a string in double quotes",
         Rule::number | Rule::integer => "a number",
         Rule::expr
@@ -322,7 +329,9 @@ fn describe_rule(rule: Rule) -> Option<&'static str> {
         | Rule::value
         | Rule::table => "an expression",
         Rule::add | Rule::sub | Rule::mul | Rule::div | Rule::pow => "an operator",
-        Rule::set_expr | Rule::set_range | Rule::set_list | Rule::set_op => "a set",
+        Rule::set_expr | Rule::set_range | Rule::set_list | Rule::set_op | Rule::anon_set => {
+            "a set"
+        }
         Rule::set_elem => "a set element",
         Rule::domain | Rule::binding | Rule::for_clause => "an index domain",
         Rule::cond | Rule::comparison | Rule::cond_and | Rule::cond_not | Rule::not_kw => {
@@ -373,6 +382,10 @@ struct Builder<'t> {
     offset: usize,
     /// The whole file, for trimming spans.
     text: &'t str,
+    /// Current nesting of expressions.
+    depth: Cell<usize>,
+    /// Limits exceeded while building (the grammar cannot express them).
+    errors: RefCell<Vec<Diagnostic>>,
 }
 
 fn is_keyword(rule: Rule) -> bool {
@@ -599,10 +612,8 @@ impl Builder<'_> {
                 let mut expr = None;
                 for p in kids(pair) {
                     match p.as_rule() {
-                        Rule::objective_sense => {
-                            if p.as_str().starts_with("max") {
-                                sense = Sense::Maximize
-                            }
+                        Rule::objective_sense if p.as_str().starts_with("max") => {
+                            sense = Sense::Maximize
                         }
                         Rule::ident => name = Some(self.ident(p)),
                         Rule::expr => expr = Some(self.expr(p)),
@@ -874,14 +885,14 @@ impl Builder<'_> {
             Rule::binding => {
                 let inner = kids(pair);
                 match inner.as_slice() {
-                    [only] if only.as_rule() == Rule::set_name_only => {
-                        let name_pair = kids(only.clone())
+                    [only] if only.as_rule() == Rule::anon_set => {
+                        let set_pair = kids(only.clone())
                             .into_iter()
                             .next()
-                            .expect("grammar: set name");
+                            .expect("grammar: anonymous set");
                         DomainItem::Bind {
                             name: None,
-                            set: SetExpr::Name(self.ident(name_pair)),
+                            set: self.set_expr(set_pair),
                         }
                     }
                     _ => {
@@ -943,7 +954,43 @@ impl Builder<'_> {
     }
 
     fn expr(&self, pair: Pair<'_, Rule>) -> Expr {
+        let span = self.span(&pair);
         let inner: Pairs<'_, Rule> = pair.into_inner();
+        let operators = inner
+            .clone()
+            .filter(|p| {
+                matches!(
+                    p.as_rule(),
+                    Rule::add | Rule::sub | Rule::mul | Rule::div | Rule::pow | Rule::neg
+                )
+            })
+            .count();
+        let depth = self.depth.get() + 1;
+        if operators > MAX_EXPR_OPERATORS || depth > MAX_EXPR_NESTING {
+            if self.errors.borrow().is_empty() {
+                let what = if operators > MAX_EXPR_OPERATORS {
+                    format!("this expression has {operators} operators, more than the {MAX_EXPR_OPERATORS} allowed")
+                } else {
+                    format!("expressions nest more than {MAX_EXPR_NESTING} levels deep here")
+                };
+                self.errors.borrow_mut().push(
+                    Diagnostic::error(span, what)
+                        .with_label("too large")
+                        .with_hint("write long sums with `sum{i in SET} ...` and split deep nesting with parameters or functions"),
+                );
+            }
+            return Expr {
+                kind: ExprKind::Number(0.0),
+                span,
+            };
+        }
+        self.depth.set(depth);
+        let e = self.pratt_expr(inner);
+        self.depth.set(depth - 1);
+        e
+    }
+
+    fn pratt_expr(&self, inner: Pairs<'_, Rule>) -> Expr {
         pratt()
             .map_primary(|p| self.primary(p))
             .map_prefix(|op, rhs| {

@@ -58,6 +58,10 @@ enum CVal {
 
 type SetVal = Rc<Vec<Elem>>;
 
+/// An expanded domain: the set of each index position, and every index tuple that
+/// passed the conditions with the environment that binds its names.
+type Expansion = (Vec<SetVal>, Vec<(Vec<Elem>, Env)>);
+
 #[derive(Clone)]
 enum Local {
     Val(CVal),
@@ -839,7 +843,7 @@ impl<'a> Resolver<'a> {
         env: &Env,
         items: &'a [DomainItem],
         span: Span,
-    ) -> R<(Vec<SetVal>, Vec<(Vec<Elem>, Env)>)> {
+    ) -> R<Expansion> {
         let mut dims = Vec::new();
         let mut rows: Vec<(Vec<Elem>, Env)> = vec![(Vec::new(), env.clone())];
         for item in items {
@@ -929,11 +933,7 @@ impl<'a> Resolver<'a> {
         Ok((dims, rows))
     }
 
-    fn expand_opt(
-        &mut self,
-        scope: usize,
-        domain: &'a Option<Domain>,
-    ) -> R<(Vec<SetVal>, Vec<(Vec<Elem>, Env)>)> {
+    fn expand_opt(&mut self, scope: usize, domain: &'a Option<Domain>) -> R<Expansion> {
         match domain {
             Some(d) => self.expand(scope, &Env::default(), &d.items, d.span),
             None => Ok((Vec::new(), vec![(Vec::new(), Env::default())])),
@@ -2154,17 +2154,11 @@ impl<'a> Resolver<'a> {
             }
             ExprKind::Sum { domain, body } => {
                 let (_, rows) = self.expand(scope, env, &domain.items, domain.span)?;
-                let mut acc: Option<FExpr> = None;
+                let mut terms = Vec::with_capacity(rows.len());
                 for (_, e2) in rows {
-                    let term = self.lower(scope, &e2, body, allow_der)?;
-                    acc = Some(match acc {
-                        None => term,
-                        Some(prev) => {
-                            FExpr::Binary(model::BinOp::Add, Box::new(prev), Box::new(term))
-                        }
-                    });
+                    terms.push(self.lower(scope, &e2, body, allow_der)?);
                 }
-                acc.unwrap_or(FExpr::Const(0.0))
+                balanced_sum(terms)
             }
             ExprKind::Der(r) => {
                 if !allow_der {
@@ -2521,6 +2515,26 @@ impl<'r, 'a> ScenarioCx<'r, 'a> {
         };
         Err(self.r.err(d))
     }
+}
+
+/// The sum of terms as a balanced tree, so that sums over large sets stay shallow
+/// for every later stage that recurses over expressions.
+fn balanced_sum(mut terms: Vec<FExpr>) -> FExpr {
+    if terms.is_empty() {
+        return FExpr::Const(0.0);
+    }
+    while terms.len() > 1 {
+        let mut next = Vec::with_capacity(terms.len().div_ceil(2));
+        let mut it = terms.into_iter();
+        while let Some(a) = it.next() {
+            next.push(match it.next() {
+                Some(b) => FExpr::Binary(model::BinOp::Add, Box::new(a), Box::new(b)),
+                None => a,
+            });
+        }
+        terms = next;
+    }
+    terms.pop().unwrap_or(FExpr::Const(0.0))
 }
 
 fn elem_to_cval(e: &Elem) -> CVal {

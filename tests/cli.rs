@@ -1,0 +1,124 @@
+//! The `nmpcc` binary as a user runs it: exit codes, JSON keys, emitted text.
+
+use std::process::Command;
+
+fn nmpcc(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_nmpcc"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("run nmpcc");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn check_passes_on_the_library_and_prints_one_line_per_model() {
+    let (code, out, err) = nmpcc(&[
+        "check",
+        "models/cstr_periodic.nmpc",
+        "models/nlp/hs071.nmpc",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(out.lines().count(), 2, "{out}");
+    assert!(out.contains("model cstr_periodic"));
+    assert!(out.contains("model hs071: 4 variables, 2 constraints"));
+}
+
+#[test]
+fn check_json_reports_the_train() {
+    let (code, out, err) = nmpcc(&["check", "--json", "models/distillation_train.nmpc"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(out.trim()).expect("one JSON object");
+    for key in [
+        "model",
+        "states",
+        "algebraics",
+        "controls",
+        "disturbances",
+        "parameters",
+        "equations",
+        "scenarios",
+    ] {
+        assert!(v.get(key).is_some(), "missing key {key}: {v}");
+    }
+    assert_eq!(v["states"], 246);
+    assert_eq!(v["controls"], 8);
+    assert_eq!(v["model"], "distillation_train");
+    assert!(v["scenarios"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|s| s == "bench_n25"));
+}
+
+#[test]
+fn check_fails_with_exit_code_1_and_a_located_message() {
+    let (code, out, err) = nmpcc(&["check", "tests/bad/undefined_name.nmpc"]);
+    assert_eq!(code, 1);
+    assert!(
+        out.contains("failed tests/bad/undefined_name.nmpc: 1 error(s)"),
+        "{out}"
+    );
+    assert!(err.contains("tests/bad/undefined_name.nmpc:5:5"), "{err}");
+    assert!(err.contains("did you mean `Kbf`?"), "{err}");
+}
+
+#[test]
+fn check_json_reports_diagnostics_of_a_bad_file() {
+    let (code, out, _) = nmpcc(&["check", "--json", "tests/bad/undefined_name.nmpc"]);
+    assert_eq!(code, 1);
+    let v: serde_json::Value = serde_json::from_str(out.trim()).expect("JSON");
+    assert_eq!(v["ok"], false);
+    let d = &v["diagnostics"][0];
+    assert_eq!(d["line"], 5);
+    assert_eq!(d["column"], 5);
+}
+
+#[test]
+fn a_missing_file_is_an_error_not_a_panic() {
+    let (code, _, err) = nmpcc(&["check", "models/no_such_model.nmpc"]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("cannot read `models/no_such_model.nmpc`"),
+        "{err}"
+    );
+}
+
+#[test]
+fn compile_emits_the_flat_dae() {
+    let (code, out, err) = nmpcc(&["compile", "models/quad_tank.nmpc", "--emit", "dae"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with("model quad_tank"));
+    assert!(out.contains("der(x1) = -a1/A1*sqrt(2*g*x1)"), "{out}");
+}
+
+#[test]
+fn param_overrides_apply_and_unknown_ones_are_errors() {
+    let (code, out, err) = nmpcc(&[
+        "check",
+        "--json",
+        "--param",
+        "NT=11",
+        "--param",
+        "NF=6",
+        "models/distillation_train.nmpc",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(v["states"], 66);
+    let (code, _, err) = nmpcc(&[
+        "check",
+        "--param",
+        "NTT=11",
+        "models/distillation_train.nmpc",
+    ]);
+    assert_eq!(code, 1);
+    assert!(err.contains("did you mean `NT`?"), "{err}");
+    let (code, _, err) = nmpcc(&["check", "--param", "NT", "models/distillation_train.nmpc"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("expected NAME=VALUE"), "{err}");
+}
