@@ -5,7 +5,7 @@
 //! built-in functions (user functions are inlined); every variable, parameter,
 //! equation, cost and constraint keeps the span of the source that produced it.
 
-mod display;
+pub mod display;
 pub mod scenario;
 
 pub use crate::lang::ast::{Sense, VarKind};
