@@ -5,3 +5,4 @@ pub mod expr;
 pub mod jit;
 pub mod lang;
 pub mod model;
+pub mod report;

@@ -1,7 +1,10 @@
 //! The `nmpcc` command line. All IO lives here; the library only returns data.
 
 use clap::{Parser, Subcommand, ValueEnum};
+use nmpcc::jit::kernels::Evaluator;
+use nmpcc::jit::JitOptions;
 use nmpcc::lang::{self, diag, Compiled, Options};
+use nmpcc::report;
 use std::io::IsTerminal;
 use std::process::ExitCode;
 
@@ -43,6 +46,42 @@ enum Command {
         #[command(flatten)]
         model: ModelArgs,
     },
+    /// Show the derivative code of a model: expressions, sparsity, Cranelift IR
+    Inspect {
+        file: String,
+        #[arg(long, value_enum, default_value_t = WhatArg::Derivatives)]
+        what: WhatArg,
+        /// Only this kernel (`dae`, `constraints`, a cost name) or row (an equation,
+        /// cost or constraint name; `vle` selects `vle[...]`)
+        #[arg(long)]
+        select: Option<String>,
+        #[command(flatten)]
+        model: ModelArgs,
+    },
+    /// Evaluate residuals, Jacobians and Hessians at a point given by name (JSON)
+    Eval {
+        file: String,
+        /// JSON object: {"x": 1, "der(x)": 0, "ss(x)": 0.5, "lambda": {"row": 1}}
+        #[arg(long, value_name = "POINT.json")]
+        at: String,
+        #[arg(long)]
+        json: bool,
+        /// Use the interpreter instead of native code
+        #[arg(long)]
+        no_jit: bool,
+        #[command(flatten)]
+        model: ModelArgs,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum WhatArg {
+    /// Derivative expressions in the language's syntax, with shared temporaries
+    Derivatives,
+    /// Sparsity counts, and pictures for small kernels
+    Sparsity,
+    /// The Cranelift IR of every kernel function
+    Ir,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -51,9 +90,22 @@ enum Emit {
     Dae,
 }
 
+/// Compilation recurses over expressions; give it room (the parser bounds depth).
+const STACK_BYTES: usize = 256 << 20;
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match run(cli) {
+    let worker = std::thread::Builder::new()
+        .name("nmpcc".into())
+        .stack_size(STACK_BYTES)
+        .spawn(move || run(cli));
+    let result = match worker {
+        Ok(handle) => handle
+            .join()
+            .unwrap_or_else(|_| Err("internal error (a panic): please report it".into())),
+        Err(e) => Err(format!("cannot start a thread: {e}")),
+    };
+    match result {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::from(1),
         Err(msg) => {
@@ -171,6 +223,78 @@ fn run(cli: Cli) -> Result<bool, String> {
                 }
             }
             Ok(ok)
+        }
+        Command::Inspect {
+            file,
+            what,
+            select,
+            model,
+        } => {
+            let opts = parse_overrides(&model)?;
+            let compiled = compile(&file, &opts)?;
+            print_diags(&compiled);
+            let Some(m) = &compiled.model else {
+                return Ok(false);
+            };
+            let set = nmpcc::expr::kernel::build(m);
+            if let Some(s) = &select {
+                if !report::selects_something(&set, s) {
+                    let names = report::selectable(&set);
+                    let hint = nmpcc::lang::diag::closest(s, names.iter().map(String::as_str))
+                        .map(|c| format!("; did you mean `{c}`?"))
+                        .unwrap_or_default();
+                    return Err(format!(
+                        "--select {s}: no kernel, equation, cost or constraint has this name{hint}"
+                    ));
+                }
+            }
+            let text = match what {
+                WhatArg::Derivatives => report::derivatives(m, &set, select.as_deref()),
+                WhatArg::Sparsity => report::sparsity(m, &set, select.as_deref()),
+                WhatArg::Ir => {
+                    let jit = JitOptions {
+                        keep_ir: true,
+                        ..JitOptions::default()
+                    };
+                    let ev = Evaluator::new(&set, true, &jit).map_err(|e| e.to_string())?;
+                    report::ir(&set, &ev, select.as_deref())
+                }
+            };
+            print!("{text}");
+            Ok(true)
+        }
+        Command::Eval {
+            file,
+            at,
+            json,
+            no_jit,
+            model,
+        } => {
+            let opts = parse_overrides(&model)?;
+            let compiled = compile(&file, &opts)?;
+            print_diags(&compiled);
+            let Some(m) = &compiled.model else {
+                return Ok(false);
+            };
+            let text =
+                std::fs::read_to_string(&at).map_err(|e| format!("cannot read `{at}`: {e}"))?;
+            let point: serde_json::Value =
+                serde_json::from_str(&text).map_err(|e| format!("{at}: not valid JSON: {e}"))?;
+            let set = nmpcc::expr::kernel::build(m);
+            let ev =
+                Evaluator::new(&set, !no_jit, &JitOptions::default()).map_err(|e| e.to_string())?;
+            let (inputs, lambda) = report::eval::parse_point(m, &set, &ev, &point)
+                .map_err(|e| format!("{at}: {e}"))?;
+            let rep = report::eval::evaluate(m, &set, &ev, &inputs, &lambda);
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&rep).map_err(|e| e.to_string())?
+                );
+            } else {
+                print!("{}", report::eval::render(&rep));
+            }
+            Ok(true)
         }
         Command::Compile {
             file,

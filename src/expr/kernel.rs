@@ -160,6 +160,9 @@ pub struct Kernel {
     pub jac_p: Sparse,
     /// Lower triangle of the Hessian of `sum_i lambda_i values_i` over the columns.
     pub hess: Sparse,
+    /// The second derivatives of each row: `(row, r, c, d2 row / d r d c)`, r >= c
+    /// (what `hess` sums, kept for inspecting one row).
+    pub hess_terms: Vec<(u32, u32, u32, NodeId)>,
 }
 
 /// All kernels of a model, sharing one graph.
@@ -345,6 +348,7 @@ pub fn build(model: &Model) -> KernelSet {
         }
         // Hessian of lambda' f: second derivatives of each first derivative.
         let mut terms: BTreeMap<(u32, u32), Vec<NodeId>> = BTreeMap::new();
+        let mut hess_terms = Vec::new();
         for (k, &(i, r)) in jac.entries.clone().iter().enumerate() {
             let gir = jac.nodes[k];
             d.deps.update(&g);
@@ -358,6 +362,7 @@ pub fn build(model: &Model) -> KernelSet {
                 if g.const_value(h) == Some(0.0) {
                     continue;
                 }
+                hess_terms.push((i, r, c, h));
                 let lam = g.lambda(i);
                 let t = g.mul(lam, h);
                 terms.entry((r, c)).or_default().push(t);
@@ -383,6 +388,7 @@ pub fn build(model: &Model) -> KernelSet {
             param_columns: param_columns.clone(),
             jac_p,
             hess,
+            hess_terms,
         });
     }
     KernelSet {

@@ -94,6 +94,16 @@ pub fn powi(x: f64, n: i64) -> f64 {
     }
 }
 
+/// `x^(n + 1/2)` with square roots and multiplications: `powi(x, n)*sqrt(x)`
+/// for n >= 0, `1/(powi(x, -n - 1)*sqrt(x))` below (so `0^-0.5` is `inf`).
+pub fn pow_half(x: f64, n: i64) -> f64 {
+    if n >= 0 {
+        powi(x, n) * x.sqrt()
+    } else {
+        1.0 / (powi(x, -n - 1) * x.sqrt())
+    }
+}
+
 /// The exponent as a small integer, if it is one.
 pub fn small_int(c: f64) -> Option<i64> {
     (c.fract() == 0.0 && c.abs() <= MAX_POWI as f64).then_some(c as i64)
@@ -182,7 +192,7 @@ impl Graph {
         }
         match self.node(a) {
             Node::Neg(x) => x,
-            Node::Sub(x, y) => self.intern(Node::Sub(y, x)),
+            Node::Sub(x, y) => self.sub(y, x),
             _ => self.intern(Node::Neg(a)),
         }
     }
@@ -349,9 +359,10 @@ impl Graph {
 
 /// `x^y` as nodes evaluate it: small integer exponents by multiplication.
 pub fn eval_pow(x: f64, y: f64, _folding: bool) -> f64 {
-    match small_int(y) {
-        Some(n) => powi(x, n),
-        None => x.powf(y),
+    match (small_int(y), small_int(y - 0.5)) {
+        (Some(n), _) => powi(x, n),
+        (None, Some(n)) => pow_half(x, n),
+        _ => x.powf(y),
     }
 }
 
@@ -635,7 +646,8 @@ mod tests {
         assert_eq!(g.neg(nx), x);
         let two = g.constant(2.0);
         let three = g.constant(3.0);
-        assert_eq!(g.const_value(g.clone().mul(two, three)), Some(6.0));
+        let six = g.mul(two, three);
+        assert_eq!(g.const_value(six), Some(6.0));
     }
 
     #[test]

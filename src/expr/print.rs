@@ -37,7 +37,7 @@ pub fn print(g: &Graph, outputs: &[(String, NodeId)], slot_name: &dyn Fn(u32) ->
         }
     }
     for (label, n) in outputs {
-        let _ = writeln!(out, "{label} = {}", p.expr(*n, &temps, true));
+        let _ = writeln!(out, "{label} = {}", p.expr(*n, &temps, false));
     }
     out
 }

@@ -20,6 +20,9 @@ pub enum Instr {
     Div(u32, u32),
     /// `a^n` for a small integer `n`, by multiplication.
     PowI(u32, i64),
+    /// `a^(n + 1/2)` as `powi(a, n)*sqrt(a)` (and its reciprocal for negative
+    /// exponents): the weir's `^1.5` without a call to `pow`.
+    PowHalf(u32, i64),
     /// `a^b` by `pow`.
     Pow(u32, u32),
     Call(Func, u32),
@@ -33,6 +36,7 @@ impl Instr {
             Instr::Const(_) | Instr::Input(_) | Instr::Lambda(_) => (None, None),
             Instr::Neg(a)
             | Instr::PowI(a, _)
+            | Instr::PowHalf(a, _)
             | Instr::Call(_, a)
             | Instr::Abs(a)
             | Instr::Sign(a) => (Some(a), None),
@@ -71,9 +75,12 @@ impl Program {
                 Node::Sub(a, b) => Instr::Sub(p(a), p(b)),
                 Node::Mul(a, b) => Instr::Mul(p(a), p(b)),
                 Node::Div(a, b) => Instr::Div(p(a), p(b)),
-                Node::Pow(a, b) => match g.const_value(b).and_then(small_int) {
-                    Some(n) => Instr::PowI(p(a), n),
-                    None => Instr::Pow(p(a), p(b)),
+                Node::Pow(a, b) => match g.const_value(b) {
+                    Some(c) if small_int(c).is_some() => Instr::PowI(p(a), c as i64),
+                    Some(c) if small_int(c - 0.5).is_some() => {
+                        Instr::PowHalf(p(a), (c - 0.5) as i64)
+                    }
+                    _ => Instr::Pow(p(a), p(b)),
                 },
                 Node::Call(f, a) => Instr::Call(f, p(a)),
                 Node::Abs(a) => Instr::Abs(p(a)),
@@ -122,6 +129,7 @@ impl Program {
                 Instr::Mul(a, b) => v[a as usize] * v[b as usize],
                 Instr::Div(a, b) => v[a as usize] / v[b as usize],
                 Instr::PowI(a, n) => super::powi(v[a as usize], n),
+                Instr::PowHalf(a, n) => super::pow_half(v[a as usize], n),
                 Instr::Pow(a, b) => v[a as usize].powf(v[b as usize]),
                 Instr::Call(f, a) => f.eval(v[a as usize]),
                 Instr::Abs(a) => v[a as usize].abs(),

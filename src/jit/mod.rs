@@ -74,8 +74,8 @@ pub struct JitOptions {
 impl Default for JitOptions {
     fn default() -> JitOptions {
         JitOptions {
-            segment: 8000,
-            regalloc: RegAlloc::SinglePass,
+            segment: 30000,
+            regalloc: RegAlloc::Backtracking,
             keep_ir: false,
         }
     }
@@ -287,6 +287,19 @@ pub fn compile(programs: &[&Program], opts: &JitOptions) -> Result<JitCode, JitE
                         Instr::PowI(a, e) => {
                             let a = get(&mut b, a);
                             emit_powi(&mut b, a, e)
+                        }
+                        Instr::PowHalf(a, e) => {
+                            let a = get(&mut b, a);
+                            let root = b.ins().sqrt(a);
+                            if e >= 0 {
+                                let p = emit_powi(&mut b, a, e);
+                                b.ins().fmul(p, root)
+                            } else {
+                                let p = emit_powi(&mut b, a, -e - 1);
+                                let den = b.ins().fmul(p, root);
+                                let one = b.ins().f64const(1.0);
+                                b.ins().fdiv(one, den)
+                            }
                         }
                         Instr::Pow(a, c) => {
                             let (a, c) = (get(&mut b, a), get(&mut b, c));

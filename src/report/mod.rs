@@ -1,0 +1,220 @@
+//! What users read: derivative code, sparsity pictures, evaluations at a point.
+//! Functions here return text or serializable data; the CLI prints them.
+
+pub mod eval;
+
+use crate::expr::kernel::{Kernel, KernelSet};
+use crate::expr::print::print;
+use crate::jit::kernels::{Evaluator, Part};
+use crate::model::Model;
+use std::fmt::Write;
+
+/// What `nmpcc inspect` shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum What {
+    Derivatives,
+    Sparsity,
+    Ir,
+}
+
+/// Rows of `k` that `select` names: all for `None` or the kernel's name (or its
+/// cost name), else rows equal to it or starting with it followed by `[`.
+fn selected_rows(k: &Kernel, select: Option<&str>) -> Vec<usize> {
+    match select {
+        None => (0..k.rows.len()).collect(),
+        Some(s) if k.name == s || k.name.strip_prefix("cost ") == Some(s) => {
+            (0..k.rows.len()).collect()
+        }
+        Some(s) => (0..k.rows.len())
+            .filter(|&i| {
+                let r = &k.rows[i];
+                r == s || r.strip_prefix(s).is_some_and(|rest| rest.starts_with('['))
+            })
+            .collect(),
+    }
+}
+
+/// The names `--select` accepts, for error messages.
+pub fn selectable(set: &KernelSet) -> Vec<String> {
+    let mut out: Vec<String> = set.kernels.iter().map(|k| k.name.clone()).collect();
+    for k in &set.kernels {
+        out.extend(k.rows.iter().cloned());
+    }
+    out
+}
+
+/// Whether `select` names anything.
+pub fn selects_something(set: &KernelSet, select: &str) -> bool {
+    set.kernels
+        .iter()
+        .any(|k| !selected_rows(k, Some(select)).is_empty())
+}
+
+/// Derivative expressions in the language's syntax, shared temporaries first.
+pub fn derivatives(model: &Model, set: &KernelSet, select: Option<&str>) -> String {
+    let name = |s: u32| set.layout.name(model, s);
+    let mut out = String::new();
+    for k in &set.kernels {
+        let rows = selected_rows(k, select);
+        if rows.is_empty() {
+            continue;
+        }
+        let all = rows.len() == k.rows.len();
+        let col = |c: u32| name(k.columns[c as usize]);
+        let pcol = |c: u32| name(k.param_columns[c as usize]);
+        let mut items: Vec<(String, crate::expr::NodeId)> = Vec::new();
+        for &i in &rows {
+            items.push((k.rows[i].clone(), k.values[i]));
+        }
+        for (p, &(i, c)) in k.jac.entries.iter().enumerate() {
+            if rows.contains(&(i as usize)) {
+                items.push((
+                    format!("d[{}]/d[{}]", k.rows[i as usize], col(c)),
+                    k.jac.nodes[p],
+                ));
+            }
+        }
+        for (p, &(i, c)) in k.jac_p.entries.iter().enumerate() {
+            if rows.contains(&(i as usize)) {
+                items.push((
+                    format!("d[{}]/d[{}]", k.rows[i as usize], pcol(c)),
+                    k.jac_p.nodes[p],
+                ));
+            }
+        }
+        if all {
+            for (p, &(r, c)) in k.hess.entries.iter().enumerate() {
+                items.push((format!("H[{}, {}]", col(r), col(c)), k.hess.nodes[p]));
+            }
+        } else {
+            for &(i, r, c, node) in &k.hess_terms {
+                if rows.contains(&(i as usize)) {
+                    items.push((
+                        format!("d2[{}]/d[{}]d[{}]", k.rows[i as usize], col(r), col(c)),
+                        node,
+                    ));
+                }
+            }
+        }
+        let _ = writeln!(
+            out,
+            "# kernel {}: {} of {} rows; {} columns, {} parameter columns",
+            k.name,
+            rows.len(),
+            k.rows.len(),
+            k.columns.len(),
+            k.param_columns.len()
+        );
+        if all && !k.hess.entries.is_empty() {
+            let _ = writeln!(
+                out,
+                "# H[r, c] is the Hessian of sum_i lambda[i]*row_i (lower triangle)"
+            );
+        }
+        out.push_str(&print(&set.graph, &items, &name));
+        out.push('\n');
+    }
+    out
+}
+
+/// Sizes of every kernel, and a picture of the patterns of small ones.
+pub fn sparsity(model: &Model, set: &KernelSet, select: Option<&str>) -> String {
+    let mut out = String::new();
+    for k in &set.kernels {
+        if selected_rows(k, select).is_empty() {
+            continue;
+        }
+        let _ = writeln!(
+            out,
+            "kernel {}: {} rows, {} columns, {} parameter columns; jacobian {} nonzeros, parameter jacobian {} nonzeros, hessian {} nonzeros (lower triangle)",
+            k.name,
+            k.rows.len(),
+            k.columns.len(),
+            k.param_columns.len(),
+            k.jac.nnz(),
+            k.jac_p.nnz(),
+            k.hess.nnz()
+        );
+        if k.rows.len() <= 40 && k.columns.len() <= 60 {
+            let _ = writeln!(out, "  columns:");
+            for (c, s) in k.columns.iter().enumerate() {
+                let _ = writeln!(out, "    {c:>3} {}", set.layout.name(model, *s));
+            }
+            let width = k.rows.iter().map(|r| r.len()).max().unwrap_or(0).max(8);
+            let _ = writeln!(out, "  jacobian:");
+            picture(
+                &mut out,
+                width,
+                k.rows.iter().map(String::as_str),
+                k.columns.len(),
+                &k.jac.entries,
+            );
+            if !k.hess.entries.is_empty() {
+                let _ = writeln!(out, "  hessian:");
+                let labels: Vec<String> = (0..k.columns.len()).map(|c| c.to_string()).collect();
+                picture(
+                    &mut out,
+                    width,
+                    labels.iter().map(String::as_str),
+                    k.columns.len(),
+                    &k.hess.entries,
+                );
+            }
+        }
+    }
+    out
+}
+
+fn picture<'a>(
+    out: &mut String,
+    width: usize,
+    rows: impl Iterator<Item = &'a str>,
+    ncols: usize,
+    entries: &[(u32, u32)],
+) {
+    let mut header = format!("    {:width$} ", "");
+    for c in 0..ncols {
+        header.push(char::from_digit((c % 10) as u32, 10).unwrap_or('?'));
+    }
+    let _ = writeln!(out, "{}", header.trim_end());
+    for (i, label) in rows.enumerate() {
+        let mut line = format!("    {label:width$} ");
+        for c in 0..ncols {
+            line.push(if entries.contains(&(i as u32, c as u32)) {
+                '*'
+            } else {
+                '.'
+            });
+        }
+        let _ = writeln!(out, "{line}");
+    }
+}
+
+/// The Cranelift IR of each kernel part's functions.
+pub fn ir(set: &KernelSet, ev: &Evaluator, select: Option<&str>) -> String {
+    let mut out = String::new();
+    let Some(code) = ev.code() else {
+        return "no native code: JIT is off\n".to_string();
+    };
+    for (k, kernel) in set.kernels.iter().enumerate() {
+        if selected_rows(kernel, select).is_empty() {
+            continue;
+        }
+        for part in Part::ALL {
+            let idx = 4 * k + part as usize;
+            let prog = &ev.programs[k][part as usize];
+            let _ = writeln!(
+                out,
+                "; kernel {} {}: {} instructions",
+                kernel.name,
+                part.name(),
+                prog.len()
+            );
+            for f in code.ir.get(idx).map(Vec::as_slice).unwrap_or(&[]) {
+                out.push_str(f);
+                out.push('\n');
+            }
+        }
+    }
+    out
+}
