@@ -6,3 +6,4 @@ pub mod jit;
 pub mod lang;
 pub mod model;
 pub mod report;
+pub mod solve;

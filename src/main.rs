@@ -58,6 +58,29 @@ enum Command {
         #[command(flatten)]
         model: ModelArgs,
     },
+    /// Solve a static NLP (a model with `var`s) with the interior-point solver
+    Solve {
+        file: String,
+        /// Print the result as JSON: status, objective, iterations, solve_seconds, variables
+        #[arg(long)]
+        json: bool,
+        /// Print the iteration log
+        #[arg(short, long)]
+        verbose: bool,
+        /// Use the interpreter instead of native code
+        #[arg(long)]
+        no_jit: bool,
+        /// Convergence tolerance (scaled, as IPOPT's `tol`)
+        #[arg(long, default_value_t = 1e-8)]
+        tol: f64,
+        #[arg(long, default_value_t = 3000)]
+        max_iter: usize,
+        /// Wall-time limit of the solve, seconds
+        #[arg(long)]
+        max_seconds: Option<f64>,
+        #[command(flatten)]
+        model: ModelArgs,
+    },
     /// Evaluate residuals, Jacobians and Hessians at a point given by name (JSON)
     Eval {
         file: String,
@@ -262,6 +285,52 @@ fn run(cli: Cli) -> Result<bool, String> {
             };
             print!("{text}");
             Ok(true)
+        }
+        Command::Solve {
+            file,
+            json,
+            verbose,
+            no_jit,
+            tol,
+            max_iter,
+            max_seconds,
+            model,
+        } => {
+            let opts = parse_overrides(&model)?;
+            let compiled = compile(&file, &opts)?;
+            print_diags(&compiled);
+            let Some(m) = &compiled.model else {
+                return Ok(false);
+            };
+            if !m.is_static_nlp() {
+                return Err(format!(
+                    "`{file}` is a dynamic model: `nmpcc solve` solves static NLPs (models with `var`s); scenario solves come with the collocation stage"
+                ));
+            }
+            let set = nmpcc::expr::kernel::build(m);
+            let ev =
+                Evaluator::new(&set, !no_jit, &JitOptions::default()).map_err(|e| e.to_string())?;
+            let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev);
+            let sopts = nmpcc::solve::Options {
+                tol,
+                max_iter,
+                max_seconds: max_seconds.unwrap_or(f64::INFINITY),
+                ..Default::default()
+            };
+            let sol = nmpcc::solve::solve(&mut nlp, &sopts, None);
+            if verbose {
+                eprint!("{}", report::solve_log(&sol));
+            }
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&report::solve_json(m, &sol))
+                        .map_err(|e| e.to_string())?
+                );
+            } else {
+                print!("{}", report::solve_summary(m, &sol));
+            }
+            Ok(sol.status.is_success())
         }
         Command::Eval {
             file,

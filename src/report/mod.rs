@@ -218,3 +218,76 @@ pub fn ir(set: &KernelSet, ev: &Evaluator, select: Option<&str>) -> String {
     }
     out
 }
+
+/// The iteration log in IPOPT's layout.
+pub fn solve_log(sol: &crate::solve::Solution) -> String {
+    let mut out = String::from(
+        "iter    objective    inf_pr   inf_du lg(mu)  ||d||  lg(rg) alpha_du alpha_pr  ls\n",
+    );
+    for l in &sol.log {
+        let rg = l.lg_rg.map_or("   -  ".to_string(), |r| format!("{r:6.1}"));
+        let _ = writeln!(
+            out,
+            "{:4}{} {:13.7e} {:8.2e} {:8.2e} {:5.1} {:8.2e} {} {:8.2e} {:8.2e} {:3}",
+            l.iter,
+            if l.iter == 0 { ' ' } else { l.tag },
+            l.objective,
+            l.inf_pr,
+            l.inf_du,
+            l.lg_mu,
+            l.d_norm,
+            rg,
+            l.alpha_du,
+            l.alpha_pr,
+            l.ls
+        );
+    }
+    out
+}
+
+/// A summary of a static solve for people.
+pub fn solve_summary(model: &Model, sol: &crate::solve::Solution) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "status: {:?} ({})", sol.status, sol.message);
+    let _ = writeln!(out, "objective: {:.10e}", sol.objective);
+    let _ = writeln!(
+        out,
+        "iterations: {}, solve time: {:.4} s",
+        sol.iterations, sol.seconds
+    );
+    let _ = writeln!(
+        out,
+        "constraint violation: {:.2e}, dual infeasibility: {:.2e}",
+        sol.constraint_violation, sol.dual_infeasibility
+    );
+    for ((_, v), x) in model.vars_of(crate::model::VarKind::Decision).zip(&sol.x) {
+        let _ = writeln!(out, "  {} = {x:.10e}", v.name);
+    }
+    out
+}
+
+/// `nmpcc solve --json`.
+pub fn solve_json(model: &Model, sol: &crate::solve::Solution) -> serde_json::Value {
+    let vars: serde_json::Map<String, serde_json::Value> = model
+        .vars_of(crate::model::VarKind::Decision)
+        .zip(&sol.x)
+        .map(|((_, v), x)| (v.name.clone(), serde_json::json!(x)))
+        .collect();
+    let multipliers: serde_json::Map<String, serde_json::Value> = model
+        .constraints
+        .iter()
+        .zip(&sol.lambda)
+        .map(|(c, l)| (c.name.clone(), serde_json::json!(l)))
+        .collect();
+    serde_json::json!({
+        "status": sol.status,
+        "message": sol.message,
+        "objective": sol.objective,
+        "iterations": sol.iterations,
+        "solve_seconds": sol.seconds,
+        "constraint_violation": sol.constraint_violation,
+        "dual_infeasibility": sol.dual_infeasibility,
+        "variables": vars,
+        "multipliers": multipliers,
+    })
+}

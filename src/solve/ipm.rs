@@ -1,0 +1,1318 @@
+//! The primal-dual interior-point method of Wächter & Biegler (2006), "On the
+//! implementation of an interior-point filter line-search algorithm for
+//! large-scale nonlinear programming", Math. Prog. 106: the IPOPT algorithm.
+//!
+//! The NLP `min f(x) s.t. g_L <= g(x) <= g_U, x_L <= x <= x_U` is solved as
+//! `min f(x) s.t. c(x) = 0, d(x) - s = 0` over `w = (x, s)` with bounds on `w`:
+//! equality rows where `g_L = g_U`, slacks for the others. Greek letters and
+//! constants follow the paper (its section numbers are cited).
+//!
+//! Invariants: `w` stays strictly inside its (relaxed) bounds and the bound
+//! multipliers stay positive; every returned solution carries a status, the best
+//! point reached and the iteration log; nothing here panics on bad function
+//! values (they shorten the step or end the solve with `EvaluationError`).
+
+// The algorithm works on parallel arrays (w, bounds, multipliers) by index, as the
+// paper writes it.
+#![allow(clippy::needless_range_loop)]
+use super::linsys::{Inertia, Ldlt, Pattern};
+use super::problem::Problem;
+use serde::Serialize;
+use std::time::Instant;
+
+/// Settings, with IPOPT's defaults.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// Tolerance of the scaled optimality error (IPOPT `tol`).
+    pub tol: f64,
+    pub acceptable_tol: f64,
+    /// Consecutive acceptable iterations that end the solve as `Acceptable`.
+    pub acceptable_iter: usize,
+    pub max_iter: usize,
+    pub max_seconds: f64,
+    pub mu_init: f64,
+    /// Absolute tolerances on the unscaled problem (IPOPT's defaults).
+    pub constr_viol_tol: f64,
+    pub dual_inf_tol: f64,
+    pub compl_inf_tol: f64,
+    /// Bounds are relaxed by this relative amount (IPOPT `bound_relax_factor`).
+    pub bound_relax: f64,
+    /// Keep the starting point's multipliers (warm start) instead of estimating them.
+    pub warm_start: bool,
+}
+
+impl Default for Options {
+    fn default() -> Options {
+        Options {
+            tol: 1e-8,
+            acceptable_tol: 1e-6,
+            acceptable_iter: 15,
+            max_iter: 3000,
+            max_seconds: f64::INFINITY,
+            mu_init: 0.1,
+            constr_viol_tol: 1e-4,
+            dual_inf_tol: 1.0,
+            compl_inf_tol: 1e-4,
+            bound_relax: 1e-8,
+            warm_start: false,
+        }
+    }
+}
+
+/// How a solve ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Status {
+    /// The scaled optimality error is below `tol`.
+    Optimal,
+    /// Below `acceptable_tol` for `acceptable_iter` iterations in a row.
+    Acceptable,
+    /// Converged to a stationary point of the constraint violation that is not
+    /// feasible: the constraints are (locally) inconsistent.
+    LocallyInfeasible,
+    MaxIterations,
+    MaxTime,
+    /// The restoration phase could not find a point acceptable to the filter.
+    RestorationFailed,
+    /// A function gave NaN or infinity where the method cannot step around it.
+    EvaluationError,
+    /// The KKT system could not be made to have the right inertia.
+    SingularKkt,
+}
+
+impl Status {
+    pub fn is_success(self) -> bool {
+        matches!(self, Status::Optimal | Status::Acceptable)
+    }
+}
+
+/// One line of the iteration log (IPOPT's columns).
+#[derive(Debug, Clone, Serialize)]
+pub struct IterLog {
+    pub iter: usize,
+    pub objective: f64,
+    pub inf_pr: f64,
+    pub inf_du: f64,
+    pub lg_mu: f64,
+    pub d_norm: f64,
+    pub lg_rg: Option<f64>,
+    pub alpha_du: f64,
+    pub alpha_pr: f64,
+    pub ls: usize,
+    /// `f`/`h` step type, `s` second-order correction, `r` restoration.
+    pub tag: char,
+}
+
+#[derive(Debug, Clone)]
+pub struct Solution {
+    pub status: Status,
+    pub x: Vec<f64>,
+    /// Multipliers of g (Lagrangian f + lambda' g).
+    pub lambda: Vec<f64>,
+    pub z_lower: Vec<f64>,
+    pub z_upper: Vec<f64>,
+    pub objective: f64,
+    pub iterations: usize,
+    /// Unscaled constraint violation and dual infeasibility at the end.
+    pub constraint_violation: f64,
+    pub dual_infeasibility: f64,
+    pub seconds: f64,
+    pub log: Vec<IterLog>,
+    pub message: String,
+}
+
+// Constants of the paper.
+const KAPPA_EPS: f64 = 10.0;
+const KAPPA_MU: f64 = 0.2;
+const THETA_MU: f64 = 1.5;
+const TAU_MIN: f64 = 0.99;
+const KAPPA_SIGMA: f64 = 1e10;
+const GAMMA_THETA: f64 = 1e-5;
+const GAMMA_PHI: f64 = 1e-8;
+const DELTA: f64 = 1.0;
+const S_THETA: f64 = 1.1;
+const S_PHI: f64 = 2.3;
+const ETA_PHI: f64 = 1e-8;
+const GAMMA_ALPHA: f64 = 0.05;
+const KAPPA_SOC: f64 = 0.99;
+const P_MAX: usize = 4;
+const S_MAX: f64 = 100.0;
+const KAPPA_1: f64 = 1e-2;
+const KAPPA_2: f64 = 1e-2;
+// Inertia correction (section 3.1).
+const DELTA_W_0: f64 = 1e-4;
+const DELTA_W_MIN: f64 = 1e-20;
+const DELTA_W_MAX: f64 = 1e40;
+const KAPPA_W_MINUS: f64 = 1.0 / 3.0;
+const KAPPA_W_PLUS: f64 = 8.0;
+const KAPPA_W_PLUS_BAR: f64 = 100.0;
+const DELTA_C_BAR: f64 = 1e-8;
+const KAPPA_C: f64 = 0.25;
+const MAX_RESTORATION_ITER: usize = 200;
+
+fn norm_inf(v: &[f64]) -> f64 {
+    v.iter().fold(0.0f64, |m, x| m.max(x.abs()))
+}
+
+fn norm_1(v: &[f64]) -> f64 {
+    v.iter().map(|x| x.abs()).sum()
+}
+
+fn finite(v: &[f64]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+struct Kkt {
+    pattern: Pattern,
+    ldlt: Ldlt,
+    values: Vec<f64>,
+    /// Entry ranges in `pattern.position`.
+    hess_range: std::ops::Range<usize>,
+    diag_w_range: std::ops::Range<usize>,
+    jac_range: std::ops::Range<usize>,
+    slack_range: std::ops::Range<usize>,
+    diag_y_range: std::ops::Range<usize>,
+    delta_w_last: f64,
+}
+
+/// The solver's state and the scaled problem around a [`Problem`].
+struct Ipm<'p, P: Problem> {
+    p: &'p mut P,
+    opts: Options,
+    n: usize,
+    m: usize,
+    nw: usize,
+    /// Slack index of each constraint (None for equalities).
+    slack: Vec<Option<usize>>,
+    /// Right-hand side of equality rows (scaled).
+    g_eq: Vec<f64>,
+    wl: Vec<f64>,
+    wu: Vec<f64>,
+    has_l: Vec<bool>,
+    has_u: Vec<bool>,
+    obj_scale: f64,
+    con_scale: Vec<f64>,
+    jac_struct: Vec<(usize, usize)>,
+    kkt: Kkt,
+    // buffers
+    jac_vals: Vec<f64>,
+    hess_vals: Vec<f64>,
+    gbuf: Vec<f64>,
+    start: Instant,
+}
+
+impl<'p, P: Problem> Ipm<'p, P> {
+    fn time_left(&self) -> bool {
+        self.start.elapsed().as_secs_f64() < self.opts.max_seconds
+    }
+
+    fn x<'a>(&self, w: &'a [f64]) -> &'a [f64] {
+        &w[..self.n]
+    }
+
+    /// Scaled objective.
+    fn f(&mut self, w: &[f64]) -> f64 {
+        let x = w[..self.n].to_vec();
+        self.obj_scale * self.p.objective(&x)
+    }
+
+    /// Scaled gradient of f over w (zero on slacks).
+    fn grad_f(&mut self, w: &[f64], out: &mut [f64]) {
+        let x = w[..self.n].to_vec();
+        self.p.gradient(&x, &mut out[..self.n]);
+        for v in &mut out[..self.n] {
+            *v *= self.obj_scale;
+        }
+        for v in &mut out[self.n..] {
+            *v = 0.0;
+        }
+    }
+
+    /// Residuals C(w): scaled g - g_eq on equality rows, scaled g - s on the others.
+    fn c(&mut self, w: &[f64], out: &mut [f64]) {
+        let x = w[..self.n].to_vec();
+        self.gbuf.resize(self.m, 0.0);
+        let mut g = std::mem::take(&mut self.gbuf);
+        self.p.constraints(&x, &mut g);
+        for i in 0..self.m {
+            let gi = self.con_scale[i] * g[i];
+            out[i] = match self.slack[i] {
+                Some(k) => gi - w[self.n + k],
+                None => gi - self.g_eq[i],
+            };
+        }
+        self.gbuf = g;
+    }
+
+    fn jac(&mut self, w: &[f64]) {
+        let x = w[..self.n].to_vec();
+        let mut v = std::mem::take(&mut self.jac_vals);
+        self.p.jacobian(&x, &mut v);
+        for (k, &(i, _)) in self.jac_struct.iter().enumerate() {
+            v[k] *= self.con_scale[i];
+        }
+        self.jac_vals = v;
+    }
+
+    /// out = A^T y (over w).
+    fn jac_t(&self, y: &[f64], out: &mut [f64]) {
+        out.iter_mut().for_each(|v| *v = 0.0);
+        for (k, &(i, j)) in self.jac_struct.iter().enumerate() {
+            out[j] += self.jac_vals[k] * y[i];
+        }
+        for i in 0..self.m {
+            if let Some(s) = self.slack[i] {
+                out[self.n + s] -= y[i];
+            }
+        }
+    }
+
+    fn hess(&mut self, w: &[f64], sigma: f64, y: &[f64]) {
+        let x = w[..self.n].to_vec();
+        let lam: Vec<f64> = (0..self.m).map(|i| y[i] * self.con_scale[i]).collect();
+        let mut v = std::mem::take(&mut self.hess_vals);
+        self.p.hessian(&x, sigma * self.obj_scale, &lam, &mut v);
+        self.hess_vals = v;
+    }
+
+    /// Barrier function φ_μ.
+    fn phi(&self, f: f64, w: &[f64], mu: f64) -> f64 {
+        let mut b = 0.0;
+        for j in 0..self.nw {
+            if self.has_l[j] {
+                b += (w[j] - self.wl[j]).ln();
+            }
+            if self.has_u[j] {
+                b += (self.wu[j] - w[j]).ln();
+            }
+        }
+        f - mu * b
+    }
+
+    /// Assemble the KKT matrix: H (if `hess`) + Σ + δw on w, A, -δc on y.
+    fn assemble(&mut self, sigma_diag: &[f64], use_hess: bool, delta_w: f64, delta_c: f64) {
+        let k = &mut self.kkt;
+        k.values.iter_mut().for_each(|v| *v = 0.0);
+        let pos = &k.pattern.position;
+        if use_hess {
+            for (e, idx) in k.hess_range.clone().enumerate() {
+                k.values[pos[idx]] += self.hess_vals[e];
+            }
+        }
+        for (j, idx) in k.diag_w_range.clone().enumerate() {
+            k.values[pos[idx]] += sigma_diag[j] + delta_w;
+        }
+        for (e, idx) in k.jac_range.clone().enumerate() {
+            k.values[pos[idx]] += self.jac_vals[e];
+        }
+        for idx in k.slack_range.clone() {
+            k.values[pos[idx]] += -1.0;
+        }
+        for idx in k.diag_y_range.clone() {
+            k.values[pos[idx]] += -delta_c;
+        }
+    }
+
+    /// Factor with IPOPT's inertia correction (Algorithm IC). Returns δw, or
+    /// None if no regularization gives the right inertia.
+    fn factor(&mut self, sigma_diag: &[f64], mu: f64) -> Option<(f64, f64)> {
+        let want = Inertia {
+            positive: self.nw,
+            negative: self.m,
+            zero: 0,
+        };
+        self.assemble(sigma_diag, true, 0.0, 0.0);
+        let vals = self.kkt.values.clone();
+        let inertia = self.kkt.ldlt.factor(&vals);
+        if inertia == want {
+            return Some((0.0, 0.0));
+        }
+        let delta_c = if inertia.zero > 0 && self.m > 0 {
+            DELTA_C_BAR * mu.powf(KAPPA_C)
+        } else {
+            0.0
+        };
+        let mut delta_w = if self.kkt.delta_w_last == 0.0 {
+            DELTA_W_0
+        } else {
+            (KAPPA_W_MINUS * self.kkt.delta_w_last).max(DELTA_W_MIN)
+        };
+        loop {
+            self.assemble(sigma_diag, true, delta_w, delta_c);
+            let vals = self.kkt.values.clone();
+            if self.kkt.ldlt.factor(&vals) == want {
+                self.kkt.delta_w_last = delta_w;
+                return Some((delta_w, delta_c));
+            }
+            delta_w *= if self.kkt.delta_w_last == 0.0 {
+                KAPPA_W_PLUS_BAR
+            } else {
+                KAPPA_W_PLUS
+            };
+            if delta_w > DELTA_W_MAX {
+                return None;
+            }
+        }
+    }
+
+    fn solve_kkt(&mut self, rhs: &mut [f64]) -> f64 {
+        self.kkt.ldlt.solve(rhs, 3)
+    }
+
+    /// Largest α in (0, 1] with v + α dv >= (1 - τ) v componentwise on `mask`.
+    fn fraction_to_boundary(v: &[f64], dv: &[f64], tau: f64) -> f64 {
+        let mut alpha = 1.0f64;
+        for (a, d) in v.iter().zip(dv) {
+            if *d < 0.0 {
+                alpha = alpha.min(-tau * a / d);
+            }
+        }
+        alpha
+    }
+
+    /// Slacks to the bounds, zero where there is no bound.
+    fn slacks(&self, w: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let sl = (0..self.nw)
+            .map(|j| {
+                if self.has_l[j] {
+                    w[j] - self.wl[j]
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let su = (0..self.nw)
+            .map(|j| {
+                if self.has_u[j] {
+                    self.wu[j] - w[j]
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        (sl, su)
+    }
+
+    fn alpha_primal(&self, w: &[f64], dw: &[f64], tau: f64) -> f64 {
+        let (sl, su) = self.slacks(w);
+        let mut a = 1.0f64;
+        for j in 0..self.nw {
+            if self.has_l[j] && dw[j] < 0.0 {
+                a = a.min(-tau * sl[j] / dw[j]);
+            }
+            if self.has_u[j] && dw[j] > 0.0 {
+                a = a.min(tau * su[j] / dw[j]);
+            }
+        }
+        a
+    }
+}
+
+/// The least-squares multipliers: min ||∇f - z + A^T y|| (section 3.6).
+fn ls_multipliers<P: Problem>(
+    ipm: &mut Ipm<'_, P>,
+    grad: &[f64],
+    zl: &[f64],
+    zu: &[f64],
+) -> Vec<f64> {
+    let (nw, m) = (ipm.nw, ipm.m);
+    if m == 0 {
+        return Vec::new();
+    }
+    let ones = vec![1.0; nw];
+    ipm.assemble(&ones, false, 0.0, 0.0);
+    let vals = ipm.kkt.values.clone();
+    let inertia = ipm.kkt.ldlt.factor(&vals);
+    if inertia.zero > 0 || inertia.negative != m {
+        return vec![0.0; m];
+    }
+    let mut rhs = vec![0.0; nw + m];
+    for j in 0..nw {
+        rhs[j] = -(grad[j] - zl[j] + zu[j]);
+    }
+    ipm.solve_kkt(&mut rhs);
+    let y = rhs[nw..].to_vec();
+    if norm_inf(&y) > 1e3 || !finite(&y) {
+        vec![0.0; m]
+    } else {
+        y
+    }
+}
+
+/// Solve an NLP from its initial point (or `start`, with multipliers for a warm
+/// start when `opts.warm_start`).
+pub fn solve<P: Problem>(p: &mut P, opts: &Options, start: Option<(&[f64], &[f64])>) -> Solution {
+    let t0 = Instant::now();
+    let n = p.n();
+    let m = p.m();
+    let (mut xl, mut xu, mut gl, mut gu) = p.bounds();
+    let x0 = match start {
+        Some((x, _)) => x.to_vec(),
+        None => p.initial_point(),
+    };
+    let fail = |status: Status, message: String, x: Vec<f64>| Solution {
+        status,
+        lambda: vec![0.0; m],
+        z_lower: vec![0.0; x.len()],
+        z_upper: vec![0.0; x.len()],
+        x,
+        objective: f64::NAN,
+        iterations: 0,
+        constraint_violation: f64::NAN,
+        dual_infeasibility: f64::NAN,
+        seconds: t0.elapsed().as_secs_f64(),
+        log: Vec::new(),
+        message,
+    };
+    // Empty bounds are an input error, not a numerical one.
+    for j in 0..n {
+        if xl[j] > xu[j] {
+            return fail(
+                Status::LocallyInfeasible,
+                format!(
+                    "variable {} has lower bound {} above upper bound {}",
+                    p.variable_name(j),
+                    xl[j],
+                    xu[j]
+                ),
+                x0,
+            );
+        }
+    }
+    // Relax bounds (IPOPT bound_relax_factor) so that fixed variables have room.
+    let relax = |v: f64, dir: f64| {
+        if v.is_finite() {
+            v + dir * opts.bound_relax * 1f64.max(v.abs())
+        } else {
+            v
+        }
+    };
+    for j in 0..n {
+        xl[j] = relax(xl[j], -1.0);
+        xu[j] = relax(xu[j], 1.0);
+    }
+    // Constraint scaling needs the Jacobian at the start.
+    let jac_struct = p.jacobian_structure();
+    let hess_struct = p.hessian_structure();
+    let mut grad0 = vec![0.0; n];
+    p.gradient(&x0, &mut grad0);
+    let mut jac0 = vec![0.0; jac_struct.len()];
+    p.jacobian(&x0, &mut jac0);
+    // Gradient-based scaling (section 3.8): max gradient entry 100.
+    let gmax = norm_inf(&grad0);
+    let obj_scale = if gmax.is_finite() && gmax > S_MAX {
+        S_MAX / gmax
+    } else {
+        1.0
+    };
+    let mut row_max = vec![0.0f64; m];
+    for (k, &(i, _)) in jac_struct.iter().enumerate() {
+        if jac0[k].is_finite() {
+            row_max[i] = row_max[i].max(jac0[k].abs());
+        }
+    }
+    let con_scale: Vec<f64> = row_max
+        .iter()
+        .map(|&r| {
+            if r > S_MAX {
+                (S_MAX / r).max(1e-8)
+            } else {
+                1.0
+            }
+        })
+        .collect();
+    let mut slack = vec![None; m];
+    let mut g_eq = vec![0.0; m];
+    let mut sl_bounds = Vec::new();
+    for i in 0..m {
+        let (lo, hi) = (gl[i] * con_scale[i], gu[i] * con_scale[i]);
+        if gl[i] == gu[i] {
+            g_eq[i] = lo;
+        } else {
+            slack[i] = Some(sl_bounds.len());
+            gl[i] = lo;
+            gu[i] = hi;
+            sl_bounds.push((relax(lo, -1.0), relax(hi, 1.0)));
+        }
+    }
+    let mi = sl_bounds.len();
+    let nw = n + mi;
+    let mut wl = xl.clone();
+    let mut wu = xu.clone();
+    wl.extend(sl_bounds.iter().map(|b| b.0));
+    wu.extend(sl_bounds.iter().map(|b| b.1));
+    let has_l: Vec<bool> = wl.iter().map(|v| v.is_finite()).collect();
+    let has_u: Vec<bool> = wu.iter().map(|v| v.is_finite()).collect();
+
+    // The KKT pattern: Hessian, w diagonal, Jacobian (as A^T), slack -1s, y diagonal.
+    let mut entries: Vec<(usize, usize)> = Vec::new();
+    let h0 = entries.len();
+    entries.extend(hess_struct.iter().map(|&(r, c)| (c, r)));
+    let d0 = entries.len();
+    entries.extend((0..nw).map(|j| (j, j)));
+    let j0 = entries.len();
+    entries.extend(jac_struct.iter().map(|&(i, j)| (j, nw + i)));
+    let s0 = entries.len();
+    for i in 0..m {
+        if let Some(k) = slack[i] {
+            entries.push((n + k, nw + i));
+        }
+    }
+    let y0 = entries.len();
+    entries.extend((0..m).map(|i| (nw + i, nw + i)));
+    let pattern = Pattern::new(nw + m, &entries);
+    let ldlt = match Ldlt::new(nw + m, pattern.col_ptr.clone(), pattern.row_idx.clone()) {
+        Ok(l) => l,
+        Err(e) => return fail(Status::SingularKkt, e, x0),
+    };
+    let nnz = pattern.nnz();
+    let kkt = Kkt {
+        pattern,
+        ldlt,
+        values: vec![0.0; nnz],
+        hess_range: h0..d0,
+        diag_w_range: d0..j0,
+        jac_range: j0..s0,
+        slack_range: s0..y0,
+        diag_y_range: y0..entries.len(),
+        delta_w_last: 0.0,
+    };
+    let mut ipm = Ipm {
+        p,
+        opts: opts.clone(),
+        n,
+        m,
+        nw,
+        slack,
+        g_eq,
+        wl,
+        wu,
+        has_l,
+        has_u,
+        obj_scale,
+        con_scale,
+        jac_vals: vec![0.0; jac_struct.len()],
+        hess_vals: vec![0.0; hess_struct.len()],
+        jac_struct,
+        kkt,
+        gbuf: Vec::new(),
+        start: t0,
+    };
+    run(&mut ipm, x0, start.map(|(_, y)| y.to_vec()))
+}
+
+fn push_into_bounds(v: f64, lo: f64, hi: f64, has_l: bool, has_u: bool) -> f64 {
+    let mut v = v;
+    let pl = if has_l && has_u {
+        (KAPPA_1 * 1f64.max(lo.abs())).min(KAPPA_2 * (hi - lo))
+    } else {
+        KAPPA_1 * 1f64.max(lo.abs())
+    };
+    let pu = if has_l && has_u {
+        (KAPPA_1 * 1f64.max(hi.abs())).min(KAPPA_2 * (hi - lo))
+    } else {
+        KAPPA_1 * 1f64.max(hi.abs())
+    };
+    if has_l && has_u && lo == hi {
+        return lo;
+    }
+    if has_l {
+        v = v.max(lo + pl);
+    }
+    if has_u {
+        v = v.min(hi - pu);
+    }
+    if has_l && has_u && (v <= lo || v >= hi) {
+        v = 0.5 * (lo + hi);
+    }
+    v
+}
+
+fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, y_start: Option<Vec<f64>>) -> Solution {
+    let (n, m, nw) = (ipm.n, ipm.m, ipm.nw);
+    let mut log: Vec<IterLog> = Vec::new();
+    // Starting point (section 3.6): x pushed inside its bounds, slacks at d(x0).
+    let mut w = vec![0.0; nw];
+    for j in 0..n {
+        w[j] = push_into_bounds(x0[j], ipm.wl[j], ipm.wu[j], ipm.has_l[j], ipm.has_u[j]);
+    }
+    let mut c = vec![0.0; m];
+    {
+        let x = w[..n].to_vec();
+        ipm.gbuf.resize(m, 0.0);
+        let mut g = std::mem::take(&mut ipm.gbuf);
+        ipm.p.constraints(&x, &mut g);
+        for i in 0..m {
+            if let Some(k) = ipm.slack[i] {
+                let j = n + k;
+                w[j] = push_into_bounds(
+                    ipm.con_scale[i] * g[i],
+                    ipm.wl[j],
+                    ipm.wu[j],
+                    ipm.has_l[j],
+                    ipm.has_u[j],
+                );
+            }
+        }
+        ipm.gbuf = g;
+    }
+    let mut f = ipm.f(&w);
+    ipm.c(&w, &mut c);
+    let mut grad = vec![0.0; nw];
+    ipm.grad_f(&w, &mut grad);
+    ipm.jac(&w);
+    if !f.is_finite() || !finite(&c) || !finite(&grad) || !finite(&ipm.jac_vals) {
+        let what = if !f.is_finite() {
+            "the objective".to_string()
+        } else if let Some(i) = c.iter().position(|v| !v.is_finite()) {
+            format!("constraint {}", ipm.p.constraint_name(i))
+        } else {
+            "a derivative".to_string()
+        };
+        return finish(
+            ipm,
+            Status::EvaluationError,
+            &w,
+            &vec![0.0; m],
+            &vec![0.0; nw],
+            &vec![0.0; nw],
+            0,
+            log,
+            format!("{what} is not finite at the starting point"),
+        );
+    }
+    let mut zl: Vec<f64> = (0..nw)
+        .map(|j| if ipm.has_l[j] { 1.0 } else { 0.0 })
+        .collect();
+    let mut zu: Vec<f64> = (0..nw)
+        .map(|j| if ipm.has_u[j] { 1.0 } else { 0.0 })
+        .collect();
+    let mut y = match y_start {
+        Some(y0) if ipm.opts.warm_start && y0.len() == m => (0..m)
+            .map(|i| y0[i] * ipm.obj_scale / ipm.con_scale[i])
+            .collect(),
+        _ => ls_multipliers(ipm, &grad, &zl, &zu),
+    };
+    let mut mu = ipm.opts.mu_init;
+    let mut tau = TAU_MIN.max(1.0 - mu);
+    let theta0 = norm_1(&c);
+    let theta_max = 1e4 * 1f64.max(theta0);
+    let theta_min = 1e-4 * 1f64.max(theta0);
+    let mut filter: Vec<(f64, f64)> = Vec::new();
+    let mut acceptable_count = 0;
+    let mut last = (0.0f64, 0.0f64, 0usize, 'f', None::<f64>, 0.0f64);
+    let mut atb = vec![0.0; nw];
+
+    for iter in 0..=ipm.opts.max_iter {
+        // Optimality error (section 2.1).
+        ipm.jac_t(&y, &mut atb);
+        let grad_l: Vec<f64> = (0..nw).map(|j| grad[j] + atb[j] - zl[j] + zu[j]).collect();
+        let (sl, su) = ipm.slacks(&w);
+        let inf_du = norm_inf(&grad_l);
+        let inf_pr = norm_inf(&c);
+        let compl = |mu: f64| {
+            let mut e = 0.0f64;
+            for j in 0..nw {
+                if ipm.has_l[j] {
+                    e = e.max((sl[j] * zl[j] - mu).abs());
+                }
+                if ipm.has_u[j] {
+                    e = e.max((su[j] * zu[j] - mu).abs());
+                }
+            }
+            e
+        };
+        let zsum = norm_1(&zl) + norm_1(&zu);
+        let s_d = S_MAX.max((norm_1(&y) + zsum) / ((m + nw).max(1) as f64)) / S_MAX;
+        let s_c = S_MAX.max(zsum / (nw.max(1) as f64)) / S_MAX;
+        let e0 = (inf_du / s_d).max(inf_pr).max(compl(0.0) / s_c);
+        // Unscaled measures (IPOPT's absolute tests).
+        let viol_unscaled = (0..m)
+            .map(|i| c[i].abs() / ipm.con_scale[i])
+            .fold(0.0f64, f64::max);
+        let du_unscaled = inf_du / ipm.obj_scale;
+        log.push(IterLog {
+            iter,
+            objective: f / ipm.obj_scale,
+            inf_pr: viol_unscaled,
+            inf_du: du_unscaled,
+            lg_mu: mu.log10(),
+            d_norm: last.1,
+            lg_rg: last.4.map(f64::log10),
+            alpha_du: last.5,
+            alpha_pr: last.0,
+            ls: last.2,
+            tag: last.3,
+        });
+        if e0 <= ipm.opts.tol
+            && viol_unscaled <= ipm.opts.constr_viol_tol
+            && du_unscaled <= ipm.opts.dual_inf_tol
+            && compl(0.0) / ipm.obj_scale <= ipm.opts.compl_inf_tol
+        {
+            return finish(
+                ipm,
+                Status::Optimal,
+                &w,
+                &y,
+                &zl,
+                &zu,
+                iter,
+                log,
+                "optimal".into(),
+            );
+        }
+        if e0 <= ipm.opts.acceptable_tol {
+            acceptable_count += 1;
+            if acceptable_count >= ipm.opts.acceptable_iter {
+                return finish(
+                    ipm,
+                    Status::Acceptable,
+                    &w,
+                    &y,
+                    &zl,
+                    &zu,
+                    iter,
+                    log,
+                    "acceptable".into(),
+                );
+            }
+        } else {
+            acceptable_count = 0;
+        }
+        if iter == ipm.opts.max_iter {
+            return finish(
+                ipm,
+                Status::MaxIterations,
+                &w,
+                &y,
+                &zl,
+                &zu,
+                iter,
+                log,
+                "iteration limit reached".into(),
+            );
+        }
+        if !ipm.time_left() {
+            return finish(
+                ipm,
+                Status::MaxTime,
+                &w,
+                &y,
+                &zl,
+                &zu,
+                iter,
+                log,
+                "time limit reached".into(),
+            );
+        }
+        // Barrier update (section 3.1, monotone Fiacco-McCormick).
+        loop {
+            let e_mu = (inf_du / s_d).max(inf_pr).max(compl(mu) / s_c);
+            if e_mu > KAPPA_EPS * mu || mu <= ipm.opts.tol / 10.0 {
+                break;
+            }
+            mu = (ipm.opts.tol / 10.0).max((KAPPA_MU * mu).min(mu.powf(THETA_MU)));
+            tau = TAU_MIN.max(1.0 - mu);
+            filter.clear();
+        }
+        // The Newton step.
+        ipm.hess(&w, 1.0, &y);
+        let sigma: Vec<f64> = (0..nw)
+            .map(|j| {
+                let mut s = 0.0;
+                if ipm.has_l[j] {
+                    s += zl[j] / sl[j];
+                }
+                if ipm.has_u[j] {
+                    s += zu[j] / su[j];
+                }
+                s
+            })
+            .collect();
+        let Some((delta_w, _)) = ipm.factor(&sigma, mu) else {
+            return finish(
+                ipm,
+                Status::SingularKkt,
+                &w,
+                &y,
+                &zl,
+                &zu,
+                iter,
+                log,
+                "no regularization gives the KKT matrix the right inertia".into(),
+            );
+        };
+        let grad_phi: Vec<f64> = (0..nw)
+            .map(|j| {
+                let mut g = grad[j];
+                if ipm.has_l[j] {
+                    g -= mu / sl[j];
+                }
+                if ipm.has_u[j] {
+                    g += mu / su[j];
+                }
+                g
+            })
+            .collect();
+        let mut rhs = vec![0.0; nw + m];
+        for j in 0..nw {
+            rhs[j] = -(grad_phi[j] + atb[j]);
+        }
+        for i in 0..m {
+            rhs[nw + i] = -c[i];
+        }
+        ipm.solve_kkt(&mut rhs);
+        let dw = rhs[..nw].to_vec();
+        let dy = rhs[nw..].to_vec();
+        if !finite(&dw) || !finite(&dy) {
+            return finish(
+                ipm,
+                Status::SingularKkt,
+                &w,
+                &y,
+                &zl,
+                &zu,
+                iter,
+                log,
+                "the step is not finite".into(),
+            );
+        }
+        let dzl: Vec<f64> = (0..nw)
+            .map(|j| {
+                if ipm.has_l[j] {
+                    (mu - zl[j] * sl[j]) / sl[j] - zl[j] / sl[j] * dw[j]
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let dzu: Vec<f64> = (0..nw)
+            .map(|j| {
+                if ipm.has_u[j] {
+                    (mu - zu[j] * su[j]) / su[j] + zu[j] / su[j] * dw[j]
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let alpha_max = ipm.alpha_primal(&w, &dw, tau);
+        let alpha_z = Ipm::<P>::fraction_to_boundary(&zl, &dzl, tau)
+            .min(Ipm::<P>::fraction_to_boundary(&zu, &dzu, tau));
+
+        // Filter line search (section 2.3) with second-order corrections (2.4).
+        let theta = norm_1(&c);
+        let phi = ipm.phi(f, &w, mu);
+        let gphi_d: f64 = grad_phi.iter().zip(&dw).map(|(a, b)| a * b).sum();
+        let acceptable_to_filter = |th: f64, ph: f64, filter: &[(f64, f64)]| {
+            th <= theta_max && filter.iter().all(|&(ft, fp)| th < ft || ph < fp)
+        };
+        let alpha_min = {
+            let base = if gphi_d < 0.0 {
+                GAMMA_THETA
+                    .min(-GAMMA_PHI * theta / gphi_d)
+                    .min(DELTA * theta.powf(S_THETA) / (-gphi_d).powf(S_PHI))
+            } else {
+                GAMMA_THETA
+            };
+            GAMMA_ALPHA * base
+        };
+        let mut alpha = alpha_max;
+        let mut trials = 0;
+        let mut accepted: Option<Trial> = None;
+        let mut ct = vec![0.0; m];
+        while alpha >= alpha_min.min(alpha_max) && alpha > 1e-16 {
+            let wt: Vec<f64> = (0..nw).map(|j| w[j] + alpha * dw[j]).collect();
+            let ft = ipm.f(&wt);
+            ipm.c(&wt, &mut ct);
+            if ft.is_finite() && finite(&ct) {
+                let tht = norm_1(&ct);
+                let pht = ipm.phi(ft, &wt, mu);
+                let switching =
+                    gphi_d < 0.0 && alpha * (-gphi_d).powf(S_PHI) > DELTA * theta.powf(S_THETA);
+                let (ok, f_type) = if theta <= theta_min && switching {
+                    (pht <= phi + ETA_PHI * alpha * gphi_d, true)
+                } else {
+                    (
+                        tht <= (1.0 - GAMMA_THETA) * theta || pht <= phi - GAMMA_PHI * theta,
+                        false,
+                    )
+                };
+                if ok && acceptable_to_filter(tht, pht, &filter) {
+                    accepted = Some(Trial {
+                        w: wt,
+                        f: ft,
+                        c: ct.clone(),
+                        f_type,
+                        tag: if f_type { 'f' } else { 'h' },
+                        alpha,
+                        dy: dy.clone(),
+                    });
+                    break;
+                }
+                // Second-order correction on the first trial (section 2.4).
+                if trials == 0 && tht >= theta && m > 0 {
+                    let mut c_soc: Vec<f64> = (0..m).map(|i| alpha * c[i] + ct[i]).collect();
+                    let mut theta_soc = tht;
+                    for _ in 0..P_MAX {
+                        let mut r = vec![0.0; nw + m];
+                        for j in 0..nw {
+                            r[j] = -(grad_phi[j] + atb[j]);
+                        }
+                        for i in 0..m {
+                            r[nw + i] = -c_soc[i];
+                        }
+                        ipm.solve_kkt(&mut r);
+                        let dws = &r[..nw];
+                        let a_soc = ipm.alpha_primal(&w, dws, tau);
+                        let ws: Vec<f64> = (0..nw).map(|j| w[j] + a_soc * dws[j]).collect();
+                        let fs = ipm.f(&ws);
+                        let mut cs = vec![0.0; m];
+                        ipm.c(&ws, &mut cs);
+                        if !fs.is_finite() || !finite(&cs) {
+                            break;
+                        }
+                        let ths = norm_1(&cs);
+                        let phs = ipm.phi(fs, &ws, mu);
+                        let (ok, f_type) = if theta <= theta_min && switching {
+                            (phs <= phi + ETA_PHI * alpha * gphi_d, true)
+                        } else {
+                            (
+                                ths <= (1.0 - GAMMA_THETA) * theta
+                                    || phs <= phi - GAMMA_PHI * theta,
+                                false,
+                            )
+                        };
+                        if ok && acceptable_to_filter(ths, phs, &filter) {
+                            let dys = r[nw..].to_vec();
+                            accepted = Some(Trial {
+                                w: ws,
+                                f: fs,
+                                c: cs,
+                                f_type,
+                                tag: 's',
+                                alpha: a_soc,
+                                dy: dys,
+                            });
+                            break;
+                        }
+                        let theta_old = theta_soc;
+                        theta_soc = ths;
+                        if theta_soc > KAPPA_SOC * theta_old {
+                            break;
+                        }
+                        for i in 0..m {
+                            c_soc[i] = a_soc * c_soc[i] + cs[i];
+                        }
+                    }
+                    if accepted.is_some() {
+                        break;
+                    }
+                }
+            }
+            alpha *= 0.5;
+            trials += 1;
+        }
+        let d_norm = norm_inf(&dw);
+        let reg = (delta_w > 0.0).then_some(delta_w);
+        match accepted {
+            Some(Trial {
+                w: wt,
+                f: ft,
+                c: ctv,
+                f_type,
+                tag,
+                alpha: a,
+                dy: dy_used,
+            }) => {
+                if !f_type {
+                    filter.push(((1.0 - GAMMA_THETA) * theta, phi - GAMMA_PHI * theta));
+                }
+                w = wt;
+                f = ft;
+                c = ctv;
+                for i in 0..m {
+                    y[i] += a * dy_used[i];
+                }
+                for j in 0..nw {
+                    zl[j] += alpha_z * dzl[j];
+                    zu[j] += alpha_z * dzu[j];
+                }
+                last = (a, d_norm, trials, tag, reg, alpha_z);
+            }
+            None => {
+                // Feasibility restoration (section 3.3, simplified: a regularized
+                // Gauss-Newton method on the constraint violation with the same
+                // KKT machinery).
+                filter.push(((1.0 - GAMMA_THETA) * theta, phi - GAMMA_PHI * theta));
+                match restore(ipm, &mut w, mu, tau, theta, &filter, theta_max) {
+                    Restoration::Done => {}
+                    Restoration::Infeasible => {
+                        return finish(ipm, Status::LocallyInfeasible, &w, &y, &zl, &zu, iter, log,
+                            "the constraints are locally infeasible: the violation is at a stationary point".into());
+                    }
+                    Restoration::Failed(msg) => {
+                        return finish(
+                            ipm,
+                            Status::RestorationFailed,
+                            &w,
+                            &y,
+                            &zl,
+                            &zu,
+                            iter,
+                            log,
+                            msg,
+                        );
+                    }
+                }
+                f = ipm.f(&w);
+                ipm.c(&w, &mut c);
+                if !f.is_finite() || !finite(&c) {
+                    return finish(
+                        ipm,
+                        Status::EvaluationError,
+                        &w,
+                        &y,
+                        &zl,
+                        &zu,
+                        iter,
+                        log,
+                        "a function is not finite after restoration".into(),
+                    );
+                }
+                // Fresh multipliers after restoration.
+                let (sl, su) = ipm.slacks(&w);
+                for j in 0..nw {
+                    if ipm.has_l[j] {
+                        zl[j] = (mu / sl[j]).min(1e3);
+                    }
+                    if ipm.has_u[j] {
+                        zu[j] = (mu / su[j]).min(1e3);
+                    }
+                }
+                ipm.grad_f(&w, &mut grad);
+                ipm.jac(&w);
+                y = ls_multipliers(ipm, &grad, &zl, &zu);
+                last = (1.0, d_norm, trials, 'r', reg, 1.0);
+            }
+        }
+        // Keep the bound multipliers near mu / slack (section 3.7, eq. 16).
+        let (sl, su) = ipm.slacks(&w);
+        for j in 0..nw {
+            if ipm.has_l[j] {
+                zl[j] = zl[j]
+                    .min(KAPPA_SIGMA * mu / sl[j])
+                    .max(mu / (KAPPA_SIGMA * sl[j]));
+            }
+            if ipm.has_u[j] {
+                zu[j] = zu[j]
+                    .min(KAPPA_SIGMA * mu / su[j])
+                    .max(mu / (KAPPA_SIGMA * su[j]));
+            }
+        }
+        ipm.grad_f(&w, &mut grad);
+        ipm.jac(&w);
+        if !finite(&grad) || !finite(&ipm.jac_vals) {
+            return finish(
+                ipm,
+                Status::EvaluationError,
+                &w,
+                &y,
+                &zl,
+                &zu,
+                iter,
+                log,
+                "a derivative is not finite at the accepted point".into(),
+            );
+        }
+    }
+    unreachable!("the loop returns at max_iter")
+}
+
+/// An accepted trial point of the line search.
+struct Trial {
+    w: Vec<f64>,
+    f: f64,
+    c: Vec<f64>,
+    /// An f-type step (does not augment the filter).
+    f_type: bool,
+    tag: char,
+    alpha: f64,
+    /// The multiplier step that goes with it.
+    dy: Vec<f64>,
+}
+
+enum Restoration {
+    Done,
+    Infeasible,
+    Failed(String),
+}
+
+/// Reduce the constraint violation until the point is acceptable to the filter:
+/// steps of min 1/2 ||C(w + d)||^2 + zeta/2 ||d||^2 - mu sum ln(slacks),
+/// linearized, with a backtracking line search on that merit function.
+fn restore<P: Problem>(
+    ipm: &mut Ipm<'_, P>,
+    w: &mut Vec<f64>,
+    mu: f64,
+    tau: f64,
+    theta_r: f64,
+    filter: &[(f64, f64)],
+    theta_max: f64,
+) -> Restoration {
+    let (m, nw) = (ipm.m, ipm.nw);
+    if m == 0 {
+        return Restoration::Failed(
+            "the line search failed on a problem without constraints".into(),
+        );
+    }
+    let mut c = vec![0.0; m];
+    let mut g = vec![0.0; nw];
+    let zeta = mu.sqrt().max(1e-8);
+    let mu_r = mu.max(1e-10);
+    for _ in 0..MAX_RESTORATION_ITER {
+        ipm.c(w, &mut c);
+        ipm.jac(w);
+        let theta = norm_1(&c);
+        let f = ipm.f(w);
+        let phi = ipm.phi(f, w, mu);
+        if theta <= 0.9 * theta_r
+            && theta <= theta_max
+            && filter.iter().all(|&(ft, fp)| theta < ft || phi < fp)
+        {
+            return Restoration::Done;
+        }
+        // Gradient of 1/2 ||C||^2.
+        ipm.jac_t(&c, &mut g);
+        if norm_inf(&g) <= 1e-9 * 1f64.max(norm_inf(&c))
+            && norm_inf(&c) > ipm.opts.constr_viol_tol.min(1e-6)
+        {
+            return Restoration::Infeasible;
+        }
+        let (sl, su) = ipm.slacks(w);
+        let sigma: Vec<f64> = (0..nw)
+            .map(|j| {
+                let mut s = 0.0;
+                if ipm.has_l[j] {
+                    s += mu_r / (sl[j] * sl[j]);
+                }
+                if ipm.has_u[j] {
+                    s += mu_r / (su[j] * su[j]);
+                }
+                s
+            })
+            .collect();
+        // [zeta I + Σ, A^T; A, -I] [d; v] = [-(barrier gradient); -C]
+        ipm.assemble(&sigma, false, zeta, 1.0);
+        let vals = ipm.kkt.values.clone();
+        let inertia = ipm.kkt.ldlt.factor(&vals);
+        if inertia.zero > 0 {
+            return Restoration::Failed("the restoration system is singular".into());
+        }
+        let mut rhs = vec![0.0; nw + m];
+        for j in 0..nw {
+            let mut b = 0.0;
+            if ipm.has_l[j] {
+                b -= mu_r / sl[j];
+            }
+            if ipm.has_u[j] {
+                b += mu_r / su[j];
+            }
+            rhs[j] = -b;
+        }
+        for i in 0..m {
+            rhs[nw + i] = -c[i];
+        }
+        ipm.solve_kkt(&mut rhs);
+        let d = rhs[..nw].to_vec();
+        if !finite(&d) {
+            return Restoration::Failed("the restoration step is not finite".into());
+        }
+        let merit = |ipm: &mut Ipm<'_, P>, v: &[f64]| -> f64 {
+            let mut cv = vec![0.0; m];
+            ipm.c(v, &mut cv);
+            let mut b = 0.0;
+            for j in 0..nw {
+                if ipm.has_l[j] {
+                    b += (v[j] - ipm.wl[j]).ln();
+                }
+                if ipm.has_u[j] {
+                    b += (ipm.wu[j] - v[j]).ln();
+                }
+            }
+            let sq: f64 = cv.iter().map(|x| x * x).sum();
+            0.5 * sq - mu_r * b
+        };
+        let m0 = merit(ipm, w);
+        let mut alpha = ipm.alpha_primal(w, &d, tau);
+        let mut moved = false;
+        while alpha > 1e-12 {
+            let wt: Vec<f64> = (0..nw).map(|j| w[j] + alpha * d[j]).collect();
+            let mt = merit(ipm, &wt);
+            if mt.is_finite() && mt < m0 {
+                *w = wt;
+                moved = true;
+                break;
+            }
+            alpha *= 0.5;
+        }
+        if !moved {
+            return if norm_inf(&c) > 1e-6 {
+                Restoration::Infeasible
+            } else {
+                Restoration::Failed("the restoration phase cannot decrease the violation".into())
+            };
+        }
+        if !ipm.time_left() {
+            return Restoration::Failed("time limit reached in restoration".into());
+        }
+    }
+    Restoration::Failed("the restoration phase did not find an acceptable point".into())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn finish<P: Problem>(
+    ipm: &mut Ipm<'_, P>,
+    status: Status,
+    w: &[f64],
+    y: &[f64],
+    zl: &[f64],
+    zu: &[f64],
+    iterations: usize,
+    log: Vec<IterLog>,
+    message: String,
+) -> Solution {
+    let n = ipm.n;
+    let x = ipm.x(w).to_vec();
+    let objective = ipm.p.objective(&x);
+    let mut g = vec![0.0; ipm.m];
+    ipm.p.constraints(&x, &mut g);
+    let (xl, xu, gl, gu) = ipm.p.bounds();
+    let viol = (0..ipm.m)
+        .map(|i| (gl[i] - g[i]).max(g[i] - gu[i]).max(0.0))
+        .chain((0..n).map(|j| (xl[j] - x[j]).max(x[j] - xu[j]).max(0.0)))
+        .fold(0.0f64, f64::max);
+    let lambda: Vec<f64> = (0..ipm.m)
+        .map(|i| y.get(i).copied().unwrap_or(0.0) * ipm.con_scale[i] / ipm.obj_scale)
+        .collect();
+    let dual = log.last().map_or(f64::NAN, |l| l.inf_du);
+    Solution {
+        status,
+        x,
+        lambda,
+        z_lower: zl[..n.min(zl.len())]
+            .iter()
+            .map(|z| z / ipm.obj_scale)
+            .collect(),
+        z_upper: zu[..n.min(zu.len())]
+            .iter()
+            .map(|z| z / ipm.obj_scale)
+            .collect(),
+        objective,
+        iterations,
+        constraint_violation: viol,
+        dual_infeasibility: dual,
+        seconds: ipm.start.elapsed().as_secs_f64(),
+        log,
+        message,
+    }
+}

@@ -1,0 +1,277 @@
+//! Sparse symmetric indefinite systems: faer's LDLᵀ with AMD ordering, symbolic
+//! analysis once per pattern, numeric factorization per iteration, inertia read
+//! from D, and iterative refinement of every solve.
+//!
+//! Invariants: the pattern is the upper triangle in compressed columns with sorted
+//! rows and every diagonal entry present; `factor` reports the inertia of the
+//! matrix it factored (faer's LDLᵀ does not pivot, so a zero pivot is reported as
+//! a zero eigenvalue, which makes the caller regularize).
+
+// The algorithm works on parallel arrays (w, bounds, multipliers) by index, as the
+// paper writes it.
+#![allow(clippy::needless_range_loop)]
+use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
+use faer::sparse::linalg::cholesky::{
+    factorize_symbolic_cholesky, CholeskySymbolicParams, LdltRef, SymbolicCholesky,
+    SymbolicCholeskyRaw, SymmetricOrdering,
+};
+use faer::sparse::linalg::SupernodalThreshold;
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
+use faer::{Conj, MatMut, Par, Side};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Inertia {
+    pub positive: usize,
+    pub negative: usize,
+    pub zero: usize,
+}
+
+pub struct Ldlt {
+    n: usize,
+    pattern: SymbolicSparseColMat<usize>,
+    symbolic: SymbolicCholesky<usize>,
+    l_values: Vec<f64>,
+    diag: Vec<usize>,
+    mem: MemBuffer,
+    factored: bool,
+    /// The matrix values of the last factorization (for refinement).
+    values: Vec<f64>,
+}
+
+impl Ldlt {
+    /// Analyze the pattern (upper triangle, compressed columns).
+    pub fn new(n: usize, col_ptr: Vec<usize>, row_idx: Vec<usize>) -> Result<Ldlt, String> {
+        let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+        let params = CholeskySymbolicParams {
+            supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
+            ..Default::default()
+        };
+        let symbolic = factorize_symbolic_cholesky(
+            pattern.as_ref(),
+            Side::Upper,
+            SymmetricOrdering::Amd,
+            params,
+        )
+        .map_err(|e| format!("symbolic factorization failed: {e:?}"))?;
+        let SymbolicCholeskyRaw::Simplicial(s) = symbolic.raw() else {
+            return Err("expected a simplicial factorization".into());
+        };
+        let mut diag = Vec::with_capacity(n);
+        for j in 0..n {
+            let p = s.col_ptr()[j];
+            if s.row_idx().get(p) != Some(&j) {
+                return Err("unexpected layout of the LDLT factor".into());
+            }
+            diag.push(p);
+        }
+        let req = StackReq::any_of(&[
+            symbolic.factorize_numeric_ldlt_scratch::<f64>(Par::Seq, Default::default()),
+            symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
+        ]);
+        let mem = MemBuffer::try_new(req)
+            .map_err(|_| "out of memory for the factorization".to_string())?;
+        let len = symbolic.len_val();
+        Ok(Ldlt {
+            n,
+            pattern,
+            symbolic,
+            l_values: vec![0.0; len],
+            diag,
+            mem,
+            factored: false,
+            values: Vec::new(),
+        })
+    }
+
+    pub fn dim(&self) -> usize {
+        self.n
+    }
+
+    /// Nonzeros of L.
+    pub fn factor_nnz(&self) -> usize {
+        self.l_values.len()
+    }
+
+    /// Factor the matrix with these values (in the pattern's order).
+    pub fn factor(&mut self, values: &[f64]) -> Inertia {
+        self.values.clear();
+        self.values.extend_from_slice(values);
+        let a = SparseColMatRef::new(self.pattern.as_ref(), values);
+        let result = self.symbolic.factorize_numeric_ldlt(
+            &mut self.l_values,
+            a,
+            Side::Upper,
+            LdltRegularization::default(),
+            Par::Seq,
+            MemStack::new(&mut self.mem),
+            Default::default(),
+        );
+        self.factored = result.is_ok();
+        if result.is_err() {
+            return Inertia {
+                zero: 1,
+                ..Inertia::default()
+            };
+        }
+        let mut inertia = Inertia::default();
+        for &p in &self.diag {
+            let d = self.l_values[p];
+            if !d.is_finite() || d == 0.0 {
+                inertia.zero += 1;
+            } else if d > 0.0 {
+                inertia.positive += 1;
+            } else {
+                inertia.negative += 1;
+            }
+        }
+        if inertia.zero > 0 {
+            self.factored = false;
+        }
+        inertia
+    }
+
+    fn solve_raw(&mut self, rhs: &mut [f64]) {
+        let ldlt = LdltRef::new(&self.symbolic, &self.l_values);
+        ldlt.solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(rhs, self.n, 1),
+            Par::Seq,
+            MemStack::new(&mut self.mem),
+        );
+    }
+
+    /// y = A x for the factored matrix (symmetric, from its upper triangle).
+    pub fn multiply(&self, x: &[f64], y: &mut [f64]) {
+        y.iter_mut().for_each(|v| *v = 0.0);
+        let cp = self.pattern.col_ptr();
+        let ri = self.pattern.row_idx();
+        for j in 0..self.n {
+            for p in cp[j]..cp[j + 1] {
+                let i = ri[p];
+                let a = self.values[p];
+                y[i] += a * x[j];
+                if i != j {
+                    y[j] += a * x[i];
+                }
+            }
+        }
+    }
+
+    /// Solve A x = rhs in place, with up to `refine` steps of iterative
+    /// refinement. Returns the relative residual ||A x - b|| / ||b||.
+    pub fn solve(&mut self, rhs: &mut [f64], refine: usize) -> f64 {
+        let b = rhs.to_vec();
+        self.solve_raw(rhs);
+        let bnorm = b.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
+        let mut r = vec![0.0; self.n];
+        let mut res = f64::INFINITY;
+        for step in 0..=refine {
+            self.multiply(rhs, &mut r);
+            for i in 0..self.n {
+                r[i] = b[i] - r[i];
+            }
+            res = r.iter().fold(0.0f64, |m, v| m.max(v.abs())) / bnorm;
+            if step == refine || res < 1e-14 || !res.is_finite() {
+                break;
+            }
+            self.solve_raw(&mut r);
+            for i in 0..self.n {
+                rhs[i] += r[i];
+            }
+        }
+        res
+    }
+}
+
+/// A symmetric matrix pattern built from (row, col) entries, upper triangle.
+pub struct Pattern {
+    pub n: usize,
+    pub col_ptr: Vec<usize>,
+    pub row_idx: Vec<usize>,
+    /// Position in the values of each entry given to `new`.
+    pub position: Vec<usize>,
+}
+
+impl Pattern {
+    /// Entries may repeat (values add up) and may be in either triangle.
+    pub fn new(n: usize, entries: &[(usize, usize)]) -> Pattern {
+        let mut cols: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for &(i, j) in entries {
+            let (r, c) = if i <= j { (i, j) } else { (j, i) };
+            cols[c].push(r);
+        }
+        for (c, col) in cols.iter_mut().enumerate() {
+            col.push(c);
+            col.sort_unstable();
+            col.dedup();
+        }
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        col_ptr.push(0);
+        let mut row_idx = Vec::new();
+        for col in &cols {
+            row_idx.extend_from_slice(col);
+            col_ptr.push(row_idx.len());
+        }
+        let position = entries
+            .iter()
+            .map(|&(i, j)| {
+                let (r, c) = if i <= j { (i, j) } else { (j, i) };
+                let start = col_ptr[c];
+                start
+                    + row_idx[start..col_ptr[c + 1]]
+                        .binary_search(&r)
+                        .unwrap_or(0)
+            })
+            .collect();
+        Pattern {
+            n,
+            col_ptr,
+            row_idx,
+            position,
+        }
+    }
+
+    pub fn nnz(&self) -> usize {
+        self.row_idx.len()
+    }
+
+    pub fn diagonal(&self, j: usize) -> usize {
+        self.col_ptr[j + 1] - 1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn solves_an_indefinite_system_and_counts_its_inertia() {
+        // [[4, 1, 2], [1, -3, 0], [2, 0, 1]]: eigenvalues of mixed signs.
+        let entries = [(0, 0), (0, 1), (1, 1), (0, 2), (2, 2)];
+        let p = Pattern::new(3, &entries);
+        let mut vals = vec![0.0; p.nnz()];
+        for (k, v) in [4.0, 1.0, -3.0, 2.0, 1.0].iter().enumerate() {
+            vals[p.position[k]] += v;
+        }
+        let mut l = Ldlt::new(3, p.col_ptr.clone(), p.row_idx.clone()).unwrap();
+        let inertia = l.factor(&vals);
+        // Leading minors 4, -13, -1: pivots 4, -13/4, 1/13, so two positive, one negative.
+        assert_eq!(
+            inertia,
+            Inertia {
+                positive: 2,
+                negative: 1,
+                zero: 0
+            }
+        );
+        let mut x = vec![1.0, 2.0, 3.0];
+        let res = l.solve(&mut x, 2);
+        assert!(res < 1e-12);
+        let mut back = vec![0.0; 3];
+        l.multiply(&x, &mut back);
+        for (a, b) in back.iter().zip([1.0, 2.0, 3.0]) {
+            assert!((a - b).abs() < 1e-12);
+        }
+    }
+}

@@ -1,0 +1,9 @@
+//! The embedded NLP solver: IPOPT's interior-point method (`ipm`) on sparse
+//! LDLᵀ factorizations (`linsys`), for any NLP behind the `Problem` trait.
+
+pub mod ipm;
+pub mod linsys;
+pub mod problem;
+
+pub use ipm::{solve, IterLog, Options, Solution, Status};
+pub use problem::{Problem, StaticNlp};

@@ -1,0 +1,238 @@
+//! The interface between NLPs and the solver, and its implementation for the
+//! static NLPs of the language (`var`, `minimize`, `subject to`).
+//!
+//! An NLP is `min f(x)  s.t.  g_L <= g(x) <= g_U,  x_L <= x <= x_U` with sparse
+//! first derivatives and the sparse lower triangle of the Hessian of the
+//! Lagrangian `sigma f + lambda' g`. The collocated optimal-control problems
+//! implement the same trait.
+
+use crate::expr::kernel::{KernelKind, KernelSet};
+use crate::jit::kernels::{Evaluator, Part};
+use crate::model::{Model, VarKind};
+
+pub trait Problem {
+    fn n(&self) -> usize;
+    fn m(&self) -> usize;
+    /// (x_L, x_U, g_L, g_U); infinite entries mean no bound.
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
+    fn initial_point(&self) -> Vec<f64>;
+    fn objective(&mut self, x: &[f64]) -> f64;
+    fn gradient(&mut self, x: &[f64], g: &mut [f64]);
+    fn constraints(&mut self, x: &[f64], c: &mut [f64]);
+    /// (row, column) of each Jacobian entry.
+    fn jacobian_structure(&self) -> Vec<(usize, usize)>;
+    fn jacobian(&mut self, x: &[f64], values: &mut [f64]);
+    /// (row, column) with row >= column of each entry of the Hessian's lower triangle.
+    fn hessian_structure(&self) -> Vec<(usize, usize)>;
+    /// Lower Hessian of `sigma f + lambda' g`.
+    fn hessian(&mut self, x: &[f64], sigma: f64, lambda: &[f64], values: &mut [f64]);
+    /// Names of variables and constraints, for reports.
+    fn variable_name(&self, _j: usize) -> String {
+        String::new()
+    }
+    fn constraint_name(&self, _i: usize) -> String {
+        String::new()
+    }
+}
+
+/// A static NLP of a model, evaluated by its kernels.
+pub struct StaticNlp<'a> {
+    model: &'a Model,
+    set: &'a KernelSet,
+    ev: &'a Evaluator,
+    objective: Option<usize>,
+    constraints: Option<usize>,
+    /// Input slot of each NLP variable.
+    slots: Vec<u32>,
+    inputs: Vec<f64>,
+    scratch: Vec<f64>,
+    buf: Vec<f64>,
+    /// Hessian: union pattern, and where each kernel entry goes in it.
+    hess_pattern: Vec<(usize, usize)>,
+    hess_obj_pos: Vec<usize>,
+    hess_con_pos: Vec<usize>,
+}
+
+impl<'a> StaticNlp<'a> {
+    pub fn new(model: &'a Model, set: &'a KernelSet, ev: &'a Evaluator) -> StaticNlp<'a> {
+        let objective = set
+            .kernels
+            .iter()
+            .position(|k| k.kind == KernelKind::Objective);
+        let constraints = set
+            .kernels
+            .iter()
+            .position(|k| k.kind == KernelKind::Constraints);
+        let slots: Vec<u32> = model
+            .vars_of(VarKind::Decision)
+            .map(|(v, _)| set.layout.var(v))
+            .collect();
+        let mut entries: Vec<(usize, usize)> = Vec::new();
+        for k in [objective, constraints].into_iter().flatten() {
+            entries.extend(
+                set.kernels[k]
+                    .hess
+                    .entries
+                    .iter()
+                    .map(|&(r, c)| (r as usize, c as usize)),
+            );
+        }
+        entries.sort_unstable();
+        entries.dedup();
+        let find = |e: &(u32, u32)| {
+            entries
+                .binary_search(&(e.0 as usize, e.1 as usize))
+                .unwrap_or(0)
+        };
+        let hess_obj_pos = objective.map_or(Vec::new(), |k| {
+            set.kernels[k].hess.entries.iter().map(find).collect()
+        });
+        let hess_con_pos = constraints.map_or(Vec::new(), |k| {
+            set.kernels[k].hess.entries.iter().map(find).collect()
+        });
+        StaticNlp {
+            model,
+            set,
+            ev,
+            objective,
+            constraints,
+            slots,
+            inputs: set.layout.default_inputs(model),
+            scratch: Vec::new(),
+            buf: Vec::new(),
+            hess_pattern: entries,
+            hess_obj_pos,
+            hess_con_pos,
+        }
+    }
+
+    fn load(&mut self, x: &[f64]) {
+        for (j, &s) in self.slots.iter().enumerate() {
+            self.inputs[s as usize] = x[j];
+        }
+    }
+
+    fn run(&mut self, k: usize, part: Part, lambda: &[f64], n: usize) {
+        self.buf.resize(n, 0.0);
+        self.ev.eval(
+            k,
+            part,
+            &self.inputs,
+            lambda,
+            &mut self.buf,
+            &mut self.scratch,
+        );
+    }
+}
+
+impl Problem for StaticNlp<'_> {
+    fn n(&self) -> usize {
+        self.slots.len()
+    }
+
+    fn m(&self) -> usize {
+        self.model.constraints.len()
+    }
+
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+        let vars: Vec<_> = self
+            .model
+            .vars_of(VarKind::Decision)
+            .map(|(_, v)| v)
+            .collect();
+        (
+            vars.iter().map(|v| v.lo).collect(),
+            vars.iter().map(|v| v.hi).collect(),
+            self.model.constraints.iter().map(|c| c.lo).collect(),
+            self.model.constraints.iter().map(|c| c.hi).collect(),
+        )
+    }
+
+    fn initial_point(&self) -> Vec<f64> {
+        self.model
+            .vars_of(VarKind::Decision)
+            .map(|(_, v)| v.init.unwrap_or(0.0))
+            .collect()
+    }
+
+    fn objective(&mut self, x: &[f64]) -> f64 {
+        self.load(x);
+        match self.objective {
+            Some(k) => {
+                self.run(k, Part::Values, &[], 1);
+                self.buf[0]
+            }
+            None => 0.0,
+        }
+    }
+
+    fn gradient(&mut self, x: &[f64], g: &mut [f64]) {
+        self.load(x);
+        g.iter_mut().for_each(|v| *v = 0.0);
+        if let Some(k) = self.objective {
+            let nnz = self.set.kernels[k].jac.nnz();
+            self.run(k, Part::Jac, &[], nnz);
+            for (p, &(_, c)) in self.set.kernels[k].jac.entries.iter().enumerate() {
+                g[c as usize] += self.buf[p];
+            }
+        }
+    }
+
+    fn constraints(&mut self, x: &[f64], c: &mut [f64]) {
+        self.load(x);
+        if let Some(k) = self.constraints {
+            self.run(k, Part::Values, &[], c.len());
+            c.copy_from_slice(&self.buf[..c.len()]);
+        }
+    }
+
+    fn jacobian_structure(&self) -> Vec<(usize, usize)> {
+        self.constraints.map_or(Vec::new(), |k| {
+            self.set.kernels[k]
+                .jac
+                .entries
+                .iter()
+                .map(|&(r, c)| (r as usize, c as usize))
+                .collect()
+        })
+    }
+
+    fn jacobian(&mut self, x: &[f64], values: &mut [f64]) {
+        self.load(x);
+        if let Some(k) = self.constraints {
+            self.run(k, Part::Jac, &[], values.len());
+            values.copy_from_slice(&self.buf[..values.len()]);
+        }
+    }
+
+    fn hessian_structure(&self) -> Vec<(usize, usize)> {
+        self.hess_pattern.clone()
+    }
+
+    fn hessian(&mut self, x: &[f64], sigma: f64, lambda: &[f64], values: &mut [f64]) {
+        self.load(x);
+        values.iter_mut().for_each(|v| *v = 0.0);
+        if let Some(k) = self.objective {
+            let nnz = self.set.kernels[k].hess.nnz();
+            self.run(k, Part::Hess, &[sigma], nnz);
+            for (p, &pos) in self.hess_obj_pos.iter().enumerate() {
+                values[pos] += self.buf[p];
+            }
+        }
+        if let Some(k) = self.constraints {
+            let nnz = self.set.kernels[k].hess.nnz();
+            self.run(k, Part::Hess, lambda, nnz);
+            for (p, &pos) in self.hess_con_pos.iter().enumerate() {
+                values[pos] += self.buf[p];
+            }
+        }
+    }
+
+    fn variable_name(&self, j: usize) -> String {
+        self.set.layout.name(self.model, self.slots[j])
+    }
+
+    fn constraint_name(&self, i: usize) -> String {
+        self.model.constraints[i].name.clone()
+    }
+}

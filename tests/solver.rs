@@ -1,0 +1,125 @@
+//! The interior-point solver on the Hock-Schittkowski set and on problems that
+//! must end with a clear status.
+
+mod common;
+
+use nmpcc::expr::kernel::build;
+use nmpcc::jit::kernels::Evaluator;
+use nmpcc::jit::JitOptions;
+use nmpcc::lang::Options;
+use nmpcc::solve::{self, Solution, StaticNlp, Status};
+
+fn solve_file(rel: &str, jit: bool, opts: &solve::Options) -> Solution {
+    let model = common::compile_repo_file(rel, &Options::default())
+        .model
+        .expect("compiles");
+    let set = build(&model);
+    let ev = Evaluator::new(&set, jit, &JitOptions::default()).expect("jit");
+    let mut nlp = StaticNlp::new(&model, &set, &ev);
+    solve::solve(&mut nlp, opts, None)
+}
+
+fn stated(text: &str, key: &str) -> Option<f64> {
+    text.lines()
+        .find_map(|l| l.split(key).nth(1))
+        .and_then(|v| v.trim().parse().ok())
+}
+
+#[test]
+fn hock_schittkowski_problems_reach_their_optima() {
+    let mut published = 0;
+    let mut report = String::new();
+    let files: Vec<String> = common::files_in("models/nlp", "nmpc")
+        .into_iter()
+        .filter(|f| f.contains("/hs"))
+        .collect();
+    for rel in &files {
+        let text = std::fs::read_to_string(common::root().join(rel)).unwrap();
+        let optimum = stated(&text, "# optimum:").expect("optimum");
+        // Where IPOPT converges to a local solution from the standard start, the
+        // file says so, and nmpcc must find that same solution.
+        let expected = stated(&text, "# local optimum from the standard start:").unwrap_or(optimum);
+        let sol = solve_file(rel, true, &solve::Options::default());
+        let ok = sol.status.is_success()
+            && (sol.objective - expected).abs() <= 1e-6 * 1f64.max(expected.abs());
+        report.push_str(&format!(
+            "{rel}: {:?} {} in {} iterations (expected {expected})\n",
+            sol.status, sol.objective, sol.iterations
+        ));
+        assert!(
+            ok,
+            "{rel}: {:?}, objective {}, expected {expected}; {}",
+            sol.status, sol.objective, sol.message
+        );
+        if (sol.objective - optimum).abs() <= 1e-6 * 1f64.max(optimum.abs()) {
+            published += 1;
+        }
+    }
+    assert!(
+        published >= 25,
+        "only {published} problems reach the published optimum:\n{report}"
+    );
+}
+
+#[test]
+fn hs071_is_optimal_with_the_published_objective_native_and_interpreted() {
+    let native = solve_file("models/nlp/hs071.nmpc", true, &solve::Options::default());
+    let interp = solve_file("models/nlp/hs071.nmpc", false, &solve::Options::default());
+    for s in [&native, &interp] {
+        assert_eq!(s.status, Status::Optimal);
+        assert!((s.objective - 17.0140173).abs() <= 1e-6 * 17.0140173);
+    }
+    assert_eq!(native.iterations, interp.iterations);
+}
+
+#[test]
+fn an_infeasible_problem_ends_infeasible() {
+    let sol = solve_file(
+        "models/nlp/infeasible_circle.nmpc",
+        true,
+        &solve::Options::default(),
+    );
+    assert_eq!(sol.status, Status::LocallyInfeasible, "{}", sol.message);
+    assert!(sol.constraint_violation > 0.1);
+}
+
+#[test]
+fn nan_away_from_the_solution_is_stepped_around() {
+    let sol = solve_file("models/nlp/nan_away.nmpc", true, &solve::Options::default());
+    assert_eq!(sol.status, Status::Optimal, "{}", sol.message);
+    assert!(sol.objective.abs() < 1e-10);
+    assert!((sol.x[0] - 1.0).abs() < 1e-6);
+}
+
+#[test]
+fn iteration_and_time_limits_return_the_best_point_with_a_status() {
+    let opts = solve::Options {
+        max_iter: 3,
+        ..Default::default()
+    };
+    let sol = solve_file("models/nlp/hs071.nmpc", true, &opts);
+    assert_eq!(sol.status, Status::MaxIterations);
+    assert_eq!(sol.x.len(), 4);
+    assert!(sol.x.iter().all(|v| v.is_finite()));
+    let opts = solve::Options {
+        max_seconds: 0.0,
+        ..Default::default()
+    };
+    let sol = solve_file("models/nlp/hs071.nmpc", true, &opts);
+    assert_eq!(sol.status, Status::MaxTime);
+}
+
+#[test]
+fn a_nan_at_the_start_is_an_evaluation_error_naming_the_function() {
+    let text =
+        "model m \"\"\nvar x init -1\nminimize f = x^2\nsubject to c: log(x) >= 0\n".to_string();
+    let model = common::compile_at("models/nlp/tmp.nmpc", text, &Options::default())
+        .model
+        .unwrap();
+    let set = build(&model);
+    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let mut nlp = StaticNlp::new(&model, &set, &ev);
+    let sol = solve::solve(&mut nlp, &solve::Options::default(), None);
+    assert_eq!(sol.status, Status::EvaluationError);
+    assert!(sol.message.contains("constraint c"), "{}", sol.message);
+}
