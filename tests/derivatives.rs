@@ -109,6 +109,7 @@ fn check_model(rel: &str) {
                     Part::Jac => kernel.jac.nnz(),
                     Part::JacP => kernel.jac_p.nnz(),
                     Part::Hess => kernel.hess.nnz(),
+                    Part::HessP => kernel.hess_p.nnz(),
                 };
                 let mut jit = vec![0.0; n];
                 let mut int = vec![0.0; n];
@@ -191,6 +192,28 @@ fn check_model(rel: &str) {
                 }
                 g
             };
+            // Mixed second derivatives: finite differences of the gradient along
+            // parameter columns.
+            for _ in 0..npc.min(3) {
+                let pc = rng.gen_range(0..npc);
+                let slot = kernel.param_columns[pc] as usize;
+                let d = fd(&mut gradient, &x, slot);
+                for (r, &(fdv, noise)) in d.iter().enumerate() {
+                    let exact = kernel
+                        .hess_p
+                        .entries
+                        .iter()
+                        .position(|e| *e == (r as u32, pc as u32))
+                        .map_or(0.0, |p| outs[4][p]);
+                    assert!(
+                        close_fd(exact, fdv, noise, 1e-5),
+                        "{rel} {} point {point}: mixed Hessian ({}, {}): exact {exact}, finite differences {fdv}",
+                        kernel.name,
+                        set.layout.name(&model, kernel.columns[r]),
+                        set.layout.name(&model, slot as u32)
+                    );
+                }
+            }
             for &col in &cols {
                 let slot = kernel.columns[col] as usize;
                 let d = fd(&mut gradient, &x, slot);

@@ -123,3 +123,67 @@ fn a_nan_at_the_start_is_an_evaluation_error_naming_the_function() {
     assert_eq!(sol.status, Status::EvaluationError);
     assert!(sol.message.contains("constraint c"), "{}", sol.message);
 }
+
+/// HS71 with its constraint levels as parameters: x*(b, c) from the KKT system at
+/// the solution vs central differences of re-solved problems.
+#[test]
+fn sensitivities_agree_with_finite_differences_of_resolved_problems() {
+    let text = "model hs071p \"HS71 with parameters\"\nparam b = 25\nparam c = 40\nset I = 1..4\n\
+        var x[i in I] in [1, 5] init [1, 5, 5, 1]\n\
+        minimize f = x[1]*x[4]*(x[1] + x[2] + x[3]) + x[3]\n\
+        subject to prod: x[1]*x[2]*x[3]*x[4] >= b\n\
+        subject to norm: sum{i in I} x[i]^2 = c\n";
+    let tight = solve::Options {
+        tol: 1e-11,
+        sensitivity: true,
+        ..Default::default()
+    };
+    let solve_at = |b: f64, c: f64| {
+        let opts = Options {
+            overrides: vec![("b".into(), b), ("c".into(), c)],
+        };
+        let model = common::compile_at("models/nlp/tmp.nmpc", text.to_string(), &opts)
+            .model
+            .unwrap();
+        let set = build(&model);
+        let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+        let mut nlp = StaticNlp::new(&model, &set, &ev);
+        let names: Vec<String> = model.params.iter().map(|p| p.name.clone()).collect();
+        (solve::solve(&mut nlp, &tight, None), names)
+    };
+    let (base, names) = solve_at(25.0, 40.0);
+    assert_eq!(base.status, Status::Optimal);
+    let sens = base.sensitivity.as_ref().expect("sensitivity");
+    let h = 1e-4;
+    for (k, name) in names.iter().enumerate() {
+        let (bp, cp) = if name == "b" {
+            (25.0 + h, 40.0)
+        } else {
+            (25.0, 40.0 + h)
+        };
+        let (bm, cm) = if name == "b" {
+            (25.0 - h, 40.0)
+        } else {
+            (25.0, 40.0 - h)
+        };
+        let (plus, _) = solve_at(bp, cp);
+        let (minus, _) = solve_at(bm, cm);
+        for j in 0..4 {
+            let fdv = (plus.x[j] - minus.x[j]) / (2.0 * h);
+            let exact = sens.dx_dp[k][j];
+            assert!(
+                (fdv - exact).abs() <= 1e-5 * 1f64.max(exact.abs()) + 1e-6,
+                "dx[{}]/d{name}: sensitivity {exact}, finite differences {fdv}",
+                j + 1
+            );
+        }
+        for i in 0..2 {
+            let fdv = (plus.lambda[i] - minus.lambda[i]) / (2.0 * h);
+            let exact = sens.dlambda_dp[k][i];
+            assert!(
+                (fdv - exact).abs() <= 1e-4 * 1f64.max(exact.abs()) + 1e-6,
+                "dlambda[{i}]/d{name}: sensitivity {exact}, finite differences {fdv}"
+            );
+        }
+    }
+}

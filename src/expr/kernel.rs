@@ -163,6 +163,9 @@ pub struct Kernel {
     /// The second derivatives of each row: `(row, r, c, d2 row / d r d c)`, r >= c
     /// (what `hess` sums, kept for inspecting one row).
     pub hess_terms: Vec<(u32, u32, u32, NodeId)>,
+    /// Mixed second derivatives of `sum_i lambda_i values_i`: (column, parameter
+    /// column) entries, for NLP sensitivities.
+    pub hess_p: Sparse,
 }
 
 /// All kernels of a model, sharing one graph.
@@ -348,13 +351,24 @@ pub fn build(model: &Model) -> KernelSet {
         }
         // Hessian of lambda' f: second derivatives of each first derivative.
         let mut terms: BTreeMap<(u32, u32), Vec<NodeId>> = BTreeMap::new();
+        let mut mixed: BTreeMap<(u32, u32), Vec<NodeId>> = BTreeMap::new();
         let mut hess_terms = Vec::new();
         for (k, &(i, r)) in jac.entries.clone().iter().enumerate() {
             let gir = jac.nodes[k];
             d.deps.update(&g);
             let deps: Vec<u32> = d.deps.of(gir).to_vec();
             for s in deps {
-                let Some(&c) = col_of.get(&s) else { continue };
+                let Some(&c) = col_of.get(&s) else {
+                    if let Some(&pc) = pcol_of.get(&s) {
+                        let h = d.diff(&mut g, gir, s);
+                        if g.const_value(h) != Some(0.0) {
+                            let lam = g.lambda(i);
+                            let t = g.mul(lam, h);
+                            mixed.entry((r, pc)).or_default().push(t);
+                        }
+                    }
+                    continue;
+                };
                 if c > r {
                     continue;
                 }
@@ -377,6 +391,15 @@ pub fn build(model: &Model) -> KernelSet {
             hess.entries.push((r, c));
             hess.nodes.push(n);
         }
+        let mut hess_p = Sparse::default();
+        for ((r, c), ts) in mixed {
+            let n = g.sum(ts);
+            if g.const_value(n) == Some(0.0) {
+                continue;
+            }
+            hess_p.entries.push((r, c));
+            hess_p.nodes.push(n);
+        }
         kernels.push(Kernel {
             name,
             kind,
@@ -389,6 +412,7 @@ pub fn build(model: &Model) -> KernelSet {
             jac_p,
             hess,
             hess_terms,
+            hess_p,
         });
     }
     KernelSet {

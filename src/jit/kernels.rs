@@ -7,7 +7,10 @@ use crate::expr::kernel::{Kernel, KernelSet};
 use crate::expr::tape::Program;
 use std::time::Instant;
 
-/// The four parts of a kernel.
+/// Programs per kernel.
+pub const PARTS: usize = 5;
+
+/// The parts of a kernel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Part {
     Values,
@@ -17,10 +20,12 @@ pub enum Part {
     JacP,
     /// Lower Hessian of lambda' values, in `Kernel::hess` order.
     Hess,
+    /// Mixed second derivatives (columns x parameter columns), `Kernel::hess_p` order.
+    HessP,
 }
 
 impl Part {
-    pub const ALL: [Part; 4] = [Part::Values, Part::Jac, Part::JacP, Part::Hess];
+    pub const ALL: [Part; PARTS] = [Part::Values, Part::Jac, Part::JacP, Part::Hess, Part::HessP];
 
     fn index(self) -> usize {
         self as usize
@@ -32,30 +37,32 @@ impl Part {
             Part::Jac => "jacobian",
             Part::JacP => "jacobian_p",
             Part::Hess => "hessian",
+            Part::HessP => "hessian_p",
         }
     }
 }
 
 /// The program of each part of each kernel.
-pub fn programs(set: &KernelSet) -> Vec<[Program; 4]> {
+pub fn programs(set: &KernelSet) -> Vec<[Program; PARTS]> {
     set.kernels
         .iter()
         .map(|k| kernel_programs(set, k))
         .collect()
 }
 
-fn kernel_programs(set: &KernelSet, k: &Kernel) -> [Program; 4] {
+fn kernel_programs(set: &KernelSet, k: &Kernel) -> [Program; PARTS] {
     let g = &set.graph;
     [
         Program::new(g, &k.values),
         Program::new(g, &k.jac.nodes),
         Program::new(g, &k.jac_p.nodes),
         Program::new(g, &k.hess.nodes),
+        Program::new(g, &k.hess_p.nodes),
     ]
 }
 
 pub struct Evaluator {
-    pub programs: Vec<[Program; 4]>,
+    pub programs: Vec<[Program; PARTS]>,
     code: Option<JitCode>,
     /// Wall time of native code generation (0 without JIT).
     pub jit_seconds: f64,
@@ -98,7 +105,7 @@ impl Evaluator {
         scratch: &mut Vec<f64>,
     ) {
         match &self.code {
-            Some(code) => code.eval(4 * k + part.index(), inputs, lambda, out, scratch),
+            Some(code) => code.eval(PARTS * k + part.index(), inputs, lambda, out, scratch),
             None => self.interpret(k, part, inputs, lambda, out, scratch),
         }
     }

@@ -2100,7 +2100,10 @@ impl<'a> Resolver<'a> {
         }
         let b = parts.pop().unwrap_or(FExpr::Const(0.0));
         let a = parts.pop().unwrap_or(FExpr::Const(0.0));
-        let (expr, bound, flipped) = match (self.const_value(&a), self.const_value(&b)) {
+        // Only plain numbers become bounds: a side with parameters stays in the
+        // expression, so that derivatives (and sensitivities) with respect to
+        // those parameters see it.
+        let (expr, bound, flipped) = match (a.as_const(), b.as_const()) {
             (_, Some(v)) => (a, v, false),
             (Some(v), None) => (b, v, true),
             (None, None) => (

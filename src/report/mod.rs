@@ -201,7 +201,7 @@ pub fn ir(set: &KernelSet, ev: &Evaluator, select: Option<&str>) -> String {
             continue;
         }
         for part in Part::ALL {
-            let idx = 4 * k + part as usize;
+            let idx = crate::jit::kernels::PARTS * k + part as usize;
             let prog = &ev.programs[k][part as usize];
             let _ = writeln!(
                 out,

@@ -39,6 +39,9 @@ pub struct Options {
     pub bound_relax: f64,
     /// Keep the starting point's multipliers (warm start) instead of estimating them.
     pub warm_start: bool,
+    /// After a successful solve, compute the sensitivity of the solution to every
+    /// parameter of the problem (one more factorization, one solve per parameter).
+    pub sensitivity: bool,
 }
 
 impl Default for Options {
@@ -55,6 +58,7 @@ impl Default for Options {
             compl_inf_tol: 1e-4,
             bound_relax: 1e-8,
             warm_start: false,
+            sensitivity: false,
         }
     }
 }
@@ -119,6 +123,16 @@ pub struct Solution {
     pub seconds: f64,
     pub log: Vec<IterLog>,
     pub message: String,
+    /// First-order sensitivity of the solution, when asked for and successful.
+    pub sensitivity: Option<Sensitivity>,
+}
+
+/// d(solution)/d(parameter) from the KKT system at the solution (thesis eqs.
+/// 6.6-6.8): `dx_dp[k][j]` is d x_j / d p_k, `dlambda_dp[k][i]` d lambda_i / d p_k.
+#[derive(Debug, Clone)]
+pub struct Sensitivity {
+    pub dx_dp: Vec<Vec<f64>>,
+    pub dlambda_dp: Vec<Vec<f64>>,
 }
 
 // Constants of the paper.
@@ -463,6 +477,7 @@ pub fn solve<P: Problem>(p: &mut P, opts: &Options, start: Option<(&[f64], &[f64
         seconds: t0.elapsed().as_secs_f64(),
         log: Vec::new(),
         message,
+        sensitivity: None,
     };
     // Empty bounds are an input error, not a numerical one.
     for j in 0..n {
@@ -1295,6 +1310,11 @@ fn finish<P: Problem>(
         .map(|i| y.get(i).copied().unwrap_or(0.0) * ipm.con_scale[i] / ipm.obj_scale)
         .collect();
     let dual = log.last().map_or(f64::NAN, |l| l.inf_du);
+    let sensitivity = if ipm.opts.sensitivity && status.is_success() {
+        sensitivities(ipm, w, y, zl, zu)
+    } else {
+        None
+    };
     Solution {
         status,
         x,
@@ -1314,5 +1334,68 @@ fn finish<P: Problem>(
         seconds: ipm.start.elapsed().as_secs_f64(),
         log,
         message,
+        sensitivity,
     }
+}
+
+/// Solve the KKT system at the solution once per parameter: K ds = -d(KKT)/dp.
+/// The bound multipliers enter through Σ (at convergence, z/s is large on active
+/// bounds, which fixes those variables to first order).
+fn sensitivities<P: Problem>(
+    ipm: &mut Ipm<'_, P>,
+    w: &[f64],
+    y: &[f64],
+    zl: &[f64],
+    zu: &[f64],
+) -> Option<Sensitivity> {
+    let (n, m, nw) = (ipm.n, ipm.m, ipm.nw);
+    let np = ipm.p.n_params();
+    if np == 0 {
+        return Some(Sensitivity {
+            dx_dp: Vec::new(),
+            dlambda_dp: Vec::new(),
+        });
+    }
+    let (sl, su) = ipm.slacks(w);
+    let sigma: Vec<f64> = (0..nw)
+        .map(|j| {
+            let mut s = 0.0;
+            if ipm.has_l[j] {
+                s += zl[j] / sl[j];
+            }
+            if ipm.has_u[j] {
+                s += zu[j] / su[j];
+            }
+            s
+        })
+        .collect();
+    ipm.jac(w);
+    ipm.hess(w, 1.0, y);
+    ipm.factor(&sigma, ipm.opts.tol)?;
+    let x = w[..n].to_vec();
+    let lam: Vec<f64> = (0..m).map(|i| y[i] * ipm.con_scale[i]).collect();
+    let pd = ipm.p.parameter_derivatives(&x, ipm.obj_scale, &lam);
+    let mut dx_dp = Vec::with_capacity(np);
+    let mut dlambda_dp = Vec::with_capacity(np);
+    for k in 0..np {
+        let mut rhs = vec![0.0; nw + m];
+        for &(j, p, v) in &pd.mixed {
+            if p == k {
+                rhs[j] -= v;
+            }
+        }
+        for &(i, p, v) in &pd.jacobian {
+            if p == k {
+                rhs[nw + i] -= ipm.con_scale[i] * v;
+            }
+        }
+        ipm.solve_kkt(&mut rhs);
+        dx_dp.push(rhs[..n].to_vec());
+        dlambda_dp.push(
+            (0..m)
+                .map(|i| rhs[nw + i] * ipm.con_scale[i] / ipm.obj_scale)
+                .collect(),
+        );
+    }
+    Some(Sensitivity { dx_dp, dlambda_dp })
 }

@@ -5,5 +5,5 @@ pub mod ipm;
 pub mod linsys;
 pub mod problem;
 
-pub use ipm::{solve, IterLog, Options, Solution, Status};
-pub use problem::{Problem, StaticNlp};
+pub use ipm::{solve, IterLog, Options, Sensitivity, Solution, Status};
+pub use problem::{ParamDerivatives, Problem, StaticNlp};

@@ -10,6 +10,13 @@ use crate::expr::kernel::{KernelKind, KernelSet};
 use crate::jit::kernels::{Evaluator, Part};
 use crate::model::{Model, VarKind};
 
+/// Sparse derivatives with respect to parameters.
+#[derive(Debug, Clone, Default)]
+pub struct ParamDerivatives {
+    pub mixed: Vec<(usize, usize, f64)>,
+    pub jacobian: Vec<(usize, usize, f64)>,
+}
+
 pub trait Problem {
     fn n(&self) -> usize;
     fn m(&self) -> usize;
@@ -26,6 +33,23 @@ pub trait Problem {
     fn hessian_structure(&self) -> Vec<(usize, usize)>;
     /// Lower Hessian of `sigma f + lambda' g`.
     fn hessian(&mut self, x: &[f64], sigma: f64, lambda: &[f64], values: &mut [f64]);
+    /// Parameters the solution's sensitivity can be asked for.
+    fn n_params(&self) -> usize {
+        0
+    }
+    /// At x: `(x index, parameter, d2(sigma f + lambda' g)/dx dp)` and
+    /// `(row, parameter, dg/dp)` entries (thesis eqs. 6.6-6.8 need both).
+    fn parameter_derivatives(
+        &mut self,
+        _x: &[f64],
+        _sigma: f64,
+        _lambda: &[f64],
+    ) -> ParamDerivatives {
+        ParamDerivatives::default()
+    }
+    fn param_name(&self, _k: usize) -> String {
+        String::new()
+    }
     /// Names of variables and constraints, for reports.
     fn variable_name(&self, _j: usize) -> String {
         String::new()
@@ -226,6 +250,62 @@ impl Problem for StaticNlp<'_> {
                 values[pos] += self.buf[p];
             }
         }
+    }
+
+    fn n_params(&self) -> usize {
+        self.model.params.len()
+    }
+
+    fn parameter_derivatives(&mut self, x: &[f64], sigma: f64, lambda: &[f64]) -> ParamDerivatives {
+        self.load(x);
+        let mut out = ParamDerivatives::default();
+        // For a static NLP the parameter columns are exactly the parameters.
+        let param_of = |k: &crate::expr::kernel::Kernel, c: u32| match self
+            .set
+            .layout
+            .slot(k.param_columns[c as usize])
+        {
+            crate::expr::kernel::Slot::Param(p) => Some(p),
+            _ => None,
+        };
+        for (k, scale) in [(self.objective, sigma), (self.constraints, 1.0)] {
+            let Some(k) = k else { continue };
+            let kernel = &self.set.kernels[k];
+            let lam: Vec<f64> = if Some(k) == self.objective {
+                vec![scale]
+            } else {
+                lambda.to_vec()
+            };
+            let mut buf = vec![0.0; kernel.hess_p.nnz()];
+            self.ev.eval(
+                k,
+                Part::HessP,
+                &self.inputs,
+                &lam,
+                &mut buf,
+                &mut self.scratch,
+            );
+            for (e, &(r, c)) in kernel.hess_p.entries.iter().enumerate() {
+                if let Some(p) = param_of(kernel, c) {
+                    out.mixed.push((r as usize, p, buf[e]));
+                }
+            }
+            if Some(k) == self.constraints {
+                let mut jb = vec![0.0; kernel.jac_p.nnz()];
+                self.ev
+                    .eval(k, Part::JacP, &self.inputs, &[], &mut jb, &mut self.scratch);
+                for (e, &(r, c)) in kernel.jac_p.entries.iter().enumerate() {
+                    if let Some(p) = param_of(kernel, c) {
+                        out.jacobian.push((r as usize, p, jb[e]));
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    fn param_name(&self, k: usize) -> String {
+        self.model.params[k].name.clone()
     }
 
     fn variable_name(&self, j: usize) -> String {
