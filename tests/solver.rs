@@ -187,3 +187,29 @@ fn sensitivities_agree_with_finite_differences_of_resolved_problems() {
         }
     }
 }
+
+#[test]
+fn a_warm_start_from_the_solution_converges_in_a_few_iterations() {
+    let model = common::compile_repo_file("models/nlp/hs071.nmpc", &Options::default())
+        .model
+        .unwrap();
+    let set = build(&model);
+    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let mut nlp = StaticNlp::new(&model, &set, &ev);
+    let cold = solve::solve(&mut nlp, &solve::Options::default(), None);
+    assert_eq!(cold.status, Status::Optimal);
+    let warm_opts = solve::Options {
+        mu_init: 1e-6,
+        ..Default::default()
+    };
+    let ws = solve::WarmStart::from_solution(&cold);
+    let warm = solve::solve(&mut nlp, &warm_opts, Some(&ws));
+    assert_eq!(warm.status, Status::Optimal, "{}", warm.message);
+    assert!((warm.objective - cold.objective).abs() < 1e-7);
+    assert!(
+        warm.iterations < cold.iterations / 2,
+        "warm {} vs cold {}",
+        warm.iterations,
+        cold.iterations
+    );
+}

@@ -37,8 +37,10 @@ pub struct Options {
     pub compl_inf_tol: f64,
     /// Bounds are relaxed by this relative amount (IPOPT `bound_relax_factor`).
     pub bound_relax: f64,
-    /// Keep the starting point's multipliers (warm start) instead of estimating them.
-    pub warm_start: bool,
+    /// Bound push of a warm start (IPOPT `warm_start_bound_push`): how far the
+    /// given point is moved inside its bounds. The barrier starts at `mu_init`;
+    /// set it small (1e-6, say) for a warm start near the solution.
+    pub warm_start_bound_push: f64,
     /// After a successful solve, compute the sensitivity of the solution to every
     /// parameter of the problem (one more factorization, one solve per parameter).
     pub sensitivity: bool,
@@ -57,7 +59,7 @@ impl Default for Options {
             dual_inf_tol: 1.0,
             compl_inf_tol: 1e-4,
             bound_relax: 1e-8,
-            warm_start: false,
+            warm_start_bound_push: 1e-9,
             sensitivity: false,
         }
     }
@@ -453,16 +455,36 @@ fn ls_multipliers<P: Problem>(
     }
 }
 
-/// Solve an NLP from its initial point (or `start`, with multipliers for a warm
-/// start when `opts.warm_start`).
-pub fn solve<P: Problem>(p: &mut P, opts: &Options, start: Option<(&[f64], &[f64])>) -> Solution {
+/// A primal-dual starting point: what a receding-horizon controller has from its
+/// previous solve (shifted).
+#[derive(Debug, Clone)]
+pub struct WarmStart {
+    pub x: Vec<f64>,
+    pub lambda: Vec<f64>,
+    pub z_lower: Vec<f64>,
+    pub z_upper: Vec<f64>,
+}
+
+impl WarmStart {
+    pub fn from_solution(s: &Solution) -> WarmStart {
+        WarmStart {
+            x: s.x.clone(),
+            lambda: s.lambda.clone(),
+            z_lower: s.z_lower.clone(),
+            z_upper: s.z_upper.clone(),
+        }
+    }
+}
+
+/// Solve an NLP from its initial point, or from a warm start.
+pub fn solve<P: Problem>(p: &mut P, opts: &Options, start: Option<&WarmStart>) -> Solution {
     let t0 = Instant::now();
     let n = p.n();
     let m = p.m();
     let (mut xl, mut xu, mut gl, mut gu) = p.bounds();
     let x0 = match start {
-        Some((x, _)) => x.to_vec(),
-        None => p.initial_point(),
+        Some(ws) if ws.x.len() == n => ws.x.clone(),
+        _ => p.initial_point(),
     };
     let fail = |status: Status, message: String, x: Vec<f64>| Solution {
         status,
@@ -613,20 +635,24 @@ pub fn solve<P: Problem>(p: &mut P, opts: &Options, start: Option<(&[f64], &[f64
         gbuf: Vec::new(),
         start: t0,
     };
-    run(&mut ipm, x0, start.map(|(_, y)| y.to_vec()))
+    run(
+        &mut ipm,
+        x0,
+        start.filter(|ws| ws.x.len() == n && ws.lambda.len() == m),
+    )
 }
 
-fn push_into_bounds(v: f64, lo: f64, hi: f64, has_l: bool, has_u: bool) -> f64 {
+fn push_into_bounds(v: f64, lo: f64, hi: f64, has_l: bool, has_u: bool, kappa: f64) -> f64 {
     let mut v = v;
     let pl = if has_l && has_u {
-        (KAPPA_1 * 1f64.max(lo.abs())).min(KAPPA_2 * (hi - lo))
+        (kappa * 1f64.max(lo.abs())).min(KAPPA_2 * (hi - lo))
     } else {
-        KAPPA_1 * 1f64.max(lo.abs())
+        kappa * 1f64.max(lo.abs())
     };
     let pu = if has_l && has_u {
-        (KAPPA_1 * 1f64.max(hi.abs())).min(KAPPA_2 * (hi - lo))
+        (kappa * 1f64.max(hi.abs())).min(KAPPA_2 * (hi - lo))
     } else {
-        KAPPA_1 * 1f64.max(hi.abs())
+        kappa * 1f64.max(hi.abs())
     };
     if has_l && has_u && lo == hi {
         return lo;
@@ -643,13 +669,25 @@ fn push_into_bounds(v: f64, lo: f64, hi: f64, has_l: bool, has_u: bool) -> f64 {
     v
 }
 
-fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, y_start: Option<Vec<f64>>) -> Solution {
+fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, warm: Option<&WarmStart>) -> Solution {
     let (n, m, nw) = (ipm.n, ipm.m, ipm.nw);
+    let kappa = if warm.is_some() {
+        ipm.opts.warm_start_bound_push
+    } else {
+        KAPPA_1
+    };
     let mut log: Vec<IterLog> = Vec::new();
     // Starting point (section 3.6): x pushed inside its bounds, slacks at d(x0).
     let mut w = vec![0.0; nw];
     for j in 0..n {
-        w[j] = push_into_bounds(x0[j], ipm.wl[j], ipm.wu[j], ipm.has_l[j], ipm.has_u[j]);
+        w[j] = push_into_bounds(
+            x0[j],
+            ipm.wl[j],
+            ipm.wu[j],
+            ipm.has_l[j],
+            ipm.has_u[j],
+            kappa,
+        );
     }
     let mut c = vec![0.0; m];
     {
@@ -666,6 +704,7 @@ fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, y_start: Option<Vec<f64>>
                     ipm.wu[j],
                     ipm.has_l[j],
                     ipm.has_u[j],
+                    kappa,
                 );
             }
         }
@@ -702,11 +741,43 @@ fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, y_start: Option<Vec<f64>>
     let mut zu: Vec<f64> = (0..nw)
         .map(|j| if ipm.has_u[j] { 1.0 } else { 0.0 })
         .collect();
-    let mut y = match y_start {
-        Some(y0) if ipm.opts.warm_start && y0.len() == m => (0..m)
-            .map(|i| y0[i] * ipm.obj_scale / ipm.con_scale[i])
-            .collect(),
-        _ => ls_multipliers(ipm, &grad, &zl, &zu),
+    let mut y = match warm {
+        Some(ws) => {
+            // Given multipliers, kept positive (IPOPT warm_start_mult_bound_push),
+            // and slack multipliers from the constraint multipliers.
+            let push = ipm.opts.warm_start_bound_push;
+            for j in 0..n {
+                if ipm.has_l[j] {
+                    zl[j] = ws
+                        .z_lower
+                        .get(j)
+                        .map_or(push, |z| (z * ipm.obj_scale).max(push));
+                }
+                if ipm.has_u[j] {
+                    zu[j] = ws
+                        .z_upper
+                        .get(j)
+                        .map_or(push, |z| (z * ipm.obj_scale).max(push));
+                }
+            }
+            let y: Vec<f64> = (0..m)
+                .map(|i| ws.lambda[i] * ipm.obj_scale / ipm.con_scale[i])
+                .collect();
+            for i in 0..m {
+                if let Some(k) = ipm.slack[i] {
+                    let j = n + k;
+                    // Stationarity in s: -y - zl + zu = 0.
+                    if ipm.has_l[j] {
+                        zl[j] = (-y[i]).max(push);
+                    }
+                    if ipm.has_u[j] {
+                        zu[j] = y[i].max(push);
+                    }
+                }
+            }
+            y
+        }
+        None => ls_multipliers(ipm, &grad, &zl, &zu),
     };
     let mut mu = ipm.opts.mu_init;
     let mut tau = TAU_MIN.max(1.0 - mu);

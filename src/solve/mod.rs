@@ -5,5 +5,5 @@ pub mod ipm;
 pub mod linsys;
 pub mod problem;
 
-pub use ipm::{solve, IterLog, Options, Sensitivity, Solution, Status};
+pub use ipm::{solve, IterLog, Options, Sensitivity, Solution, Status, WarmStart};
 pub use problem::{ParamDerivatives, Problem, StaticNlp};
