@@ -321,6 +321,16 @@ fn run(cli: Cli) -> Result<bool, String> {
             if verbose {
                 eprint!("{}", report::solve_log(&sol));
             }
+            if !sol.status.is_success() {
+                eprintln!(
+                    "error: the solver stopped: {:?} ({})",
+                    sol.status, sol.message
+                );
+                eprint!(
+                    "{}",
+                    report::solve_failure(m, &compiled.sources, &set, &ev, &sol)
+                );
+            }
             if json {
                 println!(
                     "{}",

@@ -122,3 +122,51 @@ fn param_overrides_apply_and_unknown_ones_are_errors() {
     assert_eq!(code, 1);
     assert!(err.contains("expected NAME=VALUE"), "{err}");
 }
+
+#[test]
+fn solve_hs071_reports_json_with_the_published_objective() {
+    let (code, out, err) = nmpcc(&["solve", "models/nlp/hs071.nmpc", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    for key in [
+        "status",
+        "objective",
+        "iterations",
+        "solve_seconds",
+        "variables",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(v["status"], "optimal");
+    let f = v["objective"].as_f64().unwrap();
+    assert!((f - 17.0140173).abs() <= 1e-6 * 17.0140173, "{f}");
+    assert!(v["variables"]["x[1]"].as_f64().unwrap() > 0.99);
+}
+
+#[test]
+fn solve_logs_iterations_with_verbose() {
+    let (code, _, err) = nmpcc(&["solve", "models/nlp/hs071.nmpc", "-v"]);
+    assert_eq!(code, 0);
+    assert!(
+        err.contains("inf_pr") && err.contains("lg(mu)") && err.contains("alpha_pr"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_failed_solve_names_the_constraints_and_lines() {
+    let (code, _, err) = nmpcc(&["solve", "models/nlp/infeasible_circle.nmpc"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("LocallyInfeasible"), "{err}");
+    assert!(
+        err.contains("models/nlp/infeasible_circle.nmpc:8:1: far"),
+        "{err}"
+    );
+}
+
+#[test]
+fn solve_refuses_a_dynamic_model_with_a_clear_message() {
+    let (code, _, err) = nmpcc(&["solve", "models/cstr_periodic.nmpc"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("dynamic model"), "{err}");
+}

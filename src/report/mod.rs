@@ -291,3 +291,129 @@ pub fn solve_json(model: &Model, sol: &crate::solve::Solution) -> serde_json::Va
         "multipliers": multipliers,
     })
 }
+
+/// Why a static solve failed, in the model's own names and source lines: the
+/// constraints with the largest violation, the variables at their bounds, and
+/// for NaN or infinity the row and the operation that produced it.
+pub fn solve_failure(
+    model: &Model,
+    sources: &crate::lang::source::Sources,
+    set: &KernelSet,
+    ev: &Evaluator,
+    sol: &crate::solve::Solution,
+) -> String {
+    use crate::expr::kernel::KernelKind;
+    let mut out = String::new();
+    let mut inputs = set.layout.default_inputs(model);
+    for ((v, _), x) in model.vars_of(crate::model::VarKind::Decision).zip(&sol.x) {
+        inputs[set.layout.var(v) as usize] = *x;
+    }
+    let mut scratch = Vec::new();
+    for (k, kernel) in set.kernels.iter().enumerate() {
+        if !matches!(kernel.kind, KernelKind::Constraints | KernelKind::Objective) {
+            continue;
+        }
+        let mut vals = vec![0.0; kernel.rows.len()];
+        ev.interpret(k, Part::Values, &inputs, &[], &mut vals, &mut scratch);
+        // NaN or infinity: the rows, and the first operation that made one.
+        let bad: Vec<usize> = (0..vals.len()).filter(|&i| !vals[i].is_finite()).collect();
+        if !bad.is_empty() {
+            let prog = &ev.programs[k][Part::Values as usize];
+            let mut values = Vec::new();
+            prog.eval_with(&inputs, &[], &mut vec![0.0; kernel.rows.len()], &mut values);
+            let first = prog.instrs.iter().enumerate().find(|(i, ins)| {
+                let (a, b) = ins.args();
+                !values[*i].is_finite()
+                    && a.is_none_or(|a| values[a as usize].is_finite())
+                    && b.is_none_or(|b| values[b as usize].is_finite())
+            });
+            for &i in bad.iter().take(5) {
+                let _ = writeln!(
+                    out,
+                    "{}: `{}` is {} at the returned point",
+                    sources.location(kernel.row_spans[i]),
+                    kernel.rows[i],
+                    vals[i]
+                );
+            }
+            if let Some((i, ins)) = first {
+                let name = |s: u32| set.layout.name(model, s);
+                let node = prog.nodes[i];
+                let text = crate::expr::print::print(
+                    &set.graph,
+                    &[("operation".to_string(), node)],
+                    &name,
+                );
+                let (a, b) = ins.args();
+                let args: Vec<String> = [a, b]
+                    .into_iter()
+                    .flatten()
+                    .map(|a| format!("{:e}", values[a as usize]))
+                    .collect();
+                let _ = writeln!(
+                    out,
+                    "  the first non-finite operation: {} with operand(s) {}",
+                    text.lines()
+                        .last()
+                        .unwrap_or("")
+                        .trim_start_matches("operation = "),
+                    args.join(", ")
+                );
+            }
+        }
+        if kernel.kind != KernelKind::Constraints {
+            continue;
+        }
+        let mut viol: Vec<(f64, usize)> = model
+            .constraints
+            .iter()
+            .enumerate()
+            .map(|(i, c)| ((c.lo - vals[i]).max(vals[i] - c.hi).max(0.0), i))
+            .filter(|(v, _)| *v > 1e-6)
+            .collect();
+        viol.sort_by(|a, b| b.0.total_cmp(&a.0));
+        if !viol.is_empty() {
+            let _ = writeln!(out, "constraints with the largest violation:");
+        }
+        for &(v, i) in viol.iter().take(5) {
+            let c = &model.constraints[i];
+            let _ = writeln!(
+                out,
+                "  {}: {} = {:.6e}, bounds [{}, {}], violated by {v:.3e}",
+                sources.location(c.span),
+                c.name,
+                vals[i],
+                crate::model::display::fmt_num(c.lo),
+                crate::model::display::fmt_num(c.hi)
+            );
+        }
+    }
+    let at_bounds: Vec<String> = model
+        .vars_of(crate::model::VarKind::Decision)
+        .zip(&sol.x)
+        .filter_map(|((_, v), x)| {
+            let tol = |b: f64| 1e-6 * 1f64.max(b.abs());
+            let which = if v.lo.is_finite() && (x - v.lo).abs() <= tol(v.lo) {
+                Some(("lower", v.lo))
+            } else if v.hi.is_finite() && (x - v.hi).abs() <= tol(v.hi) {
+                Some(("upper", v.hi))
+            } else {
+                None
+            };
+            which.map(|(w, b)| {
+                format!(
+                    "  {}: {} = {x:.6e} at its {w} bound {b}",
+                    sources.location(v.span),
+                    v.name
+                )
+            })
+        })
+        .collect();
+    if !at_bounds.is_empty() {
+        let _ = writeln!(out, "variables at their bounds:");
+        for line in at_bounds.iter().take(10) {
+            let _ = writeln!(out, "{line}");
+        }
+    }
+    out
+}

@@ -1376,7 +1376,13 @@ fn finish<P: Problem>(
     let viol = (0..ipm.m)
         .map(|i| (gl[i] - g[i]).max(g[i] - gu[i]).max(0.0))
         .chain((0..n).map(|j| (xl[j] - x[j]).max(x[j] - xu[j]).max(0.0)))
-        .fold(0.0f64, f64::max);
+        .fold(0.0f64, |a, v| {
+            if v.is_nan() || a.is_nan() {
+                f64::NAN
+            } else {
+                a.max(v)
+            }
+        });
     let lambda: Vec<f64> = (0..ipm.m)
         .map(|i| y.get(i).copied().unwrap_or(0.0) * ipm.con_scale[i] / ipm.obj_scale)
         .collect();
