@@ -348,6 +348,17 @@ impl<'p, P: Problem> Ipm<'p, P> {
         } else {
             0.0
         };
+        // faer's LDLT does not pivot: a zero on the diagonal of the constraint
+        // block, met early in the elimination order, reads as a zero eigenvalue of
+        // a nonsingular matrix. The small δc of step IC-2 alone removes that
+        // artifact; only if it does not is the Hessian regularized.
+        if delta_c > 0.0 {
+            self.assemble(sigma_diag, true, 0.0, delta_c);
+            let vals = self.kkt.values.clone();
+            if self.kkt.ldlt.factor(&vals) == want {
+                return Some((0.0, delta_c));
+            }
+        }
         let mut delta_w = if self.kkt.delta_w_last == 0.0 {
             DELTA_W_0
         } else {

@@ -4,8 +4,10 @@
 //!
 //! Invariants: the pattern is the upper triangle in compressed columns with sorted
 //! rows and every diagonal entry present; `factor` reports the inertia of the
-//! matrix it factored (faer's LDLᵀ does not pivot, so a zero pivot is reported as
-//! a zero eigenvalue, which makes the caller regularize).
+//! matrix it factored. faer's LDLᵀ does not pivot: pivots within 1e-14 of zero
+//! are replaced by 1e-9 of their sign, which keeps a nonsingular
+//! matrix's inertia; iterative refinement in `solve` runs against the matrix as
+//! given.
 
 // The algorithm works on parallel arrays (w, bounds, multipliers) by index, as the
 // paper writes it.
@@ -98,11 +100,23 @@ impl Ldlt {
         self.values.clear();
         self.values.extend_from_slice(values);
         let a = SparseColMatRef::new(self.pattern.as_ref(), values);
+        // Without pivoting, an exact (or round-off) zero pivot of a nonsingular
+        // matrix stops the factorization. Such pivots are replaced by a tiny value
+        // of their own sign; the inertia of the matrix is kept (a tiny perturbation
+        // of a nonsingular matrix) and refinement against the unperturbed matrix
+        // in `solve` removes it from the solution.
+        // Absolute thresholds: barrier terms make the largest entries 1e10 and
+        // more, so thresholds relative to them would replace genuine pivots.
+        let regularization = LdltRegularization {
+            dynamic_regularization_signs: None,
+            dynamic_regularization_delta: 1e-9,
+            dynamic_regularization_epsilon: 1e-14,
+        };
         let result = self.symbolic.factorize_numeric_ldlt(
             &mut self.l_values,
             a,
             Side::Upper,
-            LdltRegularization::default(),
+            regularization,
             Par::Seq,
             MemStack::new(&mut self.mem),
             Default::default(),
