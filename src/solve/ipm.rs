@@ -191,6 +191,13 @@ struct Kkt {
     delta_w_last: f64,
 }
 
+impl Kkt {
+    /// Factor the assembled values (no allocation after the first call).
+    fn factor(&mut self) -> Inertia {
+        self.ldlt.factor(&self.values)
+    }
+}
+
 /// The solver's state and the scaled problem around a [`Problem`].
 struct Ipm<'p, P: Problem> {
     p: &'p mut P,
@@ -338,8 +345,7 @@ impl<'p, P: Problem> Ipm<'p, P> {
             zero: 0,
         };
         self.assemble(sigma_diag, true, 0.0, 0.0);
-        let vals = self.kkt.values.clone();
-        let inertia = self.kkt.ldlt.factor(&vals);
+        let inertia = self.kkt.factor();
         if inertia == want {
             return Some((0.0, 0.0));
         }
@@ -354,8 +360,7 @@ impl<'p, P: Problem> Ipm<'p, P> {
         // artifact; only if it does not is the Hessian regularized.
         if delta_c > 0.0 {
             self.assemble(sigma_diag, true, 0.0, delta_c);
-            let vals = self.kkt.values.clone();
-            if self.kkt.ldlt.factor(&vals) == want {
+            if self.kkt.factor() == want {
                 return Some((0.0, delta_c));
             }
         }
@@ -366,8 +371,7 @@ impl<'p, P: Problem> Ipm<'p, P> {
         };
         loop {
             self.assemble(sigma_diag, true, delta_w, delta_c);
-            let vals = self.kkt.values.clone();
-            if self.kkt.ldlt.factor(&vals) == want {
+            if self.kkt.factor() == want {
                 self.kkt.delta_w_last = delta_w;
                 return Some((delta_w, delta_c));
             }
@@ -448,8 +452,7 @@ fn ls_multipliers<P: Problem>(
     }
     let ones = vec![1.0; nw];
     ipm.assemble(&ones, false, 0.0, 0.0);
-    let vals = ipm.kkt.values.clone();
-    let inertia = ipm.kkt.ldlt.factor(&vals);
+    let inertia = ipm.kkt.factor();
     if inertia.zero > 0 || inertia.negative != m {
         return vec![0.0; m];
     }
@@ -1300,8 +1303,7 @@ fn restore<P: Problem>(
             .collect();
         // [zeta I + Σ, A^T; A, -I] [d; v] = [-(barrier gradient); -C]
         ipm.assemble(&sigma, false, zeta, 1.0);
-        let vals = ipm.kkt.values.clone();
-        let inertia = ipm.kkt.ldlt.factor(&vals);
+        let inertia = ipm.kkt.factor();
         if inertia.zero > 0 {
             return Restoration::Failed("the restoration system is singular".into());
         }

@@ -39,6 +39,9 @@ pub struct Ldlt {
     factored: bool,
     /// The matrix values of the last factorization (for refinement).
     values: Vec<f64>,
+    /// Buffers of `solve`.
+    rhs: Vec<f64>,
+    residual: Vec<f64>,
 }
 
 impl Ldlt {
@@ -83,6 +86,8 @@ impl Ldlt {
             mem,
             factored: false,
             values: Vec::new(),
+            rhs: vec![0.0; n],
+            residual: vec![0.0; n],
         })
     }
 
@@ -175,10 +180,11 @@ impl Ldlt {
     /// Solve A x = rhs in place, with up to `refine` steps of iterative
     /// refinement. Returns the relative residual ||A x - b|| / ||b||.
     pub fn solve(&mut self, rhs: &mut [f64], refine: usize) -> f64 {
-        let b = rhs.to_vec();
+        let mut b = std::mem::take(&mut self.rhs);
+        let mut r = std::mem::take(&mut self.residual);
+        b.copy_from_slice(rhs);
         self.solve_raw(rhs);
         let bnorm = b.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
-        let mut r = vec![0.0; self.n];
         let mut res = f64::INFINITY;
         for step in 0..=refine {
             self.multiply(rhs, &mut r);
@@ -194,6 +200,8 @@ impl Ldlt {
                 rhs[i] += r[i];
             }
         }
+        self.rhs = b;
+        self.residual = r;
         res
     }
 }
