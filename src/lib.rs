@@ -7,3 +7,4 @@ pub mod lang;
 pub mod model;
 pub mod report;
 pub mod solve;
+pub mod transcribe;

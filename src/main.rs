@@ -43,6 +43,12 @@ enum Command {
         /// Write to this file instead of standard output
         #[arg(short, long)]
         output: Option<String>,
+        /// The scenario whose NLP to build (for --emit nlp)
+        #[arg(long)]
+        scenario: Option<String>,
+        /// JSON instead of text (for --emit nlp)
+        #[arg(long)]
+        json: bool,
         #[command(flatten)]
         model: ModelArgs,
     },
@@ -58,9 +64,16 @@ enum Command {
         #[command(flatten)]
         model: ModelArgs,
     },
-    /// Solve a static NLP (a model with `var`s) with the interior-point solver
+    /// Solve a static NLP (a model with `var`s), or with --scenario the first
+    /// open-loop optimal-control problem of a scenario
     Solve {
         file: String,
+        /// Solve this scenario's first NLP (from its initial state)
+        #[arg(long)]
+        scenario: Option<String>,
+        /// Write the predicted trajectory (element ends, controls) as CSV
+        #[arg(long, value_name = "FILE")]
+        csv: Option<String>,
         /// Print the result as JSON: status, objective, iterations, solve_seconds, variables
         #[arg(long)]
         json: bool,
@@ -111,6 +124,8 @@ enum WhatArg {
 enum Emit {
     /// The flat DAE (or NLP) as readable text
     Dae,
+    /// The collocated NLP of a scenario: its sizes (with --scenario)
+    Nlp,
 }
 
 /// Compilation recurses over expressions; give it room (the parser bounds depth).
@@ -158,6 +173,19 @@ fn parse_overrides(args: &ModelArgs) -> Result<Options, String> {
 fn compile(path: &str, opts: &Options) -> Result<Compiled, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read `{path}`: {e}"))?;
     Ok(lang::compile_text(path, text, opts))
+}
+
+fn find_scenario<'m>(
+    m: &'m nmpcc::model::Model,
+    name: &str,
+) -> Result<&'m nmpcc::model::Scenario, String> {
+    m.scenarios.iter().find(|s| s.name == name).ok_or_else(|| {
+        let names: Vec<&str> = m.scenarios.iter().map(|s| s.name.as_str()).collect();
+        let hint = diag::closest(name, names.iter().copied())
+            .map(|c| format!("; did you mean `{c}`?"))
+            .unwrap_or_else(|| format!("; the scenarios are: {}", names.join(", ")));
+        format!("model `{}` has no scenario `{name}`{hint}", m.name)
+    })
 }
 
 fn print_diags(c: &Compiled) {
@@ -288,6 +316,97 @@ fn run(cli: Cli) -> Result<bool, String> {
         }
         Command::Solve {
             file,
+            scenario: Some(scenario),
+            csv,
+            json,
+            verbose,
+            no_jit,
+            tol,
+            max_iter,
+            max_seconds,
+            model,
+        } => {
+            let opts = parse_overrides(&model)?;
+            let compiled = compile(&file, &opts)?;
+            print_diags(&compiled);
+            let Some(m) = &compiled.model else {
+                return Ok(false);
+            };
+            let sc = find_scenario(m, &scenario)?;
+            let set = nmpcc::expr::kernel::build(m);
+            let ev =
+                Evaluator::new(&set, !no_jit, &JitOptions::default()).map_err(|e| e.to_string())?;
+            let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+            let mut nlp = nmpcc::transcribe::CollocatedNlp::new(m, &set, &ev, spec)
+                .map_err(|e| e.to_string())?;
+            let sopts = nmpcc::solve::Options {
+                tol,
+                max_iter,
+                max_seconds: max_seconds.unwrap_or(f64::INFINITY),
+                ..Default::default()
+            };
+            let sol = nmpcc::solve::solve(&mut nlp, &sopts, None);
+            if verbose {
+                eprint!("{}", report::solve_log(&sol));
+            }
+            let (states, controls) = nlp.trajectory(&sol.x);
+            if let Some(path) = csv {
+                std::fs::write(
+                    &path,
+                    report::trajectory_csv(
+                        &nlp.state_names(),
+                        &nlp.control_names(),
+                        &states,
+                        &controls,
+                    ),
+                )
+                .map_err(|e| format!("cannot write `{path}`: {e}"))?;
+            }
+            if json {
+                let mut v = serde_json::json!({
+                    "status": sol.status,
+                    "message": sol.message,
+                    "objective": sol.objective,
+                    "iterations": sol.iterations,
+                    "solve_seconds": sol.seconds,
+                    "constraint_violation": sol.constraint_violation,
+                    "nlp": nlp.sizes(),
+                });
+                v["trajectory"] = report::trajectory_json(
+                    &nlp.state_names(),
+                    &nlp.control_names(),
+                    &states,
+                    &controls,
+                );
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
+                );
+            } else {
+                println!("status: {:?} ({})", sol.status, sol.message);
+                println!("objective: {:.10e}", sol.objective);
+                println!(
+                    "iterations: {}, solve time: {:.4} s",
+                    sol.iterations, sol.seconds
+                );
+                let s = nlp.sizes();
+                println!(
+                    "NLP: {} variables, {} equality and {} inequality constraints",
+                    s.variables, s.equality_constraints, s.inequality_constraints
+                );
+            }
+            if !sol.status.is_success() {
+                eprintln!(
+                    "error: the solver stopped: {:?} ({})",
+                    sol.status, sol.message
+                );
+            }
+            Ok(sol.status.is_success())
+        }
+        Command::Solve {
+            file,
+            scenario: None,
+            csv: _,
             json,
             verbose,
             no_jit,
@@ -379,6 +498,8 @@ fn run(cli: Cli) -> Result<bool, String> {
             file,
             emit,
             output,
+            scenario,
+            json,
             model,
         } => {
             let opts = parse_overrides(&model)?;
@@ -389,6 +510,25 @@ fn run(cli: Cli) -> Result<bool, String> {
             };
             let text = match emit {
                 Emit::Dae => m.to_string(),
+                Emit::Nlp => {
+                    let name = scenario.ok_or("--emit nlp needs --scenario NAME")?;
+                    let sc = find_scenario(m, &name)?;
+                    let set = nmpcc::expr::kernel::build(m);
+                    let ev = Evaluator::new(&set, true, &JitOptions::default())
+                        .map_err(|e| e.to_string())?;
+                    let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+                    let nlp = nmpcc::transcribe::CollocatedNlp::new(m, &set, &ev, spec)
+                        .map_err(|e| e.to_string())?;
+                    let s = nlp.sizes();
+                    if json {
+                        serde_json::to_string_pretty(&s).map_err(|e| e.to_string())? + "\n"
+                    } else {
+                        format!(
+                            "scenario {name}: horizon {}, {} collocation points\n  variables: {}\n  equality constraints: {}\n  inequality constraints: {}\n  jacobian nonzeros: {}\n  hessian nonzeros (lower): {}\n",
+                            s.horizon, s.collocation, s.variables, s.equality_constraints, s.inequality_constraints, s.jacobian_nonzeros, s.hessian_nonzeros
+                        )
+                    }
+                }
             };
             match output {
                 Some(path) => std::fs::write(&path, text)

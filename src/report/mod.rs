@@ -417,3 +417,59 @@ pub fn solve_failure(
     }
     out
 }
+
+/// A predicted trajectory as CSV: time, states (at element ends), controls (of
+/// the element that starts at that time; empty at the horizon's end).
+pub fn trajectory_csv(
+    state_names: &[String],
+    control_names: &[String],
+    states: &[(f64, Vec<f64>)],
+    controls: &[Vec<f64>],
+) -> String {
+    let mut out = String::from("time");
+    for n in state_names.iter().chain(control_names) {
+        out.push(',');
+        out.push_str(n);
+    }
+    out.push('\n');
+    for (k, (t, x)) in states.iter().enumerate() {
+        let _ = write!(out, "{t}");
+        for v in x {
+            let _ = write!(out, ",{v}");
+        }
+        for c in 0..control_names.len() {
+            match controls.get(k) {
+                Some(u) => {
+                    let _ = write!(out, ",{}", u[c]);
+                }
+                None => out.push(','),
+            }
+        }
+        out.push('\n');
+    }
+    out
+}
+
+pub fn trajectory_json(
+    state_names: &[String],
+    control_names: &[String],
+    states: &[(f64, Vec<f64>)],
+    controls: &[Vec<f64>],
+) -> serde_json::Value {
+    let time: Vec<f64> = states.iter().map(|(t, _)| *t).collect();
+    let mut st = serde_json::Map::new();
+    for (i, n) in state_names.iter().enumerate() {
+        st.insert(
+            n.clone(),
+            serde_json::json!(states.iter().map(|(_, x)| x[i]).collect::<Vec<_>>()),
+        );
+    }
+    let mut ct = serde_json::Map::new();
+    for (i, n) in control_names.iter().enumerate() {
+        ct.insert(
+            n.clone(),
+            serde_json::json!(controls.iter().map(|u| u[i]).collect::<Vec<_>>()),
+        );
+    }
+    serde_json::json!({"time": time, "states": st, "controls": ct})
+}

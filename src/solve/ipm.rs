@@ -349,7 +349,10 @@ impl<'p, P: Problem> Ipm<'p, P> {
         if inertia == want {
             return Some((0.0, 0.0));
         }
-        let delta_c = if inertia.zero > 0 && self.m > 0 {
+        // Zero eigenvalues, or too few negative ones (a rank-deficient Jacobian,
+        // whose tiny pivots the factorization replaced by positive ones), call
+        // for the constraint regularization δc.
+        let delta_c = if (inertia.zero > 0 || inertia.negative < self.m) && self.m > 0 {
             DELTA_C_BAR * mu.powf(KAPPA_C)
         } else {
             0.0
@@ -364,6 +367,7 @@ impl<'p, P: Problem> Ipm<'p, P> {
                 return Some((0.0, delta_c));
             }
         }
+        let mut delta_c = delta_c;
         let mut delta_w = if self.kkt.delta_w_last == 0.0 {
             DELTA_W_0
         } else {
@@ -371,9 +375,16 @@ impl<'p, P: Problem> Ipm<'p, P> {
         };
         loop {
             self.assemble(sigma_diag, true, delta_w, delta_c);
-            if self.kkt.factor() == want {
+            let got = self.kkt.factor();
+            if got == want {
                 self.kkt.delta_w_last = delta_w;
                 return Some((delta_w, delta_c));
+            }
+            // A large δw makes the constraint block's pivots -A A'/δw tiny;
+            // without pivoting they must be kept clearly negative by δc.
+            if got.negative < self.m && delta_c == 0.0 {
+                delta_c = DELTA_C_BAR * mu.powf(KAPPA_C);
+                continue;
             }
             delta_w *= if self.kkt.delta_w_last == 0.0 {
                 KAPPA_W_PLUS_BAR
@@ -381,6 +392,9 @@ impl<'p, P: Problem> Ipm<'p, P> {
                 KAPPA_W_PLUS
             };
             if delta_w > DELTA_W_MAX {
+                if std::env::var("NMPCC_DEBUG_KKT").is_ok() {
+                    eprintln!("inertia: want {want:?}, got {got:?} (first {inertia:?}), delta_c {delta_c}");
+                }
                 return None;
             }
         }
@@ -800,6 +814,7 @@ fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, warm: Option<&WarmStart>)
     let theta_min = 1e-4 * 1f64.max(theta0);
     let mut filter: Vec<(f64, f64)> = Vec::new();
     let mut acceptable_count = 0;
+    let mut last_e0: f64;
     let mut last = (0.0f64, 0.0f64, 0usize, 'f', None::<f64>, 0.0f64);
     let mut atb = vec![0.0; nw];
 
@@ -826,6 +841,7 @@ fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, warm: Option<&WarmStart>)
         let s_d = S_MAX.max((norm_1(&y) + zsum) / ((m + nw).max(1) as f64)) / S_MAX;
         let s_c = S_MAX.max(zsum / (nw.max(1) as f64)) / S_MAX;
         let e0 = (inf_du / s_d).max(inf_pr).max(compl(0.0) / s_c);
+        last_e0 = e0;
         // Unscaled measures (IPOPT's absolute tests).
         let viol_unscaled = (0..m)
             .map(|i| c[i].abs() / ipm.con_scale[i])
@@ -1144,6 +1160,7 @@ fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, warm: Option<&WarmStart>)
                 // Gauss-Newton method on the constraint violation with the same
                 // KKT machinery).
                 filter.push(((1.0 - GAMMA_THETA) * theta, phi - GAMMA_PHI * theta));
+                let before = w.clone();
                 match restore(ipm, &mut w, mu, tau, theta, &filter, theta_max) {
                     Restoration::Done => {}
                     Restoration::Infeasible => {
@@ -1151,17 +1168,16 @@ fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, warm: Option<&WarmStart>)
                             "the constraints are locally infeasible: the violation is at a stationary point".into());
                     }
                     Restoration::Failed(msg) => {
-                        return finish(
-                            ipm,
-                            Status::RestorationFailed,
-                            &w,
-                            &y,
-                            &zl,
-                            &zu,
-                            iter,
-                            log,
-                            msg,
-                        );
+                        // As IPOPT: a point that meets the acceptable tolerance is
+                        // returned as such when the method cannot go on from it.
+                        let status = if last_e0 <= ipm.opts.acceptable_tol {
+                            Status::Acceptable
+                        } else {
+                            Status::RestorationFailed
+                        };
+                        // The best point is the one before restoration.
+                        w = before;
+                        return finish(ipm, status, &w, &y, &zl, &zu, iter, log, msg);
                     }
                 }
                 f = ipm.f(&w);
@@ -1381,11 +1397,18 @@ fn finish<P: Problem>(
     message: String,
 ) -> Solution {
     let n = ipm.n;
-    let x = ipm.x(w).to_vec();
+    // As IPOPT's honor_original_bounds: the point is projected into the bounds
+    // as given (the iterates live in bounds relaxed by 1e-8).
+    let (xl, xu, gl, gu) = ipm.p.bounds();
+    let x: Vec<f64> = ipm
+        .x(w)
+        .iter()
+        .enumerate()
+        .map(|(j, v)| v.max(xl[j]).min(xu[j]))
+        .collect();
     let objective = ipm.p.objective(&x);
     let mut g = vec![0.0; ipm.m];
     ipm.p.constraints(&x, &mut g);
-    let (xl, xu, gl, gu) = ipm.p.bounds();
     let viol = (0..ipm.m)
         .map(|i| (gl[i] - g[i]).max(g[i] - gu[i]).max(0.0))
         .chain((0..n).map(|j| (xl[j] - x[j]).max(x[j] - xu[j]).max(0.0)))

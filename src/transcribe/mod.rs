@@ -1,0 +1,785 @@
+//! Transcription: a model and a scenario to the Radau-collocated NLP, evaluated
+//! by the model's per-point kernels.
+//!
+//! Variables: the initial state `x_0`, then per element `e` the states at its
+//! collocation points `x_{e,1..K}` (the last is the element's end and the next
+//! element's start, so states are continuous), the algebraics at its points
+//! `z_{e,1..K}` and its piecewise-constant controls `u_e`, then slacks of soft
+//! bounds and soft constraints. Rows: `x_0 = p` (the initial state, a parameter),
+//! the DAE residual at every collocation point with `xdot` from the collocation
+//! polynomial, path constraints at collocation points, soft bounds at element
+//! starts (thesis eq. 3.2 at i = 0..N-1) and an endpoint constraint if asked.
+//!
+//! Invariant: a kernel column maps to NLP variables through a short linear
+//! combination per point ([`ColMap`]), so Jacobians and Hessians of the NLP are
+//! scatters of the kernels' — computed once per horizon as plans, never with
+//! symbolic work, so the horizon can change without recompiling.
+
+// Layouts are indexed by (element, point, state) as the method is written.
+#![allow(clippy::needless_range_loop)]
+
+pub mod radau;
+pub mod scenario;
+pub mod steady;
+
+use crate::expr::kernel::{Kernel, KernelKind, KernelSet};
+use crate::jit::kernels::{Evaluator, Part};
+use crate::model::{CostSampling, Model, VarId, VarKind};
+use crate::solve::Problem;
+use radau::Radau;
+use std::collections::HashMap;
+
+/// What the transcription needs from a scenario, resolved to numbers.
+#[derive(Debug, Clone)]
+pub struct OcpSpec {
+    pub horizon: usize,
+    pub step: f64,
+    pub collocation: usize,
+    /// Objective: weight and cost kernel index.
+    pub objective: Vec<(f64, usize)>,
+    pub sampling: CostSampling,
+    pub endpoint: bool,
+    /// Penalty rho of soft-bound and soft-constraint slacks.
+    pub penalty: f64,
+    /// Setpoint value of every model variable (for `ss()` and the endpoint).
+    pub setpoint: Vec<f64>,
+    /// The initial state, per model state in order.
+    pub x0: Vec<f64>,
+    /// Value of every model variable used as a fixed input (disturbances).
+    pub fixed: Vec<f64>,
+}
+
+/// Where each kernel column's value comes from at one point: a linear
+/// combination of NLP variables.
+type ColMap = Vec<Vec<(usize, f64)>>;
+
+/// States at element ends: (time, value of each state).
+pub type StatePath = Vec<(f64, Vec<f64>)>;
+
+/// A linear row: its index, its terms (variable, coefficient) and a constant.
+type LinearRow = (usize, Vec<(usize, f64)>, f64);
+
+/// A kernel evaluated at a point, contributing rows or objective terms.
+#[derive(Debug, Clone)]
+struct Block {
+    point: usize,
+    kernel: usize,
+    /// First NLP row (constraint blocks) or None (objective blocks).
+    row0: Option<usize>,
+    /// Objective weight (objective blocks).
+    weight: f64,
+}
+
+/// Sizes of the collocated NLP, as `compile --emit nlp --json` prints them.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct NlpSizes {
+    pub variables: usize,
+    pub equality_constraints: usize,
+    pub inequality_constraints: usize,
+    pub jacobian_nonzeros: usize,
+    pub hessian_nonzeros: usize,
+    pub horizon: usize,
+    pub collocation: usize,
+}
+
+pub struct CollocatedNlp<'a> {
+    model: &'a Model,
+    set: &'a KernelSet,
+    ev: &'a Evaluator,
+    pub spec: OcpSpec,
+    radau: Radau,
+    states: Vec<VarId>,
+    algebraics: Vec<VarId>,
+    controls: Vec<VarId>,
+    n: usize,
+    m: usize,
+    points: Vec<ColMap>,
+    blocks: Vec<Block>,
+    /// NLP rows from a kernel block: (block, kernel row, nlp row).
+    xl: Vec<f64>,
+    xu: Vec<f64>,
+    gl: Vec<f64>,
+    gu: Vec<f64>,
+    x_init: Vec<f64>,
+    /// Linear rows: nlp row -> [(var, coefficient)] and a constant.
+    linear: Vec<LinearRow>,
+    /// Linear objective terms (slack penalties).
+    linear_obj: Vec<(usize, f64)>,
+    jac_struct: Vec<(usize, usize)>,
+    /// (block, kernel entry, nlp entry, coefficient)
+    jac_plan: Vec<(usize, usize, usize, f64)>,
+    /// Constant Jacobian entries (linear rows): (nlp entry, value).
+    jac_const: Vec<(usize, f64)>,
+    hess_struct: Vec<(usize, usize)>,
+    hess_plan: Vec<(usize, usize, usize, f64)>,
+    grad_plan: Vec<(usize, usize, usize, f64)>,
+    inputs: Vec<f64>,
+    buf: Vec<f64>,
+    scratch: Vec<f64>,
+    var_names: Vec<String>,
+    row_names: Vec<String>,
+}
+
+/// Errors building the NLP (a scenario that asks for what the model cannot do).
+#[derive(Debug)]
+pub struct TranscribeError(pub String);
+
+impl std::fmt::Display for TranscribeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl<'a> CollocatedNlp<'a> {
+    pub fn new(
+        model: &'a Model,
+        set: &'a KernelSet,
+        ev: &'a Evaluator,
+        spec: OcpSpec,
+    ) -> Result<Self, TranscribeError> {
+        let dae = set
+            .kernels
+            .iter()
+            .position(|k| k.kind == KernelKind::Dae)
+            .ok_or_else(|| TranscribeError("the model has no DAE equations to collocate".into()))?;
+        let states: Vec<VarId> = model.vars_of(VarKind::State).map(|(v, _)| v).collect();
+        let algebraics: Vec<VarId> = model.vars_of(VarKind::Algebraic).map(|(v, _)| v).collect();
+        let controls: Vec<VarId> = model.vars_of(VarKind::Control).map(|(v, _)| v).collect();
+        let (nx, nz, nu) = (states.len(), algebraics.len(), controls.len());
+        let (ne, kk) = (spec.horizon, spec.collocation);
+        if ne == 0 || !(1..=5).contains(&kk) || spec.step.is_nan() || spec.step <= 0.0 {
+            return Err(TranscribeError(
+                "horizon >= 1, collocation 1..5 and step > 0 are needed".into(),
+            ));
+        }
+        let radau = Radau::new(kk);
+        let h = spec.step;
+        // Variable layout.
+        let x0_at = |s: usize| s;
+        let elem = nx;
+        let per_elem = kk * nx + kk * nz + nu;
+        let xv = |e: usize, j: usize, s: usize| -> usize {
+            // j = 0: element start; j = 1..K: collocation points.
+            if j == 0 {
+                if e == 0 {
+                    x0_at(s)
+                } else {
+                    elem + (e - 1) * per_elem + (kk - 1) * nx + s
+                }
+            } else {
+                elem + e * per_elem + (j - 1) * nx + s
+            }
+        };
+        let zv = |e: usize, k: usize, a: usize| elem + e * per_elem + kk * nx + k * nz + a;
+        let uv = |e: usize, c: usize| elem + e * per_elem + kk * nx + kk * nz + c;
+        let mut n = elem + ne * per_elem;
+
+        // Column maps: the kernel columns are [der(states), states, algebraics, controls].
+        let kernel0: &Kernel = &set.kernels[dae];
+        let ncols = kernel0.columns.len();
+        debug_assert_eq!(ncols, 2 * nx + nz + nu);
+        let mut points: Vec<ColMap> = Vec::new();
+        let mut colloc_point = vec![vec![0usize; kk]; ne];
+        for (e, row) in colloc_point.iter_mut().enumerate() {
+            for (k, slot) in row.iter_mut().enumerate() {
+                let mut cm: ColMap = vec![Vec::new(); ncols];
+                for s in 0..nx {
+                    cm[s] = (0..=kk).map(|j| (xv(e, j, s), radau.d[k][j] / h)).collect();
+                    cm[nx + s] = vec![(xv(e, k + 1, s), 1.0)];
+                }
+                for a in 0..nz {
+                    cm[2 * nx + a] = vec![(zv(e, k, a), 1.0)];
+                }
+                for c in 0..nu {
+                    cm[2 * nx + nz + c] = vec![(uv(e, c), 1.0)];
+                }
+                *slot = points.len();
+                points.push(cm);
+            }
+        }
+        let mut start_point = vec![0usize; ne];
+        for (e, slot) in start_point.iter_mut().enumerate() {
+            let mut cm: ColMap = vec![Vec::new(); ncols];
+            for s in 0..nx {
+                cm[nx + s] = vec![(xv(e, 0, s), 1.0)];
+            }
+            for c in 0..nu {
+                cm[2 * nx + nz + c] = vec![(uv(e, c), 1.0)];
+            }
+            *slot = points.len();
+            points.push(cm);
+        }
+        let end_point = {
+            let mut cm: ColMap = vec![Vec::new(); ncols];
+            for s in 0..nx {
+                cm[nx + s] = vec![(xv(ne - 1, kk, s), 1.0)];
+            }
+            for a in 0..nz {
+                cm[2 * nx + a] = vec![(zv(ne - 1, kk - 1, a), 1.0)];
+            }
+            for c in 0..nu {
+                cm[2 * nx + nz + c] = vec![(uv(ne - 1, c), 1.0)];
+            }
+            points.push(cm);
+            points.len() - 1
+        };
+
+        // Variable bounds and names.
+        let mut xl = vec![f64::NEG_INFINITY; n];
+        let mut xu = vec![f64::INFINITY; n];
+        let mut var_names = vec![String::new(); n];
+        let name = |v: VarId| model.var(v).name.clone();
+        for s in 0..nx {
+            var_names[x0_at(s)] = format!("{}@0", name(states[s]));
+        }
+        for e in 0..ne {
+            for k in 0..kk {
+                for s in 0..nx {
+                    let v = model.var(states[s]);
+                    let j = xv(e, k + 1, s);
+                    if v.soft.is_none() {
+                        xl[j] = v.lo;
+                        xu[j] = v.hi;
+                    }
+                    var_names[j] = format!("{}@{}", v.name, e as f64 + radau.tau[k]);
+                }
+                for a in 0..nz {
+                    let v = model.var(algebraics[a]);
+                    let j = zv(e, k, a);
+                    if v.soft.is_none() {
+                        xl[j] = v.lo;
+                        xu[j] = v.hi;
+                    }
+                    var_names[j] = format!("{}@{}", v.name, e as f64 + radau.tau[k]);
+                }
+            }
+            for c in 0..nu {
+                let v = model.var(controls[c]);
+                let j = uv(e, c);
+                xl[j] = v.lo;
+                xu[j] = v.hi;
+                var_names[j] = format!("{}@{e}", v.name);
+            }
+        }
+        // Initial guess: constant at the initial state, controls and algebraics at
+        // their initial values (thesis 3.5.2 also uses a guess linear in time).
+        let mut x_init = vec![0.0; n];
+        for s in 0..nx {
+            x_init[x0_at(s)] = spec.x0[s];
+            for e in 0..ne {
+                for j in 1..=kk {
+                    x_init[xv(e, j, s)] = spec.x0[s];
+                }
+            }
+        }
+        for e in 0..ne {
+            for k in 0..kk {
+                for a in 0..nz {
+                    x_init[zv(e, k, a)] = model.var(algebraics[a]).init.unwrap_or(0.0);
+                }
+            }
+            for c in 0..nu {
+                x_init[uv(e, c)] = model.var(controls[c]).init.unwrap_or(0.0);
+            }
+        }
+
+        // Rows.
+        let mut gl = Vec::new();
+        let mut gu = Vec::new();
+        let mut row_names = Vec::new();
+        let mut linear: Vec<LinearRow> = Vec::new();
+        let mut blocks: Vec<Block> = Vec::new();
+        let mut linear_obj: Vec<(usize, f64)> = Vec::new();
+        for s in 0..nx {
+            linear.push((gl.len(), vec![(x0_at(s), 1.0)], 0.0));
+            gl.push(spec.x0[s]);
+            gu.push(spec.x0[s]);
+            row_names.push(format!("initial {}", name(states[s])));
+        }
+        let constraints = set
+            .kernels
+            .iter()
+            .position(|k| k.kind == KernelKind::Constraints);
+        for e in 0..ne {
+            for k in 0..kk {
+                let p = colloc_point[e][k];
+                blocks.push(Block {
+                    point: p,
+                    kernel: dae,
+                    row0: Some(gl.len()),
+                    weight: 0.0,
+                });
+                for (i, r) in kernel0.rows.iter().enumerate() {
+                    let _ = i;
+                    gl.push(0.0);
+                    gu.push(0.0);
+                    row_names.push(format!("{r}@{}", e as f64 + radau.tau[k]));
+                }
+                if let Some(ck) = constraints {
+                    let row0 = gl.len();
+                    blocks.push(Block {
+                        point: p,
+                        kernel: ck,
+                        row0: Some(row0),
+                        weight: 0.0,
+                    });
+                    for (i, c) in model.constraints.iter().enumerate() {
+                        match c.soft {
+                            None => {
+                                gl.push(c.lo);
+                                gu.push(c.hi);
+                            }
+                            Some(pen) => {
+                                // g + eps_lo - eps_hi within [lo, hi], eps >= 0.
+                                gl.push(c.lo);
+                                gu.push(c.hi);
+                                let rho = pen.unwrap_or(spec.penalty);
+                                let mut terms = Vec::new();
+                                if c.lo.is_finite() {
+                                    terms.push((n, 1.0));
+                                    linear_obj.push((n, rho));
+                                    xl.push(0.0);
+                                    xu.push(f64::INFINITY);
+                                    x_init.push(0.0);
+                                    var_names.push(format!("slack lo {}@{e}", c.name));
+                                    n += 1;
+                                }
+                                if c.hi.is_finite() {
+                                    terms.push((n, -1.0));
+                                    linear_obj.push((n, rho));
+                                    xl.push(0.0);
+                                    xu.push(f64::INFINITY);
+                                    x_init.push(0.0);
+                                    var_names.push(format!("slack hi {}@{e}", c.name));
+                                    n += 1;
+                                }
+                                linear.push((row0 + i, terms, 0.0));
+                            }
+                        }
+                        row_names.push(format!("{}@{}", c.name, e as f64 + radau.tau[k]));
+                    }
+                }
+            }
+        }
+        // Soft bounds of states at element starts: x + eps_lo >= lo, x - eps_hi <= hi.
+        for e in 0..ne {
+            for (s, &sv) in states.iter().enumerate() {
+                let v = model.var(sv);
+                let Some(pen) = v.soft else { continue };
+                let rho = pen.unwrap_or(spec.penalty);
+                for (bound, sign, is_lo) in [(v.lo, 1.0, true), (v.hi, -1.0, false)] {
+                    if !bound.is_finite() {
+                        continue;
+                    }
+                    linear.push((gl.len(), vec![(xv(e, 0, s), 1.0), (n, sign)], 0.0));
+                    if is_lo {
+                        gl.push(bound);
+                        gu.push(f64::INFINITY);
+                    } else {
+                        gl.push(f64::NEG_INFINITY);
+                        gu.push(bound);
+                    }
+                    row_names.push(format!(
+                        "soft {} {}@{e}",
+                        if is_lo { "lower" } else { "upper" },
+                        v.name
+                    ));
+                    linear_obj.push((n, rho));
+                    xl.push(0.0);
+                    xu.push(f64::INFINITY);
+                    x_init.push(0.0);
+                    var_names.push(format!("slack {}@{e}", v.name));
+                    n += 1;
+                }
+            }
+        }
+        if spec.endpoint {
+            for (s, &sv) in states.iter().enumerate() {
+                let target = spec.setpoint[sv.index()];
+                linear.push((gl.len(), vec![(xv(ne - 1, kk, s), 1.0)], 0.0));
+                gl.push(target);
+                gu.push(target);
+                row_names.push(format!("endpoint {}", name(sv)));
+            }
+        }
+        let m = gl.len();
+
+        // Objective blocks.
+        for &(w, k) in &spec.objective {
+            let cost = &set.kernels[k];
+            let terminal = model
+                .costs
+                .iter()
+                .any(|c| format!("cost {}", c.name) == cost.name && c.terminal);
+            if terminal {
+                blocks.push(Block {
+                    point: end_point,
+                    kernel: k,
+                    row0: None,
+                    weight: w,
+                });
+                continue;
+            }
+            match spec.sampling {
+                CostSampling::ElementStart => {
+                    let uses_z = cost
+                        .jac
+                        .entries
+                        .iter()
+                        .any(|&(_, c)| (2 * nx..2 * nx + nz).contains(&(c as usize)));
+                    if uses_z {
+                        return Err(TranscribeError(format!(
+                            "{} uses algebraic variables, which are not defined at element starts: use `stage_cost = quadrature`",
+                            cost.name
+                        )));
+                    }
+                    // The thesis's discrete sum over i = 0..N-1 (no factor h).
+                    for &p in &start_point {
+                        blocks.push(Block {
+                            point: p,
+                            kernel: k,
+                            row0: None,
+                            weight: w,
+                        });
+                    }
+                }
+                CostSampling::Quadrature => {
+                    for e in 0..ne {
+                        for kq in 0..kk {
+                            blocks.push(Block {
+                                point: colloc_point[e][kq],
+                                kernel: k,
+                                row0: None,
+                                weight: w * h * radau.b[kq],
+                            });
+                        }
+                    }
+                }
+            }
+        }
+
+        // Plans: scatter the kernels' sparse derivatives into the NLP's.
+        let mut jac_index: HashMap<(usize, usize), usize> = HashMap::new();
+        let mut jac_struct = Vec::new();
+        let mut jac_plan = Vec::new();
+        let mut grad_plan = Vec::new();
+        let mut hess_index: HashMap<(usize, usize), usize> = HashMap::new();
+        let mut hess_struct = Vec::new();
+        let mut hess_plan = Vec::new();
+        let entry = |index: &mut HashMap<(usize, usize), usize>,
+                     st: &mut Vec<(usize, usize)>,
+                     key: (usize, usize)|
+         -> usize {
+            *index.entry(key).or_insert_with(|| {
+                st.push(key);
+                st.len() - 1
+            })
+        };
+        for (b, blk) in blocks.iter().enumerate() {
+            let kernel = &set.kernels[blk.kernel];
+            let cm = &points[blk.point];
+            for (p, &(i, c)) in kernel.jac.entries.iter().enumerate() {
+                for &(v, a) in &cm[c as usize] {
+                    match blk.row0 {
+                        Some(r0) => {
+                            let idx = entry(&mut jac_index, &mut jac_struct, (r0 + i as usize, v));
+                            jac_plan.push((b, p, idx, a));
+                        }
+                        None => grad_plan.push((b, p, v, a)),
+                    }
+                }
+            }
+            for (p, &(r, c)) in kernel.hess.entries.iter().enumerate() {
+                let (lr, lc) = (&cm[r as usize], &cm[c as usize]);
+                for (i, &(v1, a1)) in lr.iter().enumerate() {
+                    for (j, &(v2, a2)) in lc.iter().enumerate() {
+                        // G = T' H T over NLP variables, stored as its lower triangle:
+                        // a diagonal kernel entry gives each unordered pair once, an
+                        // off-diagonal one gives both orders (twice on G's diagonal).
+                        let _ = (i, j);
+                        let coef = if r == c {
+                            if v1 < v2 {
+                                continue;
+                            }
+                            a1 * a2
+                        } else if v1 == v2 {
+                            2.0 * a1 * a2
+                        } else {
+                            a1 * a2
+                        };
+                        let key = if v1 >= v2 { (v1, v2) } else { (v2, v1) };
+                        let idx = entry(&mut hess_index, &mut hess_struct, key);
+                        hess_plan.push((b, p, idx, coef));
+                    }
+                }
+            }
+        }
+        let mut jac_const = Vec::new();
+        for (row, terms, _) in &linear {
+            for &(v, a) in terms {
+                let idx = entry(&mut jac_index, &mut jac_struct, (*row, v));
+                jac_const.push((idx, a));
+            }
+        }
+        // Group plans by block for locality.
+        jac_plan.sort_by_key(|t| t.0);
+        hess_plan.sort_by_key(|t| t.0);
+        grad_plan.sort_by_key(|t| t.0);
+        let inputs = set.layout.default_inputs(model);
+        Ok(CollocatedNlp {
+            model,
+            set,
+            ev,
+            spec,
+            radau,
+            states,
+            algebraics,
+            controls,
+            n,
+            m,
+            points,
+            blocks,
+            xl,
+            xu,
+            gl,
+            gu,
+            x_init,
+            linear,
+            linear_obj,
+            jac_struct,
+            jac_plan,
+            jac_const,
+            hess_struct,
+            hess_plan,
+            grad_plan,
+            inputs,
+            buf: Vec::new(),
+            scratch: Vec::new(),
+            var_names,
+            row_names,
+        })
+    }
+
+    pub fn sizes(&self) -> NlpSizes {
+        let eq = (0..self.m).filter(|&i| self.gl[i] == self.gu[i]).count();
+        NlpSizes {
+            variables: self.n,
+            equality_constraints: eq,
+            inequality_constraints: self.m - eq,
+            jacobian_nonzeros: self.jac_struct.len(),
+            hessian_nonzeros: self.hess_struct.len(),
+            horizon: self.spec.horizon,
+            collocation: self.radau.k,
+        }
+    }
+
+    pub fn radau(&self) -> &Radau {
+        &self.radau
+    }
+
+    /// The state trajectory at element ends (time, values per state) and the
+    /// controls per element, from an NLP solution.
+    pub fn trajectory(&self, x: &[f64]) -> (StatePath, Vec<Vec<f64>>) {
+        let nx = self.states.len();
+        let nz = self.algebraics.len();
+        let nu = self.controls.len();
+        let kk = self.radau.k;
+        let per_elem = kk * nx + kk * nz + nu;
+        let mut states = vec![(0.0, x[..nx].to_vec())];
+        let mut controls = Vec::new();
+        for e in 0..self.spec.horizon {
+            let base = nx + e * per_elem;
+            states.push((
+                (e + 1) as f64 * self.spec.step,
+                x[base + (kk - 1) * nx..base + kk * nx].to_vec(),
+            ));
+            controls.push(x[base + kk * nx + kk * nz..base + per_elem].to_vec());
+        }
+        (states, controls)
+    }
+
+    pub fn state_names(&self) -> Vec<String> {
+        self.states
+            .iter()
+            .map(|v| self.model.var(*v).name.clone())
+            .collect()
+    }
+
+    pub fn control_names(&self) -> Vec<String> {
+        self.controls
+            .iter()
+            .map(|v| self.model.var(*v).name.clone())
+            .collect()
+    }
+
+    /// Fill the kernel inputs for a point from NLP variables.
+    fn load(&mut self, point: usize, x: &[f64]) {
+        let cm = &self.points[point];
+        let cols = &self.set.kernels[0].columns;
+        for (c, terms) in cm.iter().enumerate() {
+            let v: f64 = terms.iter().map(|&(j, a)| a * x[j]).sum();
+            self.inputs[cols[c] as usize] = v;
+        }
+    }
+
+    fn fixed_inputs(&mut self) {
+        let layout = &self.set.layout;
+        for (i, var) in self.model.vars.iter().enumerate() {
+            let v = VarId(i as u32);
+            self.inputs[layout.setpoint(v) as usize] = self.spec.setpoint[i];
+            if var.kind == VarKind::Disturbance {
+                self.inputs[layout.var(v) as usize] = self.spec.fixed[i];
+            }
+        }
+    }
+
+    fn run_block(&mut self, b: usize, part: Part, x: &[f64], lambda: &[f64]) {
+        let blk = self.blocks[b].clone();
+        self.load(blk.point, x);
+        let kernel = &self.set.kernels[blk.kernel];
+        let len = match part {
+            Part::Values => kernel.rows.len(),
+            Part::Jac => kernel.jac.nnz(),
+            Part::Hess => kernel.hess.nnz(),
+            Part::JacP => kernel.jac_p.nnz(),
+            Part::HessP => kernel.hess_p.nnz(),
+        };
+        self.buf.resize(len, 0.0);
+        let mut buf = std::mem::take(&mut self.buf);
+        self.ev.eval(
+            blk.kernel,
+            part,
+            &self.inputs,
+            lambda,
+            &mut buf,
+            &mut self.scratch,
+        );
+        self.buf = buf;
+    }
+}
+
+impl Problem for CollocatedNlp<'_> {
+    fn n(&self) -> usize {
+        self.n
+    }
+
+    fn m(&self) -> usize {
+        self.m
+    }
+
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+        (
+            self.xl.clone(),
+            self.xu.clone(),
+            self.gl.clone(),
+            self.gu.clone(),
+        )
+    }
+
+    fn initial_point(&self) -> Vec<f64> {
+        self.x_init.clone()
+    }
+
+    fn objective(&mut self, x: &[f64]) -> f64 {
+        self.fixed_inputs();
+        let mut f: f64 = self.linear_obj.iter().map(|&(v, rho)| rho * x[v]).sum();
+        for b in 0..self.blocks.len() {
+            if self.blocks[b].row0.is_none() {
+                self.run_block(b, Part::Values, x, &[]);
+                f += self.blocks[b].weight * self.buf[0];
+            }
+        }
+        f
+    }
+
+    fn gradient(&mut self, x: &[f64], g: &mut [f64]) {
+        self.fixed_inputs();
+        g.iter_mut().for_each(|v| *v = 0.0);
+        for &(v, rho) in &self.linear_obj {
+            g[v] += rho;
+        }
+        let plan = std::mem::take(&mut self.grad_plan);
+        let mut current = usize::MAX;
+        for &(b, p, v, a) in &plan {
+            if b != current {
+                self.run_block(b, Part::Jac, x, &[]);
+                current = b;
+            }
+            g[v] += self.blocks[b].weight * a * self.buf[p];
+        }
+        self.grad_plan = plan;
+    }
+
+    fn constraints(&mut self, x: &[f64], c: &mut [f64]) {
+        self.fixed_inputs();
+        c.iter_mut().for_each(|v| *v = 0.0);
+        for b in 0..self.blocks.len() {
+            if let Some(r0) = self.blocks[b].row0 {
+                self.run_block(b, Part::Values, x, &[]);
+                for (i, v) in self.buf.iter().enumerate() {
+                    c[r0 + i] += v;
+                }
+            }
+        }
+        for (row, terms, k) in &self.linear {
+            c[*row] += terms.iter().map(|&(v, a)| a * x[v]).sum::<f64>() + k;
+        }
+    }
+
+    fn jacobian_structure(&self) -> Vec<(usize, usize)> {
+        self.jac_struct.clone()
+    }
+
+    fn jacobian(&mut self, x: &[f64], values: &mut [f64]) {
+        self.fixed_inputs();
+        values.iter_mut().for_each(|v| *v = 0.0);
+        let plan = std::mem::take(&mut self.jac_plan);
+        let mut current = usize::MAX;
+        for &(b, p, idx, a) in &plan {
+            if b != current {
+                self.run_block(b, Part::Jac, x, &[]);
+                current = b;
+            }
+            values[idx] += a * self.buf[p];
+        }
+        self.jac_plan = plan;
+        for &(idx, a) in &self.jac_const {
+            values[idx] += a;
+        }
+    }
+
+    fn hessian_structure(&self) -> Vec<(usize, usize)> {
+        self.hess_struct.clone()
+    }
+
+    fn hessian(&mut self, x: &[f64], sigma: f64, lambda: &[f64], values: &mut [f64]) {
+        self.fixed_inputs();
+        values.iter_mut().for_each(|v| *v = 0.0);
+        let plan = std::mem::take(&mut self.hess_plan);
+        let mut current = usize::MAX;
+        let mut lam: Vec<f64> = Vec::new();
+        for &(b, p, idx, a) in &plan {
+            if b != current {
+                let blk = &self.blocks[b];
+                let rows = self.set.kernels[blk.kernel].rows.len();
+                lam.clear();
+                match blk.row0 {
+                    Some(r0) => lam.extend_from_slice(&lambda[r0..r0 + rows]),
+                    None => lam.push(sigma * blk.weight),
+                }
+                self.run_block(b, Part::Hess, x, &lam);
+                current = b;
+            }
+            values[idx] += a * self.buf[p];
+        }
+        self.hess_plan = plan;
+    }
+
+    fn variable_name(&self, j: usize) -> String {
+        self.var_names[j].clone()
+    }
+
+    fn constraint_name(&self, i: usize) -> String {
+        self.row_names[i].clone()
+    }
+}

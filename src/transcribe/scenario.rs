@@ -1,0 +1,137 @@
+//! A scenario to the numbers the transcription needs: horizon, step, objective
+//! kernels, the setpoint (solving the steady-state problem where the scenario
+//! asks for `steady(...)`), the initial state and the disturbance values.
+
+use super::steady::SteadyNlp;
+use super::OcpSpec;
+use crate::expr::kernel::KernelSet;
+use crate::jit::kernels::Evaluator;
+use crate::model::{CostId, CostSampling, Model, Scenario, SetpointSpec, Terminal, VarId, VarKind};
+use crate::solve;
+
+/// Default penalty of soft constraints when a scenario gives none.
+pub const DEFAULT_PENALTY: f64 = 1e4;
+
+pub fn cost_kernel(model: &Model, set: &KernelSet, cost: CostId) -> Option<usize> {
+    let name = format!("cost {}", model.costs[cost.index()].name);
+    set.kernels.iter().position(|k| k.name == name)
+}
+
+/// Every variable at its initial value (0 without one), disturbances as the
+/// scenario sets them at step 0.
+pub fn base_values(model: &Model, scenario: &Scenario) -> Vec<f64> {
+    let mut v: Vec<f64> = model.vars.iter().map(|v| v.init.unwrap_or(0.0)).collect();
+    if let Some(d) = scenario.disturbance_steps.iter().find(|d| d.at == 0) {
+        for &(var, x) in &d.value {
+            v[var.index()] = x;
+        }
+    }
+    v
+}
+
+/// The values of every variable at a point spec.
+pub fn point_values(
+    model: &Model,
+    set: &KernelSet,
+    ev: &Evaluator,
+    spec: &SetpointSpec,
+    base: &[f64],
+) -> Result<Vec<f64>, String> {
+    match spec {
+        SetpointSpec::Values(vals) => {
+            let mut out = base.to_vec();
+            for &(v, x) in vals {
+                out[v.index()] = x;
+            }
+            Ok(out)
+        }
+        SetpointSpec::Steady { cost, fixed } => {
+            let k = match cost {
+                Some(c) => Some(cost_kernel(model, set, *c).ok_or("unknown cost")?),
+                None => None,
+            };
+            let mut nlp =
+                SteadyNlp::new(model, set, ev, k, fixed, base).ok_or("the model has no DAE")?;
+            let sol = solve::solve(&mut nlp, &solve::Options::default(), None);
+            if !sol.status.is_success() {
+                return Err(format!(
+                    "the steady-state problem failed: {:?} ({})",
+                    sol.status, sol.message
+                ));
+            }
+            Ok(nlp.values(&sol.x))
+        }
+    }
+}
+
+/// The first NLP of a scenario, from its initial state.
+pub fn ocp_spec(
+    model: &Model,
+    set: &KernelSet,
+    ev: &Evaluator,
+    sc: &Scenario,
+) -> Result<OcpSpec, String> {
+    let horizon = sc
+        .horizon
+        .ok_or_else(|| format!("scenario `{}` gives no `horizon`", sc.name))?;
+    let step = sc
+        .step
+        .ok_or_else(|| format!("scenario `{}` gives no `step`", sc.name))?;
+    let endpoint = match &sc.terminal {
+        None | Some(Terminal::None) => false,
+        Some(Terminal::Endpoint) => true,
+        Some(Terminal::Qih { .. }) => {
+            return Err(format!(
+                "scenario `{}` asks for QIH terminal conditions, which need the terminal-region computation (not built yet)",
+                sc.name
+            ))
+        }
+    };
+    if sc.objective.is_empty() {
+        return Err(format!("scenario `{}` gives no `objective`", sc.name));
+    }
+    let objective = sc
+        .objective
+        .iter()
+        .map(|&(w, c)| {
+            cost_kernel(model, set, c)
+                .map(|k| (w, k))
+                .ok_or("unknown cost".to_string())
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let base = base_values(model, sc);
+    let setpoint_spec = sc
+        .setpoints
+        .iter()
+        .find(|s| s.at == 0)
+        .map(|s| &s.value)
+        .or(model.setpoint.as_ref());
+    let setpoint = match setpoint_spec {
+        Some(s) => point_values(model, set, ev, s, &base).map_err(|e| format!("setpoint: {e}"))?,
+        None => base.clone(),
+    };
+    let mut initial = match &sc.initial {
+        Some(s) => {
+            point_values(model, set, ev, s, &base).map_err(|e| format!("initial state: {e}"))?
+        }
+        None => base.clone(),
+    };
+    if let Some(r) = sc.resets.iter().find(|r| r.at == 0) {
+        for &(v, x) in &r.value {
+            initial[v.index()] = x;
+        }
+    }
+    let states: Vec<VarId> = model.vars_of(VarKind::State).map(|(v, _)| v).collect();
+    Ok(OcpSpec {
+        horizon,
+        step,
+        collocation: sc.collocation.unwrap_or(3),
+        objective,
+        sampling: sc.stage_cost.unwrap_or(CostSampling::ElementStart),
+        endpoint,
+        penalty: sc.penalty.unwrap_or(DEFAULT_PENALTY),
+        setpoint,
+        x0: states.iter().map(|v| initial[v.index()]).collect(),
+        fixed: base,
+    })
+}

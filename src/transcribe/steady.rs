@@ -1,0 +1,252 @@
+//! The steady-state problem (thesis 5.1): `min cost(x, z, u) s.t. F(0, x, z, u,
+//! d) = 0` and the bounds, with some variables fixed at given values — an NLP
+//! over the model's states, algebraics and controls for the interior-point
+//! solver. With no cost it finds the equilibrium at the fixed values.
+
+use crate::expr::kernel::{KernelKind, KernelSet};
+use crate::jit::kernels::{Evaluator, Part};
+use crate::model::{Model, VarId, VarKind};
+use crate::solve::Problem;
+
+pub struct SteadyNlp<'a> {
+    model: &'a Model,
+    set: &'a KernelSet,
+    ev: &'a Evaluator,
+    dae: usize,
+    cost: Option<usize>,
+    /// NLP variable -> model variable.
+    vars: Vec<VarId>,
+    /// Kernel column -> NLP variable (None for derivatives, which are 0).
+    col_var: Vec<Option<usize>>,
+    xl: Vec<f64>,
+    xu: Vec<f64>,
+    x0: Vec<f64>,
+    inputs: Vec<f64>,
+    buf: Vec<f64>,
+    scratch: Vec<f64>,
+    hess_struct: Vec<(usize, usize)>,
+    hess_dae: Vec<Option<usize>>,
+    hess_cost: Vec<Option<usize>>,
+}
+
+impl<'a> SteadyNlp<'a> {
+    /// `fixed`: values that stay fixed (controls, states, disturbances);
+    /// `inputs_at`: values of everything else (disturbances, setpoints) and the guess.
+    pub fn new(
+        model: &'a Model,
+        set: &'a KernelSet,
+        ev: &'a Evaluator,
+        cost: Option<usize>,
+        fixed: &[(VarId, f64)],
+        guess: &[f64],
+    ) -> Option<SteadyNlp<'a>> {
+        let dae = set.kernels.iter().position(|k| k.kind == KernelKind::Dae)?;
+        let kernel = &set.kernels[dae];
+        let vars: Vec<VarId> = [VarKind::State, VarKind::Algebraic, VarKind::Control]
+            .iter()
+            .flat_map(|k| model.vars_of(*k).map(|(v, _)| v))
+            .collect();
+        let col_var: Vec<Option<usize>> = kernel
+            .columns
+            .iter()
+            .map(|&s| match set.layout.slot(s) {
+                crate::expr::kernel::Slot::Var(v) => vars.iter().position(|w| *w == v),
+                _ => None,
+            })
+            .collect();
+        let mut xl: Vec<f64> = vars.iter().map(|v| model.var(*v).lo).collect();
+        let mut xu: Vec<f64> = vars.iter().map(|v| model.var(*v).hi).collect();
+        let mut x0: Vec<f64> = vars.iter().map(|v| guess[v.index()]).collect();
+        let mut inputs = set.layout.default_inputs(model);
+        for (i, g) in guess.iter().enumerate() {
+            inputs[set.layout.var(VarId(i as u32)) as usize] = *g;
+        }
+        for &(v, val) in fixed {
+            match vars.iter().position(|w| *w == v) {
+                Some(j) => {
+                    xl[j] = val;
+                    xu[j] = val;
+                    x0[j] = val;
+                }
+                None => inputs[set.layout.var(v) as usize] = val,
+            }
+        }
+        // Hessian: union of the DAE's and the cost's patterns over NLP variables.
+        let mut entries: Vec<(usize, usize)> = Vec::new();
+        let map = |k: usize| -> Vec<Option<(usize, usize)>> {
+            set.kernels[k]
+                .hess
+                .entries
+                .iter()
+                .map(|&(r, c)| match (col_var[r as usize], col_var[c as usize]) {
+                    (Some(a), Some(b)) => Some((a.max(b), a.min(b))),
+                    _ => None,
+                })
+                .collect()
+        };
+        let dae_map = map(dae);
+        let cost_map = cost.map(map).unwrap_or_default();
+        entries.extend(dae_map.iter().flatten());
+        entries.extend(cost_map.iter().flatten());
+        entries.sort_unstable();
+        entries.dedup();
+        let find = |e: &Option<(usize, usize)>| e.and_then(|e| entries.binary_search(&e).ok());
+        let hess_dae = dae_map.iter().map(find).collect();
+        let hess_cost = cost_map.iter().map(find).collect();
+        Some(SteadyNlp {
+            model,
+            set,
+            ev,
+            dae,
+            cost,
+            vars,
+            col_var,
+            xl,
+            xu,
+            x0,
+            inputs,
+            buf: Vec::new(),
+            scratch: Vec::new(),
+            hess_struct: entries,
+            hess_dae,
+            hess_cost,
+        })
+    }
+
+    /// Model variable values of an NLP point (others at their given values).
+    pub fn values(&self, x: &[f64]) -> Vec<f64> {
+        let mut out: Vec<f64> = (0..self.model.vars.len())
+            .map(|i| self.inputs[self.set.layout.var(VarId(i as u32)) as usize])
+            .collect();
+        for (j, v) in self.vars.iter().enumerate() {
+            out[v.index()] = x[j];
+        }
+        out
+    }
+
+    fn load(&mut self, x: &[f64]) {
+        for (j, v) in self.vars.iter().enumerate() {
+            self.inputs[self.set.layout.var(*v) as usize] = x[j];
+        }
+        // Derivatives are zero at steady state.
+        for (c, s) in self.set.kernels[self.dae].columns.iter().enumerate() {
+            if self.col_var[c].is_none() {
+                self.inputs[*s as usize] = 0.0;
+            }
+        }
+    }
+
+    fn run(&mut self, k: usize, part: Part, lambda: &[f64], len: usize) {
+        self.buf.resize(len, 0.0);
+        let mut buf = std::mem::take(&mut self.buf);
+        self.ev
+            .eval(k, part, &self.inputs, lambda, &mut buf, &mut self.scratch);
+        self.buf = buf;
+    }
+}
+
+impl Problem for SteadyNlp<'_> {
+    fn n(&self) -> usize {
+        self.vars.len()
+    }
+
+    fn m(&self) -> usize {
+        self.set.kernels[self.dae].rows.len()
+    }
+
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+        let m = self.m();
+        (self.xl.clone(), self.xu.clone(), vec![0.0; m], vec![0.0; m])
+    }
+
+    fn initial_point(&self) -> Vec<f64> {
+        self.x0.clone()
+    }
+
+    fn objective(&mut self, x: &[f64]) -> f64 {
+        self.load(x);
+        match self.cost {
+            Some(k) => {
+                self.run(k, Part::Values, &[], 1);
+                self.buf[0]
+            }
+            None => 0.0,
+        }
+    }
+
+    fn gradient(&mut self, x: &[f64], g: &mut [f64]) {
+        self.load(x);
+        g.iter_mut().for_each(|v| *v = 0.0);
+        if let Some(k) = self.cost {
+            let nnz = self.set.kernels[k].jac.nnz();
+            self.run(k, Part::Jac, &[], nnz);
+            for (p, &(_, c)) in self.set.kernels[k].jac.entries.iter().enumerate() {
+                if let Some(j) = self.col_var[c as usize] {
+                    g[j] += self.buf[p];
+                }
+            }
+        }
+    }
+
+    fn constraints(&mut self, x: &[f64], c: &mut [f64]) {
+        self.load(x);
+        let m = c.len();
+        self.run(self.dae, Part::Values, &[], m);
+        c.copy_from_slice(&self.buf[..m]);
+    }
+
+    fn jacobian_structure(&self) -> Vec<(usize, usize)> {
+        self.set.kernels[self.dae]
+            .jac
+            .entries
+            .iter()
+            .filter_map(|&(r, c)| self.col_var[c as usize].map(|j| (r as usize, j)))
+            .collect()
+    }
+
+    fn jacobian(&mut self, x: &[f64], values: &mut [f64]) {
+        self.load(x);
+        let nnz = self.set.kernels[self.dae].jac.nnz();
+        self.run(self.dae, Part::Jac, &[], nnz);
+        let mut k = 0;
+        for (p, &(_, c)) in self.set.kernels[self.dae].jac.entries.iter().enumerate() {
+            if self.col_var[c as usize].is_some() {
+                values[k] = self.buf[p];
+                k += 1;
+            }
+        }
+    }
+
+    fn hessian_structure(&self) -> Vec<(usize, usize)> {
+        self.hess_struct.clone()
+    }
+
+    fn hessian(&mut self, x: &[f64], sigma: f64, lambda: &[f64], values: &mut [f64]) {
+        self.load(x);
+        values.iter_mut().for_each(|v| *v = 0.0);
+        let nnz = self.set.kernels[self.dae].hess.nnz();
+        self.run(self.dae, Part::Hess, lambda, nnz);
+        for (p, pos) in self.hess_dae.iter().enumerate() {
+            if let Some(pos) = pos {
+                values[*pos] += self.buf[p];
+            }
+        }
+        if let Some(k) = self.cost {
+            let nnz = self.set.kernels[k].hess.nnz();
+            self.run(k, Part::Hess, &[sigma], nnz);
+            for (p, pos) in self.hess_cost.iter().enumerate() {
+                if let Some(pos) = pos {
+                    values[*pos] += self.buf[p];
+                }
+            }
+        }
+    }
+
+    fn variable_name(&self, j: usize) -> String {
+        self.model.var(self.vars[j]).name.clone()
+    }
+
+    fn constraint_name(&self, i: usize) -> String {
+        self.set.kernels[self.dae].rows[i].clone()
+    }
+}
