@@ -94,6 +94,22 @@ enum Command {
         #[command(flatten)]
         model: ModelArgs,
     },
+    /// Solve the steady-state problem: the optimum of a cost at steady state
+    Steady {
+        file: String,
+        /// The cost to minimize (none: the equilibrium at the fixed values)
+        #[arg(long)]
+        objective: Option<String>,
+        /// Fix a variable: `--fix zF[A]=0.4` (disturbances, controls, states)
+        #[arg(long = "fix", value_name = "NAME=VALUE")]
+        fix: Vec<String>,
+        #[arg(long)]
+        json: bool,
+        #[arg(short, long)]
+        verbose: bool,
+        #[command(flatten)]
+        model: ModelArgs,
+    },
     /// Evaluate residuals, Jacobians and Hessians at a point given by name (JSON)
     Eval {
         file: String,
@@ -458,6 +474,84 @@ fn run(cli: Cli) -> Result<bool, String> {
                 );
             } else {
                 print!("{}", report::solve_summary(m, &sol));
+            }
+            Ok(sol.status.is_success())
+        }
+        Command::Steady {
+            file,
+            objective,
+            fix,
+            json,
+            verbose,
+            model,
+        } => {
+            let opts = parse_overrides(&model)?;
+            let compiled = compile(&file, &opts)?;
+            print_diags(&compiled);
+            let Some(m) = &compiled.model else {
+                return Ok(false);
+            };
+            let set = nmpcc::expr::kernel::build(m);
+            let ev =
+                Evaluator::new(&set, true, &JitOptions::default()).map_err(|e| e.to_string())?;
+            let cost = match &objective {
+                Some(name) => {
+                    let id = m
+                        .cost_by_name(name)
+                        .ok_or_else(|| format!("the model has no cost `{name}`"))?;
+                    Some(
+                        nmpcc::transcribe::scenario::cost_kernel(m, &set, id)
+                            .ok_or("cost kernel missing")?,
+                    )
+                }
+                None => None,
+            };
+            let mut fixed = Vec::new();
+            for f in &fix {
+                let (name, value) = f
+                    .split_once('=')
+                    .ok_or_else(|| format!("--fix {f}: expected NAME=VALUE"))?;
+                let v = m
+                    .var_by_name(name.trim())
+                    .ok_or_else(|| format!("--fix {f}: the model has no variable `{name}`"))?;
+                let x: f64 = value
+                    .trim()
+                    .parse()
+                    .map_err(|_| format!("--fix {f}: `{value}` is not a number"))?;
+                fixed.push((v, x));
+            }
+            let guess: Vec<f64> = m.vars.iter().map(|v| v.init.unwrap_or(0.0)).collect();
+            let mut nlp =
+                nmpcc::transcribe::steady::SteadyNlp::new(m, &set, &ev, cost, &fixed, &guess)
+                    .ok_or("the model has no DAE equations")?;
+            let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
+            if verbose {
+                eprint!("{}", report::solve_log(&sol));
+            }
+            let values = nlp.values(&sol.x);
+            if json {
+                let vals: serde_json::Map<String, serde_json::Value> = m
+                    .vars
+                    .iter()
+                    .zip(&values)
+                    .map(|(v, x)| (v.name.clone(), serde_json::json!(x)))
+                    .collect();
+                println!(
+                    "{}",
+                    serde_json::json!({"status": sol.status, "objective": sol.objective, "iterations": sol.iterations, "values": vals})
+                );
+            } else {
+                println!("status: {:?} ({})", sol.status, sol.message);
+                println!("objective: {:.10e}", sol.objective);
+                for (v, x) in m.vars.iter().zip(&values) {
+                    println!("  {} = {x:.10e}", v.name);
+                }
+            }
+            if !sol.status.is_success() {
+                eprintln!(
+                    "error: the solver stopped: {:?} ({})",
+                    sol.status, sol.message
+                );
             }
             Ok(sol.status.is_success())
         }

@@ -114,3 +114,99 @@ fn collocated_derivatives_match_finite_differences() {
     check("models/cstr_periodic.nmpc", "tracking", 3);
     check("models/cstr_abcd.nmpc", "iss_noise", 2);
 }
+
+fn open_loop(
+    rel: &str,
+    scenario: &str,
+) -> (
+    nmpcc::solve::Solution,
+    nmpcc::transcribe::NlpSizes,
+    Vec<(f64, Vec<f64>)>,
+    Vec<Vec<f64>>,
+) {
+    let model = common::compile_repo_file(rel, &Options::default())
+        .model
+        .unwrap();
+    let set = build(&model);
+    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
+    let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+    let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+    let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
+    let (states, controls) = nlp.trajectory(&sol.x);
+    (sol, nlp.sizes(), states, controls)
+}
+
+#[test]
+fn the_periodic_cstr_tracking_problem_reaches_its_setpoint() {
+    let (sol, sizes, states, controls) = open_loop("models/cstr_periodic.nmpc", "tracking");
+    assert!(sol.status.is_success(), "{:?}: {}", sol.status, sol.message);
+    // Endpoint constraint: the last state is the setpoint (0.5, 0.5).
+    let last = &states.last().unwrap().1;
+    assert!(
+        (last[0] - 0.5).abs() < 1e-6 && (last[1] - 0.5).abs() < 1e-6,
+        "{last:?}"
+    );
+    // The first state is the scenario's initial state (0.1, 1).
+    assert!((states[0].1[0] - 0.1).abs() < 1e-6 && (states[0].1[1] - 1.0).abs() < 1e-6);
+    assert!(controls
+        .iter()
+        .all(|u| (10.0 - 1e-9..=20.0 + 1e-9).contains(&u[0])));
+    assert_eq!(sizes.horizon, 100);
+}
+
+#[test]
+fn the_abcd_cstr_problem_solves() {
+    let (sol, _, states, _) = open_loop("models/cstr_abcd.nmpc", "iss_noise");
+    assert!(sol.status.is_success(), "{:?}: {}", sol.status, sol.message);
+    // From 1.5 C_ss to the economic steady state (Table 3.2) at the endpoint.
+    let last = &states.last().unwrap().1;
+    for (x, ss) in last.iter().zip([1.665, 0.200, 1.044, 0.349]) {
+        assert!((x - ss).abs() < 2e-3, "{last:?}");
+    }
+}
+
+#[test]
+fn scenarios_with_features_not_built_yet_are_refused() {
+    for (rel, scenario) in [
+        ("models/cstr_periodic.nmpc", "esc"),
+        ("models/quad_tank.nmpc", "nmpc"),
+    ] {
+        let model = common::compile_repo_file(rel, &Options::default())
+            .model
+            .unwrap();
+        let set = build(&model);
+        let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+        let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
+        let err = ocp_spec(&model, &set, &ev, sc).unwrap_err();
+        assert!(
+            err.contains("not build") || err.contains("not built"),
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn nlp_sizes_of_the_supported_scenarios() {
+    let mut out = String::new();
+    for (rel, scenario) in [
+        ("models/cstr_periodic.nmpc", "tracking"),
+        ("models/cstr_abcd.nmpc", "iss_noise"),
+        ("models/scalar_lqr.nmpc", "iss_uniform"),
+        ("models/scalar_lqr.nmpc", "iss_constant"),
+    ] {
+        let model = common::compile_repo_file(rel, &Options::default())
+            .model
+            .unwrap();
+        let set = build(&model);
+        let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+        let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
+        let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+        let nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+        out.push_str(&format!(
+            "{rel} {scenario}: {}\n",
+            serde_json::to_string(&nlp.sizes()).unwrap()
+        ));
+    }
+    insta::assert_snapshot!("nlp_sizes", out);
+}

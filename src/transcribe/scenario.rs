@@ -87,6 +87,12 @@ pub fn ocp_spec(
             ))
         }
     };
+    if sc.stabilizing.is_some() {
+        return Err(format!(
+            "scenario `{}` has a stabilizing constraint (eNMPC-sc), which the transcription does not build yet",
+            sc.name
+        ));
+    }
     if sc.objective.is_empty() {
         return Err(format!("scenario `{}` gives no `objective`", sc.name));
     }

@@ -13,6 +13,8 @@ pub struct SteadyNlp<'a> {
     set: &'a KernelSet,
     ev: &'a Evaluator,
     dae: usize,
+    /// The path constraints (purities, ...), hard at steady state.
+    cons: Option<usize>,
     cost: Option<usize>,
     /// NLP variable -> model variable.
     vars: Vec<VarId>,
@@ -27,6 +29,7 @@ pub struct SteadyNlp<'a> {
     hess_struct: Vec<(usize, usize)>,
     hess_dae: Vec<Option<usize>>,
     hess_cost: Vec<Option<usize>>,
+    hess_cons: Vec<Option<usize>>,
 }
 
 impl<'a> SteadyNlp<'a> {
@@ -41,6 +44,10 @@ impl<'a> SteadyNlp<'a> {
         guess: &[f64],
     ) -> Option<SteadyNlp<'a>> {
         let dae = set.kernels.iter().position(|k| k.kind == KernelKind::Dae)?;
+        let cons = set
+            .kernels
+            .iter()
+            .position(|k| k.kind == KernelKind::Constraints);
         let kernel = &set.kernels[dae];
         let vars: Vec<VarId> = [VarKind::State, VarKind::Algebraic, VarKind::Control]
             .iter()
@@ -86,18 +93,22 @@ impl<'a> SteadyNlp<'a> {
         };
         let dae_map = map(dae);
         let cost_map = cost.map(map).unwrap_or_default();
+        let cons_map = cons.map(map).unwrap_or_default();
         entries.extend(dae_map.iter().flatten());
         entries.extend(cost_map.iter().flatten());
+        entries.extend(cons_map.iter().flatten());
         entries.sort_unstable();
         entries.dedup();
         let find = |e: &Option<(usize, usize)>| e.and_then(|e| entries.binary_search(&e).ok());
         let hess_dae = dae_map.iter().map(find).collect();
         let hess_cost = cost_map.iter().map(find).collect();
+        let hess_cons = cons_map.iter().map(find).collect();
         Some(SteadyNlp {
             model,
             set,
             ev,
             dae,
+            cons,
             cost,
             vars,
             col_var,
@@ -110,6 +121,7 @@ impl<'a> SteadyNlp<'a> {
             hess_struct: entries,
             hess_dae,
             hess_cost,
+            hess_cons,
         })
     }
 
@@ -151,12 +163,16 @@ impl Problem for SteadyNlp<'_> {
     }
 
     fn m(&self) -> usize {
-        self.set.kernels[self.dae].rows.len()
+        self.set.kernels[self.dae].rows.len() + self.model.constraints.len()
     }
 
     fn bounds(&self) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
-        let m = self.m();
-        (self.xl.clone(), self.xu.clone(), vec![0.0; m], vec![0.0; m])
+        let ndae = self.set.kernels[self.dae].rows.len();
+        let mut gl = vec![0.0; ndae];
+        let mut gu = vec![0.0; ndae];
+        gl.extend(self.model.constraints.iter().map(|c| c.lo));
+        gu.extend(self.model.constraints.iter().map(|c| c.hi));
+        (self.xl.clone(), self.xu.clone(), gl, gu)
     }
 
     fn initial_point(&self) -> Vec<f64> {
@@ -190,29 +206,43 @@ impl Problem for SteadyNlp<'_> {
 
     fn constraints(&mut self, x: &[f64], c: &mut [f64]) {
         self.load(x);
-        let m = c.len();
-        self.run(self.dae, Part::Values, &[], m);
-        c.copy_from_slice(&self.buf[..m]);
+        let ndae = self.set.kernels[self.dae].rows.len();
+        self.run(self.dae, Part::Values, &[], ndae);
+        c[..ndae].copy_from_slice(&self.buf[..ndae]);
+        if let Some(k) = self.cons {
+            let nc = c.len() - ndae;
+            self.run(k, Part::Values, &[], nc);
+            c[ndae..].copy_from_slice(&self.buf[..nc]);
+        }
     }
 
     fn jacobian_structure(&self) -> Vec<(usize, usize)> {
-        self.set.kernels[self.dae]
-            .jac
-            .entries
-            .iter()
-            .filter_map(|&(r, c)| self.col_var[c as usize].map(|j| (r as usize, j)))
-            .collect()
+        let ndae = self.set.kernels[self.dae].rows.len();
+        let mut out: Vec<(usize, usize)> = Vec::new();
+        for (k, off) in [(Some(self.dae), 0), (self.cons, ndae)] {
+            let Some(k) = k else { continue };
+            out.extend(
+                self.set.kernels[k]
+                    .jac
+                    .entries
+                    .iter()
+                    .filter_map(|&(r, c)| self.col_var[c as usize].map(|j| (off + r as usize, j))),
+            );
+        }
+        out
     }
 
     fn jacobian(&mut self, x: &[f64], values: &mut [f64]) {
         self.load(x);
-        let nnz = self.set.kernels[self.dae].jac.nnz();
-        self.run(self.dae, Part::Jac, &[], nnz);
-        let mut k = 0;
-        for (p, &(_, c)) in self.set.kernels[self.dae].jac.entries.iter().enumerate() {
-            if self.col_var[c as usize].is_some() {
-                values[k] = self.buf[p];
-                k += 1;
+        let mut pos = 0;
+        for k in [Some(self.dae), self.cons].into_iter().flatten() {
+            let nnz = self.set.kernels[k].jac.nnz();
+            self.run(k, Part::Jac, &[], nnz);
+            for (p, &(_, c)) in self.set.kernels[k].jac.entries.iter().enumerate() {
+                if self.col_var[c as usize].is_some() {
+                    values[pos] = self.buf[p];
+                    pos += 1;
+                }
             }
         }
     }
@@ -224,12 +254,24 @@ impl Problem for SteadyNlp<'_> {
     fn hessian(&mut self, x: &[f64], sigma: f64, lambda: &[f64], values: &mut [f64]) {
         self.load(x);
         values.iter_mut().for_each(|v| *v = 0.0);
+        let ndae = self.set.kernels[self.dae].rows.len();
         let nnz = self.set.kernels[self.dae].hess.nnz();
-        self.run(self.dae, Part::Hess, lambda, nnz);
+        self.run(self.dae, Part::Hess, &lambda[..ndae], nnz);
         for (p, pos) in self.hess_dae.iter().enumerate() {
             if let Some(pos) = pos {
                 values[*pos] += self.buf[p];
             }
+        }
+        if let Some(k) = self.cons {
+            let nnz = self.set.kernels[k].hess.nnz();
+            self.run(k, Part::Hess, &lambda[ndae..], nnz);
+            let map = std::mem::take(&mut self.hess_cons);
+            for (p, pos) in map.iter().enumerate() {
+                if let Some(pos) = pos {
+                    values[*pos] += self.buf[p];
+                }
+            }
+            self.hess_cons = map;
         }
         if let Some(k) = self.cost {
             let nnz = self.set.kernels[k].hess.nnz();
@@ -247,6 +289,10 @@ impl Problem for SteadyNlp<'_> {
     }
 
     fn constraint_name(&self, i: usize) -> String {
-        self.set.kernels[self.dae].rows[i].clone()
+        let rows = &self.set.kernels[self.dae].rows;
+        match rows.get(i) {
+            Some(r) => r.clone(),
+            None => self.model.constraints[i - rows.len()].name.clone(),
+        }
     }
 }
