@@ -115,15 +115,14 @@ fn collocated_derivatives_match_finite_differences() {
     check("models/cstr_abcd.nmpc", "iss_noise", 2);
 }
 
-fn open_loop(
-    rel: &str,
-    scenario: &str,
-) -> (
-    nmpcc::solve::Solution,
-    nmpcc::transcribe::NlpSizes,
-    Vec<(f64, Vec<f64>)>,
-    Vec<Vec<f64>>,
-) {
+struct OpenLoop {
+    sol: nmpcc::solve::Solution,
+    sizes: nmpcc::transcribe::NlpSizes,
+    states: nmpcc::transcribe::StatePath,
+    controls: Vec<Vec<f64>>,
+}
+
+fn open_loop(rel: &str, scenario: &str) -> OpenLoop {
     let model = common::compile_repo_file(rel, &Options::default())
         .model
         .unwrap();
@@ -134,12 +133,22 @@ fn open_loop(
     let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
     let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
     let (states, controls) = nlp.trajectory(&sol.x);
-    (sol, nlp.sizes(), states, controls)
+    OpenLoop {
+        sizes: nlp.sizes(),
+        sol,
+        states,
+        controls,
+    }
 }
 
 #[test]
 fn the_periodic_cstr_tracking_problem_reaches_its_setpoint() {
-    let (sol, sizes, states, controls) = open_loop("models/cstr_periodic.nmpc", "tracking");
+    let OpenLoop {
+        sol,
+        sizes,
+        states,
+        controls,
+    } = open_loop("models/cstr_periodic.nmpc", "tracking");
     assert!(sol.status.is_success(), "{:?}: {}", sol.status, sol.message);
     // Endpoint constraint: the last state is the setpoint (0.5, 0.5).
     let last = &states.last().unwrap().1;
@@ -157,7 +166,7 @@ fn the_periodic_cstr_tracking_problem_reaches_its_setpoint() {
 
 #[test]
 fn the_abcd_cstr_problem_solves() {
-    let (sol, _, states, _) = open_loop("models/cstr_abcd.nmpc", "iss_noise");
+    let OpenLoop { sol, states, .. } = open_loop("models/cstr_abcd.nmpc", "iss_noise");
     assert!(sol.status.is_success(), "{:?}: {}", sol.status, sol.message);
     // From 1.5 C_ss to the economic steady state (Table 3.2) at the endpoint.
     let last = &states.last().unwrap().1;
