@@ -191,6 +191,14 @@ fn compile(path: &str, opts: &Options) -> Result<Compiled, String> {
     Ok(lang::compile_text(path, text, opts))
 }
 
+/// Compile a file with the command line's overrides and print its diagnostics.
+fn compile_and_report(file: &str, model: &ModelArgs) -> Result<Compiled, String> {
+    let opts = parse_overrides(model)?;
+    let compiled = compile(file, &opts)?;
+    print_diags(&compiled);
+    Ok(compiled)
+}
+
 fn find_scenario<'m>(
     m: &'m nmpcc::model::Model,
     name: &str,
@@ -297,9 +305,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             select,
             model,
         } => {
-            let opts = parse_overrides(&model)?;
-            let compiled = compile(&file, &opts)?;
-            print_diags(&compiled);
+            let compiled = compile_and_report(&file, &model)?;
             let Some(m) = &compiled.model else {
                 return Ok(false);
             };
@@ -342,9 +348,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             max_seconds,
             model,
         } => {
-            let opts = parse_overrides(&model)?;
-            let compiled = compile(&file, &opts)?;
-            print_diags(&compiled);
+            let compiled = compile_and_report(&file, &model)?;
             let Some(m) = &compiled.model else {
                 return Ok(false);
             };
@@ -431,9 +435,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             max_seconds,
             model,
         } => {
-            let opts = parse_overrides(&model)?;
-            let compiled = compile(&file, &opts)?;
-            print_diags(&compiled);
+            let compiled = compile_and_report(&file, &model)?;
             let Some(m) = &compiled.model else {
                 return Ok(false);
             };
@@ -485,9 +487,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             verbose,
             model,
         } => {
-            let opts = parse_overrides(&model)?;
-            let compiled = compile(&file, &opts)?;
-            print_diags(&compiled);
+            let compiled = compile_and_report(&file, &model)?;
             let Some(m) = &compiled.model else {
                 return Ok(false);
             };
@@ -562,9 +562,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             no_jit,
             model,
         } => {
-            let opts = parse_overrides(&model)?;
-            let compiled = compile(&file, &opts)?;
-            print_diags(&compiled);
+            let compiled = compile_and_report(&file, &model)?;
             let Some(m) = &compiled.model else {
                 return Ok(false);
             };
@@ -596,9 +594,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             json,
             model,
         } => {
-            let opts = parse_overrides(&model)?;
-            let compiled = compile(&file, &opts)?;
-            print_diags(&compiled);
+            let compiled = compile_and_report(&file, &model)?;
             let Some(m) = &compiled.model else {
                 return Ok(false);
             };

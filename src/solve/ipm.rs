@@ -415,6 +415,22 @@ impl<'p, P: Problem> Ipm<'p, P> {
         alpha
     }
 
+    /// Σ = Z_L/(w - w_L) + Z_U/(w_U - w): the bound terms of the KKT matrix.
+    fn sigma(&self, sl: &[f64], su: &[f64], zl: &[f64], zu: &[f64]) -> Vec<f64> {
+        (0..self.nw)
+            .map(|j| {
+                let mut s = 0.0;
+                if self.has_l[j] {
+                    s += zl[j] / sl[j];
+                }
+                if self.has_u[j] {
+                    s += zu[j] / su[j];
+                }
+                s
+            })
+            .collect()
+    }
+
     /// Slacks to the bounds, zero where there is no bound.
     fn slacks(&self, w: &[f64]) -> (Vec<f64>, Vec<f64>) {
         let sl = (0..self.nw)
@@ -933,18 +949,7 @@ fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, warm: Option<&WarmStart>)
         }
         // The Newton step.
         ipm.hess(&w, 1.0, &y);
-        let sigma: Vec<f64> = (0..nw)
-            .map(|j| {
-                let mut s = 0.0;
-                if ipm.has_l[j] {
-                    s += zl[j] / sl[j];
-                }
-                if ipm.has_u[j] {
-                    s += zu[j] / su[j];
-                }
-                s
-            })
-            .collect();
+        let sigma = ipm.sigma(&sl, &su, &zl, &zu);
         let Some((delta_w, _)) = ipm.factor(&sigma, mu) else {
             return finish(
                 ipm,
@@ -1470,18 +1475,7 @@ fn sensitivities<P: Problem>(
         });
     }
     let (sl, su) = ipm.slacks(w);
-    let sigma: Vec<f64> = (0..nw)
-        .map(|j| {
-            let mut s = 0.0;
-            if ipm.has_l[j] {
-                s += zl[j] / sl[j];
-            }
-            if ipm.has_u[j] {
-                s += zu[j] / su[j];
-            }
-            s
-        })
-        .collect();
+    let sigma = ipm.sigma(&sl, &su, zl, zu);
     ipm.jac(w);
     ipm.hess(w, 1.0, y);
     ipm.factor(&sigma, ipm.opts.tol)?;
