@@ -1182,6 +1182,11 @@ fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, warm: Option<&WarmStart>)
                         };
                         // The best point is the one before restoration.
                         w = before;
+                        let msg = if status == Status::Acceptable {
+                            format!("the step stalled at a point within the acceptable tolerance ({msg})")
+                        } else {
+                            msg
+                        };
                         return finish(ipm, status, &w, &y, &zl, &zu, iter, log, msg);
                     }
                 }
