@@ -1,0 +1,4 @@
+//! The controller side: the plant simulator now; steady states, LQR and terminal
+//! regions, formulations and the closed loop are the next issues.
+
+pub mod plant;

@@ -1,0 +1,119 @@
+//! The plant simulator: exact solutions, order of accuracy, consistent
+//! algebraic variables, and the open-loop prediction replayed on the plant.
+
+mod common;
+
+use nmpcc::control::plant::{Plant, PlantOptions};
+use nmpcc::expr::kernel::build;
+use nmpcc::jit::kernels::Evaluator;
+use nmpcc::jit::JitOptions;
+use nmpcc::lang::Options;
+use nmpcc::model::Model;
+use nmpcc::transcribe::{scenario::ocp_spec, CollocatedNlp};
+
+fn model(rel: &str) -> Model {
+    common::compile_repo_file(rel, &Options::default())
+        .model
+        .unwrap()
+}
+
+#[test]
+fn the_scalar_system_matches_its_exact_discrete_map() {
+    let m = model("models/scalar_lqr.nmpc");
+    let set = build(&m);
+    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
+    let u = m.var_by_name("u").unwrap();
+    for (x0, uv) in [(10.0, 0.0), (10.0, 2.0), (-3.0, 5.0)] {
+        plant.set_input(u, uv);
+        let step = plant
+            .integrate(&[x0], &[], 1.0, &PlantOptions::default())
+            .unwrap();
+        let exact = 0.75 * x0 + 0.25 * uv;
+        assert!(
+            (step.x[0] - exact).abs() < 1e-9 * exact.abs().max(1.0),
+            "{} vs {exact}",
+            step.x[0]
+        );
+    }
+}
+
+#[test]
+fn fixed_step_radau_has_order_2k_minus_1() {
+    let m = model("models/scalar_lqr.nmpc");
+    let set = build(&m);
+    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    for k in 1..=3 {
+        let mut plant = Plant::new(&m, &set, &ev, k).unwrap();
+        // x' = ln(0.75) x from 10 over 4: exact 10 * 0.75^4.
+        let exact = 10.0 * 0.75f64.powi(4);
+        let err = |h: f64, plant: &mut Plant| {
+            let opts = PlantOptions {
+                fixed_step: Some(h),
+                ..Default::default()
+            };
+            (plant.integrate(&[10.0], &[], 4.0, &opts).unwrap().x[0] - exact).abs()
+        };
+        let (e1, e2) = (err(1.0, &mut plant), err(0.5, &mut plant));
+        let order = (e1 / e2).log2();
+        let want = (2 * k - 1) as f64;
+        assert!(
+            (order - want).abs() < 0.3,
+            "K = {k}: measured order {order}, expected {want} (errors {e1:e}, {e2:e})"
+        );
+    }
+}
+
+#[test]
+fn algebraic_variables_come_out_consistent() {
+    let m = model("models/cstr_abcd.nmpc");
+    let set = build(&m);
+    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
+    let x0: Vec<f64> = m
+        .vars_of(nmpcc::model::VarKind::State)
+        .map(|(_, v)| v.init.unwrap())
+        .collect();
+    // A poor guess of F_T: the step must make it consistent.
+    let step = plant
+        .integrate(&x0, &[1.0], 1.0, &PlantOptions::default())
+        .unwrap();
+    let ft = step.z[0];
+    assert!((ft - (14.65 + 9.305 + 0.0)).abs() < 1e-9, "F_T = {ft}");
+    assert!(step.x.iter().all(|v| v.is_finite()));
+}
+
+#[test]
+fn the_open_loop_prediction_replays_on_the_plant() {
+    let m = model("models/cstr_periodic.nmpc");
+    let set = build(&m);
+    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let sc = m.scenarios.iter().find(|s| s.name == "tracking").unwrap();
+    let mut spec = ocp_spec(&m, &set, &ev, sc).unwrap();
+    // Five Radau points (order 9): the prediction is then accurate enough to be
+    // checked to 1e-6. With three points on these 1-minute elements the largest
+    // deviation is 8.4e-4, with two 1.5e-2: the collocation's own error.
+    spec.collocation = 5;
+    let mut nlp = CollocatedNlp::new(&m, &set, &ev, spec).unwrap();
+    let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
+    assert!(sol.status.is_success());
+    let (states, controls) = nlp.trajectory(&sol.x);
+    let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
+    let q = m.var_by_name("q").unwrap();
+    let mut x = states[0].1.clone();
+    let mut worst = 0.0f64;
+    for (e, u) in controls.iter().enumerate() {
+        plant.set_input(q, u[0]);
+        x = plant
+            .integrate(&x, &[], 1.0, &PlantOptions::default())
+            .unwrap()
+            .x;
+        for (a, b) in x.iter().zip(&states[e + 1].1) {
+            worst = worst.max((a - b).abs());
+        }
+    }
+    assert!(
+        worst < 1e-6,
+        "largest deviation of the plant from the prediction: {worst:e}"
+    );
+}
