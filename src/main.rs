@@ -94,6 +94,24 @@ enum Command {
         #[command(flatten)]
         model: ModelArgs,
     },
+    /// Simulate the plant. With --open-loop, apply the controls of a CSV file
+    /// (`time,CONTROL...`, each row holding until the next) from the initial state
+    Simulate {
+        file: String,
+        #[arg(long)]
+        open_loop: bool,
+        /// Controls: a header `time,NAME,...` and one row per interval
+        #[arg(long, value_name = "CSV")]
+        controls: Option<String>,
+        /// Initial state from this scenario (default: the states' `init` values)
+        #[arg(long)]
+        scenario: Option<String>,
+        /// Write the states at the rows' times (default: standard output)
+        #[arg(long, value_name = "FILE")]
+        csv: Option<String>,
+        #[command(flatten)]
+        model: ModelArgs,
+    },
     /// Solve the steady-state problem: the optimum of a cost at steady state
     Steady {
         file: String,
@@ -478,6 +496,114 @@ fn run(cli: Cli) -> Result<bool, String> {
                 print!("{}", report::solve_summary(m, &sol));
             }
             Ok(sol.status.is_success())
+        }
+        Command::Simulate {
+            file,
+            open_loop,
+            controls,
+            scenario,
+            csv,
+            model,
+        } => {
+            if !open_loop {
+                return Err("closed-loop simulation comes with the controller; use --open-loop --controls FILE".into());
+            }
+            let path = controls.ok_or("--open-loop needs --controls FILE.csv")?;
+            let compiled = compile_and_report(&file, &model)?;
+            let Some(m) = &compiled.model else {
+                return Ok(false);
+            };
+            let set = nmpcc::expr::kernel::build(m);
+            let ev =
+                Evaluator::new(&set, true, &JitOptions::default()).map_err(|e| e.to_string())?;
+            let text =
+                std::fs::read_to_string(&path).map_err(|e| format!("cannot read `{path}`: {e}"))?;
+            let table = report::read_controls_csv(&text).map_err(|e| format!("{path}: {e}"))?;
+            let mut plant =
+                nmpcc::control::plant::Plant::new(m, &set, &ev, 3).map_err(|e| e.to_string())?;
+            let mut ids = Vec::new();
+            for name in &table.names {
+                let v = m
+                    .var_by_name(name)
+                    .filter(|v| {
+                        matches!(
+                            m.var(*v).kind,
+                            nmpcc::model::VarKind::Control | nmpcc::model::VarKind::Disturbance
+                        )
+                    })
+                    .ok_or_else(|| {
+                        format!("{path}: `{name}` is not a control or disturbance of the model")
+                    })?;
+                ids.push(v);
+            }
+            let start = match &scenario {
+                Some(name) => {
+                    let sc = find_scenario(m, name)?;
+                    let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+                    spec.x0
+                }
+                None => m
+                    .vars_of(nmpcc::model::VarKind::State)
+                    .map(|(_, v)| v.init.unwrap_or(0.0))
+                    .collect(),
+            };
+            for (v, var) in m.vars.iter().enumerate() {
+                if var.kind == nmpcc::model::VarKind::Control
+                    || var.kind == nmpcc::model::VarKind::Disturbance
+                {
+                    plant.set_input(nmpcc::model::VarId(v as u32), var.init.unwrap_or(0.0));
+                }
+            }
+            let mut z: Vec<f64> = m
+                .vars_of(nmpcc::model::VarKind::Algebraic)
+                .map(|(_, v)| v.init.unwrap_or(0.0))
+                .collect();
+            let mut x = start;
+            let names: Vec<String> = m
+                .vars_of(nmpcc::model::VarKind::State)
+                .map(|(_, v)| v.name.clone())
+                .collect();
+            let mut out = format!("time,{}\n", names.join(","));
+            let row = |t: f64, x: &[f64]| {
+                format!(
+                    "{t},{}\n",
+                    x.iter()
+                        .map(|v| v.to_string())
+                        .collect::<Vec<_>>()
+                        .join(",")
+                )
+            };
+            out.push_str(&row(table.times[0], &x));
+            for k in 0..table.times.len() {
+                let h = match table.times.get(k + 1) {
+                    Some(t1) => t1 - table.times[k],
+                    None if k > 0 => table.times[k] - table.times[k - 1],
+                    None => {
+                        return Err(format!(
+                            "{path}: one row gives no interval length; add a second row"
+                        ))
+                    }
+                };
+                if h.is_nan() || h <= 0.0 {
+                    return Err(format!("{path}: times must increase (row {})", k + 2));
+                }
+                for (v, val) in ids.iter().zip(&table.values[k]) {
+                    plant.set_input(*v, *val);
+                }
+                let step = plant
+                    .integrate(&x, &z, h, &nmpcc::control::plant::PlantOptions::default())
+                    .map_err(|e| format!("at t = {}: {e}", table.times[k]))?;
+                x = step.x;
+                z = step.z;
+                out.push_str(&row(table.times[k] + h, &x));
+            }
+            match csv {
+                Some(p) => {
+                    std::fs::write(&p, out).map_err(|e| format!("cannot write `{p}`: {e}"))?
+                }
+                None => print!("{out}"),
+            }
+            Ok(true)
         }
         Command::Steady {
             file,

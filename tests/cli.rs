@@ -170,3 +170,65 @@ fn solve_refuses_a_dynamic_model_with_a_clear_message() {
     assert_eq!(code, 1);
     assert!(err.contains("dynamic model"), "{err}");
 }
+
+#[test]
+fn open_loop_simulation_applies_the_controls_of_a_csv() {
+    let (code, out, err) = nmpcc(&[
+        "simulate",
+        "models/scalar_lqr.nmpc",
+        "--open-loop",
+        "--controls",
+        "tests/data/scalar_controls.csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let rows: Vec<Vec<f64>> = out
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    // x+ = 0.75 x + 0.25 u from 10.
+    let want = [10.0, 7.5, 6.125, 5.09375];
+    for (r, w) in rows.iter().zip(want) {
+        assert!((r[1] - w).abs() < 1e-8, "{r:?} vs {w}");
+    }
+    let (code, _, err) = nmpcc(&[
+        "simulate",
+        "models/scalar_lqr.nmpc",
+        "--open-loop",
+        "--controls",
+        "tests/data/nope.csv",
+    ]);
+    assert_eq!(code, 1);
+    assert!(err.contains("cannot read"), "{err}");
+}
+
+#[test]
+fn steady_reproduces_table_3_2() {
+    let (code, out, err) = nmpcc(&[
+        "steady",
+        "models/cstr_abcd.nmpc",
+        "--objective",
+        "economic",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(v["status"], "optimal");
+    let val = |n: &str| v["values"][n].as_f64().unwrap();
+    for (n, table) in [
+        ("CA", 1.665),
+        ("CB", 0.200),
+        ("CC", 1.044),
+        ("CD", 0.349),
+        ("FA", 14.650),
+        ("FB", 9.305),
+        ("FW", 0.0),
+    ] {
+        assert!(
+            (val(n) - table).abs() < 1e-3 + 1e-3 * table,
+            "{n} = {} vs {table}",
+            val(n)
+        );
+    }
+    assert!((v["objective"].as_f64().unwrap() + 1.044).abs() < 1e-3);
+}

@@ -473,3 +473,47 @@ pub fn trajectory_json(
     }
     serde_json::json!({"time": time, "states": st, "controls": ct})
 }
+
+/// A table of inputs over time: `time,NAME,...` rows.
+pub struct ControlsTable {
+    pub names: Vec<String>,
+    pub times: Vec<f64>,
+    pub values: Vec<Vec<f64>>,
+}
+
+/// Read a controls CSV; errors name the line.
+pub fn read_controls_csv(text: &str) -> Result<ControlsTable, String> {
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
+    let (_, header) = lines.next().ok_or("the file is empty")?;
+    let cols: Vec<String> = header.split(',').map(|s| s.trim().to_string()).collect();
+    if cols.first().map(String::as_str) != Some("time") || cols.len() < 2 {
+        return Err("line 1: the header must be `time,NAME,...`".into());
+    }
+    let mut t = ControlsTable {
+        names: cols[1..].to_vec(),
+        times: Vec::new(),
+        values: Vec::new(),
+    };
+    for (i, line) in lines {
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        if fields.len() != cols.len() {
+            return Err(format!(
+                "line {}: {} fields, the header has {}",
+                i + 1,
+                fields.len(),
+                cols.len()
+            ));
+        }
+        let nums: Result<Vec<f64>, _> = fields.iter().map(|f| f.parse::<f64>()).collect();
+        let nums = nums.map_err(|_| format!("line {}: not all fields are numbers", i + 1))?;
+        t.times.push(nums[0]);
+        t.values.push(nums[1..].to_vec());
+    }
+    if t.times.is_empty() {
+        return Err("no rows after the header".into());
+    }
+    Ok(t)
+}
