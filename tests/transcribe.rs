@@ -219,3 +219,31 @@ fn nlp_sizes_of_the_supported_scenarios() {
     }
     insta::assert_snapshot!("nlp_sizes", out);
 }
+
+#[test]
+fn the_shifted_warm_start_moves_every_element_one_step() {
+    let model = common::compile_repo_file("models/scalar_lqr.nmpc", &Options::default())
+        .model
+        .unwrap();
+    let set = build(&model);
+    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let sc = &model.scenarios[0];
+    let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+    spec.guess = nmpcc::transcribe::Guess::Linear;
+    let nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+    let x: Vec<f64> = (0..nlp.n()).map(|i| i as f64).collect();
+    let s = nlp.shifted(&x, &[42.0]);
+    assert_eq!(s[0], 42.0);
+    // One state and one control: elements are 3 states + 1 control wide.
+    assert_eq!(&s[1..5], &x[5..9]);
+    let last = nlp.n() - 4;
+    assert_eq!(&s[last..], &x[last..]);
+    // The linear guess runs from x_0 = 10 to the setpoint 0.
+    let g = nlp.initial_point();
+    assert_eq!(g[0], 10.0);
+    assert!(
+        g[nlp.n() - 2].abs() < 1e-12,
+        "end of the linear guess: {}",
+        g[nlp.n() - 2]
+    );
+}

@@ -47,6 +47,19 @@ pub struct OcpSpec {
     pub x0: Vec<f64>,
     /// Value of every model variable used as a fixed input (disturbances).
     pub fixed: Vec<f64>,
+    /// How the first solve is initialized.
+    pub guess: Guess,
+}
+
+/// Initial guesses of the NLP's states (controls and algebraics start at their
+/// `init` values, or the setpoint's).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Guess {
+    /// Every state at the initial state.
+    Constant,
+    /// States linear in time from the initial state to the setpoint (thesis
+    /// 3.5.2), controls at the setpoint's.
+    Linear,
 }
 
 /// Where each kernel column's value comes from at one point: a linear
@@ -261,25 +274,36 @@ impl<'a> CollocatedNlp<'a> {
                 var_names[j] = format!("{}@{e}", v.name);
             }
         }
-        // Initial guess: constant at the initial state, controls and algebraics at
-        // their initial values (thesis 3.5.2 also uses a guess linear in time).
+        // Initial guess (see `Guess`).
         let mut x_init = vec![0.0; n];
+        let horizon_time = ne as f64 * h;
+        let state_at = |s: usize, t: f64| match spec.guess {
+            Guess::Constant => spec.x0[s],
+            Guess::Linear => {
+                let target = spec.setpoint[states[s].index()];
+                spec.x0[s] + (target - spec.x0[s]) * (t / horizon_time)
+            }
+        };
         for s in 0..nx {
             x_init[x0_at(s)] = spec.x0[s];
             for e in 0..ne {
                 for j in 1..=kk {
-                    x_init[xv(e, j, s)] = spec.x0[s];
+                    x_init[xv(e, j, s)] = state_at(s, (e as f64 + radau.tau[j - 1]) * h);
                 }
             }
         }
+        let other = |v: VarId| match spec.guess {
+            Guess::Constant => model.var(v).init.unwrap_or(0.0),
+            Guess::Linear => spec.setpoint[v.index()],
+        };
         for e in 0..ne {
             for k in 0..kk {
                 for a in 0..nz {
-                    x_init[zv(e, k, a)] = model.var(algebraics[a]).init.unwrap_or(0.0);
+                    x_init[zv(e, k, a)] = other(algebraics[a]);
                 }
             }
             for c in 0..nu {
-                x_init[uv(e, c)] = model.var(controls[c]).init.unwrap_or(0.0);
+                x_init[uv(e, c)] = other(controls[c]);
             }
         }
 
@@ -575,6 +599,28 @@ impl<'a> CollocatedNlp<'a> {
 
     pub fn radau(&self) -> &Radau {
         &self.radau
+    }
+
+    /// A previous solution shifted by one element (the receding-horizon warm
+    /// start): element e takes element e + 1's values, the last element repeats,
+    /// and `x_0` takes the new initial state. Slacks are kept.
+    pub fn shifted(&self, prev: &[f64], x0: &[f64]) -> Vec<f64> {
+        let (nx, nz, nu, kk) = (
+            self.states.len(),
+            self.algebraics.len(),
+            self.controls.len(),
+            self.radau.k,
+        );
+        let per_elem = kk * nx + kk * nz + nu;
+        let ne = self.spec.horizon;
+        let mut out = prev.to_vec();
+        out[..nx].copy_from_slice(x0);
+        for e in 0..ne {
+            let src = (e + 1).min(ne - 1);
+            let (a, b) = (nx + e * per_elem, nx + src * per_elem);
+            out[a..a + per_elem].copy_from_slice(&prev[b..b + per_elem]);
+        }
+        out
     }
 
     /// The state trajectory at element ends (time, values per state) and the

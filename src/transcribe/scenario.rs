@@ -139,5 +139,9 @@ pub fn ocp_spec(
         setpoint,
         x0: states.iter().map(|v| initial[v.index()]).collect(),
         fixed: base,
+        // The linear guess of thesis 3.5.2 is available (`Guess::Linear`); the
+        // periodic CSTR with its 1e8 penalties currently solves better from the
+        // constant one.
+        guess: super::Guess::Constant,
     })
 }
