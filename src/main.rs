@@ -160,6 +160,8 @@ enum Emit {
     Dae,
     /// The collocated NLP of a scenario: its sizes (with --scenario)
     Nlp,
+    /// The collocated NLP of a scenario as an AMPL .nl file (with --scenario)
+    Nl,
 }
 
 /// Compilation recurses over expressions; give it room (the parser bounds depth).
@@ -726,6 +728,17 @@ fn run(cli: Cli) -> Result<bool, String> {
             };
             let text = match emit {
                 Emit::Dae => m.to_string(),
+                Emit::Nl => {
+                    let name = scenario.ok_or("--emit nl needs --scenario NAME")?;
+                    let sc = find_scenario(m, &name)?;
+                    let set = nmpcc::expr::kernel::build(m);
+                    let ev = Evaluator::new(&set, true, &JitOptions::default())
+                        .map_err(|e| e.to_string())?;
+                    let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+                    let mut nlp = nmpcc::transcribe::CollocatedNlp::new(m, &set, &ev, spec)
+                        .map_err(|e| e.to_string())?;
+                    nlp.to_nl()
+                }
                 Emit::Nlp => {
                     let name = scenario.ok_or("--emit nlp needs --scenario NAME")?;
                     let sc = find_scenario(m, &name)?;

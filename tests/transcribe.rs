@@ -247,3 +247,49 @@ fn the_shifted_warm_start_moves_every_element_one_step() {
         g[nlp.n() - 2]
     );
 }
+
+/// The `.nl` file of a collocated NLP, solved by IPOPT (CasADi, through
+/// ../shared/bench/ipopt_nl.py, which `.ci/run` installs), gives nmpcc's optimum.
+#[test]
+fn ipopt_on_the_nl_file_finds_nmpccs_optimum() {
+    let script = common::root().join("../shared/bench/ipopt_nl.py");
+    assert!(script.exists(), "{} is missing", script.display());
+    for (rel, scenario) in [
+        ("models/scalar_lqr.nmpc", "iss_uniform"),
+        ("models/cstr_abcd.nmpc", "iss_noise"),
+    ] {
+        let model = common::compile_repo_file(rel, &Options::default())
+            .model
+            .unwrap();
+        let set = build(&model);
+        let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+        let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
+        let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+        let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+        let ours = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
+        assert!(ours.status.is_success());
+        let path = std::env::temp_dir().join(format!("nmpcc_{scenario}_{}.nl", std::process::id()));
+        std::fs::write(&path, nlp.to_nl()).unwrap();
+        let out = std::process::Command::new("python3")
+            .arg(&script)
+            .arg(&path)
+            .output()
+            .expect("python3 (pip install casadi)");
+        let _ = std::fs::remove_file(&path);
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        let line = stdout.lines().last().unwrap_or_default();
+        let v: serde_json::Value = serde_json::from_str(line).unwrap_or_else(|_| {
+            panic!(
+                "ipopt_nl.py: {stdout}\n{}",
+                String::from_utf8_lossy(&out.stderr)
+            )
+        });
+        assert_eq!(v["status"], "Solve_Succeeded", "{v}");
+        let theirs = v["objective"].as_f64().unwrap();
+        assert!(
+            (theirs - ours.objective).abs() <= 1e-7 * theirs.abs().max(1.0),
+            "{rel} {scenario}: IPOPT {theirs}, nmpcc {}",
+            ours.objective
+        );
+    }
+}

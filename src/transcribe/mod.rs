@@ -18,6 +18,7 @@
 // Layouts are indexed by (element, point, state) as the method is written.
 #![allow(clippy::needless_range_loop)]
 
+pub mod nl;
 pub mod radau;
 pub mod scenario;
 pub mod steady;
