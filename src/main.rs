@@ -211,6 +211,16 @@ fn compile(path: &str, opts: &Options) -> Result<Compiled, String> {
     Ok(lang::compile_text(path, text, opts))
 }
 
+/// A model's kernels and their evaluator (native code if `jit`).
+fn kernels(
+    m: &nmpcc::model::Model,
+    jit: bool,
+) -> Result<(nmpcc::expr::kernel::KernelSet, Evaluator), String> {
+    let set = nmpcc::expr::kernel::build(m);
+    let ev = Evaluator::new(&set, jit, &JitOptions::default()).map_err(|e| e.to_string())?;
+    Ok((set, ev))
+}
+
 /// Compile a file with the command line's overrides and print its diagnostics.
 fn compile_and_report(file: &str, model: &ModelArgs) -> Result<Compiled, String> {
     let opts = parse_overrides(model)?;
