@@ -216,8 +216,7 @@ fn kernels(
     m: &nmpcc::model::Model,
     jit: bool,
 ) -> Result<(nmpcc::expr::kernel::KernelSet, Evaluator), String> {
-    let set = nmpcc::expr::kernel::build(m);
-    let ev = Evaluator::new(&set, jit, &JitOptions::default()).map_err(|e| e.to_string())?;
+    let (set, ev) = kernels(m, jit)?;
     Ok((set, ev))
 }
 
@@ -383,9 +382,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 return Ok(false);
             };
             let sc = find_scenario(m, &scenario)?;
-            let set = nmpcc::expr::kernel::build(m);
-            let ev =
-                Evaluator::new(&set, !no_jit, &JitOptions::default()).map_err(|e| e.to_string())?;
+            let (set, ev) = kernels(m, !no_jit)?;
             let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
             let mut nlp = nmpcc::transcribe::CollocatedNlp::new(m, &set, &ev, spec)
                 .map_err(|e| e.to_string())?;
@@ -474,9 +471,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                     "`{file}` is a dynamic model: `nmpcc solve` solves static NLPs (models with `var`s); scenario solves come with the collocation stage"
                 ));
             }
-            let set = nmpcc::expr::kernel::build(m);
-            let ev =
-                Evaluator::new(&set, !no_jit, &JitOptions::default()).map_err(|e| e.to_string())?;
+            let (set, ev) = kernels(m, !no_jit)?;
             let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev);
             let sopts = nmpcc::solve::Options {
                 tol,
@@ -525,9 +520,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             let Some(m) = &compiled.model else {
                 return Ok(false);
             };
-            let set = nmpcc::expr::kernel::build(m);
-            let ev =
-                Evaluator::new(&set, true, &JitOptions::default()).map_err(|e| e.to_string())?;
+            let (set, ev) = kernels(m, true)?;
             let text =
                 std::fs::read_to_string(&path).map_err(|e| format!("cannot read `{path}`: {e}"))?;
             let table = report::read_controls_csv(&text).map_err(|e| format!("{path}: {e}"))?;
@@ -629,9 +622,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             let Some(m) = &compiled.model else {
                 return Ok(false);
             };
-            let set = nmpcc::expr::kernel::build(m);
-            let ev =
-                Evaluator::new(&set, true, &JitOptions::default()).map_err(|e| e.to_string())?;
+            let (set, ev) = kernels(m, true)?;
             let cost = match &objective {
                 Some(name) => {
                     let id = m
@@ -708,9 +699,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 std::fs::read_to_string(&at).map_err(|e| format!("cannot read `{at}`: {e}"))?;
             let point: serde_json::Value =
                 serde_json::from_str(&text).map_err(|e| format!("{at}: not valid JSON: {e}"))?;
-            let set = nmpcc::expr::kernel::build(m);
-            let ev =
-                Evaluator::new(&set, !no_jit, &JitOptions::default()).map_err(|e| e.to_string())?;
+            let (set, ev) = kernels(m, !no_jit)?;
             let (inputs, lambda) = report::eval::parse_point(m, &set, &ev, &point)
                 .map_err(|e| format!("{at}: {e}"))?;
             let rep = report::eval::evaluate(m, &set, &ev, &inputs, &lambda);
@@ -741,9 +730,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 Emit::Nl => {
                     let name = scenario.ok_or("--emit nl needs --scenario NAME")?;
                     let sc = find_scenario(m, &name)?;
-                    let set = nmpcc::expr::kernel::build(m);
-                    let ev = Evaluator::new(&set, true, &JitOptions::default())
-                        .map_err(|e| e.to_string())?;
+                    let (set, ev) = kernels(m, true)?;
                     let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
                     let mut nlp = nmpcc::transcribe::CollocatedNlp::new(m, &set, &ev, spec)
                         .map_err(|e| e.to_string())?;
@@ -752,9 +739,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 Emit::Nlp => {
                     let name = scenario.ok_or("--emit nlp needs --scenario NAME")?;
                     let sc = find_scenario(m, &name)?;
-                    let set = nmpcc::expr::kernel::build(m);
-                    let ev = Evaluator::new(&set, true, &JitOptions::default())
-                        .map_err(|e| e.to_string())?;
+                    let (set, ev) = kernels(m, true)?;
                     let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
                     let nlp = nmpcc::transcribe::CollocatedNlp::new(m, &set, &ev, spec)
                         .map_err(|e| e.to_string())?;
