@@ -216,7 +216,8 @@ fn kernels(
     m: &nmpcc::model::Model,
     jit: bool,
 ) -> Result<(nmpcc::expr::kernel::KernelSet, Evaluator), String> {
-    let (set, ev) = kernels(m, jit)?;
+    let set = nmpcc::expr::kernel::build(m);
+    let ev = Evaluator::new(&set, jit, &JitOptions::default()).map_err(|e| e.to_string())?;
     Ok((set, ev))
 }
 
