@@ -125,6 +125,9 @@ enum Command {
         json: bool,
         #[arg(short, long)]
         verbose: bool,
+        /// Also write the steady-state NLP as an AMPL .nl file (for IPOPT)
+        #[arg(long, value_name = "FILE")]
+        nl: Option<String>,
         #[command(flatten)]
         model: ModelArgs,
     },
@@ -617,6 +620,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             fix,
             json,
             verbose,
+            nl,
             model,
         } => {
             let compiled = compile_and_report(&file, &model)?;
@@ -654,6 +658,10 @@ fn run(cli: Cli) -> Result<bool, String> {
             let mut nlp =
                 nmpcc::transcribe::steady::SteadyNlp::new(m, &set, &ev, cost, &fixed, &guess)
                     .ok_or("the model has no DAE equations")?;
+            if let Some(path) = &nl {
+                std::fs::write(path, nlp.to_nl())
+                    .map_err(|e| format!("cannot write `{path}`: {e}"))?;
+            }
             let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
             if verbose {
                 eprint!("{}", report::solve_log(&sol));

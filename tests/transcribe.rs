@@ -293,3 +293,38 @@ fn ipopt_on_the_nl_file_finds_nmpccs_optimum() {
         );
     }
 }
+
+/// The steady-state problem's `.nl` file gives IPOPT the same optimum (Table
+/// 3.2's economic steady state of the ABCD CSTR).
+#[test]
+fn ipopt_on_the_steady_state_nl_file_finds_the_same_optimum() {
+    let model = common::compile_repo_file("models/cstr_abcd.nmpc", &Options::default())
+        .model
+        .unwrap();
+    let set = build(&model);
+    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let cost = set.kernels.iter().position(|k| k.name == "cost economic");
+    let guess: Vec<f64> = model.vars.iter().map(|v| v.init.unwrap_or(0.0)).collect();
+    let mut nlp =
+        nmpcc::transcribe::steady::SteadyNlp::new(&model, &set, &ev, cost, &[], &guess).unwrap();
+    let ours = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
+    assert!(ours.status.is_success());
+    let path = std::env::temp_dir().join(format!("nmpcc_steady_{}.nl", std::process::id()));
+    std::fs::write(&path, nlp.to_nl()).unwrap();
+    let script = common::root().join("../shared/bench/ipopt_nl.py");
+    let out = std::process::Command::new("python3")
+        .arg(&script)
+        .arg(&path)
+        .output()
+        .expect("python3");
+    let _ = std::fs::remove_file(&path);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let v: serde_json::Value = serde_json::from_str(stdout.lines().last().unwrap_or_default())
+        .expect("JSON from ipopt_nl.py");
+    let theirs = v["objective"].as_f64().unwrap();
+    assert!(
+        (theirs - ours.objective).abs() <= 1e-7 * theirs.abs().max(1.0),
+        "IPOPT {theirs}, nmpcc {}",
+        ours.objective
+    );
+}

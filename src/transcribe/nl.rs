@@ -54,77 +54,124 @@ fn linear(out: &mut String, terms: &[(usize, f64)], constant: f64) {
     }
 }
 
-impl CollocatedNlp<'_> {
-    /// How an input slot appears at a point: a linear combination or a number.
-    fn input_expr(&self, point: usize, slot: u32, out: &mut String) {
-        let cols = &self.set.kernels[0].columns;
-        if let Some(c) = cols.iter().position(|&s| s == slot) {
-            let terms = &self.points[point][c];
-            if !terms.is_empty() {
-                linear(out, terms, 0.0);
-                return;
-            }
-        }
-        num(out, self.inputs[slot as usize]);
-    }
+/// How a kernel input appears in a row: a linear combination of NLP variables,
+/// or a number.
+#[derive(Debug, Clone)]
+pub enum InputValue {
+    Linear(Vec<(usize, f64)>),
+    Number(f64),
+}
 
-    fn write_node(&self, g: &Graph, point: usize, id: NodeId, out: &mut String) {
-        match g.node(id) {
-            Node::Const(b) => num(out, f64::from_bits(b)),
-            Node::Input(s) => self.input_expr(point, s, out),
-            Node::Lambda(_) => num(out, 0.0),
-            Node::Neg(a) => {
-                out.push_str("o16\n");
-                self.write_node(g, point, a, out);
+/// One constraint body or objective term: a kernel value at a point (inputs by
+/// slot), plus linear terms and a constant.
+pub struct Term<'a> {
+    pub node: Option<NodeId>,
+    pub inputs: &'a [InputValue],
+    pub weight: f64,
+    pub linear: Vec<(usize, f64)>,
+    pub constant: f64,
+}
+
+/// Everything a `.nl` file says.
+pub struct NlProblem<'a> {
+    pub graph: &'a Graph,
+    pub xl: Vec<f64>,
+    pub xu: Vec<f64>,
+    pub gl: Vec<f64>,
+    pub gu: Vec<f64>,
+    pub x0: Vec<f64>,
+    /// Each constraint's body, as a sum of terms.
+    pub rows: Vec<Vec<Term<'a>>>,
+    pub objective: Vec<Term<'a>>,
+    pub jacobian: Vec<(usize, usize)>,
+    pub gradient: BTreeSet<usize>,
+}
+
+fn write_node(g: &Graph, inputs: &[InputValue], id: NodeId, out: &mut String) {
+    match g.node(id) {
+        Node::Const(b) => num(out, f64::from_bits(b)),
+        Node::Input(s) => match &inputs[s as usize] {
+            InputValue::Linear(t) if !t.is_empty() => linear(out, t, 0.0),
+            InputValue::Linear(_) => num(out, 0.0),
+            InputValue::Number(v) => num(out, *v),
+        },
+        Node::Lambda(_) => num(out, 0.0),
+        Node::Neg(a) => {
+            out.push_str("o16\n");
+            write_node(g, inputs, a, out);
+        }
+        Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) | Node::Pow(a, b) => {
+            let op = match g.node(id) {
+                Node::Add(..) => 0,
+                Node::Sub(..) => 1,
+                Node::Mul(..) => 2,
+                Node::Div(..) => 3,
+                _ => 5,
+            };
+            let _ = writeln!(out, "o{op}");
+            write_node(g, inputs, a, out);
+            write_node(g, inputs, b, out);
+        }
+        Node::Call(f, a) => {
+            let _ = writeln!(out, "o{}", opcode(f));
+            write_node(g, inputs, a, out);
+        }
+        Node::Abs(a) => {
+            out.push_str("o15\n");
+            write_node(g, inputs, a, out);
+        }
+        // Sign appears only in derivatives, never in the functions written here.
+        Node::Sign(_) => num(out, 0.0),
+    }
+}
+
+fn write_terms(g: &Graph, terms: &[Term], out: &mut String) {
+    let mut parts: Vec<String> = Vec::new();
+    for t in terms {
+        if let Some(node) = t.node {
+            let mut s = String::new();
+            if t.weight != 1.0 {
+                s.push_str("o2\n");
+                num(&mut s, t.weight);
             }
-            Node::Add(a, b)
-            | Node::Sub(a, b)
-            | Node::Mul(a, b)
-            | Node::Div(a, b)
-            | Node::Pow(a, b) => {
-                let op = match g.node(id) {
-                    Node::Add(..) => 0,
-                    Node::Sub(..) => 1,
-                    Node::Mul(..) => 2,
-                    Node::Div(..) => 3,
-                    _ => 5,
-                };
-                let _ = writeln!(out, "o{op}");
-                self.write_node(g, point, a, out);
-                self.write_node(g, point, b, out);
-            }
-            Node::Call(f, a) => {
-                let _ = writeln!(out, "o{}", opcode(f));
-                self.write_node(g, point, a, out);
-            }
-            Node::Abs(a) => {
-                out.push_str("o15\n");
-                self.write_node(g, point, a, out);
-            }
-            // Sign appears only in derivatives, never in the functions written here.
-            Node::Sign(_) => num(out, 0.0),
+            write_node(g, t.inputs, node, &mut s);
+            parts.push(s);
+        }
+        if !t.linear.is_empty() || t.constant != 0.0 {
+            let mut s = String::new();
+            linear(&mut s, &t.linear, t.constant);
+            parts.push(s);
         }
     }
+    if parts.is_empty() {
+        out.push_str("n0\n");
+        return;
+    }
+    for _ in 1..parts.len() {
+        out.push_str("o0\n");
+    }
+    for p in parts {
+        out.push_str(&p);
+    }
+}
 
-    /// The NLP in AMPL's text `.nl` format.
-    pub fn to_nl(&mut self) -> String {
-        self.fixed_inputs();
-        let (n, m) = (self.n, self.m);
-        let g = &self.set.graph;
-        let jac = self.jac_struct.clone();
+impl NlProblem<'_> {
+    /// The problem in AMPL's text `.nl` format.
+    pub fn write(&self) -> String {
+        let (n, m) = (self.xl.len(), self.gl.len());
+        let g = self.graph;
         let mut by_row: Vec<BTreeSet<usize>> = vec![BTreeSet::new(); m];
-        for &(i, j) in &jac {
+        for &(i, j) in &self.jacobian {
             by_row[i].insert(j);
         }
-        let mut grad: BTreeSet<usize> = self.grad_plan.iter().map(|t| t.2).collect();
-        grad.extend(self.linear_obj.iter().map(|t| t.0));
-        let (xl, xu, gl, gu) = self.bounds();
+        let (gl, gu) = (&self.gl, &self.gu);
         let eqns = (0..m).filter(|&i| gl[i] == gu[i]).count();
         let ranges = (0..m)
             .filter(|&i| gl[i] != gu[i] && gl[i].is_finite() && gu[i].is_finite())
             .count();
+        let nnz: usize = by_row.iter().map(|r| r.len()).sum();
         let mut out = String::new();
-        let _ = writeln!(out, "g3 1 1 0\t# nmpcc collocated NLP");
+        let _ = writeln!(out, "g3 1 1 0\t# written by nmpcc");
         let _ = writeln!(
             out,
             " {n} {m} 1 {ranges} {eqns} 0\t# vars, constraints, objectives, ranges, eqns, lcons"
@@ -145,71 +192,19 @@ impl CollocatedNlp<'_> {
         );
         let _ = writeln!(
             out,
-            " {} {}\t# nonzeros in Jacobian, gradients",
-            jac.len(),
-            grad.len()
+            " {nnz} {}\t# nonzeros in Jacobian, gradients",
+            self.gradient.len()
         );
         let _ = writeln!(out, " 0 0\t# max name lengths: constraints, variables");
         let _ = writeln!(out, " 0 0 0 0 0\t# common exprs: b,c,o,c1,o1");
-        // Constraint bodies.
-        let mut body: Vec<Option<String>> = vec![None; m];
-        for blk in &self.blocks {
-            let Some(r0) = blk.row0 else { continue };
-            let kernel = &self.set.kernels[blk.kernel];
-            for (i, &node) in kernel.values.iter().enumerate() {
-                let mut s = String::new();
-                self.write_node(g, blk.point, node, &mut s);
-                body[r0 + i] = Some(s);
-            }
-        }
-        for (row, terms, k) in &self.linear {
-            let mut s = String::new();
-            match body[*row].take() {
-                // A soft path constraint: the kernel's row plus its slacks.
-                Some(prev) => {
-                    s.push_str("o0\n");
-                    s.push_str(&prev);
-                    linear(&mut s, terms, *k);
-                }
-                None => linear(&mut s, terms, *k),
-            }
-            body[*row] = Some(s);
-        }
-        for (i, b) in body.iter().enumerate() {
+        for (i, terms) in self.rows.iter().enumerate() {
             let _ = writeln!(out, "C{i}");
-            out.push_str(b.as_deref().unwrap_or("n0\n"));
+            write_terms(g, terms, &mut out);
         }
-        // Objective.
         let _ = writeln!(out, "O0 0");
-        let mut terms: Vec<String> = Vec::new();
-        for blk in &self.blocks {
-            if blk.row0.is_some() {
-                continue;
-            }
-            let mut s = String::from("o2\n");
-            num(&mut s, blk.weight);
-            self.write_node(g, blk.point, self.set.kernels[blk.kernel].values[0], &mut s);
-            terms.push(s);
-        }
-        if !self.linear_obj.is_empty() {
-            let mut s = String::new();
-            linear(&mut s, &self.linear_obj, 0.0);
-            terms.push(s);
-        }
-        if terms.is_empty() {
-            out.push_str("n0\n");
-        } else {
-            for _ in 1..terms.len() {
-                out.push_str("o0\n");
-            }
-            for t in terms {
-                out.push_str(&t);
-            }
-        }
-        // Initial point.
-        let x0 = self.initial_point();
+        write_terms(g, &self.objective, &mut out);
         let _ = writeln!(out, "x{n}");
-        for (j, v) in x0.iter().enumerate() {
+        for (j, v) in self.x0.iter().enumerate() {
             let _ = writeln!(out, "{j} {v:e}");
         }
         let bound = |out: &mut String, lo: f64, hi: f64| {
@@ -227,12 +222,13 @@ impl CollocatedNlp<'_> {
         }
         out.push_str("b\n");
         for j in 0..n {
-            bound(&mut out, xl[j], xu[j]);
+            bound(&mut out, self.xl[j], self.xu[j]);
         }
-        // Column counts (cumulative, n - 1 lines).
         let mut col_count = vec![0usize; n];
-        for &(_, j) in &jac {
-            col_count[j] += 1;
+        for row in &by_row {
+            for &j in row {
+                col_count[j] += 1;
+            }
         }
         let _ = writeln!(out, "k{}", n.saturating_sub(1));
         let mut acc = 0;
@@ -246,10 +242,95 @@ impl CollocatedNlp<'_> {
                 let _ = writeln!(out, "{j} 0");
             }
         }
-        let _ = writeln!(out, "G0 {}", grad.len());
-        for j in &grad {
+        let _ = writeln!(out, "G0 {}", self.gradient.len());
+        for j in &self.gradient {
             let _ = writeln!(out, "{j} 0");
         }
         out
+    }
+}
+
+impl CollocatedNlp<'_> {
+    /// The inputs of every point: linear combinations for the kernel columns,
+    /// numbers for the rest.
+    fn point_inputs(&self) -> Vec<Vec<InputValue>> {
+        let cols = &self.set.kernels[0].columns;
+        self.points
+            .iter()
+            .map(|cm| {
+                let mut v: Vec<InputValue> =
+                    self.inputs.iter().map(|x| InputValue::Number(*x)).collect();
+                for (c, terms) in cm.iter().enumerate() {
+                    v[cols[c] as usize] = InputValue::Linear(terms.clone());
+                }
+                v
+            })
+            .collect()
+    }
+
+    /// The NLP in AMPL's text `.nl` format.
+    pub fn to_nl(&mut self) -> String {
+        self.fixed_inputs();
+        let inputs = self.point_inputs();
+        let (xl, xu, gl, gu) = self.bounds();
+        let mut rows: Vec<Vec<Term>> = (0..self.m).map(|_| Vec::new()).collect();
+        for blk in &self.blocks {
+            let Some(r0) = blk.row0 else { continue };
+            for (i, &node) in self.set.kernels[blk.kernel].values.iter().enumerate() {
+                rows[r0 + i].push(Term {
+                    node: Some(node),
+                    inputs: &inputs[blk.point],
+                    weight: 1.0,
+                    linear: Vec::new(),
+                    constant: 0.0,
+                });
+            }
+        }
+        let empty: Vec<InputValue> = Vec::new();
+        for (row, terms, k) in &self.linear {
+            rows[*row].push(Term {
+                node: None,
+                inputs: &empty,
+                weight: 1.0,
+                linear: terms.clone(),
+                constant: *k,
+            });
+        }
+        let mut objective: Vec<Term> = self
+            .blocks
+            .iter()
+            .filter(|b| b.row0.is_none())
+            .map(|b| Term {
+                node: Some(self.set.kernels[b.kernel].values[0]),
+                inputs: &inputs[b.point],
+                weight: b.weight,
+                linear: Vec::new(),
+                constant: 0.0,
+            })
+            .collect();
+        if !self.linear_obj.is_empty() {
+            objective.push(Term {
+                node: None,
+                inputs: &empty,
+                weight: 1.0,
+                linear: self.linear_obj.clone(),
+                constant: 0.0,
+            });
+        }
+        let mut gradient: BTreeSet<usize> = self.grad_plan.iter().map(|t| t.2).collect();
+        gradient.extend(self.linear_obj.iter().map(|t| t.0));
+        NlProblem {
+            graph: &self.set.graph,
+            xl,
+            xu,
+            gl,
+            gu,
+            x0: self.initial_point(),
+            rows,
+            objective,
+            jacobian: self.jac_struct.clone(),
+            gradient,
+        }
+        .write()
     }
 }

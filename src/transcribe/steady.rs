@@ -296,3 +296,62 @@ impl Problem for SteadyNlp<'_> {
         }
     }
 }
+
+impl SteadyNlp<'_> {
+    /// The steady-state problem in AMPL's `.nl` format (for comparisons with IPOPT).
+    pub fn to_nl(&self) -> String {
+        use super::nl::{InputValue, NlProblem, Term};
+        let mut inputs: Vec<InputValue> =
+            self.inputs.iter().map(|x| InputValue::Number(*x)).collect();
+        for (c, s) in self.set.kernels[self.dae].columns.iter().enumerate() {
+            inputs[*s as usize] = match self.col_var[c] {
+                Some(j) => InputValue::Linear(vec![(j, 1.0)]),
+                None => InputValue::Number(0.0),
+            };
+        }
+        let mut rows = Vec::new();
+        for k in [Some(self.dae), self.cons].into_iter().flatten() {
+            for &node in &self.set.kernels[k].values {
+                rows.push(vec![Term {
+                    node: Some(node),
+                    inputs: &inputs,
+                    weight: 1.0,
+                    linear: Vec::new(),
+                    constant: 0.0,
+                }]);
+            }
+        }
+        let objective = match self.cost {
+            Some(k) => vec![Term {
+                node: Some(self.set.kernels[k].values[0]),
+                inputs: &inputs,
+                weight: 1.0,
+                linear: Vec::new(),
+                constant: 0.0,
+            }],
+            None => Vec::new(),
+        };
+        let gradient = self.cost.map_or(Default::default(), |k| {
+            self.set.kernels[k]
+                .jac
+                .entries
+                .iter()
+                .filter_map(|&(_, c)| self.col_var[c as usize])
+                .collect()
+        });
+        let (xl, xu, gl, gu) = self.bounds();
+        NlProblem {
+            graph: &self.set.graph,
+            xl,
+            xu,
+            gl,
+            gu,
+            x0: self.initial_point(),
+            rows,
+            objective,
+            jacobian: self.jacobian_structure(),
+            gradient,
+        }
+        .write()
+    }
+}
