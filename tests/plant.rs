@@ -96,7 +96,7 @@ fn the_open_loop_prediction_replays_on_the_plant() {
     spec.collocation = 5;
     let mut nlp = CollocatedNlp::new(&m, &set, &ev, spec).unwrap();
     let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
-    assert!(sol.status.is_success());
+    assert!(sol.status.is_success(), "{:?}: {}", sol.status, sol.message);
     let (states, controls) = nlp.trajectory(&sol.x);
     let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
     let q = m.var_by_name("q").unwrap();

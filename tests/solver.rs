@@ -39,9 +39,12 @@ fn hock_schittkowski_problems_reach_their_optima() {
         // Where IPOPT converges to a local solution from the standard start, the
         // file says so, and nmpcc must find that same solution.
         let expected = stated(&text, "# local optimum from the standard start:").unwrap_or(optimum);
+        // Degenerate problems say how well the feasibility tolerance fixes their
+        // objective.
+        let tolerance = stated(&text, "# objective tolerance:").unwrap_or(1e-6);
         let sol = solve_file(rel, true, &solve::Options::default());
         let ok = sol.status.is_success()
-            && (sol.objective - expected).abs() <= 1e-6 * 1f64.max(expected.abs());
+            && (sol.objective - expected).abs() <= tolerance * 1f64.max(expected.abs());
         report.push_str(&format!(
             "{rel}: {:?} {} in {} iterations (expected {expected})\n",
             sol.status, sol.objective, sol.iterations

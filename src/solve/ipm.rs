@@ -162,6 +162,15 @@ const DELTA_W_MAX: f64 = 1e40;
 const KAPPA_W_MINUS: f64 = 1.0 / 3.0;
 const KAPPA_W_PLUS: f64 = 8.0;
 const KAPPA_W_PLUS_BAR: f64 = 100.0;
+/// A constraint regularization every Newton step gets (times μ^κc): it makes
+/// the KKT matrix quasi-definite, which an LDLᵀ without pivoting factors
+/// stably. Without it a rank-deficient Jacobian (the two-column train's steady
+/// state has three zero eigenvalues in its first KKT matrix) can factor with the
+/// "right" inertia and give a garbage step. Small enough that the HS set and the
+/// train reach the same optima as IPOPT. Measured fragile: with 3e-9 the ABCD
+/// CSTR and with 1e-11 the train end in a failed restoration phase, so the
+/// restoration phase, not this value, is what needs to become robust.
+const QUASI_DEFINITE_DC: f64 = 1e-9;
 const DELTA_C_BAR: f64 = 1e-8;
 const KAPPA_C: f64 = 0.25;
 const MAX_RESTORATION_ITER: usize = 200;
@@ -338,24 +347,27 @@ impl<'p, P: Problem> Ipm<'p, P> {
 
     /// Factor with IPOPT's inertia correction (Algorithm IC). Returns δw, or
     /// None if no regularization gives the right inertia.
-    fn factor(&mut self, sigma_diag: &[f64], mu: f64) -> Option<(f64, f64)> {
+    ///
+    /// `min_delta_c` keeps the constraint regularization above zero (see
+    /// `QUASI_DEFINITE_DC`).
+    fn factor(&mut self, sigma_diag: &[f64], mu: f64, min_delta_c: f64) -> Option<(f64, f64)> {
         let want = Inertia {
             positive: self.nw,
             negative: self.m,
             zero: 0,
         };
-        self.assemble(sigma_diag, true, 0.0, 0.0);
+        self.assemble(sigma_diag, true, 0.0, min_delta_c);
         let inertia = self.kkt.factor();
         if inertia == want {
-            return Some((0.0, 0.0));
+            return Some((0.0, min_delta_c));
         }
         // Zero eigenvalues, or too few negative ones (a rank-deficient Jacobian,
         // whose tiny pivots the factorization replaced by positive ones), call
         // for the constraint regularization δc.
         let delta_c = if (inertia.zero > 0 || inertia.negative < self.m) && self.m > 0 {
-            DELTA_C_BAR * mu.powf(KAPPA_C)
+            (DELTA_C_BAR * mu.powf(KAPPA_C)).max(min_delta_c)
         } else {
-            0.0
+            min_delta_c
         };
         // faer's LDLT does not pivot: a zero on the diagonal of the constraint
         // block, met early in the elimination order, reads as a zero eigenvalue of
@@ -950,7 +962,8 @@ fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, warm: Option<&WarmStart>)
         // The Newton step.
         ipm.hess(&w, 1.0, &y);
         let sigma = ipm.sigma(&sl, &su, &zl, &zu);
-        let Some((delta_w, _)) = ipm.factor(&sigma, mu) else {
+        let Some((delta_w, _)) = ipm.factor(&sigma, mu, QUASI_DEFINITE_DC * mu.powf(KAPPA_C))
+        else {
             return finish(
                 ipm,
                 Status::SingularKkt,
@@ -1483,7 +1496,7 @@ fn sensitivities<P: Problem>(
     let sigma = ipm.sigma(&sl, &su, zl, zu);
     ipm.jac(w);
     ipm.hess(w, 1.0, y);
-    ipm.factor(&sigma, ipm.opts.tol)?;
+    ipm.factor(&sigma, ipm.opts.tol, 0.0)?;
     let x = w[..n].to_vec();
     let lam: Vec<f64> = (0..m).map(|i| y[i] * ipm.con_scale[i]).collect();
     let pd = ipm.p.parameter_derivatives(&x, ipm.obj_scale, &lam);

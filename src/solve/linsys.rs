@@ -147,7 +147,41 @@ impl Ldlt {
         if inertia.zero > 0 {
             self.factored = false;
         }
+        if std::env::var("NMPCC_CHECK_INERTIA").is_ok() && self.n <= 3000 {
+            let dense = self.dense_inertia();
+            if dense != inertia {
+                eprintln!("inertia check: LDLT says {inertia:?}, eigenvalues say {dense:?}");
+            }
+        }
         inertia
+    }
+
+    /// The inertia from a dense symmetric eigendecomposition (a debugging aid:
+    /// `NMPCC_CHECK_INERTIA=1` compares it with the factorization's).
+    fn dense_inertia(&self) -> Inertia {
+        let mut a = nalgebra::DMatrix::<f64>::zeros(self.n, self.n);
+        let cp = self.pattern.col_ptr();
+        let ri = self.pattern.row_idx();
+        for j in 0..self.n {
+            for p in cp[j]..cp[j + 1] {
+                let i = ri[p];
+                a[(i, j)] = self.values[p];
+                a[(j, i)] = self.values[p];
+            }
+        }
+        let eig = nalgebra::SymmetricEigen::new(a);
+        let scale = eig.eigenvalues.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let mut out = Inertia::default();
+        for &v in eig.eigenvalues.iter() {
+            if v.abs() <= f64::EPSILON * scale * (self.n as f64) {
+                out.zero += 1;
+            } else if v > 0.0 {
+                out.positive += 1;
+            } else {
+                out.negative += 1;
+            }
+        }
+        out
     }
 
     fn solve_raw(&mut self, rhs: &mut [f64]) {
