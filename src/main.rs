@@ -471,8 +471,10 @@ fn run(cli: Cli) -> Result<bool, String> {
                 return Ok(false);
             };
             if !m.is_static_nlp() {
+                let names: Vec<&str> = m.scenarios.iter().map(|s| s.name.as_str()).collect();
                 return Err(format!(
-                    "`{file}` is a dynamic model: `nmpcc solve` solves static NLPs (models with `var`s); scenario solves come with the collocation stage"
+                    "`{file}` is a dynamic model: pick one of its scenarios with `--scenario NAME` (it has: {})",
+                    if names.is_empty() { "none".to_string() } else { names.join(", ") }
                 ));
             }
             let (set, ev) = kernels(m, !no_jit)?;

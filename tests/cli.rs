@@ -169,6 +169,11 @@ fn solve_refuses_a_dynamic_model_with_a_clear_message() {
     let (code, _, err) = nmpcc(&["solve", "models/cstr_periodic.nmpc"]);
     assert_eq!(code, 1);
     assert!(err.contains("dynamic model"), "{err}");
+    // It says what to do instead: which scenarios there are.
+    assert!(
+        err.contains("--scenario NAME") && err.contains("tracking"),
+        "{err}"
+    );
 }
 
 #[test]
