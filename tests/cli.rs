@@ -237,3 +237,24 @@ fn steady_reproduces_table_3_2() {
     }
     assert!((v["objective"].as_f64().unwrap() + 1.044).abs() < 1e-3);
 }
+
+/// The train's economic steady state: its first KKT matrix is singular (a
+/// rank-deficient Jacobian), which the quasi-definite regularization of the
+/// solver handles. The thesis (with Table 5.3): L_ss = -0.223; IPOPT on the same NLP
+/// (`--nl`) gives -0.22354828712883.
+#[test]
+fn steady_finds_the_trains_economic_steady_state() {
+    let (code, out, err) = nmpcc(&[
+        "steady",
+        "models/distillation_train.nmpc",
+        "--objective",
+        "economic",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(v["status"], "optimal");
+    let objective = v["objective"].as_f64().unwrap();
+    assert!((objective + 0.223).abs() < 1e-3, "{objective}");
+    assert!((objective + 0.22354828712883).abs() < 1e-8, "{objective}");
+}
