@@ -249,10 +249,10 @@ fn the_shifted_warm_start_moves_every_element_one_step() {
 }
 
 /// The `.nl` file of a collocated NLP, solved by IPOPT (CasADi, through
-/// ../shared/bench/ipopt_nl.py, which `.ci/run` installs), gives nmpcc's optimum.
+/// benches/ipopt_nl.py; `.ci/run` installs CasADi), gives nmpcc's optimum.
 #[test]
 fn ipopt_on_the_nl_file_finds_nmpccs_optimum() {
-    let script = common::root().join("../shared/bench/ipopt_nl.py");
+    let script = common::root().join("benches/ipopt_nl.py");
     assert!(script.exists(), "{} is missing", script.display());
     for (rel, scenario) in [
         ("models/scalar_lqr.nmpc", "iss_uniform"),
@@ -311,7 +311,7 @@ fn ipopt_on_the_steady_state_nl_file_finds_the_same_optimum() {
     assert!(ours.status.is_success());
     let path = std::env::temp_dir().join(format!("nmpcc_steady_{}.nl", std::process::id()));
     std::fs::write(&path, nlp.to_nl()).unwrap();
-    let script = common::root().join("../shared/bench/ipopt_nl.py");
+    let script = common::root().join("benches/ipopt_nl.py");
     let out = std::process::Command::new("python3")
         .arg(&script)
         .arg(&path)

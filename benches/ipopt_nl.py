@@ -1,0 +1,58 @@
+#!/usr/bin/env python3
+"""Solve an AMPL .nl file with IPOPT (through CasADi) and print one JSON line.
+
+The tests use it to check that nmpcc's `.nl` output is the NLP nmpcc solves:
+IPOPT must find the same optimum. It lives in the repository so the tests do
+not depend on anything outside the clone (`pip install casadi` is all).
+
+    python3 benches/ipopt_nl.py FILE.nl [--tol 1e-8] [--max-iter 3000]
+"""
+import argparse
+import json
+import sys
+import time
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("nl")
+    ap.add_argument("--tol", type=float, default=1e-8)
+    ap.add_argument("--max-iter", type=int, default=3000)
+    a = ap.parse_args()
+    import casadi as ca
+
+    builder = ca.NlpBuilder()
+    builder.import_nl(a.nl)
+    x = ca.vertcat(*builder.x)
+    problem = {"x": x, "f": builder.f, "g": ca.vertcat(*builder.g)}
+    options = {
+        "ipopt.tol": a.tol,
+        "ipopt.max_iter": a.max_iter,
+        "ipopt.print_level": 0,
+        "print_time": False,
+    }
+    solver = ca.nlpsol("reference", "ipopt", problem, options)
+    start = time.perf_counter()
+    sol = solver(
+        x0=builder.x_init,
+        lbx=builder.x_lb,
+        ubx=builder.x_ub,
+        lbg=builder.g_lb,
+        ubg=builder.g_ub,
+    )
+    seconds = time.perf_counter() - start
+    stats = solver.stats()
+    out = {
+        "status": stats["return_status"],
+        "objective": float(sol["f"]),
+        "iterations": stats["iter_count"],
+        "ipopt_seconds": seconds,
+        "n_variables": int(x.numel()),
+        "n_constraints": len(builder.g),
+    }
+    json.dump(out, sys.stdout)
+    sys.stdout.write("\n")
+
+
+if __name__ == "__main__":
+    main()
