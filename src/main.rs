@@ -170,7 +170,19 @@ enum Emit {
 /// Compilation recurses over expressions; give it room (the parser bounds depth).
 const STACK_BYTES: usize = 256 << 20;
 
+/// Rust ignores SIGPIPE, so printing to a closed pipe (`nmpcc solve ... | head`)
+/// panics in `println!`. A command-line tool should just stop, as `cat` does.
+fn restore_default_sigpipe() {
+    #[cfg(unix)]
+    // SAFETY: called first thing in main, before any thread exists; SIG_DFL
+    // is a valid disposition for SIGPIPE.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
 fn main() -> ExitCode {
+    restore_default_sigpipe();
     let cli = Cli::parse();
     let worker = std::thread::Builder::new()
         .name("nmpcc".into())

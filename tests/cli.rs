@@ -258,3 +258,26 @@ fn steady_finds_the_trains_economic_steady_state() {
     assert!((objective + 0.223).abs() < 1e-3, "{objective}");
     assert!((objective + 0.22354828712883).abs() < 1e-8, "{objective}");
 }
+
+/// `nmpcc inspect ... | head -1`: the reader goes away after one line, and
+/// nmpcc must stop quietly (as `cat` does), not panic in `println!`.
+#[test]
+fn a_closed_output_pipe_ends_the_program_without_a_panic() {
+    use std::io::{BufRead, BufReader};
+    use std::process::Stdio;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_nmpcc"))
+        .args(["inspect", "models/distillation_train.nmpc", "--what", "ir"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("run nmpcc");
+    let mut first = String::new();
+    BufReader::new(child.stdout.take().expect("stdout"))
+        .read_line(&mut first)
+        .expect("one line");
+    assert!(first.starts_with("; kernel"), "{first}");
+    let out = child.wait_with_output().expect("wait");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+}
