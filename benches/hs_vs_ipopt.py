@@ -6,7 +6,7 @@ Each problem is rebuilt in CasADi from nmpcc's own flat form
 (`nmpcc compile FILE --emit dae`), so both solvers see the identical NLP, and
 solved from the same starting point with tolerance 1e-8. Times are the solves
 alone (nmpcc: `solve_seconds`; IPOPT: the wall time of the CasADi solver call, as
-../shared/bench/ipopt_nl.py measures it), without compiling either problem.
+benches/ipopt_nl.py measures it), without compiling either problem.
 
     pip install casadi
     cargo build --release

@@ -250,10 +250,30 @@ fn the_shifted_warm_start_moves_every_element_one_step() {
 
 /// The `.nl` file of a collocated NLP, solved by IPOPT (CasADi, through
 /// benches/ipopt_nl.py; `.ci/run` installs CasADi), gives nmpcc's optimum.
-#[test]
-fn ipopt_on_the_nl_file_finds_nmpccs_optimum() {
+/// IPOPT's JSON report (benches/ipopt_nl.py) on the `.nl` text `nl`.
+fn ipopt_on(nl: &str, tag: &str) -> serde_json::Value {
     let script = common::root().join("benches/ipopt_nl.py");
     assert!(script.exists(), "{} is missing", script.display());
+    let path = std::env::temp_dir().join(format!("nmpcc_{tag}_{}.nl", std::process::id()));
+    std::fs::write(&path, nl).unwrap();
+    let out = std::process::Command::new("python3")
+        .arg(&script)
+        .arg(&path)
+        .output()
+        .expect("python3 (pip install casadi)");
+    let _ = std::fs::remove_file(&path);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let line = stdout.lines().last().unwrap_or_default();
+    serde_json::from_str(line).unwrap_or_else(|_| {
+        panic!(
+            "ipopt_nl.py: {stdout}\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        )
+    })
+}
+
+#[test]
+fn ipopt_on_the_nl_file_finds_nmpccs_optimum() {
     for (rel, scenario) in [
         ("models/scalar_lqr.nmpc", "iss_uniform"),
         ("models/cstr_abcd.nmpc", "iss_noise"),
@@ -268,22 +288,7 @@ fn ipopt_on_the_nl_file_finds_nmpccs_optimum() {
         let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
         let ours = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
         assert!(ours.status.is_success());
-        let path = std::env::temp_dir().join(format!("nmpcc_{scenario}_{}.nl", std::process::id()));
-        std::fs::write(&path, nlp.to_nl()).unwrap();
-        let out = std::process::Command::new("python3")
-            .arg(&script)
-            .arg(&path)
-            .output()
-            .expect("python3 (pip install casadi)");
-        let _ = std::fs::remove_file(&path);
-        let stdout = String::from_utf8_lossy(&out.stdout);
-        let line = stdout.lines().last().unwrap_or_default();
-        let v: serde_json::Value = serde_json::from_str(line).unwrap_or_else(|_| {
-            panic!(
-                "ipopt_nl.py: {stdout}\n{}",
-                String::from_utf8_lossy(&out.stderr)
-            )
-        });
+        let v = ipopt_on(&nlp.to_nl(), scenario);
         assert_eq!(v["status"], "Solve_Succeeded", "{v}");
         let theirs = v["objective"].as_f64().unwrap();
         assert!(
@@ -309,18 +314,7 @@ fn ipopt_on_the_steady_state_nl_file_finds_the_same_optimum() {
         nmpcc::transcribe::steady::SteadyNlp::new(&model, &set, &ev, cost, &[], &guess).unwrap();
     let ours = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
     assert!(ours.status.is_success());
-    let path = std::env::temp_dir().join(format!("nmpcc_steady_{}.nl", std::process::id()));
-    std::fs::write(&path, nlp.to_nl()).unwrap();
-    let script = common::root().join("benches/ipopt_nl.py");
-    let out = std::process::Command::new("python3")
-        .arg(&script)
-        .arg(&path)
-        .output()
-        .expect("python3");
-    let _ = std::fs::remove_file(&path);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    let v: serde_json::Value = serde_json::from_str(stdout.lines().last().unwrap_or_default())
-        .expect("JSON from ipopt_nl.py");
+    let v = ipopt_on(&nlp.to_nl(), "steady");
     let theirs = v["objective"].as_f64().unwrap();
     assert!(
         (theirs - ours.objective).abs() <= 1e-7 * theirs.abs().max(1.0),

@@ -42,6 +42,9 @@ pub struct Ldlt {
     /// Buffers of `solve`.
     rhs: Vec<f64>,
     residual: Vec<f64>,
+    /// `NMPCC_CHECK_INERTIA` is set: compare every inertia with a dense
+    /// eigendecomposition. Read once here, not on every factorization.
+    check_inertia: bool,
 }
 
 impl Ldlt {
@@ -88,6 +91,7 @@ impl Ldlt {
             values: Vec::new(),
             rhs: vec![0.0; n],
             residual: vec![0.0; n],
+            check_inertia: std::env::var_os("NMPCC_CHECK_INERTIA").is_some(),
         })
     }
 
@@ -147,7 +151,7 @@ impl Ldlt {
         if inertia.zero > 0 {
             self.factored = false;
         }
-        if std::env::var("NMPCC_CHECK_INERTIA").is_ok() && self.n <= 3000 {
+        if self.check_inertia && self.n <= 3000 {
             let dense = self.dense_inertia();
             if dense != inertia {
                 eprintln!("inertia check: LDLT says {inertia:?}, eigenvalues say {dense:?}");
