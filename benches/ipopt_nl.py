@@ -6,6 +6,11 @@ IPOPT must find the same optimum. It lives in the repository so the tests do
 not depend on anything outside the clone (`pip install casadi` is all).
 
     python3 benches/ipopt_nl.py FILE.nl [--tol 1e-8] [--max-iter 3000]
+                                        [--bound-relax-factor 1e-8]
+
+IPOPT relaxes every bound by bound_relax_factor (1e-8 relative); an elastic
+slack with a penalty rho then gains rho * 1e-8 below zero, which nmpcc's solver
+does not allow its slacks. `--bound-relax-factor 0` compares the same NLP.
 """
 import argparse
 import json
@@ -18,6 +23,7 @@ def main():
     ap.add_argument("nl")
     ap.add_argument("--tol", type=float, default=1e-8)
     ap.add_argument("--max-iter", type=int, default=3000)
+    ap.add_argument("--bound-relax-factor", type=float, default=1e-8)
     a = ap.parse_args()
     import casadi as ca
 
@@ -28,6 +34,7 @@ def main():
     options = {
         "ipopt.tol": a.tol,
         "ipopt.max_iter": a.max_iter,
+        "ipopt.bound_relax_factor": a.bound_relax_factor,
         "ipopt.print_level": 0,
         "print_time": False,
     }

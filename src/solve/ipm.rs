@@ -17,6 +17,8 @@
 #![allow(clippy::needless_range_loop)]
 use super::linsys::{Inertia, Ldlt, Pattern};
 use super::problem::Problem;
+
+mod restoration;
 use serde::Serialize;
 use std::time::Instant;
 
@@ -44,6 +46,9 @@ pub struct Options {
     /// After a successful solve, compute the sensitivity of the solution to every
     /// parameter of the problem (one more factorization, one solve per parameter).
     pub sensitivity: bool,
+    /// Use the feasibility restoration phase when the line search fails (off
+    /// inside the restoration phase itself, which must not recurse).
+    pub restoration: bool,
 }
 
 impl Default for Options {
@@ -61,6 +66,7 @@ impl Default for Options {
             bound_relax: 1e-8,
             warm_start_bound_push: 1e-9,
             sensitivity: false,
+            restoration: true,
         }
     }
 }
@@ -84,6 +90,8 @@ pub enum Status {
     EvaluationError,
     /// The KKT system could not be made to have the right inertia.
     SingularKkt,
+    /// The problem asked to stop at an iterate ([`Problem::stop_at`]).
+    Stopped,
 }
 
 impl Status {
@@ -174,6 +182,9 @@ const QUASI_DEFINITE_DC: f64 = 1e-9;
 const DELTA_C_BAR: f64 = 1e-8;
 const KAPPA_C: f64 = 0.25;
 const MAX_RESTORATION_ITER: usize = 200;
+/// IPOPT's `filter_reset_trigger` and `max_filter_resets`.
+const FILTER_RESET_TRIGGER: usize = 5;
+const MAX_FILTER_RESETS: usize = 5;
 
 fn norm_inf(v: &[f64]) -> f64 {
     v.iter().fold(0.0f64, |m, x| m.max(x.abs()))
@@ -208,7 +219,7 @@ impl Kkt {
 }
 
 /// The solver's state and the scaled problem around a [`Problem`].
-struct Ipm<'p, P: Problem> {
+struct Ipm<'p, P: Problem + ?Sized> {
     p: &'p mut P,
     opts: Options,
     n: usize,
@@ -233,7 +244,7 @@ struct Ipm<'p, P: Problem> {
     start: Instant,
 }
 
-impl<'p, P: Problem> Ipm<'p, P> {
+impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
     fn time_left(&self) -> bool {
         self.start.elapsed().as_secs_f64() < self.opts.max_seconds
     }
@@ -482,7 +493,7 @@ impl<'p, P: Problem> Ipm<'p, P> {
 }
 
 /// The least-squares multipliers: min ||∇f - z + A^T y|| (section 3.6).
-fn ls_multipliers<P: Problem>(
+fn ls_multipliers<P: Problem + ?Sized>(
     ipm: &mut Ipm<'_, P>,
     grad: &[f64],
     zl: &[f64],
@@ -533,7 +544,11 @@ impl WarmStart {
 }
 
 /// Solve an NLP from its initial point, or from a warm start.
-pub fn solve<P: Problem>(p: &mut P, opts: &Options, start: Option<&WarmStart>) -> Solution {
+pub fn solve<P: Problem + ?Sized>(
+    p: &mut P,
+    opts: &Options,
+    start: Option<&WarmStart>,
+) -> Solution {
     let t0 = Instant::now();
     let n = p.n();
     let m = p.m();
@@ -581,8 +596,10 @@ pub fn solve<P: Problem>(p: &mut P, opts: &Options, start: Option<&WarmStart>) -
         }
     };
     for j in 0..n {
-        xl[j] = relax(xl[j], -1.0);
-        xu[j] = relax(xu[j], 1.0);
+        if !p.exact_bound(j) {
+            xl[j] = relax(xl[j], -1.0);
+            xu[j] = relax(xu[j], 1.0);
+        }
     }
     // Constraint scaling needs the Jacobian at the start.
     let jac_struct = p.jacobian_structure();
@@ -592,7 +609,11 @@ pub fn solve<P: Problem>(p: &mut P, opts: &Options, start: Option<&WarmStart>) -
     let mut jac0 = vec![0.0; jac_struct.len()];
     p.jacobian(&x0, &mut jac0);
     // Gradient-based scaling (section 3.8): max gradient entry 100.
-    let gmax = norm_inf(&grad0);
+    // Elastic slacks are left out: their penalty (1e8 in the thesis's CSTR)
+    // would scale the objective the model is about down to below the tolerance.
+    let gmax = (0..n)
+        .filter(|&j| !p.exact_bound(j))
+        .fold(0.0f64, |a, j| a.max(grad0[j].abs()));
     let obj_scale = if gmax.is_finite() && gmax > S_MAX {
         S_MAX / gmax
     } else {
@@ -725,7 +746,11 @@ fn push_into_bounds(v: f64, lo: f64, hi: f64, has_l: bool, has_u: bool, kappa: f
     v
 }
 
-fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, warm: Option<&WarmStart>) -> Solution {
+fn run<P: Problem + ?Sized>(
+    ipm: &mut Ipm<'_, P>,
+    x0: Vec<f64>,
+    warm: Option<&WarmStart>,
+) -> Solution {
     let (n, m, nw) = (ipm.n, ipm.m, ipm.nw);
     let kappa = if warm.is_some() {
         ipm.opts.warm_start_bound_push
@@ -841,6 +866,9 @@ fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, warm: Option<&WarmStart>)
     let theta_max = 1e4 * 1f64.max(theta0);
     let theta_min = 1e-4 * 1f64.max(theta0);
     let mut filter: Vec<(f64, f64)> = Vec::new();
+    // IPOPT's filter reset heuristic: iterations in a row whose first trial met
+    // the sufficient-decrease test but was rejected by the filter, and resets.
+    let (mut filter_blocked, mut filter_resets) = (0usize, 0usize);
     let mut acceptable_count = 0;
     let mut last_e0: f64;
     let mut last = (0.0f64, 0.0f64, 0usize, 'f', None::<f64>, 0.0f64);
@@ -1053,6 +1081,7 @@ fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, warm: Option<&WarmStart>)
         let mut alpha = alpha_max;
         let mut trials = 0;
         let mut accepted: Option<Trial> = None;
+        let mut blocked_by_filter = false;
         let mut ct = vec![0.0; m];
         while alpha >= alpha_min.min(alpha_max) && alpha > 1e-16 {
             let wt: Vec<f64> = (0..nw).map(|j| w[j] + alpha * dw[j]).collect();
@@ -1071,6 +1100,9 @@ fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, warm: Option<&WarmStart>)
                         false,
                     )
                 };
+                if trials == 0 && ok && !acceptable_to_filter(tht, pht, &filter) {
+                    blocked_by_filter = true;
+                }
                 if ok && acceptable_to_filter(tht, pht, &filter) {
                     accepted = Some(Trial {
                         w: wt,
@@ -1146,6 +1178,16 @@ fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, warm: Option<&WarmStart>)
             alpha *= 0.5;
             trials += 1;
         }
+        if blocked_by_filter && accepted.as_ref().is_some_and(|t| t.alpha < alpha_max) {
+            filter_blocked += 1;
+        } else {
+            filter_blocked = 0;
+        }
+        if filter_blocked >= FILTER_RESET_TRIGGER && filter_resets < MAX_FILTER_RESETS {
+            filter.clear();
+            filter_blocked = 0;
+            filter_resets += 1;
+        }
         let d_norm = norm_inf(&dw);
         let reg = (delta_w > 0.0).then_some(delta_w);
         match accepted {
@@ -1172,34 +1214,57 @@ fn run<P: Problem>(ipm: &mut Ipm<'_, P>, x0: Vec<f64>, warm: Option<&WarmStart>)
                     zu[j] += alpha_z * dzu[j];
                 }
                 last = (a, d_norm, trials, tag, reg, alpha_z);
+                if ipm.p.stop_at(&w[..n]) {
+                    return finish(
+                        ipm,
+                        Status::Stopped,
+                        &w,
+                        &y,
+                        &zl,
+                        &zu,
+                        iter + 1,
+                        log,
+                        "stopped at the problem's request".into(),
+                    );
+                }
             }
             None => {
-                // Feasibility restoration (section 3.3, simplified: a regularized
-                // Gauss-Newton method on the constraint violation with the same
-                // KKT machinery).
+                // Feasibility restoration (section 3.3): see `restoration`.
                 filter.push(((1.0 - GAMMA_THETA) * theta, phi - GAMMA_PHI * theta));
-                let before = w.clone();
-                match restore(ipm, &mut w, mu, tau, theta, &filter, theta_max) {
-                    Restoration::Done => {}
-                    Restoration::Infeasible => {
-                        return finish(ipm, Status::LocallyInfeasible, &w, &y, &zl, &zu, iter, log,
-                            "the constraints are locally infeasible: the violation is at a stationary point".into());
+                let acceptable_tol = ipm.opts.acceptable_tol;
+                let stalled = |msg: String| {
+                    // As IPOPT: a point that meets the acceptable tolerance is
+                    // returned as such when the method cannot go on from it.
+                    if last_e0 <= acceptable_tol {
+                        (
+                            Status::Acceptable,
+                            format!("the step stalled at a point within the acceptable tolerance ({msg})"),
+                        )
+                    } else {
+                        (Status::RestorationFailed, msg)
                     }
-                    Restoration::Failed(msg) => {
-                        // As IPOPT: a point that meets the acceptable tolerance is
-                        // returned as such when the method cannot go on from it.
-                        let status = if last_e0 <= ipm.opts.acceptable_tol {
-                            Status::Acceptable
-                        } else {
-                            Status::RestorationFailed
-                        };
-                        // The best point is the one before restoration.
-                        w = before;
-                        let msg = if status == Status::Acceptable {
-                            format!("the step stalled at a point within the acceptable tolerance ({msg})")
-                        } else {
-                            msg
-                        };
+                };
+                if !ipm.opts.restoration {
+                    let (status, msg) = stalled("the line search failed".into());
+                    return finish(ipm, status, &w, &y, &zl, &zu, iter, log, msg);
+                }
+                let start = restoration::Start {
+                    w: &w,
+                    zl: &zl,
+                    zu: &zu,
+                    mu,
+                    filter: &filter,
+                    theta_max,
+                    iterations_left: ipm.opts.max_iter - iter,
+                };
+                match restoration::restore(ipm, start) {
+                    restoration::Outcome::Accepted(wr) => w = wr,
+                    restoration::Outcome::Infeasible => {
+                        return finish(ipm, Status::LocallyInfeasible, &w, &y, &zl, &zu, iter, log,
+                            "the constraints are locally infeasible: the restoration phase converged to a point of nonzero violation".into());
+                    }
+                    restoration::Outcome::Failed(msg) => {
+                        let (status, msg) = stalled(msg);
                         return finish(ipm, status, &w, &y, &zl, &zu, iter, log, msg);
                     }
                 }
@@ -1280,135 +1345,8 @@ struct Trial {
     dy: Vec<f64>,
 }
 
-enum Restoration {
-    Done,
-    Infeasible,
-    Failed(String),
-}
-
-/// Reduce the constraint violation until the point is acceptable to the filter:
-/// steps of min 1/2 ||C(w + d)||^2 + zeta/2 ||d||^2 - mu sum ln(slacks),
-/// linearized, with a backtracking line search on that merit function.
-fn restore<P: Problem>(
-    ipm: &mut Ipm<'_, P>,
-    w: &mut Vec<f64>,
-    mu: f64,
-    tau: f64,
-    theta_r: f64,
-    filter: &[(f64, f64)],
-    theta_max: f64,
-) -> Restoration {
-    let (m, nw) = (ipm.m, ipm.nw);
-    if m == 0 {
-        return Restoration::Failed(
-            "the line search failed on a problem without constraints".into(),
-        );
-    }
-    let mut c = vec![0.0; m];
-    let mut g = vec![0.0; nw];
-    let zeta = mu.sqrt().max(1e-8);
-    let mu_r = mu.max(1e-10);
-    for _ in 0..MAX_RESTORATION_ITER {
-        ipm.c(w, &mut c);
-        ipm.jac(w);
-        let theta = norm_1(&c);
-        let f = ipm.f(w);
-        let phi = ipm.phi(f, w, mu);
-        if theta <= 0.9 * theta_r
-            && theta <= theta_max
-            && filter.iter().all(|&(ft, fp)| theta < ft || phi < fp)
-        {
-            return Restoration::Done;
-        }
-        // Gradient of 1/2 ||C||^2.
-        ipm.jac_t(&c, &mut g);
-        if norm_inf(&g) <= 1e-9 * 1f64.max(norm_inf(&c))
-            && norm_inf(&c) > ipm.opts.constr_viol_tol.min(1e-6)
-        {
-            return Restoration::Infeasible;
-        }
-        let (sl, su) = ipm.slacks(w);
-        let sigma: Vec<f64> = (0..nw)
-            .map(|j| {
-                let mut s = 0.0;
-                if ipm.has_l[j] {
-                    s += mu_r / (sl[j] * sl[j]);
-                }
-                if ipm.has_u[j] {
-                    s += mu_r / (su[j] * su[j]);
-                }
-                s
-            })
-            .collect();
-        // [zeta I + Σ, A^T; A, -I] [d; v] = [-(barrier gradient); -C]
-        ipm.assemble(&sigma, false, zeta, 1.0);
-        let inertia = ipm.kkt.factor();
-        if inertia.zero > 0 {
-            return Restoration::Failed("the restoration system is singular".into());
-        }
-        let mut rhs = vec![0.0; nw + m];
-        for j in 0..nw {
-            let mut b = 0.0;
-            if ipm.has_l[j] {
-                b -= mu_r / sl[j];
-            }
-            if ipm.has_u[j] {
-                b += mu_r / su[j];
-            }
-            rhs[j] = -b;
-        }
-        for i in 0..m {
-            rhs[nw + i] = -c[i];
-        }
-        ipm.solve_kkt(&mut rhs);
-        let d = rhs[..nw].to_vec();
-        if !finite(&d) {
-            return Restoration::Failed("the restoration step is not finite".into());
-        }
-        let merit = |ipm: &mut Ipm<'_, P>, v: &[f64]| -> f64 {
-            let mut cv = vec![0.0; m];
-            ipm.c(v, &mut cv);
-            let mut b = 0.0;
-            for j in 0..nw {
-                if ipm.has_l[j] {
-                    b += (v[j] - ipm.wl[j]).ln();
-                }
-                if ipm.has_u[j] {
-                    b += (ipm.wu[j] - v[j]).ln();
-                }
-            }
-            let sq: f64 = cv.iter().map(|x| x * x).sum();
-            0.5 * sq - mu_r * b
-        };
-        let m0 = merit(ipm, w);
-        let mut alpha = ipm.alpha_primal(w, &d, tau);
-        let mut moved = false;
-        while alpha > 1e-12 {
-            let wt: Vec<f64> = (0..nw).map(|j| w[j] + alpha * d[j]).collect();
-            let mt = merit(ipm, &wt);
-            if mt.is_finite() && mt < m0 {
-                *w = wt;
-                moved = true;
-                break;
-            }
-            alpha *= 0.5;
-        }
-        if !moved {
-            return if norm_inf(&c) > 1e-6 {
-                Restoration::Infeasible
-            } else {
-                Restoration::Failed("the restoration phase cannot decrease the violation".into())
-            };
-        }
-        if !ipm.time_left() {
-            return Restoration::Failed("time limit reached in restoration".into());
-        }
-    }
-    Restoration::Failed("the restoration phase did not find an acceptable point".into())
-}
-
 #[allow(clippy::too_many_arguments)]
-fn finish<P: Problem>(
+fn finish<P: Problem + ?Sized>(
     ipm: &mut Ipm<'_, P>,
     status: Status,
     w: &[f64],
@@ -1477,7 +1415,7 @@ fn finish<P: Problem>(
 /// Solve the KKT system at the solution once per parameter: K ds = -d(KKT)/dp.
 /// The bound multipliers enter through Σ (at convergence, z/s is large on active
 /// bounds, which fixes those variables to first order).
-fn sensitivities<P: Problem>(
+fn sensitivities<P: Problem + ?Sized>(
     ipm: &mut Ipm<'_, P>,
     w: &[f64],
     y: &[f64],

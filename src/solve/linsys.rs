@@ -22,6 +22,10 @@ use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side};
 
+/// Passes of the symmetric equilibration (each halves the log-spread of the
+/// row norms).
+const RUIZ_PASSES: usize = 5;
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Inertia {
     pub positive: usize,
@@ -39,6 +43,9 @@ pub struct Ldlt {
     factored: bool,
     /// The matrix values of the last factorization (for refinement).
     values: Vec<f64>,
+    /// Symmetric equilibration D (the factored matrix is D A D) and its values.
+    scale: Vec<f64>,
+    scaled: Vec<f64>,
     /// Buffers of `solve`.
     rhs: Vec<f64>,
     residual: Vec<f64>,
@@ -89,6 +96,8 @@ impl Ldlt {
             mem,
             factored: false,
             values: Vec::new(),
+            scale: vec![1.0; n],
+            scaled: Vec::new(),
             rhs: vec![0.0; n],
             residual: vec![0.0; n],
             check_inertia: std::env::var_os("NMPCC_CHECK_INERTIA").is_some(),
@@ -104,11 +113,48 @@ impl Ldlt {
         self.l_values.len()
     }
 
+    /// Symmetric Ruiz equilibration: D with every row and column of D A D of
+    /// infinity norm near 1. Barrier terms put entries of 1e12 beside entries
+    /// of 1 on the diagonal; without pivoting, an elimination order that meets
+    /// such a column late loses all accuracy (measured: refinement diverging to
+    /// a residual of 3e0 on the noisy CSTR). Scaling keeps the inertia (Sylvester).
+    fn equilibrate(&mut self) {
+        let cp = self.pattern.col_ptr();
+        let ri = self.pattern.row_idx();
+        self.scale.iter_mut().for_each(|d| *d = 1.0);
+        let mut norm = vec![0.0f64; self.n];
+        for _ in 0..RUIZ_PASSES {
+            norm.iter_mut().for_each(|v| *v = 0.0);
+            for j in 0..self.n {
+                for p in cp[j]..cp[j + 1] {
+                    let i = ri[p];
+                    let a = (self.scale[i] * self.values[p] * self.scale[j]).abs();
+                    norm[i] = norm[i].max(a);
+                    norm[j] = norm[j].max(a);
+                }
+            }
+            for (d, &r) in self.scale.iter_mut().zip(&norm) {
+                if r > 0.0 && r.is_finite() {
+                    *d /= r.sqrt();
+                }
+            }
+        }
+        self.scaled.clear();
+        for j in 0..self.n {
+            for p in cp[j]..cp[j + 1] {
+                let i = ri[p];
+                self.scaled
+                    .push(self.scale[i] * self.values[p] * self.scale[j]);
+            }
+        }
+    }
+
     /// Factor the matrix with these values (in the pattern's order).
     pub fn factor(&mut self, values: &[f64]) -> Inertia {
         self.values.clear();
         self.values.extend_from_slice(values);
-        let a = SparseColMatRef::new(self.pattern.as_ref(), values);
+        self.equilibrate();
+        let a = SparseColMatRef::new(self.pattern.as_ref(), &self.scaled);
         // Without pivoting, an exact (or round-off) zero pivot of a nonsingular
         // matrix stops the factorization. Such pivots are replaced by a tiny value
         // of their own sign; the inertia of the matrix is kept (a tiny perturbation
@@ -189,6 +235,9 @@ impl Ldlt {
     }
 
     fn solve_raw(&mut self, rhs: &mut [f64]) {
+        for (v, d) in rhs.iter_mut().zip(&self.scale) {
+            *v *= d;
+        }
         let ldlt = LdltRef::new(&self.symbolic, &self.l_values);
         ldlt.solve_in_place_with_conj(
             Conj::No,
@@ -196,6 +245,9 @@ impl Ldlt {
             Par::Seq,
             MemStack::new(&mut self.mem),
         );
+        for (v, d) in rhs.iter_mut().zip(&self.scale) {
+            *v *= d;
+        }
     }
 
     /// y = A x for the factored matrix (symmetric, from its upper triangle).

@@ -57,6 +57,19 @@ pub trait Problem {
     fn constraint_name(&self, _i: usize) -> String {
         String::new()
     }
+    /// Variables whose bounds must not be relaxed (IPOPT's bound_relax_factor):
+    /// elastic slacks of soft constraints. A slack's bound relaxed by 1e-8 lets
+    /// it go negative and gain ρ·1e-8 — with the thesis's ρ = 1e8 a whole unit of
+    /// objective per slack, which distorts the problem.
+    fn exact_bound(&self, _j: usize) -> bool {
+        false
+    }
+    /// Called with every accepted iterate; `true` ends the solve there with
+    /// status `Stopped` (the restoration phase stops this way once the regular
+    /// phase's filter accepts its point).
+    fn stop_at(&mut self, _x: &[f64]) -> bool {
+        false
+    }
 }
 
 /// A static NLP of a model, evaluated by its kernels.
