@@ -94,21 +94,41 @@ enum Command {
         #[command(flatten)]
         model: ModelArgs,
     },
-    /// Simulate the plant. With --open-loop, apply the controls of a CSV file
-    /// (`time,CONTROL...`, each row holding until the next) from the initial state
+    /// Run a scenario's closed loop: NMPC against the plant simulator. With
+    /// --open-loop, apply the controls of a CSV file (`time,CONTROL...`, each row
+    /// holding until the next) to the plant alone
     Simulate {
         file: String,
-        #[arg(long)]
-        open_loop: bool,
-        /// Controls: a header `time,NAME,...` and one row per interval
-        #[arg(long, value_name = "CSV")]
-        controls: Option<String>,
-        /// Initial state from this scenario (default: the states' `init` values)
+        /// The scenario to run (with --open-loop: only its initial state is used)
         #[arg(long)]
         scenario: Option<String>,
-        /// Write the states at the rows' times (default: standard output)
+        #[arg(long)]
+        open_loop: bool,
+        /// Controls: a header `time,NAME,...` and one row per interval (--open-loop)
+        #[arg(long, value_name = "CSV")]
+        controls: Option<String>,
+        /// Write one row per step (closed loop: states, controls, setpoint, costs,
+        /// solve time, iterations, status; open loop: the states)
         #[arg(long, value_name = "FILE")]
         csv: Option<String>,
+        /// Write the summary as JSON (closed loop)
+        #[arg(long, value_name = "FILE")]
+        json: Option<String>,
+        /// Write a figure: states, controls, distance to setpoint, solve times (SVG)
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<String>,
+        /// Sampling steps to run (default: the scenario's `steps`)
+        #[arg(long)]
+        steps: Option<usize>,
+        /// Seed of the noise generator (default: the scenario's `seed`)
+        #[arg(long)]
+        seed: Option<u64>,
+        /// Give the NLP of step K no iterations, to drill the fallback (repeatable)
+        #[arg(long, value_name = "K")]
+        inject_failure: Vec<usize>,
+        /// No progress bar
+        #[arg(short, long)]
+        quiet: bool,
         #[command(flatten)]
         model: ModelArgs,
     },
@@ -524,109 +544,35 @@ fn run(cli: Cli) -> Result<bool, String> {
         }
         Command::Simulate {
             file,
+            scenario,
             open_loop,
             controls,
-            scenario,
             csv,
+            json,
+            plot,
+            steps,
+            seed,
+            inject_failure,
+            quiet,
             model,
         } => {
-            if !open_loop {
-                return Err("closed-loop simulation comes with the controller; use --open-loop --controls FILE".into());
+            if open_loop {
+                let path = controls.ok_or("--open-loop needs --controls FILE.csv")?;
+                return simulate_open_loop(&file, &path, scenario.as_deref(), csv, &model);
             }
-            let path = controls.ok_or("--open-loop needs --controls FILE.csv")?;
-            let compiled = compile_and_report(&file, &model)?;
-            let Some(m) = &compiled.model else {
-                return Ok(false);
+            if controls.is_some() {
+                return Err("--controls is for --open-loop runs".into());
+            }
+            let scenario = scenario
+                .ok_or("simulate needs --scenario NAME (or --open-loop --controls FILE.csv)")?;
+            let settings = nmpcc::control::closed_loop::LoopSettings {
+                steps,
+                seed,
+                inject_failures: inject_failure,
+                ..Default::default()
             };
-            let (set, ev) = kernels(m, true)?;
-            let text =
-                std::fs::read_to_string(&path).map_err(|e| format!("cannot read `{path}`: {e}"))?;
-            let table = report::read_controls_csv(&text).map_err(|e| format!("{path}: {e}"))?;
-            let mut plant =
-                nmpcc::control::plant::Plant::new(m, &set, &ev, 3).map_err(|e| e.to_string())?;
-            let mut ids = Vec::new();
-            for name in &table.names {
-                let v = m
-                    .var_by_name(name)
-                    .filter(|v| {
-                        matches!(
-                            m.var(*v).kind,
-                            nmpcc::model::VarKind::Control | nmpcc::model::VarKind::Disturbance
-                        )
-                    })
-                    .ok_or_else(|| {
-                        format!("{path}: `{name}` is not a control or disturbance of the model")
-                    })?;
-                ids.push(v);
-            }
-            let start = match &scenario {
-                Some(name) => {
-                    let sc = find_scenario(m, name)?;
-                    let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
-                    spec.x0
-                }
-                None => m
-                    .vars_of(nmpcc::model::VarKind::State)
-                    .map(|(_, v)| v.init.unwrap_or(0.0))
-                    .collect(),
-            };
-            for (v, var) in m.vars.iter().enumerate() {
-                if var.kind == nmpcc::model::VarKind::Control
-                    || var.kind == nmpcc::model::VarKind::Disturbance
-                {
-                    plant.set_input(nmpcc::model::VarId(v as u32), var.init.unwrap_or(0.0));
-                }
-            }
-            let mut z: Vec<f64> = m
-                .vars_of(nmpcc::model::VarKind::Algebraic)
-                .map(|(_, v)| v.init.unwrap_or(0.0))
-                .collect();
-            let mut x = start;
-            let names: Vec<String> = m
-                .vars_of(nmpcc::model::VarKind::State)
-                .map(|(_, v)| v.name.clone())
-                .collect();
-            let mut out = format!("time,{}\n", names.join(","));
-            let row = |t: f64, x: &[f64]| {
-                format!(
-                    "{t},{}\n",
-                    x.iter()
-                        .map(|v| v.to_string())
-                        .collect::<Vec<_>>()
-                        .join(",")
-                )
-            };
-            out.push_str(&row(table.times[0], &x));
-            for k in 0..table.times.len() {
-                let h = match table.times.get(k + 1) {
-                    Some(t1) => t1 - table.times[k],
-                    None if k > 0 => table.times[k] - table.times[k - 1],
-                    None => {
-                        return Err(format!(
-                            "{path}: one row gives no interval length; add a second row"
-                        ))
-                    }
-                };
-                if h.is_nan() || h <= 0.0 {
-                    return Err(format!("{path}: times must increase (row {})", k + 2));
-                }
-                for (v, val) in ids.iter().zip(&table.values[k]) {
-                    plant.set_input(*v, *val);
-                }
-                let step = plant
-                    .integrate(&x, &z, h, &nmpcc::control::plant::PlantOptions::default())
-                    .map_err(|e| format!("at t = {}: {e}", table.times[k]))?;
-                x = step.x;
-                z = step.z;
-                out.push_str(&row(table.times[k] + h, &x));
-            }
-            match csv {
-                Some(p) => {
-                    std::fs::write(&p, out).map_err(|e| format!("cannot write `{p}`: {e}"))?
-                }
-                None => print!("{out}"),
-            }
-            Ok(true)
+            let out = Outputs { csv, json, plot };
+            simulate_closed_loop(&file, &scenario, &settings, &out, quiet, &model)
         }
         Command::Steady {
             file,
@@ -785,4 +731,179 @@ fn run(cli: Cli) -> Result<bool, String> {
             Ok(true)
         }
     }
+}
+
+/// `simulate --open-loop`: the plant alone under the controls of a CSV file.
+fn simulate_open_loop(
+    file: &str,
+    path: &str,
+    scenario: Option<&str>,
+    csv: Option<String>,
+    model: &ModelArgs,
+) -> Result<bool, String> {
+    let compiled = compile_and_report(file, model)?;
+    let Some(m) = &compiled.model else {
+        return Ok(false);
+    };
+    let (set, ev) = kernels(m, true)?;
+    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read `{path}`: {e}"))?;
+    let table = report::read_controls_csv(&text).map_err(|e| format!("{path}: {e}"))?;
+    let mut plant =
+        nmpcc::control::plant::Plant::new(m, &set, &ev, 3).map_err(|e| e.to_string())?;
+    let mut ids = Vec::new();
+    for name in &table.names {
+        let v = m
+            .var_by_name(name)
+            .filter(|v| {
+                matches!(
+                    m.var(*v).kind,
+                    nmpcc::model::VarKind::Control | nmpcc::model::VarKind::Disturbance
+                )
+            })
+            .ok_or_else(|| {
+                format!("{path}: `{name}` is not a control or disturbance of the model")
+            })?;
+        ids.push(v);
+    }
+    let start = match scenario {
+        Some(name) => {
+            let sc = find_scenario(m, name)?;
+            let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+            spec.x0
+        }
+        None => m
+            .vars_of(nmpcc::model::VarKind::State)
+            .map(|(_, v)| v.init.unwrap_or(0.0))
+            .collect(),
+    };
+    for (v, var) in m.vars.iter().enumerate() {
+        if var.kind == nmpcc::model::VarKind::Control
+            || var.kind == nmpcc::model::VarKind::Disturbance
+        {
+            plant.set_input(nmpcc::model::VarId(v as u32), var.init.unwrap_or(0.0));
+        }
+    }
+    let mut z: Vec<f64> = m
+        .vars_of(nmpcc::model::VarKind::Algebraic)
+        .map(|(_, v)| v.init.unwrap_or(0.0))
+        .collect();
+    let mut x = start;
+    let names: Vec<String> = m
+        .vars_of(nmpcc::model::VarKind::State)
+        .map(|(_, v)| v.name.clone())
+        .collect();
+    let mut out = format!("time,{}\n", names.join(","));
+    let row = |t: f64, x: &[f64]| {
+        format!(
+            "{t},{}\n",
+            x.iter()
+                .map(|v| v.to_string())
+                .collect::<Vec<_>>()
+                .join(",")
+        )
+    };
+    out.push_str(&row(table.times[0], &x));
+    for k in 0..table.times.len() {
+        let h = match table.times.get(k + 1) {
+            Some(t1) => t1 - table.times[k],
+            None if k > 0 => table.times[k] - table.times[k - 1],
+            None => {
+                return Err(format!(
+                    "{path}: one row gives no interval length; add a second row"
+                ))
+            }
+        };
+        if h.is_nan() || h <= 0.0 {
+            return Err(format!("{path}: times must increase (row {})", k + 2));
+        }
+        for (v, val) in ids.iter().zip(&table.values[k]) {
+            plant.set_input(*v, *val);
+        }
+        let step = plant
+            .integrate(&x, &z, h, &nmpcc::control::plant::PlantOptions::default())
+            .map_err(|e| format!("at t = {}: {e}", table.times[k]))?;
+        x = step.x;
+        z = step.z;
+        out.push_str(&row(table.times[k] + h, &x));
+    }
+    match csv {
+        Some(p) => std::fs::write(&p, out).map_err(|e| format!("cannot write `{p}`: {e}"))?,
+        None => print!("{out}"),
+    }
+    Ok(true)
+}
+
+/// Where `simulate` writes its results.
+struct Outputs {
+    csv: Option<String>,
+    json: Option<String>,
+    plot: Option<String>,
+}
+
+/// `simulate --scenario S`: the closed loop, with a progress bar and its outputs.
+fn simulate_closed_loop(
+    file: &str,
+    scenario: &str,
+    settings: &nmpcc::control::closed_loop::LoopSettings,
+    out: &Outputs,
+    quiet: bool,
+    model: &ModelArgs,
+) -> Result<bool, String> {
+    let compiled = compile_and_report(file, model)?;
+    let Some(m) = &compiled.model else {
+        return Ok(false);
+    };
+    let sc = find_scenario(m, scenario)?;
+    let (set, ev) = kernels(m, true)?;
+    let total = settings.steps.or(sc.steps).unwrap_or(0) as u64;
+    let bar = if quiet || !std::io::stderr().is_terminal() {
+        indicatif::ProgressBar::hidden()
+    } else {
+        indicatif::ProgressBar::new(total)
+    };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} steps  {per_sec}  eta {eta}  {msg}",
+        )
+        .map_err(|e| e.to_string())?,
+    );
+    let mut failures = 0usize;
+    let run = nmpcc::control::closed_loop::run(m, &set, &ev, sc, settings, &mut |r| {
+        if r.fallback {
+            failures += 1;
+            bar.println(format!(
+                "step {}: the NLP failed ({:?}); applied the shifted previous plan",
+                r.step, r.status
+            ));
+        }
+        bar.set_message(format!(
+            "{} it, {:.3} s, |x-x_ss|^2 {:.2e}, {failures} failed",
+            r.iterations, r.solve_seconds, r.distance
+        ));
+        bar.inc(1);
+    });
+    bar.finish_and_clear();
+    let run = run.map_err(|e| e.to_string())?;
+    let summary = run.summary();
+    let write = |path: &str, text: String| {
+        std::fs::write(path, text).map_err(|e| format!("cannot write `{path}`: {e}"))
+    };
+    if let Some(p) = &out.csv {
+        write(p, report::closed_loop::csv(&run))?;
+    }
+    let summary_json = serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?;
+    if let Some(p) = &out.json {
+        write(p, summary_json.clone())?;
+    }
+    if let Some(p) = &out.plot {
+        report::closed_loop::plot(&run, p).map_err(|e| format!("cannot plot to `{p}`: {e}"))?;
+    }
+    println!("{summary_json}");
+    if summary.failures > 0 {
+        eprintln!(
+            "warning: {} of {} NLPs failed; the controller applied its shifted previous plan there",
+            summary.failures, summary.steps
+        );
+    }
+    Ok(true)
 }

@@ -281,3 +281,83 @@ fn a_closed_output_pipe_ends_the_program_without_a_panic() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
 }
+
+#[test]
+fn simulate_runs_the_closed_loop_and_writes_csv_json_and_a_plot() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_sim_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (csv, json, svg) = (dir.join("t.csv"), dir.join("t.json"), dir.join("t.svg"));
+    let (code, out, err) = nmpcc(&[
+        "simulate",
+        "models/cstr_periodic.nmpc",
+        "--scenario",
+        "tracking",
+        "--steps",
+        "4",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    for key in [
+        "steps",
+        "tracking_cost_sum",
+        "economic_cost_sum",
+        "solve_seconds",
+        "iterations",
+        "failures",
+    ] {
+        assert!(
+            summary.get(key).is_some(),
+            "summary lacks `{key}`: {summary}"
+        );
+    }
+    assert_eq!(summary["steps"], 4);
+    assert!(summary["solve_seconds"]["max"].as_f64().unwrap() > 0.0);
+    // Standard output carries the same summary.
+    let printed: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(printed["steps"], 4);
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = table.lines();
+    let header = lines.next().unwrap();
+    for col in [
+        "time",
+        "cA",
+        "q",
+        "ss(cA)",
+        "tracking_cost",
+        "solve_seconds",
+        "iterations",
+        "horizon",
+        "status",
+    ] {
+        assert!(
+            header.split(',').any(|c| c == col),
+            "no column {col}: {header}"
+        );
+    }
+    assert_eq!(lines.count(), 4);
+    let picture = std::fs::read_to_string(&svg).unwrap();
+    assert!(picture.starts_with("<svg") && picture.contains("polyline"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn simulate_without_a_scenario_says_what_to_pass() {
+    let (code, _, err) = nmpcc(&["simulate", "models/cstr_periodic.nmpc"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("--scenario"), "{err}");
+    let (code, _, err) = nmpcc(&[
+        "simulate",
+        "models/cstr_periodic.nmpc",
+        "--scenario",
+        "trackng",
+    ]);
+    assert_eq!(code, 1);
+    assert!(err.contains("did you mean `tracking`"), "{err}");
+}

@@ -256,9 +256,13 @@ fn ipopt_on(nl: &str, tag: &str) -> serde_json::Value {
     assert!(script.exists(), "{} is missing", script.display());
     let path = std::env::temp_dir().join(format!("nmpcc_{tag}_{}.nl", std::process::id()));
     std::fs::write(&path, nl).unwrap();
+    // Bounds exact, as nmpcc keeps its elastic slacks' (see benches/ipopt_nl.py),
+    // and a tight tolerance: IPOPT scales its objective by the slacks' penalty,
+    // so at its default tol it stops 2e-6 short of the optimum (nmpcc: 2e-8).
     let out = std::process::Command::new("python3")
         .arg(&script)
         .arg(&path)
+        .args(["--bound-relax-factor", "0", "--tol", "1e-12"])
         .output()
         .expect("python3 (pip install casadi)");
     let _ = std::fs::remove_file(&path);

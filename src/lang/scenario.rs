@@ -24,7 +24,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("steps", "closed-loop steps to simulate, e.g. `steps = 150`"),
     ("seed", "seed of the random generator, e.g. `seed = 1`"),
     ("objective", "a weighted sum of costs, e.g. `objective = economic + 0.5*tracking`"),
-    ("terminal", "`none`, `endpoint` or `qih(rho_x = 50, rho_u = 35, samples = 10000, sample_radius = 0.1, radius = 1)`"),
+    ("terminal", "`none`, `endpoint`, `soft_endpoint` or `qih(rho_x = 50, rho_u = 35, samples = 10000, sample_radius = 0.1, radius = 1)`"),
     ("penalty", "penalty rho on soft-constraint slacks, e.g. `penalty = 1e4`"),
     ("stabilizing", "eNMPC stabilizing constraint, e.g. `stabilizing = sc(tracking, delta = 0.99)`"),
     ("setpoint", "`steady(COST)` (optimum of COST at steady state), `steady(COST, {d = value})` (with values fixed), `steady({u = value})` (the equilibrium at fixed values) or `{x = value, ...}`; may be scheduled: `setpoint at 50 = ...`"),
@@ -443,6 +443,7 @@ fn terminal<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Terminal> {
     match (&e.kind, bare(e)) {
         (_, Some("none")) => Ok(Terminal::None),
         (_, Some("endpoint")) => Ok(Terminal::Endpoint),
+        (_, Some("soft_endpoint")) => Ok(Terminal::SoftEndpoint),
         (ExprKind::Call { name, args }, _) if name.name == "qih" => {
             let a = named_args(
                 cx,
@@ -491,7 +492,7 @@ fn terminal<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Terminal> {
             cx,
             e.span,
             "terminal",
-            "`none`, `endpoint` or `qih(...)`",
+            "`none`, `endpoint`, `soft_endpoint` or `qih(...)`",
         )),
     }
 }

@@ -166,6 +166,7 @@ impl Model {
                 match t {
                     Terminal::None => "none".into(),
                     Terminal::Endpoint => "endpoint".into(),
+                    Terminal::SoftEndpoint => "soft_endpoint".into(),
                     Terminal::Qih {
                         rho_x,
                         rho_u,

@@ -32,6 +32,9 @@ pub enum Terminal {
     None,
     /// `z_N = x_ss` (thesis 2.21).
     Endpoint,
+    /// `z_N = x_ss` softened (thesis 3.2g with c_f = 0): the scenario's penalty
+    /// times `|z_N - x_ss|_1`, so that noise can never make the NLP infeasible.
+    SoftEndpoint,
     /// Quasi-infinite-horizon terminal cost and region from LQR (thesis 4.2.1, 6.2.1).
     Qih {
         rho_x: f64,

@@ -1,6 +1,7 @@
 //! What users read: derivative code, sparsity pictures, evaluations at a point.
 //! Functions here return text or serializable data; the CLI prints them.
 
+pub mod closed_loop;
 pub mod eval;
 
 use crate::expr::kernel::{Kernel, KernelSet};

@@ -40,6 +40,8 @@ pub struct OcpSpec {
     pub objective: Vec<(f64, usize)>,
     pub sampling: CostSampling,
     pub endpoint: bool,
+    /// The endpoint constraint softened with l1-penalized slacks (thesis 3.2g).
+    pub soft_endpoint: bool,
     /// Penalty rho of soft-bound and soft-constraint slacks.
     pub penalty: f64,
     /// Setpoint value of every model variable (for `ss()` and the endpoint).
@@ -132,6 +134,10 @@ pub struct CollocatedNlp<'a> {
     scratch: Vec<f64>,
     var_names: Vec<String>,
     row_names: Vec<String>,
+    /// Endpoint rows: (nlp row, state index), whose bounds follow the setpoint.
+    endpoint_rows: Vec<(usize, usize)>,
+    /// Variables from here on are elastic slacks (penalized, bounds kept exact).
+    first_slack: usize,
 }
 
 /// Errors building the NLP (a scenario that asks for what the model cannot do).
@@ -187,6 +193,7 @@ impl<'a> CollocatedNlp<'a> {
         let zv = |e: usize, k: usize, a: usize| elem + e * per_elem + kk * nx + k * nz + a;
         let uv = |e: usize, c: usize| elem + e * per_elem + kk * nx + kk * nz + c;
         let mut n = elem + ne * per_elem;
+        let first_slack = n;
 
         // Column maps: the kernel columns are [der(states), states, algebraics, controls].
         let kernel0: &Kernel = &set.kernels[dae];
@@ -418,10 +425,25 @@ impl<'a> CollocatedNlp<'a> {
                 }
             }
         }
+        let mut endpoint_rows = Vec::new();
         if spec.endpoint {
             for (s, &sv) in states.iter().enumerate() {
                 let target = spec.setpoint[sv.index()];
-                linear.push((gl.len(), vec![(xv(ne - 1, kk, s), 1.0)], 0.0));
+                endpoint_rows.push((gl.len(), s));
+                let mut terms = vec![(xv(ne - 1, kk, s), 1.0)];
+                if spec.soft_endpoint {
+                    // z_N - eps_hi + eps_lo = x_ss, penalty rho (eps_hi + eps_lo).
+                    for (sign, side) in [(-1.0, "hi"), (1.0, "lo")] {
+                        terms.push((n, sign));
+                        linear_obj.push((n, spec.penalty));
+                        xl.push(0.0);
+                        xu.push(f64::INFINITY);
+                        x_init.push(0.0);
+                        var_names.push(format!("slack endpoint {side} {}", name(sv)));
+                        n += 1;
+                    }
+                }
+                linear.push((gl.len(), terms, 0.0));
                 gl.push(target);
                 gu.push(target);
                 row_names.push(format!("endpoint {}", name(sv)));
@@ -582,7 +604,53 @@ impl<'a> CollocatedNlp<'a> {
             scratch: Vec::new(),
             var_names,
             row_names,
+            endpoint_rows,
+            first_slack,
         })
+    }
+
+    /// A new initial state (the plant's measurement): the rows `x_0 = p`.
+    ///
+    /// The cold initial guess follows: states as [`Guess`] says from the new
+    /// initial state (controls and algebraics keep theirs).
+    pub fn set_initial_state(&mut self, x0: &[f64]) {
+        let (nx, kk) = (self.states.len(), self.radau.k);
+        for (s, &v) in x0.iter().enumerate().take(nx) {
+            self.gl[s] = v;
+            self.gu[s] = v;
+        }
+        self.spec.x0 = x0.to_vec();
+        let per_elem = kk * nx + kk * self.algebraics.len() + self.controls.len();
+        let ne = self.spec.horizon;
+        for s in 0..nx {
+            let target = self.spec.setpoint[self.states[s].index()];
+            self.x_init[s] = x0[s];
+            for e in 0..ne {
+                for j in 0..kk {
+                    let t = (e as f64 + self.radau.tau[j]) / ne as f64;
+                    self.x_init[nx + e * per_elem + j * nx + s] = match self.spec.guess {
+                        Guess::Constant => x0[s],
+                        Guess::Linear => x0[s] + (target - x0[s]) * t,
+                    };
+                }
+            }
+        }
+    }
+
+    /// A new setpoint (every model variable): the tracking costs' `ss()` values
+    /// and the endpoint constraint follow it.
+    pub fn set_setpoint(&mut self, setpoint: Vec<f64>) {
+        for &(row, s) in &self.endpoint_rows {
+            let target = setpoint[self.states[s].index()];
+            self.gl[row] = target;
+            self.gu[row] = target;
+        }
+        self.spec.setpoint = setpoint;
+    }
+
+    /// New values of the fixed inputs (disturbances the controller knows).
+    pub fn set_fixed(&mut self, fixed: Vec<f64>) {
+        self.spec.fixed = fixed;
     }
 
     pub fn sizes(&self) -> NlpSizes {
@@ -824,6 +892,10 @@ impl Problem for CollocatedNlp<'_> {
 
     fn variable_name(&self, j: usize) -> String {
         self.var_names[j].clone()
+    }
+
+    fn exact_bound(&self, j: usize) -> bool {
+        j >= self.first_slack
     }
 
     fn constraint_name(&self, i: usize) -> String {

@@ -77,9 +77,10 @@ pub fn ocp_spec(
     let step = sc
         .step
         .ok_or_else(|| format!("scenario `{}` gives no `step`", sc.name))?;
-    let endpoint = match &sc.terminal {
-        None | Some(Terminal::None) => false,
-        Some(Terminal::Endpoint) => true,
+    let (endpoint, soft_endpoint) = match &sc.terminal {
+        None | Some(Terminal::None) => (false, false),
+        Some(Terminal::Endpoint) => (true, false),
+        Some(Terminal::SoftEndpoint) => (true, true),
         Some(Terminal::Qih { .. }) => {
             return Err(format!(
                 "scenario `{}` asks for QIH terminal conditions, which need the terminal-region computation (not built yet)",
@@ -135,6 +136,7 @@ pub fn ocp_spec(
         objective,
         sampling: sc.stage_cost.unwrap_or(CostSampling::ElementStart),
         endpoint,
+        soft_endpoint,
         penalty: sc.penalty.unwrap_or(DEFAULT_PENALTY),
         setpoint,
         x0: states.iter().map(|v| initial[v.index()]).collect(),

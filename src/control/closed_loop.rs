@@ -1,0 +1,397 @@
+//! The closed loop (thesis 2.17, 3.1, 3.2, 4.28): at every sampling step, solve
+//! the scenario's NMPC problem from the plant's state, apply the first control to
+//! the plant simulator, add the scenario's mismatch (state noise, disturbance
+//! noise, resets), repeat.
+//!
+//! Invariants: the plant is never left without a control — when an NLP fails,
+//! the controller applies the next control of its previous plan (the shifted
+//! plan) and the record says so; with no plan yet it holds the setpoint's
+//! controls. The same seed gives the same trajectory (one seeded generator,
+//! drawn in a fixed order).
+
+use super::plant::{Plant, PlantOptions};
+use crate::expr::kernel::KernelSet;
+use crate::jit::kernels::{Evaluator, Part};
+use crate::model::{Distribution, Model, Scenario, VarId, VarKind};
+use crate::solve::{self, Status, WarmStart};
+use crate::transcribe::scenario::{base_values, cost_kernel, ocp_spec, point_values};
+use crate::transcribe::CollocatedNlp;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+
+#[derive(Debug, Clone)]
+pub struct LoopSettings {
+    /// Sampling steps to run (default: the scenario's `steps`).
+    pub steps: Option<usize>,
+    pub solver: solve::Options,
+    pub plant: PlantOptions,
+    /// Replaces the scenario's seed.
+    pub seed: Option<u64>,
+    /// Steps whose solve is given no iterations: fault injection, to drill the
+    /// fallback (and to test it).
+    pub inject_failures: Vec<usize>,
+}
+
+impl Default for LoopSettings {
+    fn default() -> LoopSettings {
+        LoopSettings {
+            steps: None,
+            solver: solve::Options {
+                max_iter: 500,
+                ..Default::default()
+            },
+            plant: PlantOptions::default(),
+            seed: None,
+            inject_failures: Vec::new(),
+        }
+    }
+}
+
+/// One sampling step: the state the controller saw, the control it applied.
+#[derive(Debug, Clone, Serialize)]
+pub struct StepRecord {
+    pub step: usize,
+    pub time: f64,
+    pub x: Vec<f64>,
+    pub u: Vec<f64>,
+    pub setpoint_x: Vec<f64>,
+    pub setpoint_u: Vec<f64>,
+    /// The scenario's objective stage cost at (x, u): x'Qx + u'Ru in deviation
+    /// variables for a tracking cost.
+    pub tracking_cost: f64,
+    /// L_ec(x, u) - L_ec(setpoint), where the model has a cost `economic`.
+    pub economic_cost: Option<f64>,
+    /// Squared distance of the state to the setpoint.
+    pub distance: f64,
+    pub solve_seconds: f64,
+    pub iterations: usize,
+    pub horizon: usize,
+    pub status: Status,
+    /// The control came from the shifted previous plan (the NLP failed).
+    pub fallback: bool,
+    /// The plan in force after this step: the new solution's controls, or the
+    /// shifted previous plan after a failure (its first entry was applied).
+    #[serde(skip)]
+    pub plan: Vec<Vec<f64>>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Stat {
+    pub mean: f64,
+    pub max: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    pub scenario: String,
+    pub steps: usize,
+    pub tracking_cost_sum: f64,
+    pub economic_cost_sum: Option<f64>,
+    pub solve_seconds: Stat,
+    pub iterations: Stat,
+    pub failures: usize,
+    pub final_distance: f64,
+}
+
+#[derive(Debug, Clone)]
+pub struct LoopRun {
+    pub scenario: String,
+    pub state_names: Vec<String>,
+    pub control_names: Vec<String>,
+    pub step: f64,
+    pub records: Vec<StepRecord>,
+}
+
+#[derive(Debug, Clone)]
+pub struct LoopError(pub String);
+
+impl std::fmt::Display for LoopError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl From<String> for LoopError {
+    fn from(s: String) -> LoopError {
+        LoopError(s)
+    }
+}
+
+/// Evaluates a cost kernel at a plant point (state, algebraics, controls,
+/// disturbances) against a setpoint.
+struct CostEval<'a> {
+    model: &'a Model,
+    set: &'a KernelSet,
+    ev: &'a Evaluator,
+    inputs: Vec<f64>,
+    scratch: Vec<f64>,
+}
+
+impl<'a> CostEval<'a> {
+    fn new(model: &'a Model, set: &'a KernelSet, ev: &'a Evaluator) -> CostEval<'a> {
+        CostEval {
+            model,
+            set,
+            ev,
+            inputs: set.layout.default_inputs(model),
+            scratch: Vec::new(),
+        }
+    }
+
+    /// `values`: every model variable; `setpoint`: every model variable.
+    fn eval(&mut self, kernel: usize, values: &[f64], setpoint: &[f64]) -> f64 {
+        let layout = &self.set.layout;
+        for i in 0..self.model.vars.len() {
+            let v = VarId(i as u32);
+            self.inputs[layout.var(v) as usize] = values[i];
+            self.inputs[layout.setpoint(v) as usize] = setpoint[i];
+        }
+        let mut out = [0.0];
+        self.ev.eval(
+            kernel,
+            Part::Values,
+            &self.inputs,
+            &[],
+            &mut out,
+            &mut self.scratch,
+        );
+        out[0]
+    }
+}
+
+fn draw(rng: &mut ChaCha8Rng, d: Distribution) -> f64 {
+    match d {
+        Distribution::Uniform { lo, hi } => lo + (hi - lo) * rng.gen::<f64>(),
+        Distribution::Normal { mean, sd } => {
+            // Box-Muller; u1 in (0, 1] keeps the logarithm finite.
+            let u1: f64 = 1.0 - rng.gen::<f64>();
+            let u2: f64 = rng.gen::<f64>();
+            mean + sd * (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+        }
+    }
+}
+
+/// Run a scenario's closed loop. `on_step` sees every record as it is made (for
+/// progress bars).
+pub fn run(
+    model: &Model,
+    set: &KernelSet,
+    ev: &Evaluator,
+    sc: &Scenario,
+    settings: &LoopSettings,
+    on_step: &mut dyn FnMut(&StepRecord),
+) -> Result<LoopRun, LoopError> {
+    let steps = settings
+        .steps
+        .or(sc.steps)
+        .ok_or_else(|| format!("scenario `{}` gives no `steps`; pass --steps N", sc.name))?;
+    let spec = ocp_spec(model, set, ev, sc)?;
+    let step_len = spec.step;
+    let objective = spec.objective.clone();
+    let mut setpoint = spec.setpoint.clone();
+    let mut nlp = CollocatedNlp::new(model, set, ev, spec).map_err(|e| e.0)?;
+    let mut plant = Plant::new(model, set, ev, settings.plant.collocation).map_err(|e| e.0)?;
+    let states: Vec<VarId> = model.vars_of(VarKind::State).map(|(v, _)| v).collect();
+    let controls: Vec<VarId> = model.vars_of(VarKind::Control).map(|(v, _)| v).collect();
+    let algebraics: Vec<VarId> = model.vars_of(VarKind::Algebraic).map(|(v, _)| v).collect();
+    let economic = model
+        .cost_by_name("economic")
+        .and_then(|c| cost_kernel(model, set, c));
+    let mut costs = CostEval::new(model, set, ev);
+    let mut rng = ChaCha8Rng::seed_from_u64(settings.seed.or(sc.seed).unwrap_or(0));
+
+    // The plant's values of every variable: disturbances (nominal + noise),
+    // the applied controls, its states and algebraics.
+    let mut nominal = base_values(model, sc);
+    let mut x: Vec<f64> = nlp.spec.x0.clone();
+    let mut z: Vec<f64> = algebraics
+        .iter()
+        .map(|v| model.var(*v).init.unwrap_or(0.0))
+        .collect();
+    let mut plan: Vec<Vec<f64>> = Vec::new();
+    let mut warm: Option<WarmStart> = None;
+    let mut records = Vec::with_capacity(steps);
+
+    for k in 0..steps {
+        // Scheduled changes take effect at the start of step k.
+        if k > 0 {
+            if let Some(d) = sc.disturbance_steps.iter().find(|d| d.at == k) {
+                for &(v, val) in &d.value {
+                    nominal[v.index()] = val;
+                }
+                nlp.set_fixed(nominal.clone());
+            }
+            if let Some(s) = sc.setpoints.iter().find(|s| s.at == k) {
+                setpoint = point_values(model, set, ev, &s.value, &nominal)
+                    .map_err(|e| format!("setpoint at step {k}: {e}"))?;
+                nlp.set_setpoint(setpoint.clone());
+            }
+            if let Some(r) = sc.resets.iter().find(|r| r.at == k) {
+                for &(v, val) in &r.value {
+                    if let Some(s) = states.iter().position(|w| *w == v) {
+                        x[s] = val;
+                    }
+                }
+            }
+        }
+
+        // The controller.
+        nlp.set_initial_state(&x);
+        let mut opts = settings.solver.clone();
+        if settings.inject_failures.contains(&k) {
+            opts.max_iter = 0;
+        }
+        let start = warm.as_ref().map(|w| WarmStart {
+            x: nlp.shifted(&w.x, &x),
+            lambda: w.lambda.clone(),
+            z_lower: w.z_lower.clone(),
+            z_upper: w.z_upper.clone(),
+        });
+        let mut sol = solve::solve(&mut nlp, &opts, start.as_ref());
+        if !sol.status.is_success() && start.is_some() && opts.max_iter > 0 {
+            // A shifted plan can start the solver in a bad region; the cold
+            // guess from the measured state is the second try.
+            let first = sol;
+            sol = solve::solve(&mut nlp, &opts, None);
+            sol.iterations += first.iterations;
+            sol.seconds += first.seconds;
+        }
+        let ok = sol.status.is_success();
+        let u: Vec<f64> = if ok {
+            let (_, us) = nlp.trajectory(&sol.x);
+            plan = us;
+            warm = Some(WarmStart::from_solution(&sol));
+            plan[0].clone()
+        } else {
+            if !plan.is_empty() {
+                // Shift the previous plan: its next control, holding the last.
+                if plan.len() > 1 {
+                    plan.remove(0);
+                }
+                if let Some(w) = &mut warm {
+                    w.x = nlp.shifted(&w.x, &x);
+                }
+            }
+            match plan.first() {
+                Some(u) => u.clone(),
+                None => controls.iter().map(|v| setpoint[v.index()]).collect(),
+            }
+        };
+
+        // Stage costs at (x_k, u_k), with the plant's algebraics.
+        let mut values = nominal.clone();
+        for (s, v) in states.iter().enumerate() {
+            values[v.index()] = x[s];
+        }
+        for (a, v) in algebraics.iter().enumerate() {
+            values[v.index()] = z[a];
+        }
+        for (c, v) in controls.iter().enumerate() {
+            values[v.index()] = u[c];
+        }
+        let tracking_cost: f64 = objective
+            .iter()
+            .map(|&(w, kern)| w * costs.eval(kern, &values, &setpoint))
+            .sum();
+        let economic_cost = economic.map(|kern| {
+            costs.eval(kern, &values, &setpoint) - costs.eval(kern, &setpoint, &setpoint)
+        });
+        let distance: f64 = states
+            .iter()
+            .enumerate()
+            .map(|(s, v)| (x[s] - setpoint[v.index()]).powi(2))
+            .sum();
+        let record = StepRecord {
+            step: k,
+            time: k as f64 * step_len,
+            x: x.clone(),
+            u: u.clone(),
+            setpoint_x: states.iter().map(|v| setpoint[v.index()]).collect(),
+            setpoint_u: controls.iter().map(|v| setpoint[v.index()]).collect(),
+            tracking_cost,
+            economic_cost,
+            distance,
+            solve_seconds: sol.seconds,
+            iterations: sol.iterations,
+            horizon: nlp.spec.horizon,
+            status: sol.status,
+            fallback: !ok,
+            plan: plan.clone(),
+        };
+        on_step(&record);
+        records.push(record);
+
+        // The plant: controls, disturbances with their noise, one step.
+        for (c, v) in controls.iter().enumerate() {
+            plant.set_input(*v, u[c]);
+        }
+        for (i, var) in model.vars.iter().enumerate() {
+            if var.kind == VarKind::Disturbance {
+                let v = VarId(i as u32);
+                let noise = sc
+                    .disturbance_noise
+                    .iter()
+                    .find(|(w, _)| *w == v)
+                    .map(|&(_, d)| draw(&mut rng, d))
+                    .unwrap_or(0.0);
+                plant.set_input(v, nominal[i] + noise);
+            }
+        }
+        let next = plant
+            .integrate(&x, &z, step_len, &settings.plant)
+            .map_err(|e| format!("step {k}: {e}"))?;
+        x = next.x;
+        z = next.z;
+        if let Some(noise) = sc.noise {
+            for (s, v) in states.iter().enumerate() {
+                let scale = if noise.relative {
+                    setpoint[v.index()].abs()
+                } else {
+                    1.0
+                };
+                x[s] += scale * draw(&mut rng, noise.dist);
+            }
+        }
+    }
+    Ok(LoopRun {
+        scenario: sc.name.clone(),
+        state_names: states.iter().map(|v| model.var(*v).name.clone()).collect(),
+        control_names: controls
+            .iter()
+            .map(|v| model.var(*v).name.clone())
+            .collect(),
+        step: step_len,
+        records,
+    })
+}
+
+impl LoopRun {
+    pub fn summary(&self) -> Summary {
+        let n = self.records.len().max(1) as f64;
+        let stat = |f: &dyn Fn(&StepRecord) -> f64| Stat {
+            mean: self.records.iter().map(f).sum::<f64>() / n,
+            max: self.records.iter().map(f).fold(0.0, f64::max),
+        };
+        let economic = self
+            .records
+            .iter()
+            .map(|r| r.economic_cost)
+            .collect::<Option<Vec<f64>>>()
+            .map(|v| v.iter().sum());
+        Summary {
+            scenario: self.scenario.clone(),
+            steps: self.records.len(),
+            tracking_cost_sum: self.records.iter().map(|r| r.tracking_cost).sum(),
+            economic_cost_sum: if self.records.is_empty() {
+                None
+            } else {
+                economic
+            },
+            solve_seconds: stat(&|r| r.solve_seconds),
+            iterations: stat(&|r| r.iterations as f64),
+            failures: self.records.iter().filter(|r| r.fallback).count(),
+            final_distance: self.records.last().map(|r| r.distance).unwrap_or(0.0),
+        }
+    }
+}

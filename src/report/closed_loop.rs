@@ -1,0 +1,259 @@
+//! Closed-loop results as people read them: a CSV row per step, a JSON summary,
+//! and an SVG figure (states, controls, distance to the setpoint, solve times).
+
+use crate::control::closed_loop::LoopRun;
+use plotters::prelude::*;
+use std::fmt::Write;
+
+/// One row per sampling step.
+pub fn csv(run: &LoopRun) -> String {
+    let mut out = String::from("step,time");
+    for n in &run.state_names {
+        let _ = write!(out, ",{n}");
+    }
+    for n in &run.control_names {
+        let _ = write!(out, ",{n}");
+    }
+    for n in run.state_names.iter().chain(&run.control_names) {
+        let _ = write!(out, ",ss({n})");
+    }
+    out.push_str(
+        ",tracking_cost,economic_cost,distance,solve_seconds,iterations,horizon,status,fallback\n",
+    );
+    for r in &run.records {
+        let _ = write!(out, "{},{}", r.step, r.time);
+        for v in
+            r.x.iter()
+                .chain(&r.u)
+                .chain(&r.setpoint_x)
+                .chain(&r.setpoint_u)
+        {
+            let _ = write!(out, ",{v}");
+        }
+        let econ = r.economic_cost.map(|v| v.to_string()).unwrap_or_default();
+        let status = serde_json::to_value(r.status)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default();
+        let _ = writeln!(
+            out,
+            ",{},{econ},{},{},{},{},{status},{}",
+            r.tracking_cost, r.distance, r.solve_seconds, r.iterations, r.horizon, r.fallback
+        );
+    }
+    out
+}
+
+/// How many state curves fit in one panel before it stops being readable.
+const MAX_CURVES: usize = 8;
+
+/// Indices of the curves to draw: all if few, else the ones that move most
+/// relative to their setpoint (a 246-state column is unreadable in full).
+fn busiest(values: &[Vec<f64>], setpoints: &[Vec<f64>], count: usize) -> Vec<usize> {
+    let width = values.first().map_or(0, Vec::len);
+    if width <= MAX_CURVES {
+        return (0..width).collect();
+    }
+    let mut spread: Vec<(usize, f64)> = (0..width)
+        .map(|i| {
+            let d = values
+                .iter()
+                .zip(setpoints)
+                .map(|(v, s)| (v[i] - s[i]).abs())
+                .fold(0.0, f64::max);
+            (i, d)
+        })
+        .collect();
+    spread.sort_by(|a, b| b.1.total_cmp(&a.1));
+    let mut idx: Vec<usize> = spread.iter().take(count).map(|p| p.0).collect();
+    idx.sort_unstable();
+    idx
+}
+
+fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    let pad = ((hi - lo) * 0.05).max(1e-9 * (1.0 + hi.abs()));
+    (lo - pad, hi + pad)
+}
+
+type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
+
+/// Curves (solid) with their setpoints (dashed), in one panel.
+fn curves_panel(
+    area: &Area<'_>,
+    title: &str,
+    times: &[f64],
+    values: &[Vec<f64>],
+    setpoints: &[Vec<f64>],
+    names: &[String],
+) -> Result<(), String> {
+    let shown = busiest(values, setpoints, MAX_CURVES);
+    let all = shown
+        .iter()
+        .flat_map(|&i| values.iter().map(move |v| v[i]))
+        .chain(
+            shown
+                .iter()
+                .flat_map(|&i| setpoints.iter().map(move |v| v[i])),
+        );
+    let (lo, hi) = range(all);
+    let t_end = times.last().copied().unwrap_or(1.0).max(1e-9);
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 18))
+        .margin(8)
+        .x_label_area_size(30)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..t_end, lo..hi)
+        .map_err(|e| e.to_string())?;
+    chart
+        .configure_mesh()
+        .x_desc("time")
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(|e| e.to_string())?;
+    for (c, &i) in shown.iter().enumerate() {
+        let color = Palette99::pick(c).to_rgba();
+        chart
+            .draw_series(LineSeries::new(
+                times.iter().zip(values).map(|(t, v)| (*t, v[i])),
+                color.stroke_width(2),
+            ))
+            .map_err(|e| e.to_string())?
+            .label(names[i].clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color));
+        chart
+            .draw_series(DashedLineSeries::new(
+                times.iter().zip(setpoints).map(|(t, v)| (*t, v[i])),
+                4,
+                3,
+                color.stroke_width(1),
+            ))
+            .map_err(|e| e.to_string())?;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK.mix(0.3))
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+/// One series on a log axis (distance to setpoint, solve time), with the steps
+/// whose NLP failed marked in red.
+fn log_panel(
+    area: &Area<'_>,
+    title: &str,
+    times: &[f64],
+    values: &[f64],
+    failed: &[bool],
+) -> Result<(), String> {
+    let floor = 1e-14;
+    let clamped: Vec<f64> = values.iter().map(|v| v.max(floor)).collect();
+    let (lo, hi) = clamped
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let (lo, hi) = if lo.is_finite() && hi > lo {
+        (lo / 2.0, hi * 2.0)
+    } else {
+        (floor, 1.0)
+    };
+    let t_end = times.last().copied().unwrap_or(1.0).max(1e-9);
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 18))
+        .margin(8)
+        .x_label_area_size(30)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..t_end, (lo..hi).log_scale())
+        .map_err(|e| e.to_string())?;
+    chart
+        .configure_mesh()
+        .x_desc("time")
+        .light_line_style(WHITE.mix(0.0))
+        .y_labels(6)
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .draw()
+        .map_err(|e| e.to_string())?;
+    chart
+        .draw_series(LineSeries::new(
+            times.iter().zip(&clamped).map(|(t, v)| (*t, *v)),
+            BLUE.stroke_width(2),
+        ))
+        .map_err(|e| e.to_string())?;
+    chart
+        .draw_series(
+            times
+                .iter()
+                .zip(&clamped)
+                .zip(failed)
+                .filter(|(_, f)| **f)
+                .map(|((t, v), _)| Circle::new((*t, *v), 4, RED.filled())),
+        )
+        .map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+/// The figure: states, controls, distance to the setpoint, solve times.
+pub fn plot(run: &LoopRun, path: &str) -> Result<(), String> {
+    let root = SVGBackend::new(path, (1100, 1300)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let root = root
+        .titled(
+            &format!("nmpcc simulate: scenario {}", run.scenario),
+            ("sans-serif", 22),
+        )
+        .map_err(|e| e.to_string())?;
+    let panels = root.split_evenly((4, 1));
+    let times: Vec<f64> = run.records.iter().map(|r| r.time).collect();
+    let xs: Vec<Vec<f64>> = run.records.iter().map(|r| r.x.clone()).collect();
+    let xss: Vec<Vec<f64>> = run.records.iter().map(|r| r.setpoint_x.clone()).collect();
+    let us: Vec<Vec<f64>> = run.records.iter().map(|r| r.u.clone()).collect();
+    let uss: Vec<Vec<f64>> = run.records.iter().map(|r| r.setpoint_u.clone()).collect();
+    let failed: Vec<bool> = run.records.iter().map(|r| r.fallback).collect();
+    let state_title = if run.state_names.len() > MAX_CURVES {
+        format!(
+            "states (the {MAX_CURVES} of {} that move most; dashed: setpoint)",
+            run.state_names.len()
+        )
+    } else {
+        "states (dashed: setpoint)".to_string()
+    };
+    curves_panel(
+        &panels[0],
+        &state_title,
+        &times,
+        &xs,
+        &xss,
+        &run.state_names,
+    )?;
+    curves_panel(
+        &panels[1],
+        "controls (dashed: setpoint)",
+        &times,
+        &us,
+        &uss,
+        &run.control_names,
+    )?;
+    let dist: Vec<f64> = run.records.iter().map(|r| r.distance).collect();
+    log_panel(
+        &panels[2],
+        "|x - x_ss|^2 (red: NLP failed, shifted plan applied)",
+        &times,
+        &dist,
+        &failed,
+    )?;
+    let secs: Vec<f64> = run.records.iter().map(|r| r.solve_seconds).collect();
+    log_panel(&panels[3], "solve time [s]", &times, &secs, &failed)?;
+    root.present().map_err(|e| e.to_string())?;
+    Ok(())
+}

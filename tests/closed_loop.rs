@@ -1,0 +1,108 @@
+//! The closed loop: convergence in the nominal case, reproducibility under a
+//! seed, the fallback on a failed NLP, and a thesis number (Table 5.2).
+
+mod common;
+
+use nmpcc::control::closed_loop::{run, LoopRun, LoopSettings};
+use nmpcc::expr::kernel::build;
+use nmpcc::jit::kernels::Evaluator;
+use nmpcc::jit::JitOptions;
+use nmpcc::lang::Options;
+use nmpcc::solve::Status;
+
+fn simulate(rel: &str, scenario: &str, settings: &LoopSettings) -> LoopRun {
+    let model = common::compile_repo_file(rel, &Options::default())
+        .model
+        .expect("model compiles");
+    let set = build(&model);
+    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let sc = model
+        .scenarios
+        .iter()
+        .find(|s| s.name == scenario)
+        .expect("scenario");
+    run(&model, &set, &ev, sc, settings, &mut |_| {}).expect("closed loop runs")
+}
+
+#[test]
+fn tracking_nmpc_reaches_the_setpoint_and_reproduces_table_5_2() {
+    let run = simulate(
+        "models/cstr_periodic.nmpc",
+        "tracking",
+        &LoopSettings::default(),
+    );
+    let s = run.summary();
+    assert_eq!(s.steps, 10);
+    assert_eq!(s.failures, 0);
+    // From (0.1, 1) to (0.5, 0.5) in ten 1-minute steps.
+    let first = &run.records[0];
+    assert!((first.x[0] - 0.1).abs() < 1e-12 && (first.x[1] - 1.0).abs() < 1e-12);
+    assert!(
+        s.final_distance < 1e-8,
+        "final |x - x_ss|^2 = {}",
+        s.final_distance
+    );
+    // Thesis Table 5.2, tracking row without uncertainty: -14.0177. We get
+    // -13.993 (0.18% above); the difference is discussed in docs/results.md.
+    let econ = s.economic_cost_sum.expect("the model has an economic cost");
+    assert!(
+        (econ - (-14.0177)).abs() < 0.005 * 14.0177,
+        "economic cost sum {econ}"
+    );
+    // Each record's cost is the objective's stage cost at (x_k, u_k).
+    assert!(run.records.iter().all(|r| r.tracking_cost >= 0.0));
+}
+
+fn noisy(seed: u64) -> LoopRun {
+    simulate(
+        "models/cstr_abcd.nmpc",
+        "iss_noise",
+        &LoopSettings {
+            steps: Some(8),
+            seed: Some(seed),
+            ..Default::default()
+        },
+    )
+}
+
+#[test]
+fn the_same_seed_gives_the_same_trajectory() {
+    let (a, b, c) = (noisy(7), noisy(7), noisy(8));
+    let states = |r: &LoopRun| r.records.iter().map(|x| x.x.clone()).collect::<Vec<_>>();
+    assert_eq!(states(&a), states(&b));
+    assert_ne!(states(&a), states(&c));
+    assert_eq!(a.summary().failures, 0);
+    // The noise is what the scenario says: at most 10% of the setpoint per state.
+    let r = &a.records;
+    assert!(r.len() == 8 && r[1].x != r[0].x);
+}
+
+#[test]
+fn a_failed_nlp_applies_the_shifted_previous_plan() {
+    let nominal = noisy(3);
+    let faulty = simulate(
+        "models/cstr_abcd.nmpc",
+        "iss_noise",
+        &LoopSettings {
+            steps: Some(6),
+            seed: Some(3),
+            inject_failures: vec![3, 4],
+            ..Default::default()
+        },
+    );
+    let (n, f) = (&nominal.records, &faulty.records);
+    for k in 0..3 {
+        assert_eq!(n[k].u, f[k].u, "step {k} precedes the failure");
+        assert!(!f[k].fallback);
+    }
+    for k in [3, 4] {
+        assert!(f[k].fallback, "step {k}");
+        assert_eq!(f[k].status, Status::MaxIterations);
+    }
+    // Step 3 applies the second control of step 2's plan, step 4 the third.
+    assert_eq!(f[3].u, n[2].plan[1]);
+    assert_eq!(f[4].u, n[2].plan[2]);
+    // The controller recovers at step 5.
+    assert!(!f[5].fallback);
+    assert_eq!(faulty.summary().failures, 2);
+}
