@@ -132,6 +132,30 @@ enum Command {
         #[command(flatten)]
         model: ModelArgs,
     },
+    /// Compute a scenario's QIH terminal region (thesis 4.2.1, 6.2.1): LQR at the
+    /// setpoint, one-step simulations from sampled states, the fitted bound
+    /// |phi| <= M |x|^q, c_f (eq. 4.16 or 6.2), c_u and the radius
+    Terminal {
+        file: String,
+        #[arg(long)]
+        scenario: String,
+        /// Print JSON: M, q, c_f, c_u, radius, sigma_max_AK, lambda_max_W, lambda_min_W
+        #[arg(long)]
+        json: bool,
+        /// Write the log-log scatter with the fitted bound (SVG)
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<String>,
+        /// Samples (default: the scenario's `samples`)
+        #[arg(long)]
+        samples: Option<usize>,
+        /// Seed of the sampling (default: the scenario's `seed`)
+        #[arg(long)]
+        seed: Option<u64>,
+        #[arg(short, long)]
+        quiet: bool,
+        #[command(flatten)]
+        model: ModelArgs,
+    },
     /// Solve the steady-state problem: the optimum of a cost at steady state
     Steady {
         file: String,
@@ -419,7 +443,9 @@ fn run(cli: Cli) -> Result<bool, String> {
             };
             let sc = find_scenario(m, &scenario)?;
             let (set, ev) = kernels(m, !no_jit)?;
-            let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+            let mut spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+            let region = terminal_region(m, &set, &ev, &spec, sc.seed.unwrap_or(0), None, false)?;
+            spec.terminal = region.as_ref().map(|r| r.spec());
             let mut nlp = nmpcc::transcribe::CollocatedNlp::new(m, &set, &ev, spec)
                 .map_err(|e| e.to_string())?;
             let sopts = nmpcc::solve::Options {
@@ -653,6 +679,63 @@ fn run(cli: Cli) -> Result<bool, String> {
             }
             Ok(sol.status.is_success())
         }
+        Command::Terminal {
+            file,
+            scenario,
+            json,
+            plot,
+            samples,
+            seed,
+            quiet,
+            model,
+        } => {
+            let compiled = compile_and_report(&file, &model)?;
+            let Some(m) = &compiled.model else {
+                return Ok(false);
+            };
+            let sc = find_scenario(m, &scenario)?;
+            let (set, ev) = kernels(m, true)?;
+            let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+            let seed = seed.or(sc.seed).unwrap_or(0);
+            let region =
+                terminal_region(m, &set, &ev, &spec, seed, samples, quiet)?.ok_or_else(|| {
+                    format!(
+                        "scenario `{scenario}` has no `terminal = qih(...)`: nothing to compute"
+                    )
+                })?;
+            if let Some(p) = &plot {
+                report::terminal::bound_plot(
+                    &region,
+                    &format!("{}: nonlinearity bound, scenario {scenario}", m.name),
+                    p,
+                )
+                .map_err(|e| format!("cannot plot to `{p}`: {e}"))?;
+            }
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&region).map_err(|e| e.to_string())?
+                );
+            } else {
+                println!(
+                    "nonlinearity bound: M = {:.6e} (ln M = {:.4}), q = {:.4} from {} samples ({} failed)",
+                    region.m,
+                    region.m.ln(),
+                    region.q,
+                    region.samples,
+                    region.failed_samples
+                );
+                println!(
+                    "sigma_max(A_K) = {:.6}, lambda_max_W = {:.6e}, lambda_min_W = {:.6e}",
+                    region.sigma_max_ak, region.lambda_max_w, region.lambda_min_w
+                );
+                println!(
+                    "c_f = {:.6e}, c_u = {:.6e}, terminal radius = {:.6e}",
+                    region.c_f, region.c_u, region.radius
+                );
+            }
+            Ok(true)
+        }
         Command::Eval {
             file,
             at,
@@ -701,6 +784,11 @@ fn run(cli: Cli) -> Result<bool, String> {
                     let sc = find_scenario(m, &name)?;
                     let (set, ev) = kernels(m, true)?;
                     let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+                    if spec.qih.is_some() {
+                        return Err(format!(
+                            "scenario `{name}` has QIH terminal conditions, which the .nl writer does not write yet; its NLP without them would not be the NLP nmpcc solves"
+                        ));
+                    }
                     let mut nlp = nmpcc::transcribe::CollocatedNlp::new(m, &set, &ev, spec)
                         .map_err(|e| e.to_string())?;
                     nlp.to_nl()
@@ -709,7 +797,15 @@ fn run(cli: Cli) -> Result<bool, String> {
                     let name = scenario.ok_or("--emit nlp needs --scenario NAME")?;
                     let sc = find_scenario(m, &name)?;
                     let (set, ev) = kernels(m, true)?;
-                    let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+                    let mut spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+                    if spec.qih.is_some() {
+                        // The sizes do not depend on P's values or the radius.
+                        let nx = spec.x0.len();
+                        spec.terminal = Some(nmpcc::transcribe::TerminalSpec {
+                            p: vec![1.0; nx * nx],
+                            radius: 1.0,
+                        });
+                    }
                     let nlp = nmpcc::transcribe::CollocatedNlp::new(m, &set, &ev, spec)
                         .map_err(|e| e.to_string())?;
                     let s = nlp.sizes();
@@ -855,6 +951,10 @@ fn simulate_closed_loop(
     };
     let sc = find_scenario(m, scenario)?;
     let (set, ev) = kernels(m, true)?;
+    let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+    let seed = settings.seed.or(sc.seed).unwrap_or(0);
+    let mut settings = settings.clone();
+    settings.terminal = terminal_region(m, &set, &ev, &spec, seed, None, quiet)?;
     let total = settings.steps.or(sc.steps).unwrap_or(0) as u64;
     let bar = if quiet || !std::io::stderr().is_terminal() {
         indicatif::ProgressBar::hidden()
@@ -868,7 +968,7 @@ fn simulate_closed_loop(
         .map_err(|e| e.to_string())?,
     );
     let mut failures = 0usize;
-    let run = nmpcc::control::closed_loop::run(m, &set, &ev, sc, settings, &mut |r| {
+    let run = nmpcc::control::closed_loop::run(m, &set, &ev, sc, &settings, &mut |r| {
         if r.fallback {
             failures += 1;
             bar.println(format!(
@@ -906,4 +1006,39 @@ fn simulate_closed_loop(
         );
     }
     Ok(true)
+}
+
+/// The QIH terminal region of a scenario (None without one), with a progress bar
+/// over the samples.
+fn terminal_region(
+    m: &nmpcc::model::Model,
+    set: &nmpcc::expr::kernel::KernelSet,
+    ev: &Evaluator,
+    spec: &nmpcc::transcribe::OcpSpec,
+    seed: u64,
+    samples: Option<usize>,
+    quiet: bool,
+) -> Result<Option<nmpcc::control::terminal::TerminalRegion>, String> {
+    let Some(nmpcc::model::Terminal::Qih { samples: n, .. }) = &spec.qih else {
+        return Ok(None);
+    };
+    let total = samples.unwrap_or(*n) as u64;
+    let bar = if quiet || !std::io::stderr().is_terminal() {
+        indicatif::ProgressBar::hidden()
+    } else {
+        indicatif::ProgressBar::new(total)
+    };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "terminal region: {bar:40} {pos}/{len} one-step simulations  {per_sec}  eta {eta}",
+        )
+        .map_err(|e| e.to_string())?,
+    );
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let region =
+        nmpcc::control::terminal::for_scenario(m, set, ev, spec, seed, samples, threads, &|| {
+            bar.inc(1)
+        });
+    bar.finish_and_clear();
+    region
 }

@@ -179,7 +179,7 @@ fn the_abcd_cstr_problem_solves() {
 fn scenarios_with_features_not_built_yet_are_refused() {
     for (rel, scenario) in [
         ("models/cstr_periodic.nmpc", "esc"),
-        ("models/quad_tank.nmpc", "nmpc"),
+        ("models/quad_tank.nmpc", "ahnmpc"),
     ] {
         let model = common::compile_repo_file(rel, &Options::default())
             .model
@@ -188,34 +188,39 @@ fn scenarios_with_features_not_built_yet_are_refused() {
         let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
         let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
         let err = ocp_spec(&model, &set, &ev, sc).unwrap_err();
-        assert!(
-            err.contains("not build") || err.contains("not built"),
-            "{err}"
-        );
+        assert!(err.contains("yet"), "{err}");
     }
 }
 
+/// Every scenario of every model: its NLP's sizes, or why it is refused. QIH
+/// terminal terms get a placeholder P and radius (the sizes do not depend on
+/// their values).
 #[test]
-fn nlp_sizes_of_the_supported_scenarios() {
+fn nlp_sizes_of_every_scenario() {
     let mut out = String::new();
-    for (rel, scenario) in [
-        ("models/cstr_periodic.nmpc", "tracking"),
-        ("models/cstr_abcd.nmpc", "iss_noise"),
-        ("models/scalar_lqr.nmpc", "iss_uniform"),
-        ("models/scalar_lqr.nmpc", "iss_constant"),
-    ] {
-        let model = common::compile_repo_file(rel, &Options::default())
+    for rel in common::files_in("models", "nmpc") {
+        let model = common::compile_repo_file(&rel, &Options::default())
             .model
             .unwrap();
         let set = build(&model);
         let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
-        let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
-        let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
-        let nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
-        out.push_str(&format!(
-            "{rel} {scenario}: {}\n",
-            serde_json::to_string(&nlp.sizes()).unwrap()
-        ));
+        for sc in &model.scenarios {
+            let line = match ocp_spec(&model, &set, &ev, sc) {
+                Err(e) => format!("refused: {e}"),
+                Ok(mut spec) => {
+                    if spec.qih.is_some() {
+                        let nx = spec.x0.len();
+                        spec.terminal = Some(nmpcc::transcribe::TerminalSpec {
+                            p: vec![1.0; nx * nx],
+                            radius: 1.0,
+                        });
+                    }
+                    let nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+                    serde_json::to_string(&nlp.sizes()).unwrap()
+                }
+            };
+            out.push_str(&format!("{rel} {}: {line}\n", sc.name));
+        }
     }
     insta::assert_snapshot!("nlp_sizes", out);
 }

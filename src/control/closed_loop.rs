@@ -10,6 +10,7 @@
 //! drawn in a fixed order).
 
 use super::plant::{Plant, PlantOptions};
+use super::terminal::{self, TerminalRegion};
 use crate::expr::kernel::KernelSet;
 use crate::jit::kernels::{Evaluator, Part};
 use crate::model::{Distribution, Model, Scenario, VarId, VarKind};
@@ -31,6 +32,9 @@ pub struct LoopSettings {
     /// Steps whose solve is given no iterations: fault injection, to drill the
     /// fallback (and to test it).
     pub inject_failures: Vec<usize>,
+    /// The QIH terminal region at the first setpoint, if already computed
+    /// (else it is computed here, without progress output).
+    pub terminal: Option<TerminalRegion>,
 }
 
 impl Default for LoopSettings {
@@ -44,6 +48,7 @@ impl Default for LoopSettings {
             plant: PlantOptions::default(),
             seed: None,
             inject_failures: Vec::new(),
+            terminal: None,
         }
     }
 }
@@ -186,7 +191,13 @@ pub fn run(
         .steps
         .or(sc.steps)
         .ok_or_else(|| format!("scenario `{}` gives no `steps`; pass --steps N", sc.name))?;
-    let spec = ocp_spec(model, set, ev, sc)?;
+    let mut spec = ocp_spec(model, set, ev, sc)?;
+    let seed = settings.seed.or(sc.seed).unwrap_or(0);
+    let first_region = match &settings.terminal {
+        Some(r) => Some(r.clone()),
+        None => terminal::for_scenario(model, set, ev, &spec, seed, None, 2, &|| {})?,
+    };
+    spec.terminal = first_region.as_ref().map(TerminalRegion::spec);
     let step_len = spec.step;
     let objective = spec.objective.clone();
     let mut setpoint = spec.setpoint.clone();
@@ -199,7 +210,7 @@ pub fn run(
         .cost_by_name("economic")
         .and_then(|c| cost_kernel(model, set, c));
     let mut costs = CostEval::new(model, set, ev);
-    let mut rng = ChaCha8Rng::seed_from_u64(settings.seed.or(sc.seed).unwrap_or(0));
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
 
     // The plant's values of every variable: disturbances (nominal + noise),
     // the applied controls, its states and algebraics.
@@ -226,6 +237,12 @@ pub fn run(
                 setpoint = point_values(model, set, ev, &s.value, &nominal)
                     .map_err(|e| format!("setpoint at step {k}: {e}"))?;
                 nlp.set_setpoint(setpoint.clone());
+                // Terminal conditions follow the setpoint (4.28).
+                if let Some(first) = &first_region {
+                    let region = terminal::at_new_setpoint(model, set, ev, &nlp.spec, first)
+                        .map_err(|e| format!("terminal region at step {k}: {e}"))?;
+                    nlp.set_terminal(region.spec());
+                }
             }
             if let Some(r) = sc.resets.iter().find(|r| r.at == k) {
                 for &(v, val) in &r.value {

@@ -3,3 +3,4 @@
 
 pub mod closed_loop;
 pub mod plant;
+pub mod terminal;

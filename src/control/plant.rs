@@ -62,6 +62,7 @@ pub struct Plant<'a> {
     radau: Radau,
     states: Vec<VarId>,
     algebraics: Vec<VarId>,
+    controls: Vec<VarId>,
     /// Kernel column -> what it is: der(state s), state s, algebraic a, other.
     cols: Vec<Col>,
     inputs: Vec<f64>,
@@ -74,7 +75,21 @@ enum Col {
     Der(usize),
     State(usize),
     Alg(usize),
+    Control(usize),
     Other,
+}
+
+/// (d x_end / d x0, d x_end / d u) of a step or an interval.
+type Sensitivity = (DMatrix<f64>, DMatrix<f64>);
+
+/// Stage states, stage algebraics, and their end's sensitivity.
+type StageValues = (Vec<f64>, Vec<f64>, Option<Sensitivity>);
+
+struct Assembled {
+    r: DVector<f64>,
+    j: DMatrix<f64>,
+    j_x0: DMatrix<f64>,
+    j_u: DMatrix<f64>,
 }
 
 impl<'a> Plant<'a> {
@@ -91,6 +106,7 @@ impl<'a> Plant<'a> {
             .ok_or_else(|| PlantError("the model has no DAE to simulate".into()))?;
         let states: Vec<VarId> = model.vars_of(VarKind::State).map(|(v, _)| v).collect();
         let algebraics: Vec<VarId> = model.vars_of(VarKind::Algebraic).map(|(v, _)| v).collect();
+        let controls: Vec<VarId> = model.vars_of(VarKind::Control).map(|(v, _)| v).collect();
         let cols = set.kernels[dae]
             .columns
             .iter()
@@ -100,6 +116,9 @@ impl<'a> Plant<'a> {
                     VarKind::State => Col::State(states.iter().position(|w| *w == v).unwrap_or(0)),
                     VarKind::Algebraic => {
                         Col::Alg(algebraics.iter().position(|w| *w == v).unwrap_or(0))
+                    }
+                    VarKind::Control => {
+                        Col::Control(controls.iter().position(|w| *w == v).unwrap_or(0))
                     }
                     _ => Col::Other,
                 },
@@ -114,6 +133,7 @@ impl<'a> Plant<'a> {
             names: set.kernels[dae].rows.clone(),
             states,
             algebraics,
+            controls,
             cols,
             inputs: set.layout.default_inputs(model),
             scratch: Vec::new(),
@@ -133,64 +153,85 @@ impl<'a> Plant<'a> {
         self.inputs[self.set.layout.var(v) as usize] = value;
     }
 
-    /// One Radau IIA step of length hs from (x0, z guess): Newton on the stage
-    /// values. Returns the stage values (X_1..X_K, Z_1..Z_K) or None.
-    fn radau_step(&mut self, x0: &[f64], z0: &[f64], hs: f64) -> Option<(Vec<f64>, Vec<f64>)> {
+    /// Residuals of one step's collocation equations at the stage values `u`
+    /// (per stage: states then algebraics), their Jacobian, and with `params`
+    /// also their derivatives with respect to x0 and the controls.
+    fn assemble(&mut self, x0: &[f64], u: &[f64], hs: f64, params: bool) -> Assembled {
         let (nx, nz, k) = (self.states.len(), self.algebraics.len(), self.radau.k);
         let nv = nx + nz;
         let n = k * nv;
-        // Unknowns: per stage, states then algebraics.
+        let nu = self.controls.len();
+        let kernel = &self.set.kernels[self.dae];
+        let rows = kernel.rows.len();
+        let mut vals = vec![0.0; rows];
+        let mut jac = vec![0.0; kernel.jac.nnz()];
+        let mut out = Assembled {
+            r: DVector::zeros(n),
+            j: DMatrix::zeros(n, n),
+            j_x0: DMatrix::zeros(if params { n } else { 0 }, nx),
+            j_u: DMatrix::zeros(if params { n } else { 0 }, nu),
+        };
+        for s in 0..k {
+            self.load_stage(s, x0, u, hs);
+            self.ev.eval(
+                self.dae,
+                Part::Values,
+                &self.inputs,
+                &[],
+                &mut vals,
+                &mut self.scratch,
+            );
+            self.ev.eval(
+                self.dae,
+                Part::Jac,
+                &self.inputs,
+                &[],
+                &mut jac,
+                &mut self.scratch,
+            );
+            for (i, v) in vals.iter().enumerate() {
+                out.r[s * nv + i] = *v;
+            }
+            for (p, &(i, c)) in kernel.jac.entries.iter().enumerate() {
+                let row = s * nv + i as usize;
+                match self.cols[c as usize] {
+                    Col::Der(st) => {
+                        for q in 0..k {
+                            out.j[(row, q * nv + st)] += self.radau.d[s][q + 1] / hs * jac[p];
+                        }
+                        if params {
+                            out.j_x0[(row, st)] += self.radau.d[s][0] / hs * jac[p];
+                        }
+                    }
+                    Col::State(st) => out.j[(row, s * nv + st)] += jac[p],
+                    Col::Alg(a) => out.j[(row, s * nv + nx + a)] += jac[p],
+                    Col::Control(c) if params => out.j_u[(row, c)] += jac[p],
+                    Col::Control(_) | Col::Other => {}
+                }
+            }
+        }
+        out
+    }
+
+    /// One Radau IIA step of length hs from (x0, z guess): Newton on the stage
+    /// values. Returns the stage values (X_1..X_K, Z_1..Z_K), and with `sens`
+    /// the derivatives of the step's end state with respect to x0 and the
+    /// controls (implicit function theorem at the converged stages), or None.
+    fn radau_step(&mut self, x0: &[f64], z0: &[f64], hs: f64, sens: bool) -> Option<StageValues> {
+        let (nx, nz, k) = (self.states.len(), self.algebraics.len(), self.radau.k);
+        let nv = nx + nz;
+        let n = k * nv;
         let mut u = vec![0.0; n];
         for s in 0..k {
             u[s * nv..s * nv + nx].copy_from_slice(x0);
             u[s * nv + nx..(s + 1) * nv].copy_from_slice(z0);
         }
-        let kernel = &self.set.kernels[self.dae];
-        let rows = kernel.rows.len();
-        let mut vals = vec![0.0; rows];
-        let mut jac = vec![0.0; kernel.jac.nnz()];
         for _iter in 0..25 {
-            let mut r = DVector::zeros(n);
-            let mut j = DMatrix::zeros(n, n);
-            for s in 0..k {
-                self.load_stage(s, x0, &u, hs);
-                self.ev.eval(
-                    self.dae,
-                    Part::Values,
-                    &self.inputs,
-                    &[],
-                    &mut vals,
-                    &mut self.scratch,
-                );
-                self.ev.eval(
-                    self.dae,
-                    Part::Jac,
-                    &self.inputs,
-                    &[],
-                    &mut jac,
-                    &mut self.scratch,
-                );
-                for i in 0..rows {
-                    r[s * nv + i] = vals[i];
-                }
-                for (p, &(i, c)) in kernel.jac.entries.iter().enumerate() {
-                    let row = s * nv + i as usize;
-                    match self.cols[c as usize] {
-                        Col::Der(st) => {
-                            for q in 0..k {
-                                j[(row, q * nv + st)] += self.radau.d[s][q + 1] / hs * jac[p];
-                            }
-                        }
-                        Col::State(st) => j[(row, s * nv + st)] += jac[p],
-                        Col::Alg(a) => j[(row, s * nv + nx + a)] += jac[p],
-                        Col::Other => {}
-                    }
-                }
-            }
-            if r.iter().any(|v| !v.is_finite()) {
+            let a = self.assemble(x0, &u, hs, false);
+            if a.r.iter().any(|v| !v.is_finite()) {
                 return None;
             }
-            let delta = j.lu().solve(&(-&r))?;
+            let delta = a.j.lu().solve(&(-&a.r))?;
             let mut step_norm = 0.0f64;
             for i in 0..n {
                 u[i] += delta[i];
@@ -206,7 +247,20 @@ impl<'a> Plant<'a> {
                 let z = (0..k)
                     .flat_map(|s| u[s * nv + nx..(s + 1) * nv].to_vec())
                     .collect();
-                return Some((x, z));
+                let sensitivity = if sens {
+                    let a = self.assemble(x0, &u, hs, true);
+                    let lu = a.j.lu();
+                    let du_dx0 = lu.solve(&(-&a.j_x0))?;
+                    let du_du = lu.solve(&(-&a.j_u))?;
+                    let last = (k - 1) * nv;
+                    Some((
+                        du_dx0.rows(last, nx).into_owned(),
+                        du_du.rows(last, nx).into_owned(),
+                    ))
+                } else {
+                    None
+                };
+                return Some((x, z, sensitivity));
             }
         }
         None
@@ -240,7 +294,35 @@ impl<'a> Plant<'a> {
         h: f64,
         opts: &PlantOptions,
     ) -> Result<PlantStep, PlantError> {
+        self.run(x0, z0, h, opts, false).map(|(step, _)| step)
+    }
+
+    /// As [`Plant::integrate`], and the one-step map's Jacobians
+    /// `A = d x(h) / d x0` and `B = d x(h) / d u` (controls in model order),
+    /// exact to the integrator's accuracy: each accepted step's sensitivity comes
+    /// from the implicit function theorem on its collocation equations, chained.
+    pub fn linearize(
+        &mut self,
+        x0: &[f64],
+        z0: &[f64],
+        h: f64,
+        opts: &PlantOptions,
+    ) -> Result<(PlantStep, DMatrix<f64>, DMatrix<f64>), PlantError> {
+        let (step, ab) = self.run(x0, z0, h, opts, true)?;
+        let (a, b) = ab.ok_or_else(|| PlantError("no sensitivity computed".into()))?;
+        Ok((step, a, b))
+    }
+
+    fn run(
+        &mut self,
+        x0: &[f64],
+        z0: &[f64],
+        h: f64,
+        opts: &PlantOptions,
+        sens: bool,
+    ) -> Result<(PlantStep, Option<Sensitivity>), PlantError> {
         let (nx, nz, k) = (self.states.len(), self.algebraics.len(), self.radau.k);
+        let nu = self.controls.len();
         let order = (2 * k - 1) as f64;
         let mut t = 0.0;
         let mut x = x0.to_vec();
@@ -249,6 +331,15 @@ impl<'a> Plant<'a> {
         let (mut steps, mut rejected) = (0, 0);
         let end_x = |xs: &[f64]| xs[(k - 1) * nx..k * nx].to_vec();
         let end_z = |zs: &[f64]| zs[(k - 1) * nz..k * nz].to_vec();
+        // Accumulated sensitivities of the current x.
+        let mut s_x = DMatrix::<f64>::identity(nx, nx);
+        let mut s_u = DMatrix::<f64>::zeros(nx, nu);
+        let chain = |s_x: &mut DMatrix<f64>, s_u: &mut DMatrix<f64>, sens: &Option<Sensitivity>| {
+            if let Some((phi, psi)) = sens {
+                *s_u = phi * &*s_u + psi;
+                *s_x = phi * &*s_x;
+            }
+        };
         while t < h * (1.0 - 1e-14) {
             if steps + rejected > opts.max_steps {
                 return Err(PlantError(format!(
@@ -259,9 +350,10 @@ impl<'a> Plant<'a> {
             hs = hs.min(h - t);
             if let Some(fixed) = opts.fixed_step {
                 hs = fixed.min(h - t);
-                let Some((xs, zs)) = self.radau_step(&x, &z, hs) else {
+                let Some((xs, zs, ds)) = self.radau_step(&x, &z, hs, sens) else {
                     return Err(self.failure(t, hs));
                 };
+                chain(&mut s_x, &mut s_u, &ds);
                 x = end_x(&xs);
                 z = end_z(&zs);
                 t += hs;
@@ -269,12 +361,14 @@ impl<'a> Plant<'a> {
                 continue;
             }
             // Step doubling: one step of hs against two of hs/2.
-            let full = self.radau_step(&x, &z, hs);
-            let half1 = self.radau_step(&x, &z, hs / 2.0);
-            let half =
-                half1.and_then(|(xs, zs)| self.radau_step(&end_x(&xs), &end_z(&zs), hs / 2.0));
+            let full = self.radau_step(&x, &z, hs, false);
+            let half1 = self.radau_step(&x, &z, hs / 2.0, sens);
+            let half = half1.and_then(|(xs, zs, d1)| {
+                self.radau_step(&end_x(&xs), &end_z(&zs), hs / 2.0, sens)
+                    .map(|(x2, z2, d2)| (x2, z2, d1, d2))
+            });
             match (full, half) {
-                (Some((xf, _)), Some((xh, zh))) => {
+                (Some((xf, _, _)), Some((xh, zh, d1, d2))) => {
                     let x_full = end_x(&xf);
                     let (x_half, z_half) = (end_x(&xh), end_z(&zh));
                     let est = x_full
@@ -288,6 +382,8 @@ impl<'a> Plant<'a> {
                         x = x_half;
                         z = z_half;
                         steps += 1;
+                        chain(&mut s_x, &mut s_u, &d1);
+                        chain(&mut s_x, &mut s_u, &d2);
                     } else {
                         rejected += 1;
                     }
@@ -307,12 +403,13 @@ impl<'a> Plant<'a> {
                 }
             }
         }
-        Ok(PlantStep {
+        let step = PlantStep {
             x,
             z,
             steps,
             rejected,
-        })
+        };
+        Ok((step, sens.then_some((s_x, s_u))))
     }
 
     fn failure(&self, t: f64, hs: f64) -> PlantError {

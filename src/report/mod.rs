@@ -3,6 +3,7 @@
 
 pub mod closed_loop;
 pub mod eval;
+pub mod terminal;
 
 use crate::expr::kernel::{Kernel, KernelSet};
 use crate::expr::print::print;

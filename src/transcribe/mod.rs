@@ -52,6 +52,20 @@ pub struct OcpSpec {
     pub fixed: Vec<f64>,
     /// How the first solve is initialized.
     pub guess: Guess,
+    /// The scenario asks for QIH terminal conditions (computed by
+    /// `control::terminal`, then given in `terminal`).
+    pub qih: Option<crate::model::Terminal>,
+    /// Terminal cost (z_N - x_ss)'P(z_N - x_ss) and region
+    /// |z_N - x_ss|^2 <= radius^2, softened with the scenario's penalty (3.2g).
+    pub terminal: Option<TerminalSpec>,
+}
+
+/// A computed QIH terminal cost and region.
+#[derive(Debug, Clone)]
+pub struct TerminalSpec {
+    /// P, states in model order (row-major, nx * nx).
+    pub p: Vec<f64>,
+    pub radius: f64,
 }
 
 /// Initial guesses of the NLP's states (controls and algebraics start at their
@@ -138,6 +152,12 @@ pub struct CollocatedNlp<'a> {
     endpoint_rows: Vec<(usize, usize)>,
     /// Variables from here on are elastic slacks (penalized, bounds kept exact).
     first_slack: usize,
+    /// z_N, per state; the terminal region's row; Jacobian entries of that row
+    /// per state; Hessian entries (index, i, j) of the terminal terms.
+    end_vars: Vec<usize>,
+    terminal_row: Option<usize>,
+    terminal_jac: Vec<usize>,
+    terminal_hess: Vec<(usize, usize, usize)>,
 }
 
 /// Errors building the NLP (a scenario that asks for what the model cannot do).
@@ -170,6 +190,11 @@ impl<'a> CollocatedNlp<'a> {
         if ne == 0 || !(1..=5).contains(&kk) || spec.step.is_nan() || spec.step <= 0.0 {
             return Err(TranscribeError(
                 "horizon >= 1, collocation 1..5 and step > 0 are needed".into(),
+            ));
+        }
+        if spec.qih.is_some() && spec.terminal.is_none() {
+            return Err(TranscribeError(
+                "the scenario asks for QIH terminal conditions: compute them first (control::terminal::for_scenario)".into(),
             ));
         }
         let radau = Radau::new(kk);
@@ -449,6 +474,25 @@ impl<'a> CollocatedNlp<'a> {
                 row_names.push(format!("endpoint {}", name(sv)));
             }
         }
+        // QIH terminal region (3.2g): |z_N - x_ss|^2 - eps_f <= c_f^2, eps_f >= 0
+        // with the scenario's penalty; the quadratic part is evaluated in
+        // `terminal_terms`, the slack is a linear term.
+        let end_vars: Vec<usize> = (0..nx).map(|s| xv(ne - 1, kk, s)).collect();
+        let mut terminal_row = None;
+        if let Some(ts) = &spec.terminal {
+            let row = gl.len();
+            linear.push((row, vec![(n, -1.0)], 0.0));
+            linear_obj.push((n, spec.penalty));
+            xl.push(0.0);
+            xu.push(f64::INFINITY);
+            x_init.push(0.0);
+            var_names.push("slack terminal region".into());
+            n += 1;
+            gl.push(f64::NEG_INFINITY);
+            gu.push(ts.radius * ts.radius);
+            row_names.push("terminal region".into());
+            terminal_row = Some(row);
+        }
         let m = gl.len();
 
         // Objective blocks.
@@ -561,6 +605,25 @@ impl<'a> CollocatedNlp<'a> {
                 }
             }
         }
+        // Terminal terms: Jacobian entries of the region row, Hessian entries of
+        // the cost's P and of the region's 2 I.
+        let mut terminal_jac = Vec::new();
+        let mut terminal_hess = Vec::new();
+        if spec.terminal.is_some() {
+            for i in 0..nx {
+                if let Some(row) = terminal_row {
+                    terminal_jac.push(entry(&mut jac_index, &mut jac_struct, (row, end_vars[i])));
+                }
+                for j in 0..=i {
+                    let idx = entry(
+                        &mut hess_index,
+                        &mut hess_struct,
+                        (end_vars[i], end_vars[j]),
+                    );
+                    terminal_hess.push((idx, i, j));
+                }
+            }
+        }
         let mut jac_const = Vec::new();
         for (row, terms, _) in &linear {
             for &(v, a) in terms {
@@ -606,6 +669,10 @@ impl<'a> CollocatedNlp<'a> {
             row_names,
             endpoint_rows,
             first_slack,
+            end_vars,
+            terminal_row,
+            terminal_jac,
+            terminal_hess,
         })
     }
 
@@ -646,6 +713,35 @@ impl<'a> CollocatedNlp<'a> {
             self.gu[row] = target;
         }
         self.spec.setpoint = setpoint;
+    }
+
+    /// New QIH terminal conditions (recomputed at a new setpoint, 4.28).
+    pub fn set_terminal(&mut self, terminal: TerminalSpec) {
+        if let Some(row) = self.terminal_row {
+            self.gu[row] = terminal.radius * terminal.radius;
+        }
+        self.spec.terminal = Some(terminal);
+    }
+
+    /// z_N - x_ss per state.
+    fn terminal_deviation(&self, x: &[f64]) -> Vec<f64> {
+        self.end_vars
+            .iter()
+            .zip(&self.states)
+            .map(|(&j, v)| x[j] - self.spec.setpoint[v.index()])
+            .collect()
+    }
+
+    /// The terminal cost d'Pd (0 without QIH terms).
+    fn terminal_cost(&self, x: &[f64]) -> f64 {
+        let Some(ts) = &self.spec.terminal else {
+            return 0.0;
+        };
+        let d = self.terminal_deviation(x);
+        let nx = d.len();
+        (0..nx)
+            .map(|i| d[i] * (0..nx).map(|j| ts.p[i * nx + j] * d[j]).sum::<f64>())
+            .sum()
     }
 
     /// New values of the fixed inputs (disturbances the controller knows).
@@ -798,6 +894,7 @@ impl Problem for CollocatedNlp<'_> {
     fn objective(&mut self, x: &[f64]) -> f64 {
         self.fixed_inputs();
         let mut f: f64 = self.linear_obj.iter().map(|&(v, rho)| rho * x[v]).sum();
+        f += self.terminal_cost(x);
         for b in 0..self.blocks.len() {
             if self.blocks[b].row0.is_none() {
                 self.run_block(b, Part::Values, x, &[]);
@@ -812,6 +909,14 @@ impl Problem for CollocatedNlp<'_> {
         g.iter_mut().for_each(|v| *v = 0.0);
         for &(v, rho) in &self.linear_obj {
             g[v] += rho;
+        }
+        if let Some(ts) = &self.spec.terminal {
+            let d = self.terminal_deviation(x);
+            let nx = d.len();
+            for i in 0..nx {
+                let pd: f64 = (0..nx).map(|j| ts.p[i * nx + j] * d[j]).sum();
+                g[self.end_vars[i]] += 2.0 * pd;
+            }
         }
         let plan = std::mem::take(&mut self.grad_plan);
         let mut current = usize::MAX;
@@ -839,6 +944,13 @@ impl Problem for CollocatedNlp<'_> {
         for (row, terms, k) in &self.linear {
             c[*row] += terms.iter().map(|&(v, a)| a * x[v]).sum::<f64>() + k;
         }
+        if let Some(row) = self.terminal_row {
+            c[row] += self
+                .terminal_deviation(x)
+                .iter()
+                .map(|d| d * d)
+                .sum::<f64>();
+        }
     }
 
     fn jacobian_structure(&self) -> Vec<(usize, usize)> {
@@ -860,6 +972,12 @@ impl Problem for CollocatedNlp<'_> {
         self.jac_plan = plan;
         for &(idx, a) in &self.jac_const {
             values[idx] += a;
+        }
+        if self.terminal_row.is_some() {
+            let d = self.terminal_deviation(x);
+            for (s, &idx) in self.terminal_jac.iter().enumerate() {
+                values[idx] += 2.0 * d[s];
+            }
         }
     }
 
@@ -888,6 +1006,16 @@ impl Problem for CollocatedNlp<'_> {
             values[idx] += a * self.buf[p];
         }
         self.hess_plan = plan;
+        if let Some(ts) = &self.spec.terminal {
+            let nx = self.states.len();
+            let lam = self.terminal_row.map_or(0.0, |r| lambda[r]);
+            for &(idx, i, j) in &self.terminal_hess {
+                values[idx] += 2.0 * sigma * ts.p[i * nx + j];
+                if i == j {
+                    values[idx] += 2.0 * lam;
+                }
+            }
+        }
     }
 
     fn variable_name(&self, j: usize) -> String {

@@ -81,16 +81,17 @@ pub fn ocp_spec(
         None | Some(Terminal::None) => (false, false),
         Some(Terminal::Endpoint) => (true, false),
         Some(Terminal::SoftEndpoint) => (true, true),
-        Some(Terminal::Qih { .. }) => {
-            return Err(format!(
-                "scenario `{}` asks for QIH terminal conditions, which need the terminal-region computation (not built yet)",
-                sc.name
-            ))
-        }
+        Some(Terminal::Qih { .. }) => (false, false),
     };
     if sc.stabilizing.is_some() {
         return Err(format!(
             "scenario `{}` has a stabilizing constraint (eNMPC-sc), which the transcription does not build yet",
+            sc.name
+        ));
+    }
+    if sc.adaptive.is_some() {
+        return Err(format!(
+            "scenario `{}` asks for adaptive horizons (Algorithm 48), which the controller does not run yet",
             sc.name
         ));
     }
@@ -145,5 +146,10 @@ pub fn ocp_spec(
         // periodic CSTR with its 1e8 penalties currently solves better from the
         // constant one.
         guess: super::Guess::Constant,
+        qih: sc
+            .terminal
+            .clone()
+            .filter(|t| matches!(t, Terminal::Qih { .. })),
+        terminal: None,
     })
 }

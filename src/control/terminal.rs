@@ -1,0 +1,623 @@
+//! Quasi-infinite-horizon terminal conditions by the thesis's sampling method
+//! (sections 4.2.1 and 6.2.1): linearize the one-step map at the setpoint, solve
+//! the discrete Riccati equation with Q~ = (1 + rho_x) Q and R~ = (1 + rho_u) R,
+//! simulate one step under the LQR law from sampled initial states, fit the
+//! nonlinearity bound |phi(x)| <= M |x|^q as a valid upper bound in log-log
+//! space (an LP), and take the terminal radius min(c_f, c_u) from eq. 4.16 (6.2
+//! when rho_x = rho_u = 0).
+//!
+//! Invariants: the fitted bound holds at every sample that was simulated (the
+//! LP's constraints); samples the plant cannot simulate are counted, never
+//! silently used; a sigma_max(A_K) >= 1, for which the bound (4.12) is void, is
+//! an error, not a radius.
+
+use super::plant::{Plant, PlantOptions};
+use crate::expr::kernel::{KernelSet, Slot};
+use crate::jit::kernels::{Evaluator, Part};
+use crate::jit::JitOptions;
+use crate::model::{Model, Terminal, VarId, VarKind};
+use crate::transcribe::{OcpSpec, TerminalSpec};
+use nalgebra::{DMatrix, DVector};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+
+/// The quadratic stage cost around the setpoint: L = dx'Q dx + du'R du.
+#[derive(Debug, Clone)]
+pub struct Weights {
+    pub q: DMatrix<f64>,
+    pub r: DMatrix<f64>,
+}
+
+/// Solve the discrete algebraic Riccati equation
+/// A'PA - P - A'PB (B'PB + R)^-1 B'PA + Q = 0 by the structured doubling
+/// algorithm (quadratic convergence; Chu, Fan, Lin 2005).
+pub fn dare(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+) -> Result<DMatrix<f64>, String> {
+    let n = a.nrows();
+    let r_inv = r
+        .clone()
+        .try_inverse()
+        .ok_or("R is singular: the LQR needs a positive definite control weight")?;
+    let mut ak = a.clone();
+    let mut g = b * r_inv * b.transpose();
+    let mut h = q.clone();
+    let eye = DMatrix::<f64>::identity(n, n);
+    for _ in 0..100 {
+        let w = &eye + &g * &h;
+        let lu = w.lu();
+        let w_inv_a = lu
+            .solve(&ak)
+            .ok_or("the Riccati iteration met a singular matrix")?;
+        let w_inv_g = lu
+            .solve(&g)
+            .ok_or("the Riccati iteration met a singular matrix")?;
+        let a_next = &ak * &w_inv_a;
+        let g_next = &g + &ak * &w_inv_g * ak.transpose();
+        let h_next = &h + ak.transpose() * &h * &w_inv_a;
+        let change = (&h_next - &h).norm() / h_next.norm().max(1e-300);
+        ak = a_next;
+        g = g_next;
+        h = h_next;
+        if !change.is_finite() {
+            return Err("the Riccati iteration diverged: is (A, B) stabilizable?".into());
+        }
+        if change < 1e-14 {
+            let p = (&h + h.transpose()) * 0.5;
+            return Ok(p);
+        }
+    }
+    Err("the Riccati iteration did not converge in 100 doublings".into())
+}
+
+/// The LQR gain K = (R + B'PB)^-1 B'PA of the law u = -K x.
+pub fn lqr_gain(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    p: &DMatrix<f64>,
+) -> Result<DMatrix<f64>, String> {
+    let lhs = r + b.transpose() * p * b;
+    lhs.lu()
+        .solve(&(b.transpose() * p * a))
+        .ok_or_else(|| "R + B'PB is singular".to_string())
+}
+
+/// c_f of eq. 4.16: the radius within which the LQR law decreases psi(x) =
+/// x'Px (by x'Wx with rho > 0) despite the nonlinearity bound M|x|^q.
+pub fn c_f(sigma: f64, lambda_max: f64, lambda_min: f64, m: f64, q: f64) -> f64 {
+    let lp = lambda_max / (1.0 - sigma * sigma);
+    let root = ((sigma * lp).powi(2) + lambda_min * lp).sqrt();
+    ((-sigma * lp + root) / (lp * m)).powf(1.0 / (q - 1.0))
+}
+
+/// The nonlinearity bound's fit: ln|phi| <= ln M + q ln|x| at every sample,
+/// with the least total slack (an LP solved by clarabel). q >= Q_MIN keeps
+/// eq. 4.16's exponent 1/(q - 1) finite.
+pub fn fit_bound(points: &[(f64, f64)]) -> Result<(f64, f64), String> {
+    use clarabel::algebra::CscMatrix;
+    use clarabel::solver::SupportedConeT::NonnegativeConeT;
+    use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus};
+    if points.len() < 2 {
+        return Err("the bound needs at least two simulated samples".into());
+    }
+    let n = points.len() as f64;
+    let mean_l = points.iter().map(|p| p.0).sum::<f64>() / n;
+    // Variables (ln M, q). Rows: -lnM - q l_i <= -y_i, and -q <= -Q_MIN.
+    let m = points.len() + 1;
+    let (mut rows, mut cols, mut vals) = (Vec::new(), Vec::new(), Vec::new());
+    let mut b = Vec::with_capacity(m);
+    for (i, &(l, y)) in points.iter().enumerate() {
+        rows.extend([i, i]);
+        cols.extend([0, 1]);
+        vals.extend([-1.0, -l]);
+        b.push(-y);
+    }
+    rows.push(points.len());
+    cols.push(1);
+    vals.push(-1.0);
+    b.push(-Q_MIN);
+    let a = CscMatrix::new_from_triplets(m, 2, rows, cols, vals);
+    let p = CscMatrix::zeros((2, 2));
+    let c = [1.0, mean_l];
+    let settings = DefaultSettingsBuilder::default()
+        .verbose(false)
+        .build()
+        .map_err(|e| format!("clarabel settings: {e:?}"))?;
+    let mut solver = DefaultSolver::new(&p, &c, &a, &b, &[NonnegativeConeT(m)], settings)
+        .map_err(|e| format!("clarabel: {e:?}"))?;
+    solver.solve();
+    match solver.solution.status {
+        SolverStatus::Solved | SolverStatus::AlmostSolved => {}
+        s => return Err(format!("the bound's LP ended {s:?}")),
+    }
+    let (ln_m, q) = (solver.solution.x[0], solver.solution.x[1]);
+    // The LP is solved to a tolerance: lift ln M so that every sample is covered.
+    let lift = points
+        .iter()
+        .map(|&(l, y)| y - (ln_m + q * l))
+        .fold(0.0f64, f64::max);
+    Ok((ln_m + lift, q))
+}
+
+/// Smallest exponent of the bound (4.16 needs q > 1).
+pub const Q_MIN: f64 = 1.001;
+
+/// What `nmpcc terminal` reports.
+#[derive(Debug, Clone, Serialize)]
+pub struct TerminalRegion {
+    #[serde(rename = "M")]
+    pub m: f64,
+    pub q: f64,
+    pub c_f: f64,
+    pub c_u: f64,
+    /// min(c_f, c_u), or the scenario's given radius.
+    pub radius: f64,
+    #[serde(rename = "sigma_max_AK")]
+    pub sigma_max_ak: f64,
+    /// lambda_max of W~ = Q~ + K'R~K (of W = Q + K'RK when rho = 0).
+    #[serde(rename = "lambda_max_W")]
+    pub lambda_max_w: f64,
+    /// lambda_min of Delta W = rho_x Q + K' rho_u R K (of W when rho = 0).
+    #[serde(rename = "lambda_min_W")]
+    pub lambda_min_w: f64,
+    pub samples: usize,
+    pub failed_samples: usize,
+    /// (ln|x - x_ss|, ln|phi|) per simulated sample, for the plot.
+    #[serde(skip)]
+    pub points: Vec<(f64, f64)>,
+    #[serde(skip)]
+    pub p: DMatrix<f64>,
+    #[serde(skip)]
+    pub k: DMatrix<f64>,
+}
+
+/// The linear-quadratic data at a setpoint.
+#[derive(Debug, Clone)]
+pub struct Linearization {
+    pub a: DMatrix<f64>,
+    pub b: DMatrix<f64>,
+    pub weights: Weights,
+}
+
+/// Q and R from the Hessian of the objective's stage costs at the setpoint
+/// (L = dx'Q dx + du'R du, so the Hessian is 2Q, 2R).
+pub fn weights(
+    model: &Model,
+    set: &KernelSet,
+    ev: &Evaluator,
+    objective: &[(f64, usize)],
+    setpoint: &[f64],
+) -> Result<Weights, String> {
+    let states: Vec<VarId> = model.vars_of(VarKind::State).map(|(v, _)| v).collect();
+    let controls: Vec<VarId> = model.vars_of(VarKind::Control).map(|(v, _)| v).collect();
+    let (nx, nu) = (states.len(), controls.len());
+    let mut q = DMatrix::zeros(nx, nx);
+    let mut r = DMatrix::zeros(nu, nu);
+    let mut inputs = set.layout.default_inputs(model);
+    for (i, &value) in setpoint.iter().enumerate().take(model.vars.len()) {
+        let v = VarId(i as u32);
+        inputs[set.layout.var(v) as usize] = value;
+        inputs[set.layout.setpoint(v) as usize] = value;
+    }
+    let mut scratch = Vec::new();
+    for &(w, kern) in objective {
+        let kernel = &set.kernels[kern];
+        let mut h = vec![0.0; kernel.hess.nnz()];
+        ev.eval(kern, Part::Hess, &inputs, &[w], &mut h, &mut scratch);
+        let place = |c: u32| -> Option<(bool, usize)> {
+            match set.layout.slot(kernel.columns[c as usize]) {
+                Slot::Var(v) => {
+                    if let Some(i) = states.iter().position(|s| *s == v) {
+                        Some((true, i))
+                    } else {
+                        controls.iter().position(|s| *s == v).map(|i| (false, i))
+                    }
+                }
+                _ => None,
+            }
+        };
+        for (e, &(rr, cc)) in kernel.hess.entries.iter().enumerate() {
+            match (place(rr), place(cc)) {
+                (Some((true, i)), Some((true, j))) => {
+                    q[(i, j)] += 0.5 * h[e];
+                    if i != j {
+                        q[(j, i)] += 0.5 * h[e];
+                    }
+                }
+                (Some((false, i)), Some((false, j))) => {
+                    r[(i, j)] += 0.5 * h[e];
+                    if i != j {
+                        r[(j, i)] += 0.5 * h[e];
+                    }
+                }
+                (Some(_), Some(_)) if h[e] != 0.0 => {
+                    return Err(format!(
+                        "{} couples states and controls; the LQR here takes L = x'Qx + u'Ru",
+                        kernel.name
+                    ))
+                }
+                (None, _) | (_, None) if h[e] != 0.0 => {
+                    return Err(format!(
+                        "{} depends on algebraic variables; the LQR weights need a cost of states and controls",
+                        kernel.name
+                    ))
+                }
+                _ => {}
+            }
+        }
+    }
+    Ok(Weights { q, r })
+}
+
+/// A, B of the one-step map at the setpoint, with the plant.
+pub fn linearize(
+    model: &Model,
+    plant: &mut Plant<'_>,
+    setpoint: &[f64],
+    step: f64,
+    opts: &PlantOptions,
+) -> Result<(DMatrix<f64>, DMatrix<f64>), String> {
+    set_inputs(model, plant, setpoint);
+    let xs = values_of(model, setpoint, VarKind::State);
+    let zs = values_of(model, setpoint, VarKind::Algebraic);
+    let (_, a, b) = plant
+        .linearize(&xs, &zs, step, opts)
+        .map_err(|e| format!("linearizing at the setpoint: {e}"))?;
+    Ok((a, b))
+}
+
+fn values_of(model: &Model, all: &[f64], kind: VarKind) -> Vec<f64> {
+    model.vars_of(kind).map(|(v, _)| all[v.index()]).collect()
+}
+
+/// Controls and disturbances of the plant at their values in `point`.
+fn set_inputs(model: &Model, plant: &mut Plant<'_>, point: &[f64]) {
+    for (i, var) in model.vars.iter().enumerate() {
+        if matches!(var.kind, VarKind::Control | VarKind::Disturbance) {
+            plant.set_input(VarId(i as u32), point[i]);
+        }
+    }
+}
+
+/// How to sample the initial states.
+#[derive(Debug, Clone)]
+pub struct Sampling {
+    pub count: usize,
+    /// Largest |x - x_ss| sampled.
+    pub radius: f64,
+    pub seed: u64,
+    /// Worker threads (each with its own native code).
+    pub threads: usize,
+}
+
+/// LQR data at a setpoint: P, K and the eigen/singular values of eq. 4.16.
+#[derive(Debug, Clone)]
+pub struct Lqr {
+    pub p: DMatrix<f64>,
+    pub k: DMatrix<f64>,
+    pub sigma_max_ak: f64,
+    pub lambda_max_w: f64,
+    pub lambda_min_w: f64,
+}
+
+pub fn lqr(lin: &Linearization, rho_x: f64, rho_u: f64) -> Result<Lqr, String> {
+    let (q, r) = (&lin.weights.q, &lin.weights.r);
+    let q_t = q * (1.0 + rho_x);
+    let r_t = r * (1.0 + rho_u);
+    let p = dare(&lin.a, &lin.b, &q_t, &r_t)?;
+    let k = lqr_gain(&lin.a, &lin.b, &r_t, &p)?;
+    let ak = &lin.a - &lin.b * &k;
+    let sigma_max_ak = ak.singular_values().iter().fold(0.0f64, |m, v| m.max(*v));
+    let sym_eig =
+        |m: DMatrix<f64>| nalgebra::SymmetricEigen::new((&m + m.transpose()) * 0.5).eigenvalues;
+    let w_tilde = &q_t + k.transpose() * &r_t * &k;
+    let (lambda_max_w, lambda_min_w) = if rho_x == 0.0 && rho_u == 0.0 {
+        let e = sym_eig(w_tilde);
+        (e.max(), e.min())
+    } else {
+        let dw = q * rho_x + k.transpose() * (r * rho_u) * &k;
+        (sym_eig(w_tilde).max(), sym_eig(dw).min())
+    };
+    Ok(Lqr {
+        p,
+        k,
+        sigma_max_ak,
+        lambda_max_w,
+        lambda_min_w,
+    })
+}
+
+/// c_u: the largest |x| for which u_ss - K x stays within the control bounds.
+pub fn c_u(model: &Model, k: &DMatrix<f64>, setpoint: &[f64]) -> f64 {
+    model
+        .vars_of(VarKind::Control)
+        .enumerate()
+        .map(|(i, (v, var))| {
+            let us = setpoint[v.index()];
+            let room = (var.hi - us).min(us - var.lo);
+            let gain = k.row(i).norm();
+            if gain == 0.0 {
+                f64::INFINITY
+            } else {
+                room.max(0.0) / gain
+            }
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// One-step simulations under the LQR law from sampled states: the points
+/// (ln|x - x_ss|, ln|phi|) and the number of samples the plant could not
+/// simulate. Runs on `threads` threads; `progress` is called once per sample.
+#[allow(clippy::too_many_arguments)]
+pub fn sample_nonlinearity(
+    model: &Model,
+    set: &KernelSet,
+    setpoint: &[f64],
+    step: f64,
+    lqr: &Lqr,
+    a_k: &DMatrix<f64>,
+    sampling: &Sampling,
+    progress: &(dyn Fn() + Sync),
+) -> Result<(Vec<(f64, f64)>, usize), String> {
+    let threads = sampling.threads.max(1).min(sampling.count.max(1));
+    let xs = values_of(model, setpoint, VarKind::State);
+    let us = values_of(model, setpoint, VarKind::Control);
+    let zs = values_of(model, setpoint, VarKind::Algebraic);
+    let controls: Vec<VarId> = model.vars_of(VarKind::Control).map(|(v, _)| v).collect();
+    let nx = xs.len();
+    type Found = (Vec<(usize, f64, f64)>, usize);
+    let work = |first: usize, stride: usize| -> Result<Found, String> {
+        let ev = Evaluator::new(set, true, &JitOptions::default()).map_err(|e| e.to_string())?;
+        let mut plant = Plant::new(model, set, &ev, 3).map_err(|e| e.0)?;
+        set_inputs(model, &mut plant, setpoint);
+        let opts = PlantOptions::default();
+        let (mut points, mut failed) = (Vec::new(), 0usize);
+        let mut i = first;
+        while i < sampling.count {
+            // One stream per sample: the set of samples does not depend on the
+            // number of threads.
+            let mut rng = ChaCha8Rng::seed_from_u64(sampling.seed);
+            rng.set_stream(i as u64);
+            let dir = DVector::from_fn(nx, |_, _| gaussian(&mut rng));
+            let norm = dir.norm().max(1e-300);
+            // |x| log-uniform over three decades: the fit needs every scale.
+            let radius = sampling.radius * 10f64.powf(-3.0 * rng.gen::<f64>());
+            let d = dir * (radius / norm);
+            let du = &lqr.k * &d;
+            for (c, v) in controls.iter().enumerate() {
+                plant.set_input(*v, us[c] - du[c]);
+            }
+            let x0: Vec<f64> = (0..nx).map(|s| xs[s] + d[s]).collect();
+            match plant.integrate(&x0, &zs, step, &opts) {
+                Ok(next) => {
+                    let lin = a_k * &d;
+                    let phi = (0..nx)
+                        .map(|s| (next.x[s] - xs[s] - lin[s]).powi(2))
+                        .sum::<f64>()
+                        .sqrt();
+                    if phi > 0.0 && phi.is_finite() {
+                        points.push((i, d.norm().ln(), phi.ln()));
+                    } else {
+                        failed += 1;
+                    }
+                }
+                Err(_) => failed += 1,
+            }
+            progress();
+            i += stride;
+        }
+        Ok((points, failed))
+    };
+    let results: Vec<Result<Found, String>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                let work = &work;
+                scope.spawn(move || work(t, threads))
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| {
+                h.join()
+                    .unwrap_or_else(|_| Err("a sampling thread panicked".into()))
+            })
+            .collect()
+    });
+    let (mut points, mut failed) = (Vec::new(), 0);
+    for r in results {
+        let (p, f) = r?;
+        points.extend(p);
+        failed += f;
+    }
+    // In sample order, so that the fit does not depend on the thread count.
+    points.sort_by_key(|p| p.0);
+    Ok((points.into_iter().map(|(_, l, y)| (l, y)).collect(), failed))
+}
+
+fn gaussian(rng: &mut ChaCha8Rng) -> f64 {
+    let u1: f64 = 1.0 - rng.gen::<f64>();
+    let u2: f64 = rng.gen::<f64>();
+    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+}
+
+/// The whole construction at one setpoint.
+#[allow(clippy::too_many_arguments)]
+pub fn construct(
+    model: &Model,
+    set: &KernelSet,
+    ev: &Evaluator,
+    objective: &[(f64, usize)],
+    setpoint: &[f64],
+    step: f64,
+    rho: (f64, f64),
+    sampling: &Sampling,
+    given_radius: Option<f64>,
+    progress: &(dyn Fn() + Sync),
+) -> Result<TerminalRegion, String> {
+    let mut plant = Plant::new(model, set, ev, 3).map_err(|e| e.0)?;
+    let (a, b) = linearize(model, &mut plant, setpoint, step, &PlantOptions::default())?;
+    let weights = weights(model, set, ev, objective, setpoint)?;
+    let lin = Linearization { a, b, weights };
+    let lq = lqr(&lin, rho.0, rho.1)?;
+    let a_k = &lin.a - &lin.b * &lq.k;
+    let (points, failed) =
+        sample_nonlinearity(model, set, setpoint, step, &lq, &a_k, sampling, progress)?;
+    let (ln_m, q) = fit_bound(&points)?;
+    region(
+        model,
+        setpoint,
+        &lq,
+        ln_m.exp(),
+        q,
+        given_radius,
+        points,
+        failed,
+    )
+}
+
+/// c_f, c_u and the radius from the LQR data and a nonlinearity bound.
+#[allow(clippy::too_many_arguments)]
+pub fn region(
+    model: &Model,
+    setpoint: &[f64],
+    lq: &Lqr,
+    m: f64,
+    q: f64,
+    given_radius: Option<f64>,
+    points: Vec<(f64, f64)>,
+    failed: usize,
+) -> Result<TerminalRegion, String> {
+    if lq.sigma_max_ak >= 1.0 {
+        return Err(format!(
+            "sigma_max(A - BK) = {:.6} >= 1: the bound (4.12) on P does not hold, so eq. 4.16 gives no region; give `radius` in the scenario",
+            lq.sigma_max_ak
+        ));
+    }
+    let c_f = c_f(lq.sigma_max_ak, lq.lambda_max_w, lq.lambda_min_w, m, q);
+    let c_u = c_u(model, &lq.k, setpoint);
+    Ok(TerminalRegion {
+        m,
+        q,
+        c_f,
+        c_u,
+        radius: given_radius.unwrap_or(c_f.min(c_u)),
+        sigma_max_ak: lq.sigma_max_ak,
+        lambda_max_w: lq.lambda_max_w,
+        lambda_min_w: lq.lambda_min_w,
+        samples: points.len() + failed,
+        failed_samples: failed,
+        points,
+        p: lq.p.clone(),
+        k: lq.k.clone(),
+    })
+}
+
+/// The scenario's QIH settings: (rho_x, rho_u, samples, sample radius, radius).
+type QihSettings = (f64, f64, usize, Option<f64>, Option<f64>);
+
+fn qih_settings(spec: &OcpSpec) -> Option<QihSettings> {
+    match &spec.qih {
+        Some(Terminal::Qih {
+            rho_x,
+            rho_u,
+            samples,
+            sample_radius,
+            radius,
+        }) => Some((*rho_x, *rho_u, *samples, *sample_radius, *radius)),
+        _ => None,
+    }
+}
+
+/// Default radius of the sampled ball: a tenth of the setpoint's size (at
+/// least 0.1), when the scenario gives no `sample_radius`.
+fn default_sample_radius(model: &Model, setpoint: &[f64]) -> f64 {
+    let xs = values_of(model, setpoint, VarKind::State);
+    0.1 * xs.iter().map(|v| v * v).sum::<f64>().sqrt().max(1.0)
+}
+
+/// The terminal region of a scenario at its first setpoint (`None` if the
+/// scenario has no QIH terminal conditions). `samples` and `seed` override the
+/// scenario's.
+#[allow(clippy::too_many_arguments)]
+pub fn for_scenario(
+    model: &Model,
+    set: &KernelSet,
+    ev: &Evaluator,
+    spec: &OcpSpec,
+    seed: u64,
+    samples: Option<usize>,
+    threads: usize,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Option<TerminalRegion>, String> {
+    let Some((rho_x, rho_u, count, sample_radius, radius)) = qih_settings(spec) else {
+        return Ok(None);
+    };
+    let sampling = Sampling {
+        count: samples.unwrap_or(count),
+        radius: sample_radius.unwrap_or_else(|| default_sample_radius(model, &spec.setpoint)),
+        seed,
+        threads,
+    };
+    construct(
+        model,
+        set,
+        ev,
+        &spec.objective,
+        &spec.setpoint,
+        spec.step,
+        (rho_x, rho_u),
+        &sampling,
+        radius,
+        progress,
+    )
+    .map(Some)
+}
+
+/// The region at a new setpoint with the first one's nonlinearity bound (the
+/// thesis's 4.28 with Assumption 29(E): M and q do not depend on the setpoint;
+/// the linearization, Riccati solution and eigenvalues are recomputed).
+pub fn at_new_setpoint(
+    model: &Model,
+    set: &KernelSet,
+    ev: &Evaluator,
+    spec: &OcpSpec,
+    first: &TerminalRegion,
+) -> Result<TerminalRegion, String> {
+    let (rho_x, rho_u, _, _, radius) =
+        qih_settings(spec).ok_or("the scenario has no QIH terminal conditions")?;
+    let mut plant = Plant::new(model, set, ev, 3).map_err(|e| e.0)?;
+    let (a, b) = linearize(
+        model,
+        &mut plant,
+        &spec.setpoint,
+        spec.step,
+        &PlantOptions::default(),
+    )?;
+    let weights = weights(model, set, ev, &spec.objective, &spec.setpoint)?;
+    let lq = lqr(&Linearization { a, b, weights }, rho_x, rho_u)?;
+    region(
+        model,
+        &spec.setpoint,
+        &lq,
+        first.m,
+        first.q,
+        radius,
+        Vec::new(),
+        0,
+    )
+}
+
+impl TerminalRegion {
+    /// What the transcription needs.
+    pub fn spec(&self) -> TerminalSpec {
+        TerminalSpec {
+            p: self.p.transpose().iter().copied().collect(),
+            radius: self.radius,
+        }
+    }
+}
