@@ -163,7 +163,7 @@ enum Command {
         #[arg(long)]
         objective: Option<String>,
         /// Fix a variable: `--fix zF[A]=0.4` (disturbances, controls, states)
-        #[arg(long = "fix", value_name = "NAME=VALUE")]
+        #[arg(long = "fix", visible_alias = "disturbance", value_name = "NAME=VALUE")]
         fix: Vec<String>,
         #[arg(long)]
         json: bool,
@@ -478,6 +478,8 @@ fn run(cli: Cli) -> Result<bool, String> {
                     "objective": sol.objective,
                     "iterations": sol.iterations,
                     "solve_seconds": sol.seconds,
+                    "eval_seconds": sol.eval_seconds,
+                    "linear_solver_seconds": sol.linear_solver_seconds,
                     "constraint_violation": sol.constraint_violation,
                     "nlp": nlp.sizes(),
                 });
@@ -495,8 +497,8 @@ fn run(cli: Cli) -> Result<bool, String> {
                 println!("status: {:?} ({})", sol.status, sol.message);
                 println!("objective: {:.10e}", sol.objective);
                 println!(
-                    "iterations: {}, solve time: {:.4} s",
-                    sol.iterations, sol.seconds
+                    "iterations: {}, solve time: {:.4} s ({:.4} s in functions and derivatives, {:.4} s in the linear solver)",
+                    sol.iterations, sol.seconds, sol.eval_seconds, sol.linear_solver_seconds
                 );
                 let s = nlp.sizes();
                 println!(

@@ -106,3 +106,39 @@ fn a_failed_nlp_applies_the_shifted_previous_plan() {
     assert!(!f[5].fallback);
     assert_eq!(faulty.summary().failures, 2);
 }
+
+#[test]
+fn qih_nmpc_on_the_hicks_reactor_converges_inside_its_terminal_region() {
+    let run = simulate("models/hicks_reactor.nmpc", "qih", &LoopSettings::default());
+    let s = run.summary();
+    assert_eq!((s.steps, s.failures), (30, 0));
+    // The controls saturate for the first 20 steps, so the approach is slow
+    // but monotone.
+    let d: Vec<f64> = run.records.iter().map(|r| r.distance).collect();
+    assert!(d.windows(2).all(|w| w[1] < w[0]), "{d:?}");
+    assert!(
+        d[29] < 0.1 * d[0],
+        "|x - x_ss|^2 from {} to {}",
+        d[0],
+        d[29]
+    );
+}
+
+#[test]
+fn the_quad_tank_recovers_from_every_reset_of_table_6_2() {
+    let run = simulate("models/quad_tank.nmpc", "nmpc", &LoopSettings::default());
+    let s = run.summary();
+    assert_eq!((s.steps, s.failures), (150, 0));
+    let r = &run.records;
+    // The resets at k = 0, 50, 100 put the state far away; by the next reset
+    // the controller has brought it back.
+    for k in [0, 50, 100] {
+        assert!(r[k].distance > 100.0, "step {k}: {}", r[k].distance);
+        assert!(
+            r[k + 49].distance < 1e-3,
+            "step {}: {}",
+            k + 49,
+            r[k + 49].distance
+        );
+    }
+}

@@ -12,6 +12,10 @@ use crate::expr::kernel::{KernelKind, KernelSet, Slot};
 use crate::jit::kernels::{Evaluator, Part};
 use crate::model::{Model, VarId, VarKind};
 use crate::transcribe::radau::Radau;
+use faer::linalg::solvers::Solve;
+use faer::sparse::linalg::solvers::Lu;
+use faer::sparse::{SparseColMat, Triplet};
+use faer::MatMut;
 use nalgebra::{DMatrix, DVector};
 
 #[derive(Debug, Clone)]
@@ -87,9 +91,36 @@ type StageValues = (Vec<f64>, Vec<f64>, Option<Sensitivity>);
 
 struct Assembled {
     r: DVector<f64>,
-    j: DMatrix<f64>,
+    /// The Newton matrix as (row, column, value) entries; repeats add up.
+    j: Vec<Triplet<usize, usize, f64>>,
     j_x0: DMatrix<f64>,
     j_u: DMatrix<f64>,
+}
+
+/// The sparse LU of a Newton matrix: the train's step has 1,698 unknowns, whose
+/// dense LU took most of a second per Newton iteration.
+struct NewtonLu {
+    n: usize,
+    lu: Lu<usize, f64>,
+}
+
+impl NewtonLu {
+    fn new(n: usize, entries: &[Triplet<usize, usize, f64>]) -> Option<NewtonLu> {
+        let a = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, entries).ok()?;
+        let lu = a.sp_lu().ok()?;
+        Some(NewtonLu { n, lu })
+    }
+
+    /// Solve for every column of `b` (None if the result is not finite: a
+    /// singular matrix).
+    fn solve(&self, b: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+        let mut x = b.clone();
+        let cols = x.ncols();
+        let slice = x.as_mut_slice();
+        self.lu
+            .solve_in_place(MatMut::from_column_major_slice_mut(slice, self.n, cols));
+        x.iter().all(|v| v.is_finite()).then_some(x)
+    }
 }
 
 impl<'a> Plant<'a> {
@@ -167,7 +198,7 @@ impl<'a> Plant<'a> {
         let mut jac = vec![0.0; kernel.jac.nnz()];
         let mut out = Assembled {
             r: DVector::zeros(n),
-            j: DMatrix::zeros(n, n),
+            j: Vec::with_capacity(k * k * kernel.jac.nnz()),
             j_x0: DMatrix::zeros(if params { n } else { 0 }, nx),
             j_u: DMatrix::zeros(if params { n } else { 0 }, nu),
         };
@@ -197,14 +228,15 @@ impl<'a> Plant<'a> {
                 match self.cols[c as usize] {
                     Col::Der(st) => {
                         for q in 0..k {
-                            out.j[(row, q * nv + st)] += self.radau.d[s][q + 1] / hs * jac[p];
+                            let v = self.radau.d[s][q + 1] / hs * jac[p];
+                            out.j.push(Triplet::new(row, q * nv + st, v));
                         }
                         if params {
                             out.j_x0[(row, st)] += self.radau.d[s][0] / hs * jac[p];
                         }
                     }
-                    Col::State(st) => out.j[(row, s * nv + st)] += jac[p],
-                    Col::Alg(a) => out.j[(row, s * nv + nx + a)] += jac[p],
+                    Col::State(st) => out.j.push(Triplet::new(row, s * nv + st, jac[p])),
+                    Col::Alg(a) => out.j.push(Triplet::new(row, s * nv + nx + a, jac[p])),
                     Col::Control(c) if params => out.j_u[(row, c)] += jac[p],
                     Col::Control(_) | Col::Other => {}
                 }
@@ -231,7 +263,9 @@ impl<'a> Plant<'a> {
             if a.r.iter().any(|v| !v.is_finite()) {
                 return None;
             }
-            let delta = a.j.lu().solve(&(-&a.r))?;
+            let lu = NewtonLu::new(n, &a.j)?;
+            let rhs = DMatrix::from_column_slice(n, 1, (-&a.r).as_slice());
+            let delta = lu.solve(&rhs)?;
             let mut step_norm = 0.0f64;
             for i in 0..n {
                 u[i] += delta[i];
@@ -249,7 +283,7 @@ impl<'a> Plant<'a> {
                     .collect();
                 let sensitivity = if sens {
                     let a = self.assemble(x0, &u, hs, true);
-                    let lu = a.j.lu();
+                    let lu = NewtonLu::new(n, &a.j)?;
                     let du_dx0 = lu.solve(&(-&a.j_x0))?;
                     let du_du = lu.solve(&(-&a.j_u))?;
                     let last = (k - 1) * nv;
@@ -361,22 +395,36 @@ impl<'a> Plant<'a> {
                 continue;
             }
             // Step doubling: one step of hs against two of hs/2.
-            let full = self.radau_step(&x, &z, hs, false);
+            // With sensitivities, the error estimate covers them too: at a
+            // steady state the state's own estimate is zero and would accept
+            // one step of any length, whose Jacobian is then only that step's.
+            let full = self.radau_step(&x, &z, hs, sens);
             let half1 = self.radau_step(&x, &z, hs / 2.0, sens);
             let half = half1.and_then(|(xs, zs, d1)| {
                 self.radau_step(&end_x(&xs), &end_z(&zs), hs / 2.0, sens)
                     .map(|(x2, z2, d2)| (x2, z2, d1, d2))
             });
             match (full, half) {
-                (Some((xf, _, _)), Some((xh, zh, d1, d2))) => {
+                (Some((xf, _, df)), Some((xh, zh, d1, d2))) => {
                     let x_full = end_x(&xf);
                     let (x_half, z_half) = (end_x(&xh), end_z(&zh));
-                    let est = x_full
+                    let mut diff = x_full
                         .iter()
                         .zip(&x_half)
                         .map(|(a, b)| (a - b).abs() / (1.0 + b.abs()))
-                        .fold(0.0f64, f64::max)
-                        / (2f64.powf(order) - 1.0);
+                        .fold(0.0f64, f64::max);
+                    if let (Some((pf, qf)), Some((p1, q1)), Some((p2, q2))) = (&df, &d1, &d2) {
+                        let p_half = p2 * p1;
+                        let q_half = p2 * q1 + q2;
+                        let rel = |a: &DMatrix<f64>, b: &DMatrix<f64>| {
+                            a.iter()
+                                .zip(b.iter())
+                                .map(|(u, v)| (u - v).abs() / (1.0 + v.abs()))
+                                .fold(0.0f64, f64::max)
+                        };
+                        diff = diff.max(rel(pf, &p_half)).max(rel(qf, &q_half));
+                    }
+                    let est = diff / (2f64.powf(order) - 1.0);
                     if est <= opts.tol || hs < 1e-12 * h.max(1.0) {
                         t += hs;
                         x = x_half;

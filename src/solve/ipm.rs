@@ -131,6 +131,10 @@ pub struct Solution {
     pub constraint_violation: f64,
     pub dual_infeasibility: f64,
     pub seconds: f64,
+    /// Of `seconds`: in the problem's functions and derivatives.
+    pub eval_seconds: f64,
+    /// Of `seconds`: factoring and solving KKT systems.
+    pub linear_solver_seconds: f64,
     pub log: Vec<IterLog>,
     pub message: String,
     /// First-order sensitivity of the solution, when asked for and successful.
@@ -209,12 +213,17 @@ struct Kkt {
     slack_range: std::ops::Range<usize>,
     diag_y_range: std::ops::Range<usize>,
     delta_w_last: f64,
+    /// Time spent factoring and solving.
+    seconds: f64,
 }
 
 impl Kkt {
     /// Factor the assembled values (no allocation after the first call).
     fn factor(&mut self) -> Inertia {
-        self.ldlt.factor(&self.values)
+        let t = Instant::now();
+        let inertia = self.ldlt.factor(&self.values);
+        self.seconds += t.elapsed().as_secs_f64();
+        inertia
     }
 }
 
@@ -242,6 +251,9 @@ struct Ipm<'p, P: Problem + ?Sized> {
     hess_vals: Vec<f64>,
     gbuf: Vec<f64>,
     start: Instant,
+    /// Time spent in the problem's functions (and, for the restoration phase's
+    /// inner solve, its factorizations are added to `kkt.seconds`).
+    eval_seconds: f64,
 }
 
 impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
@@ -256,13 +268,18 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
     /// Scaled objective.
     fn f(&mut self, w: &[f64]) -> f64 {
         let x = w[..self.n].to_vec();
-        self.obj_scale * self.p.objective(&x)
+        let t = Instant::now();
+        let v = self.obj_scale * self.p.objective(&x);
+        self.eval_seconds += t.elapsed().as_secs_f64();
+        v
     }
 
     /// Scaled gradient of f over w (zero on slacks).
     fn grad_f(&mut self, w: &[f64], out: &mut [f64]) {
         let x = w[..self.n].to_vec();
+        let t = Instant::now();
         self.p.gradient(&x, &mut out[..self.n]);
+        self.eval_seconds += t.elapsed().as_secs_f64();
         for v in &mut out[..self.n] {
             *v *= self.obj_scale;
         }
@@ -276,7 +293,9 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
         let x = w[..self.n].to_vec();
         self.gbuf.resize(self.m, 0.0);
         let mut g = std::mem::take(&mut self.gbuf);
+        let t = Instant::now();
         self.p.constraints(&x, &mut g);
+        self.eval_seconds += t.elapsed().as_secs_f64();
         for i in 0..self.m {
             let gi = self.con_scale[i] * g[i];
             out[i] = match self.slack[i] {
@@ -290,7 +309,9 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
     fn jac(&mut self, w: &[f64]) {
         let x = w[..self.n].to_vec();
         let mut v = std::mem::take(&mut self.jac_vals);
+        let t = Instant::now();
         self.p.jacobian(&x, &mut v);
+        self.eval_seconds += t.elapsed().as_secs_f64();
         for (k, &(i, _)) in self.jac_struct.iter().enumerate() {
             v[k] *= self.con_scale[i];
         }
@@ -314,7 +335,9 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
         let x = w[..self.n].to_vec();
         let lam: Vec<f64> = (0..self.m).map(|i| y[i] * self.con_scale[i]).collect();
         let mut v = std::mem::take(&mut self.hess_vals);
+        let t = Instant::now();
         self.p.hessian(&x, sigma * self.obj_scale, &lam, &mut v);
+        self.eval_seconds += t.elapsed().as_secs_f64();
         self.hess_vals = v;
     }
 
@@ -424,7 +447,10 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
     }
 
     fn solve_kkt(&mut self, rhs: &mut [f64]) -> f64 {
-        self.kkt.ldlt.solve(rhs, 3)
+        let t = Instant::now();
+        let r = self.kkt.ldlt.solve(rhs, 3);
+        self.kkt.seconds += t.elapsed().as_secs_f64();
+        r
     }
 
     /// Largest α in (0, 1] with v + α dv >= (1 - τ) v componentwise on `mask`.
@@ -568,6 +594,8 @@ pub fn solve<P: Problem + ?Sized>(
         constraint_violation: f64::NAN,
         dual_infeasibility: f64::NAN,
         seconds: t0.elapsed().as_secs_f64(),
+        eval_seconds: 0.0,
+        linear_solver_seconds: 0.0,
         log: Vec::new(),
         message,
         sensitivity: None,
@@ -690,6 +718,7 @@ pub fn solve<P: Problem + ?Sized>(
         slack_range: s0..y0,
         diag_y_range: y0..entries.len(),
         delta_w_last: 0.0,
+        seconds: 0.0,
     };
     let mut ipm = Ipm {
         p,
@@ -711,6 +740,7 @@ pub fn solve<P: Problem + ?Sized>(
         kkt,
         gbuf: Vec::new(),
         start: t0,
+        eval_seconds: 0.0,
     };
     run(
         &mut ipm,
@@ -1406,6 +1436,8 @@ fn finish<P: Problem + ?Sized>(
         constraint_violation: viol,
         dual_infeasibility: dual,
         seconds: ipm.start.elapsed().as_secs_f64(),
+        eval_seconds: ipm.eval_seconds,
+        linear_solver_seconds: ipm.kkt.seconds,
         log,
         message,
         sensitivity,

@@ -289,6 +289,9 @@ pub(super) fn restore<P: Problem + ?Sized>(ipm: &mut Ipm<'_, P>, start: Start<'_
         ipm,
     };
     let sol = super::solve(&mut nlp as &mut dyn Problem, &opts, Some(&warm));
+    // The inner solve's functions are the regular phase's (timed there); its
+    // factorizations are its own.
+    nlp.ipm.kkt.seconds += sol.linear_solver_seconds;
     if let Some(w) = nlp.accepted.take() {
         return Outcome::Accepted(w);
     }
