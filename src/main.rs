@@ -958,17 +958,11 @@ fn simulate_closed_loop(
     let mut settings = settings.clone();
     settings.terminal = terminal_region(m, &set, &ev, &spec, seed, None, quiet)?;
     let total = settings.steps.or(sc.steps).unwrap_or(0) as u64;
-    let bar = if quiet || !std::io::stderr().is_terminal() {
-        indicatif::ProgressBar::hidden()
-    } else {
-        indicatif::ProgressBar::new(total)
-    };
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{bar:40} {pos}/{len} steps  {per_sec}  eta {eta}  {msg}",
-        )
-        .map_err(|e| e.to_string())?,
-    );
+    let bar = progress_bar(
+        total,
+        quiet,
+        "{bar:40} {pos}/{len} steps  {per_sec}  eta {eta}  {msg}",
+    )?;
     let mut failures = 0usize;
     let run = nmpcc::control::closed_loop::run(m, &set, &ev, sc, &settings, &mut |r| {
         if r.fallback {
@@ -1024,18 +1018,11 @@ fn terminal_region(
     let Some(nmpcc::model::Terminal::Qih { samples: n, .. }) = &spec.qih else {
         return Ok(None);
     };
-    let total = samples.unwrap_or(*n) as u64;
-    let bar = if quiet || !std::io::stderr().is_terminal() {
-        indicatif::ProgressBar::hidden()
-    } else {
-        indicatif::ProgressBar::new(total)
-    };
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "terminal region: {bar:40} {pos}/{len} one-step simulations  {per_sec}  eta {eta}",
-        )
-        .map_err(|e| e.to_string())?,
-    );
+    let bar = progress_bar(
+        samples.unwrap_or(*n) as u64,
+        quiet,
+        "terminal region: {bar:40} {pos}/{len} one-step simulations  {per_sec}  eta {eta}",
+    )?;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let region =
         nmpcc::control::terminal::for_scenario(m, set, ev, spec, seed, samples, threads, &|| {
@@ -1043,4 +1030,16 @@ fn terminal_region(
         });
     bar.finish_and_clear();
     region
+}
+
+/// A progress bar on standard error, hidden with `--quiet` or when standard
+/// error is not a terminal (CI logs, pipes).
+fn progress_bar(total: u64, quiet: bool, template: &str) -> Result<indicatif::ProgressBar, String> {
+    let bar = if quiet || !std::io::stderr().is_terminal() {
+        indicatif::ProgressBar::hidden()
+    } else {
+        indicatif::ProgressBar::new(total)
+    };
+    bar.set_style(indicatif::ProgressStyle::with_template(template).map_err(|e| e.to_string())?);
+    Ok(bar)
 }
