@@ -117,3 +117,53 @@ fn the_open_loop_prediction_replays_on_the_plant() {
         "largest deviation of the plant from the prediction: {worst:e}"
     );
 }
+
+/// The test: the quad tank's open-loop optimum (QIH scenario `nmpc`),
+/// applied to the plant, reproduces the predicted states. Five Radau points, as
+/// above, so that the collocation's own error is below the tolerance. The start
+/// is not Table 6.2's first reset: from tanks at 1e-6 cm the outflow √(2 g x)
+/// is not smooth, and the collocation polynomial itself is off by 3.4e-4 in
+/// the first element (measured); from levels away from zero the prediction
+/// is exact to the integrator's tolerance.
+#[test]
+fn the_quad_tank_open_loop_prediction_replays_on_the_plant() {
+    let m = model("models/quad_tank.nmpc");
+    let set = build(&m);
+    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let sc = m.scenarios.iter().find(|s| s.name == "nmpc").unwrap();
+    let mut spec = ocp_spec(&m, &set, &ev, sc).unwrap();
+    let region =
+        nmpcc::control::terminal::for_scenario(&m, &set, &ev, &spec, 1, Some(500), 1, &|| {})
+            .unwrap()
+            .unwrap();
+    spec.terminal = Some(region.spec());
+    spec.collocation = 5;
+    spec.x0 = vec![20.0, 18.0, 10.0, 12.0];
+    let mut nlp = CollocatedNlp::new(&m, &set, &ev, spec).unwrap();
+    let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
+    assert!(sol.status.is_success(), "{:?}: {}", sol.status, sol.message);
+    let (states, controls) = nlp.trajectory(&sol.x);
+    let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
+    let inputs: Vec<_> = m
+        .vars_of(nmpcc::model::VarKind::Control)
+        .map(|(v, _)| v)
+        .collect();
+    let mut x = states[0].1.clone();
+    let mut worst = 0.0f64;
+    for (e, u) in controls.iter().enumerate() {
+        for (v, value) in inputs.iter().zip(u) {
+            plant.set_input(*v, *value);
+        }
+        x = plant
+            .integrate(&x, &[], 10.0, &PlantOptions::default())
+            .unwrap()
+            .x;
+        for (a, b) in x.iter().zip(&states[e + 1].1) {
+            worst = worst.max((a - b).abs() / (1.0 + b.abs()));
+        }
+    }
+    assert!(
+        worst < 1e-6,
+        "largest relative deviation of the plant from the prediction: {worst:e}"
+    );
+}
