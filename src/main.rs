@@ -890,7 +890,8 @@ fn simulate_open_loop(
         .vars_of(nmpcc::model::VarKind::State)
         .map(|(_, v)| v.name.clone())
         .collect();
-    let mut out = format!("time,{}\n", names.join(","));
+    let header: Vec<String> = names.iter().map(|n| report::csv_field(n)).collect();
+    let mut out = format!("time,{}\n", header.join(","));
     let row = |t: f64, x: &[f64]| {
         format!(
             "{t},{}\n",

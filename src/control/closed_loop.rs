@@ -32,6 +32,12 @@ pub struct LoopSettings {
     /// Steps whose solve is given no iterations: fault injection, to drill the
     /// fallback (and to test it).
     pub inject_failures: Vec<usize>,
+    /// The barrier parameter a warm-started solve begins with. The shifted
+    /// solution is near the next optimum, and starting at μ = 0.1 throws that
+    /// away: measured on the train's N = 5 problem after one step, 154
+    /// iterations at 0.1, 29 at 1e-3, 15 at 1e-5; on the noisy ABCD CSTR 1e-4
+    /// and 1e-5 cost one more failed NLP in 100 than 1e-3.
+    pub warm_mu_init: f64,
     /// The QIH terminal region at the first setpoint, if already computed
     /// (else it is computed here, without progress output).
     pub terminal: Option<TerminalRegion>,
@@ -48,6 +54,7 @@ impl Default for LoopSettings {
             plant: PlantOptions::default(),
             seed: None,
             inject_failures: Vec::new(),
+            warm_mu_init: 1e-3,
             terminal: None,
         }
     }
@@ -265,7 +272,14 @@ pub fn run(
             z_lower: w.z_lower.clone(),
             z_upper: w.z_upper.clone(),
         });
-        let mut sol = solve::solve(&mut nlp, &opts, start.as_ref());
+        let first_try = match start {
+            Some(_) => solve::Options {
+                mu_init: settings.warm_mu_init,
+                ..opts.clone()
+            },
+            None => opts.clone(),
+        };
+        let mut sol = solve::solve(&mut nlp, &first_try, start.as_ref());
         if !sol.status.is_success() && start.is_some() && opts.max_iter > 0 {
             // A shifted plan can start the solver in a bad region; the cold
             // guess from the measured state is the second try.

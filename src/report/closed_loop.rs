@@ -1,6 +1,7 @@
 //! Closed-loop results as people read them: a CSV row per step, a JSON summary,
 //! and an SVG figure (states, controls, distance to the setpoint, solve times).
 
+use super::csv_field;
 use crate::control::closed_loop::LoopRun;
 use plotters::prelude::*;
 use std::fmt::Write;
@@ -8,14 +9,11 @@ use std::fmt::Write;
 /// One row per sampling step.
 pub fn csv(run: &LoopRun) -> String {
     let mut out = String::from("step,time");
-    for n in &run.state_names {
-        let _ = write!(out, ",{n}");
-    }
-    for n in &run.control_names {
-        let _ = write!(out, ",{n}");
+    for n in run.state_names.iter().chain(&run.control_names) {
+        let _ = write!(out, ",{}", csv_field(n));
     }
     for n in run.state_names.iter().chain(&run.control_names) {
-        let _ = write!(out, ",ss({n})");
+        let _ = write!(out, ",{}", csv_field(&format!("ss({n})")));
     }
     out.push_str(
         ",tracking_cost,economic_cost,distance,solve_seconds,iterations,horizon,status,fallback\n",

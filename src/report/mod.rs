@@ -422,6 +422,37 @@ pub fn solve_failure(
 
 /// A predicted trajectory as CSV: time, states (at element ends), controls (of
 /// the element that starts at that time; empty at the horizon's end).
+/// A CSV field, quoted (RFC 4180) when it holds a comma, a quote or a line
+/// break: indexed names such as `col1.x[4,B]` do.
+pub fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// The fields of one CSV line, quotes honored, each trimmed.
+pub fn csv_split(line: &str) -> Vec<String> {
+    let mut fields = Vec::new();
+    let mut field = String::new();
+    let mut quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (c, quoted) {
+            ('"', true) if chars.peek() == Some(&'"') => {
+                field.push('"');
+                chars.next();
+            }
+            ('"', _) => quoted = !quoted,
+            (',', false) => fields.push(std::mem::take(&mut field).trim().to_string()),
+            _ => field.push(c),
+        }
+    }
+    fields.push(field.trim().to_string());
+    fields
+}
+
 pub fn trajectory_csv(
     state_names: &[String],
     control_names: &[String],
@@ -431,7 +462,7 @@ pub fn trajectory_csv(
     let mut out = String::from("time");
     for n in state_names.iter().chain(control_names) {
         out.push(',');
-        out.push_str(n);
+        out.push_str(&csv_field(n));
     }
     out.push('\n');
     for (k, (t, x)) in states.iter().enumerate() {
@@ -490,7 +521,7 @@ pub fn read_controls_csv(text: &str) -> Result<ControlsTable, String> {
         .enumerate()
         .filter(|(_, l)| !l.trim().is_empty());
     let (_, header) = lines.next().ok_or("the file is empty")?;
-    let cols: Vec<String> = header.split(',').map(|s| s.trim().to_string()).collect();
+    let cols: Vec<String> = csv_split(header);
     if cols.first().map(String::as_str) != Some("time") || cols.len() < 2 {
         return Err("line 1: the header must be `time,NAME,...`".into());
     }
@@ -500,7 +531,7 @@ pub fn read_controls_csv(text: &str) -> Result<ControlsTable, String> {
         values: Vec::new(),
     };
     for (i, line) in lines {
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        let fields = csv_split(line);
         if fields.len() != cols.len() {
             return Err(format!(
                 "line {}: {} fields, the header has {}",
@@ -518,4 +549,19 @@ pub fn read_controls_csv(text: &str) -> Result<ControlsTable, String> {
         return Err("no rows after the header".into());
     }
     Ok(t)
+}
+
+#[cfg(test)]
+mod csv_tests {
+    use super::{csv_field, csv_split};
+
+    #[test]
+    fn indexed_names_survive_a_round_trip() {
+        let names = ["time", "col1.x[4,B]", "say \"hi\"", "q"];
+        let line: Vec<String> = names.iter().map(|n| csv_field(n)).collect();
+        let line = line.join(",");
+        assert_eq!(line, "time,\"col1.x[4,B]\",\"say \"\"hi\"\"\",q");
+        assert_eq!(csv_split(&line), names);
+        assert_eq!(csv_split(" 1, 2 ,3"), ["1", "2", "3"]);
+    }
 }
