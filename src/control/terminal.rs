@@ -159,6 +159,8 @@ pub struct TerminalRegion {
     pub radius: f64,
     #[serde(rename = "sigma_max_AK")]
     pub sigma_max_ak: f64,
+    #[serde(rename = "spectral_radius_AK")]
+    pub spectral_radius_ak: f64,
     /// lambda_max of W~ = Q~ + K'R~K (of W = Q + K'RK when rho = 0).
     #[serde(rename = "lambda_max_W")]
     pub lambda_max_w: f64,
@@ -301,6 +303,8 @@ pub struct Lqr {
     pub p: DMatrix<f64>,
     pub k: DMatrix<f64>,
     pub sigma_max_ak: f64,
+    /// The spectral radius of A_K (<= sigma_max; < 1 for a stabilizing K).
+    pub spectral_radius_ak: f64,
     pub lambda_max_w: f64,
     pub lambda_min_w: f64,
 }
@@ -313,6 +317,10 @@ pub fn lqr(lin: &Linearization, rho_x: f64, rho_u: f64) -> Result<Lqr, String> {
     let k = lqr_gain(&lin.a, &lin.b, &r_t, &p)?;
     let ak = &lin.a - &lin.b * &k;
     let sigma_max_ak = ak.singular_values().iter().fold(0.0f64, |m, v| m.max(*v));
+    let spectral_radius_ak = ak
+        .complex_eigenvalues()
+        .iter()
+        .fold(0.0f64, |m, e| m.max(e.norm()));
     let sym_eig =
         |m: DMatrix<f64>| nalgebra::SymmetricEigen::new((&m + m.transpose()) * 0.5).eigenvalues;
     let w_tilde = &q_t + k.transpose() * &r_t * &k;
@@ -327,6 +335,7 @@ pub fn lqr(lin: &Linearization, rho_x: f64, rho_u: f64) -> Result<Lqr, String> {
         p,
         k,
         sigma_max_ak,
+        spectral_radius_ak,
         lambda_max_w,
         lambda_min_w,
     })
@@ -494,8 +503,8 @@ pub fn region(
 ) -> Result<TerminalRegion, String> {
     if lq.sigma_max_ak >= 1.0 {
         return Err(format!(
-            "sigma_max(A - BK) = {:.6} >= 1: the bound (4.12) on P does not hold, so eq. 4.16 gives no region; give `radius` in the scenario",
-            lq.sigma_max_ak
+            "sigma_max(A - BK) = {:.6} >= 1 (spectral radius {:.6}, lambda_max_W = {:.6}, lambda_min_W = {:.6}): the bound (4.12) on P does not hold, so eq. 4.16 gives no region; give `radius` in the scenario",
+            lq.sigma_max_ak, lq.spectral_radius_ak, lq.lambda_max_w, lq.lambda_min_w
         ));
     }
     let c_f = c_f(lq.sigma_max_ak, lq.lambda_max_w, lq.lambda_min_w, m, q);
@@ -507,6 +516,7 @@ pub fn region(
         c_u,
         radius: given_radius.unwrap_or(c_f.min(c_u)),
         sigma_max_ak: lq.sigma_max_ak,
+        spectral_radius_ak: lq.spectral_radius_ak,
         lambda_max_w: lq.lambda_max_w,
         lambda_min_w: lq.lambda_min_w,
         samples: points.len() + failed,
