@@ -801,12 +801,8 @@ fn run(cli: Cli) -> Result<bool, String> {
                     let (set, ev) = kernels(m, true)?;
                     let mut spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
                     if spec.qih.is_some() {
-                        // The sizes do not depend on P's values or the radius.
-                        let nx = spec.x0.len();
-                        spec.terminal = Some(nmpcc::transcribe::TerminalSpec {
-                            p: vec![1.0; nx * nx],
-                            radius: 1.0,
-                        });
+                        spec.terminal =
+                            Some(nmpcc::transcribe::TerminalSpec::placeholder(spec.x0.len()));
                     }
                     let nlp = nmpcc::transcribe::CollocatedNlp::new(m, &set, &ev, spec)
                         .map_err(|e| e.to_string())?;

@@ -72,7 +72,7 @@ fn the_same_seed_gives_the_same_trajectory() {
     assert_eq!(states(&a), states(&b));
     assert_ne!(states(&a), states(&c));
     assert_eq!(a.summary().failures, 0);
-    // The noise is what the scenario says: at most 10% of the setpoint per state.
+    // The noise moves the state from step to step.
     let r = &a.records;
     assert!(r.len() == 8 && r[1].x != r[0].x);
 }

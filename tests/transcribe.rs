@@ -209,11 +209,8 @@ fn nlp_sizes_of_every_scenario() {
                 Err(e) => format!("refused: {e}"),
                 Ok(mut spec) => {
                     if spec.qih.is_some() {
-                        let nx = spec.x0.len();
-                        spec.terminal = Some(nmpcc::transcribe::TerminalSpec {
-                            p: vec![1.0; nx * nx],
-                            radius: 1.0,
-                        });
+                        spec.terminal =
+                            Some(nmpcc::transcribe::TerminalSpec::placeholder(spec.x0.len()));
                     }
                     let nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
                     serde_json::to_string(&nlp.sizes()).unwrap()

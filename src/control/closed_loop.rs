@@ -175,12 +175,7 @@ impl<'a> CostEval<'a> {
 fn draw(rng: &mut ChaCha8Rng, d: Distribution) -> f64 {
     match d {
         Distribution::Uniform { lo, hi } => lo + (hi - lo) * rng.gen::<f64>(),
-        Distribution::Normal { mean, sd } => {
-            // Box-Muller; u1 in (0, 1] keeps the logarithm finite.
-            let u1: f64 = 1.0 - rng.gen::<f64>();
-            let u2: f64 = rng.gen::<f64>();
-            mean + sd * (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-        }
+        Distribution::Normal { mean, sd } => mean + sd * super::standard_normal(rng),
     }
 }
 

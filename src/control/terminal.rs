@@ -392,7 +392,7 @@ pub fn sample_nonlinearity(
             // number of threads.
             let mut rng = ChaCha8Rng::seed_from_u64(sampling.seed);
             rng.set_stream(i as u64);
-            let dir = DVector::from_fn(nx, |_, _| gaussian(&mut rng));
+            let dir = DVector::from_fn(nx, |_, _| super::standard_normal(&mut rng));
             let norm = dir.norm().max(1e-300);
             // |x| log-uniform over three decades: the fit needs every scale.
             let radius = sampling.radius * 10f64.powf(-3.0 * rng.gen::<f64>());
@@ -446,12 +446,6 @@ pub fn sample_nonlinearity(
     // In sample order, so that the fit does not depend on the thread count.
     points.sort_by_key(|p| p.0);
     Ok((points.into_iter().map(|(_, l, y)| (l, y)).collect(), failed))
-}
-
-fn gaussian(rng: &mut ChaCha8Rng) -> f64 {
-    let u1: f64 = 1.0 - rng.gen::<f64>();
-    let u2: f64 = rng.gen::<f64>();
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 
 /// The whole construction at one setpoint.

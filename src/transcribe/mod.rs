@@ -68,6 +68,17 @@ pub struct TerminalSpec {
     pub radius: f64,
 }
 
+impl TerminalSpec {
+    /// Stands in for a region not computed yet where only the NLP's shape
+    /// matters (`compile --emit nlp`): sizes do not depend on P or the radius.
+    pub fn placeholder(nx: usize) -> TerminalSpec {
+        TerminalSpec {
+            p: vec![1.0; nx * nx],
+            radius: 1.0,
+        }
+    }
+}
+
 /// Initial guesses of the NLP's states (controls and algebraics start at their
 /// `init` values, or the setpoint's).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -77,6 +88,16 @@ pub enum Guess {
     /// States linear in time from the initial state to the setpoint (thesis
     /// 3.5.2), controls at the setpoint's.
     Linear,
+}
+
+impl Guess {
+    /// A state's guess at the fraction `t` of the horizon.
+    fn state(self, x0: f64, target: f64, t: f64) -> f64 {
+        match self {
+            Guess::Constant => x0,
+            Guess::Linear => x0 + (target - x0) * t,
+        }
+    }
 }
 
 /// Where each kernel column's value comes from at one point: a linear
@@ -310,12 +331,9 @@ impl<'a> CollocatedNlp<'a> {
         // Initial guess (see `Guess`).
         let mut x_init = vec![0.0; n];
         let horizon_time = ne as f64 * h;
-        let state_at = |s: usize, t: f64| match spec.guess {
-            Guess::Constant => spec.x0[s],
-            Guess::Linear => {
-                let target = spec.setpoint[states[s].index()];
-                spec.x0[s] + (target - spec.x0[s]) * (t / horizon_time)
-            }
+        let state_at = |s: usize, t: f64| {
+            let target = spec.setpoint[states[s].index()];
+            spec.guess.state(spec.x0[s], target, t / horizon_time)
         };
         for s in 0..nx {
             x_init[x0_at(s)] = spec.x0[s];
@@ -695,10 +713,8 @@ impl<'a> CollocatedNlp<'a> {
             for e in 0..ne {
                 for j in 0..kk {
                     let t = (e as f64 + self.radau.tau[j]) / ne as f64;
-                    self.x_init[nx + e * per_elem + j * nx + s] = match self.spec.guess {
-                        Guess::Constant => x0[s],
-                        Guess::Linear => x0[s] + (target - x0[s]) * t,
-                    };
+                    self.x_init[nx + e * per_elem + j * nx + s] =
+                        self.spec.guess.state(x0[s], target, t);
                 }
             }
         }
