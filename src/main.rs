@@ -5,6 +5,7 @@ use nmpcc::jit::kernels::Evaluator;
 use nmpcc::jit::JitOptions;
 use nmpcc::lang::{self, diag, Compiled, Options};
 use nmpcc::report;
+use nmpcc::transcribe::ModelCode;
 use std::io::IsTerminal;
 use std::process::ExitCode;
 
@@ -20,6 +21,14 @@ struct ModelArgs {
     /// Override a parameter: `--param NT=20`, `--param col1.NF=15`, `--param alpha[A]=2.1`
     #[arg(long = "param", value_name = "NAME=VALUE")]
     params: Vec<String>,
+}
+
+#[derive(clap::Args, Clone, Copy)]
+struct NlpArgs {
+    /// Keep every algebraic variable in the NLP (default: explicit, unbounded
+    /// ones such as `V[i] = VB` are substituted where they are used)
+    #[arg(long)]
+    keep_algebraics: bool,
 }
 
 #[derive(Subcommand)]
@@ -49,6 +58,8 @@ enum Command {
         /// JSON instead of text (for --emit nlp)
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        nlp: NlpArgs,
         #[command(flatten)]
         model: ModelArgs,
     },
@@ -92,6 +103,8 @@ enum Command {
         #[arg(long)]
         max_seconds: Option<f64>,
         #[command(flatten)]
+        nlp: NlpArgs,
+        #[command(flatten)]
         model: ModelArgs,
     },
     /// Run a scenario's closed loop: NMPC against the plant simulator. With
@@ -129,6 +142,8 @@ enum Command {
         /// No progress bar
         #[arg(short, long)]
         quiet: bool,
+        #[command(flatten)]
+        nlp: NlpArgs,
         #[command(flatten)]
         model: ModelArgs,
     },
@@ -278,6 +293,46 @@ fn kernels(
     let set = nmpcc::expr::kernel::build(m);
     let ev = Evaluator::new(&set, jit, &JitOptions::default()).map_err(|e| e.to_string())?;
     Ok((set, ev))
+}
+
+/// The controller's model and its code, borrowing the user's where nothing is
+/// substituted.
+struct ControllerCode<'a> {
+    full: ModelCode<'a>,
+    reduced: Option<(
+        nmpcc::model::Model,
+        nmpcc::expr::kernel::KernelSet,
+        Evaluator,
+    )>,
+}
+
+impl<'a> ControllerCode<'a> {
+    fn new(
+        m: &'a nmpcc::model::Model,
+        set: &'a nmpcc::expr::kernel::KernelSet,
+        ev: &'a Evaluator,
+        args: NlpArgs,
+        jit: bool,
+    ) -> Result<Self, String> {
+        let reduced = match nmpcc::transcribe::controller_model(m, args.keep_algebraics) {
+            Some(r) => {
+                let (set, ev) = kernels(&r, jit)?;
+                Some((r, set, ev))
+            }
+            None => None,
+        };
+        Ok(ControllerCode {
+            full: ModelCode { model: m, set, ev },
+            reduced,
+        })
+    }
+
+    fn code(&self) -> ModelCode<'_> {
+        match &self.reduced {
+            Some((model, set, ev)) => ModelCode { model, set, ev },
+            None => self.full,
+        }
+    }
 }
 
 /// Compile a file with the command line's overrides and print its diagnostics.
@@ -435,6 +490,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             tol,
             max_iter,
             max_seconds,
+            nlp: nlp_args,
             model,
         } => {
             let compiled = compile_and_report(&file, &model)?;
@@ -446,7 +502,9 @@ fn run(cli: Cli) -> Result<bool, String> {
             let mut spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
             let region = terminal_region(m, &set, &ev, &spec, sc.seed.unwrap_or(0), None, false)?;
             spec.terminal = region.as_ref().map(|r| r.spec());
-            let mut nlp = nmpcc::transcribe::CollocatedNlp::new(m, &set, &ev, spec)
+            let reduced = ControllerCode::new(m, &set, &ev, nlp_args, !no_jit)?;
+            let c = reduced.code();
+            let mut nlp = nmpcc::transcribe::CollocatedNlp::new(c.model, c.set, c.ev, spec)
                 .map_err(|e| e.to_string())?;
             let sopts = nmpcc::solve::Options {
                 tol,
@@ -524,6 +582,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             tol,
             max_iter,
             max_seconds,
+            nlp: _,
             model,
         } => {
             let compiled = compile_and_report(&file, &model)?;
@@ -582,6 +641,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             seed,
             inject_failure,
             quiet,
+            nlp,
             model,
         } => {
             if open_loop {
@@ -600,7 +660,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 ..Default::default()
             };
             let out = Outputs { csv, json, plot };
-            simulate_closed_loop(&file, &scenario, &settings, &out, quiet, &model)
+            simulate_closed_loop(&file, &scenario, &settings, &out, quiet, nlp, &model)
         }
         Command::Steady {
             file,
@@ -773,6 +833,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             output,
             scenario,
             json,
+            nlp: nlp_args,
             model,
         } => {
             let compiled = compile_and_report(&file, &model)?;
@@ -791,7 +852,9 @@ fn run(cli: Cli) -> Result<bool, String> {
                             "scenario `{name}` has QIH terminal conditions, which the .nl writer does not write yet; its NLP without them would not be the NLP nmpcc solves"
                         ));
                     }
-                    let mut nlp = nmpcc::transcribe::CollocatedNlp::new(m, &set, &ev, spec)
+                    let reduced = ControllerCode::new(m, &set, &ev, nlp_args, true)?;
+                    let c = reduced.code();
+                    let mut nlp = nmpcc::transcribe::CollocatedNlp::new(c.model, c.set, c.ev, spec)
                         .map_err(|e| e.to_string())?;
                     nlp.to_nl()
                 }
@@ -804,7 +867,9 @@ fn run(cli: Cli) -> Result<bool, String> {
                         spec.terminal =
                             Some(nmpcc::transcribe::TerminalSpec::placeholder(spec.x0.len()));
                     }
-                    let nlp = nmpcc::transcribe::CollocatedNlp::new(m, &set, &ev, spec)
+                    let reduced = ControllerCode::new(m, &set, &ev, nlp_args, true)?;
+                    let c = reduced.code();
+                    let nlp = nmpcc::transcribe::CollocatedNlp::new(c.model, c.set, c.ev, spec)
                         .map_err(|e| e.to_string())?;
                     let s = nlp.sizes();
                     if json {
@@ -942,6 +1007,7 @@ fn simulate_closed_loop(
     settings: &nmpcc::control::closed_loop::LoopSettings,
     out: &Outputs,
     quiet: bool,
+    nlp: NlpArgs,
     model: &ModelArgs,
 ) -> Result<bool, String> {
     let compiled = compile_and_report(file, model)?;
@@ -961,7 +1027,13 @@ fn simulate_closed_loop(
         "{bar:40} {pos}/{len} steps  {per_sec}  eta {eta}  {msg}",
     )?;
     let mut failures = 0usize;
-    let run = nmpcc::control::closed_loop::run(m, &set, &ev, sc, &settings, &mut |r| {
+    let reduced = ControllerCode::new(m, &set, &ev, nlp, true)?;
+    let plant = ModelCode {
+        model: m,
+        set: &set,
+        ev: &ev,
+    };
+    let run = nmpcc::control::closed_loop::run(plant, reduced.code(), sc, &settings, &mut |r| {
         if r.fallback {
             failures += 1;
             bar.println(format!(

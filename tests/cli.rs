@@ -361,3 +361,34 @@ fn simulate_without_a_scenario_says_what_to_pass() {
     assert_eq!(code, 1);
     assert!(err.contains("did you mean `tracking`"), "{err}");
 }
+
+#[test]
+fn keep_algebraics_reports_the_unreduced_nlp() {
+    let sizes = |extra: &[&str]| -> serde_json::Value {
+        let mut args = vec![
+            "compile",
+            "models/cstr_abcd.nmpc",
+            "--scenario",
+            "iss_noise",
+            "--emit",
+            "nlp",
+            "--json",
+        ];
+        args.extend_from_slice(extra);
+        let (code, out, err) = nmpcc(&args);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str(&out).expect("JSON")
+    };
+    let reduced = sizes(&[]);
+    let kept = sizes(&["--keep-algebraics"]);
+    // F_T = F_A + F_B + F_W at 3 points of 50 elements: 150 variables and rows.
+    assert_eq!(
+        kept["variables"].as_u64().unwrap() - reduced["variables"].as_u64().unwrap(),
+        150
+    );
+    assert_eq!(
+        kept["equality_constraints"].as_u64().unwrap()
+            - reduced["equality_constraints"].as_u64().unwrap(),
+        150
+    );
+}

@@ -4,11 +4,13 @@
 mod common;
 
 use nmpcc::expr::kernel::build;
+use nmpcc::expr::kernel::KernelSet;
 use nmpcc::jit::kernels::Evaluator;
 use nmpcc::jit::JitOptions;
 use nmpcc::lang::Options;
+use nmpcc::model::Model;
 use nmpcc::solve::Problem;
-use nmpcc::transcribe::{scenario::ocp_spec, CollocatedNlp};
+use nmpcc::transcribe::{controller_model, scenario::ocp_spec, CollocatedNlp};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
@@ -192,9 +194,10 @@ fn scenarios_with_features_not_built_yet_are_refused() {
     }
 }
 
-/// Every scenario of every model: its NLP's sizes, or why it is refused. QIH
-/// terminal terms get a placeholder P and radius (the sizes do not depend on
-/// their values).
+/// Every scenario of every model: its NLP's sizes with explicit algebraics
+/// substituted (the default), and with `--keep-algebraics` where that differs,
+/// or why it is refused. QIH terminal terms get a placeholder P and radius (the
+/// sizes do not depend on their values).
 #[test]
 fn nlp_sizes_of_every_scenario() {
     let mut out = String::new();
@@ -204,19 +207,36 @@ fn nlp_sizes_of_every_scenario() {
             .unwrap();
         let set = build(&model);
         let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+        let reduced = controller_model(&model, false);
+        let reduced_code = reduced.as_ref().map(|m| {
+            let set = build(m);
+            let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+            (set, ev)
+        });
         for sc in &model.scenarios {
-            let line = match ocp_spec(&model, &set, &ev, sc) {
+            let spec = ocp_spec(&model, &set, &ev, sc);
+            let sizes = |m: &Model, set: &KernelSet, ev: &Evaluator| match spec.clone() {
                 Err(e) => format!("refused: {e}"),
                 Ok(mut spec) => {
                     if spec.qih.is_some() {
                         spec.terminal =
                             Some(nmpcc::transcribe::TerminalSpec::placeholder(spec.x0.len()));
                     }
-                    let nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+                    let nlp = CollocatedNlp::new(m, set, ev, spec).unwrap();
                     serde_json::to_string(&nlp.sizes()).unwrap()
                 }
             };
-            out.push_str(&format!("{rel} {}: {line}\n", sc.name));
+            let kept = sizes(&model, &set, &ev);
+            match (&reduced, &reduced_code) {
+                (Some(m), Some((rset, rev))) => {
+                    let default = sizes(m, rset, rev);
+                    out.push_str(&format!("{rel} {}: {default}\n", sc.name));
+                    if default != kept {
+                        out.push_str(&format!("{rel} {} --keep-algebraics: {kept}\n", sc.name));
+                    }
+                }
+                _ => out.push_str(&format!("{rel} {}: {kept}\n", sc.name)),
+            }
         }
     }
     insta::assert_snapshot!("nlp_sizes", out);
@@ -326,5 +346,97 @@ fn ipopt_on_the_steady_state_nl_file_finds_the_same_optimum() {
         (theirs - ours.objective).abs() <= 1e-7 * theirs.abs().max(1.0),
         "IPOPT {theirs}, nmpcc {}",
         ours.objective
+    );
+}
+
+fn substituted(text: &str) -> nmpcc::model::substitute::Substitution {
+    let c = common::compile_at(
+        "models/subst_test.nmpc",
+        text.to_string(),
+        &Options::default(),
+    );
+    let Some(model) = c.model.clone() else {
+        panic!("{}", common::rendered(&c));
+    };
+    nmpcc::model::substitute::substitute_algebraics(&model)
+}
+
+fn names(s: &nmpcc::model::substitute::Substitution) -> Vec<String> {
+    s.substituted
+        .iter()
+        .map(|(v, _)| s.model.var(*v).name.clone())
+        .collect()
+}
+
+#[test]
+fn a_chain_of_explicit_algebraics_is_inlined_in_dependency_order() {
+    // `a` uses `b`, defined after it; both go, and only the ODE is left.
+    let s = substituted(
+        "model m\nstate x init 1\ncontrol u init 0\nalgebraic a\nalgebraic b\n\
+         a = 2*b\nb = x + u\nder(x) = -a + u\n",
+    );
+    assert_eq!(names(&s), ["a", "b"]);
+    assert_eq!(s.model.equations.len(), 1);
+    assert_eq!(s.model.count(nmpcc::model::VarKind::Algebraic), 0);
+    let rhs = s.model.expr_to_string(&s.model.equations[0].rhs);
+    assert_eq!(rhs, "-(2*(x + u)) + u");
+}
+
+#[test]
+fn bounded_and_cyclic_algebraics_are_kept() {
+    // `c` has bounds (they would come back as inequalities); `a` and `b` define
+    // each other, so one of them must stay a variable.
+    let s = substituted(
+        "model m\nstate x init 1\ncontrol u init 0\nalgebraic c in [0, 10] guess 1\n\
+         algebraic a guess 1\nalgebraic b guess 1\n\
+         c = x^2\na = b + x\nb = 2*a - u\nder(x) = -c - a\n",
+    );
+    assert_eq!(names(&s), ["b"]);
+    assert_eq!(s.model.equations.len(), 3);
+    let kept: Vec<&str> = s
+        .model
+        .vars_of(nmpcc::model::VarKind::Algebraic)
+        .map(|(_, v)| v.name.as_str())
+        .collect();
+    assert_eq!(kept, ["c", "a"]);
+}
+
+/// The substituted NLP is the same problem: the ABCD CSTR's first NMPC problem
+/// has the same optimum with and without its algebraic F_T, and the train's
+/// reduced model keeps the kernel order that cost indices rely on.
+#[test]
+fn substitution_keeps_the_optimum_and_the_kernel_order() {
+    let model = common::compile_repo_file("models/cstr_abcd.nmpc", &Options::default())
+        .model
+        .unwrap();
+    let set = build(&model);
+    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let reduced = controller_model(&model, false).expect("F_T is explicit");
+    let rset = build(&reduced);
+    let rev = Evaluator::new(&rset, true, &JitOptions::default()).unwrap();
+    let sc = &model.scenarios[0];
+    let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+    let mut full = CollocatedNlp::new(&model, &set, &ev, spec.clone()).unwrap();
+    let mut small = CollocatedNlp::new(&reduced, &rset, &rev, spec).unwrap();
+    assert!(small.n() < full.n());
+    let opts = nmpcc::solve::Options::default();
+    let a = nmpcc::solve::solve(&mut full, &opts, None);
+    let b = nmpcc::solve::solve(&mut small, &opts, None);
+    assert!(a.status.is_success() && b.status.is_success());
+    let rel = (a.objective - b.objective).abs() / a.objective.abs().max(1.0);
+    assert!(rel < 1e-7, "{} vs {}", a.objective, b.objective);
+
+    let train = common::compile_repo_file("models/distillation_train.nmpc", &Options::default())
+        .model
+        .unwrap();
+    let reduced = controller_model(&train, false).expect("the flows are explicit");
+    let kernel_names =
+        |m: &Model| -> Vec<String> { build(m).kernels.iter().map(|k| k.name.clone()).collect() };
+    assert_eq!(kernel_names(&train), kernel_names(&reduced));
+    // V and L of both columns: 2 * (40 + 40).
+    assert_eq!(
+        reduced.count(nmpcc::model::VarKind::Substituted),
+        160,
+        "substituted"
     );
 }

@@ -16,7 +16,7 @@ use crate::jit::kernels::{Evaluator, Part};
 use crate::model::{Distribution, Model, Scenario, VarId, VarKind};
 use crate::solve::{self, Status, WarmStart};
 use crate::transcribe::scenario::{base_values, cost_kernel, ocp_spec, point_values};
-use crate::transcribe::CollocatedNlp;
+use crate::transcribe::{CollocatedNlp, ModelCode};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
@@ -181,14 +181,18 @@ fn draw(rng: &mut ChaCha8Rng, d: Distribution) -> f64 {
 
 /// Run a scenario's closed loop. `on_step` sees every record as it is made (for
 /// progress bars).
+///
+/// `plant` is the user's model; `controller` is the model the NLP is built
+/// from (the same, or with explicit algebraics substituted: variable ids and
+/// kernel order agree, see [`crate::transcribe::controller_model`]).
 pub fn run(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
+    plant: ModelCode<'_>,
+    controller: ModelCode<'_>,
     sc: &Scenario,
     settings: &LoopSettings,
     on_step: &mut dyn FnMut(&StepRecord),
 ) -> Result<LoopRun, LoopError> {
+    let ModelCode { model, set, ev } = plant;
     let steps = settings
         .steps
         .or(sc.steps)
@@ -203,7 +207,8 @@ pub fn run(
     let step_len = spec.step;
     let objective = spec.objective.clone();
     let mut setpoint = spec.setpoint.clone();
-    let mut nlp = CollocatedNlp::new(model, set, ev, spec).map_err(|e| e.0)?;
+    let mut nlp = CollocatedNlp::new(controller.model, controller.set, controller.ev, spec)
+        .map_err(|e| e.0)?;
     let mut plant = Plant::new(model, set, ev, settings.plant.collocation).map_err(|e| e.0)?;
     let states: Vec<VarId> = model.vars_of(VarKind::State).map(|(v, _)| v).collect();
     let controls: Vec<VarId> = model.vars_of(VarKind::Control).map(|(v, _)| v).collect();

@@ -176,6 +176,9 @@ pub enum VarKind {
     Disturbance,
     /// `var`: a decision variable of a static NLP.
     Decision,
+    /// An algebraic variable the compiler replaced by its explicit definition
+    /// (`model::substitute`); the parser never makes one.
+    Substituted,
 }
 
 impl VarKind {
@@ -186,6 +189,7 @@ impl VarKind {
             VarKind::Control => "control",
             VarKind::Disturbance => "disturbance",
             VarKind::Decision => "var",
+            VarKind::Substituted => "algebraic",
         }
     }
 }

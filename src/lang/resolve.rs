@@ -126,7 +126,7 @@ impl<'a> Decl<'a> {
             Decl::Param(_) => "a parameter",
             Decl::Var(v) => match v.kind {
                 VarKind::State => "a state",
-                VarKind::Algebraic => "an algebraic variable",
+                VarKind::Algebraic | VarKind::Substituted => "an algebraic variable",
                 VarKind::Control => "a control",
                 VarKind::Disturbance => "a disturbance",
                 VarKind::Decision => "a variable",
@@ -2560,7 +2560,7 @@ fn to_fop(op: BinOp) -> model::BinOp {
 fn article_kind(kind: VarKind) -> &'static str {
     match kind {
         VarKind::State => "the state",
-        VarKind::Algebraic => "the algebraic variable",
+        VarKind::Algebraic | VarKind::Substituted => "the algebraic variable",
         VarKind::Control => "the control",
         VarKind::Disturbance => "the disturbance",
         VarKind::Decision => "the variable",

@@ -319,6 +319,7 @@ impl fmt::Display for Model {
             VarKind::Control,
             VarKind::Disturbance,
             VarKind::Decision,
+            VarKind::Substituted,
         ] {
             let vars: Vec<&Var> = self.vars.iter().filter(|v| v.kind == kind).collect();
             if vars.is_empty() {
@@ -330,6 +331,7 @@ impl fmt::Display for Model {
                 VarKind::Control => "controls",
                 VarKind::Disturbance => "disturbances",
                 VarKind::Decision => "variables",
+                VarKind::Substituted => "substituted algebraics (inlined where used)",
             };
             let _ = writeln!(out, "\n{title}");
             for v in vars {

@@ -7,6 +7,7 @@
 
 pub mod display;
 pub mod scenario;
+pub mod substitute;
 
 pub use crate::lang::ast::{Sense, VarKind};
 use crate::lang::source::Span;

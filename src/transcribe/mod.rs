@@ -30,6 +30,29 @@ use crate::solve::Problem;
 use radau::Radau;
 use std::collections::HashMap;
 
+/// A model with its kernels and their evaluator: what the numeric stages work
+/// on. The plant keeps the user's model; the controller's NLP may be built from
+/// the model with explicit algebraics substituted ([`controller_model`]).
+#[derive(Clone, Copy)]
+pub struct ModelCode<'a> {
+    pub model: &'a Model,
+    pub set: &'a KernelSet,
+    pub ev: &'a Evaluator,
+}
+
+/// The model the controller's NLP is built from: `None` when it is the user's
+/// model itself (`keep_algebraics`, or nothing to substitute).
+///
+/// Kernel order is the same in both models (DAE, costs, constraints), so an
+/// [`OcpSpec`]'s cost-kernel indices mean the same kernels in both.
+pub fn controller_model(model: &Model, keep_algebraics: bool) -> Option<Model> {
+    if keep_algebraics {
+        return None;
+    }
+    let s = crate::model::substitute::substitute_algebraics(model);
+    (!s.substituted.is_empty()).then_some(s.model)
+}
+
 /// What the transcription needs from a scenario, resolved to numbers.
 #[derive(Debug, Clone)]
 pub struct OcpSpec {
