@@ -773,10 +773,21 @@ fn run(cli: Cli) -> Result<bool, String> {
                 )
                 .map_err(|e| format!("cannot plot to `{p}`: {e}"))?;
             }
+            let later = nmpcc::control::terminal::along_schedule(m, &set, &ev, sc, &spec, &region)?;
             if json {
+                let mut v = serde_json::to_value(&region).map_err(|e| e.to_string())?;
+                if !later.is_empty() {
+                    let mut rows = vec![serde_json::json!({"at": 0, "region": &region})];
+                    rows.extend(
+                        later
+                            .iter()
+                            .map(|(at, r)| serde_json::json!({"at": at, "region": r})),
+                    );
+                    v["schedule"] = serde_json::Value::Array(rows);
+                }
                 println!(
                     "{}",
-                    serde_json::to_string_pretty(&region).map_err(|e| e.to_string())?
+                    serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
                 );
             } else {
                 println!(
@@ -788,12 +799,28 @@ fn run(cli: Cli) -> Result<bool, String> {
                     region.failed_samples
                 );
                 println!(
-                    "sigma_max(A_K) = {:.6}, lambda_max_W = {:.6e}, lambda_min_W = {:.6e}",
-                    region.sigma_max_ak, region.lambda_max_w, region.lambda_min_w
+                    "{:>5}  {:>12}  {:>12}  {:>12}  {:>12}  {:>12}  {:>12}  {:>12}  c_u set by",
+                    "step",
+                    "sigma_max_AK",
+                    "spectral_AK",
+                    "lambda_max_W",
+                    "lambda_min_W",
+                    "c_f",
+                    "c_u",
+                    "radius"
                 );
+                for (at, r) in
+                    std::iter::once((0, &region)).chain(later.iter().map(|(a, r)| (*a, r)))
+                {
+                    println!(
+                        "{at:>5}  {:>12.6}  {:>12.6}  {:>12.6}  {:>12.6}  {:>12.6e}  {:>12.6e}  {:>12.6e}  {}",
+                        r.sigma_max_ak, r.spectral_radius_ak, r.lambda_max_w, r.lambda_min_w, r.c_f, r.c_u, r.radius,
+                        r.c_u_control.as_deref().unwrap_or("-")
+                    );
+                }
                 println!(
-                    "c_f = {:.6e}, c_u = {:.6e}, terminal radius = {:.6e}",
-                    region.c_f, region.c_u, region.radius
+                    "(c_f from eq. 4.16 with the {} of A_K)",
+                    region.sigma_rule.replace('_', " ")
                 );
             }
             Ok(true)

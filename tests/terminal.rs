@@ -183,3 +183,58 @@ fn the_hicks_reactor_region_is_reproducible_and_consistent() {
     // Thesis Table 4.3 (rho_x = 50, rho_u = 35): c_f = 0.00204; see docs/results.md.
     assert!(one.c_f > 1e-3 && one.c_f < 4e-3, "c_f = {}", one.c_f);
 }
+
+/// `sigma = spectral_radius` puts A_K's spectral radius into eq. 4.16, and the
+/// regions along a setpoint schedule keep the first fit's M and q (4.28).
+#[test]
+fn the_sigma_rule_and_the_setpoint_schedule_reach_c_f() {
+    let path = "models/hicks_reactor.nmpc";
+    let text = std::fs::read_to_string(common::root().join(path))
+        .unwrap()
+        .replace(
+            "samples = 10000)",
+            "samples = 300, sigma = spectral_radius)",
+        )
+        .replace(
+            "  seed = 1\n",
+            "  seed = 1\n  setpoint at 5 = steady({u1 = u1ss + 0.05, u2 = u2ss})\n",
+        );
+    let m = common::compile_at(path, text, &Options::default())
+        .model
+        .unwrap();
+    let set = build(&m);
+    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let sc = m.scenarios.iter().find(|s| s.name == "qih").unwrap();
+    let spec = ocp_spec(&m, &set, &ev, sc).unwrap();
+    let first = terminal::for_scenario(&m, &set, &ev, &spec, 1, None, 2, &|| {})
+        .unwrap()
+        .unwrap();
+    assert_eq!(first.samples, 300);
+    assert_eq!(first.sigma_rule, "spectral_radius");
+    assert!(first.spectral_radius_ak < first.sigma_max_ak);
+    let want = c_f(
+        first.spectral_radius_ak,
+        first.lambda_max_w,
+        first.lambda_min_w,
+        first.m,
+        first.q,
+    );
+    assert_eq!(first.c_f, want);
+    let later = terminal::along_schedule(&m, &set, &ev, sc, &spec, &first).unwrap();
+    assert_eq!(later.len(), 1);
+    let (at, r) = &later[0];
+    assert_eq!(*at, 5);
+    assert_eq!((r.m, r.q), (first.m, first.q));
+    // A different setpoint: a different linearization, so a different region.
+    assert!((r.lambda_max_w - first.lambda_max_w).abs() > 1e-6);
+    assert_eq!(
+        r.c_f,
+        c_f(
+            r.spectral_radius_ak,
+            r.lambda_max_w,
+            r.lambda_min_w,
+            r.m,
+            r.q
+        )
+    );
+}

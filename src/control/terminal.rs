@@ -15,7 +15,8 @@ use super::plant::{Plant, PlantOptions};
 use crate::expr::kernel::{KernelSet, Slot};
 use crate::jit::kernels::{Evaluator, Part};
 use crate::jit::JitOptions;
-use crate::model::{Model, Terminal, VarId, VarKind};
+use crate::model::{Model, Scenario, Scheduled, SetpointSpec, SigmaRule, Terminal, VarId, VarKind};
+use crate::transcribe::scenario::{base_values, point_values};
 use crate::transcribe::{OcpSpec, TerminalSpec};
 use nalgebra::{DMatrix, DVector};
 use rand::{Rng, SeedableRng};
@@ -155,12 +156,16 @@ pub struct TerminalRegion {
     pub q: f64,
     pub c_f: f64,
     pub c_u: f64,
+    /// The control whose bound sets c_u.
+    pub c_u_control: Option<String>,
     /// min(c_f, c_u), or the scenario's given radius.
     pub radius: f64,
     #[serde(rename = "sigma_max_AK")]
     pub sigma_max_ak: f64,
     #[serde(rename = "spectral_radius_AK")]
     pub spectral_radius_ak: f64,
+    /// Which of the two entered c_f: `singular_value` or `spectral_radius`.
+    pub sigma_rule: &'static str,
     /// lambda_max of W~ = Q~ + K'R~K (of W = Q + K'RK when rho = 0).
     #[serde(rename = "lambda_max_W")]
     pub lambda_max_w: f64,
@@ -341,8 +346,9 @@ pub fn lqr(lin: &Linearization, rho_x: f64, rho_u: f64) -> Result<Lqr, String> {
     })
 }
 
-/// c_u: the largest |x| for which u_ss - K x stays within the control bounds.
-pub fn c_u(model: &Model, k: &DMatrix<f64>, setpoint: &[f64]) -> f64 {
+/// c_u: the largest |x| for which u_ss - K x stays within the control bounds,
+/// with the control whose bound sets it (None if no bound does).
+pub fn c_u(model: &Model, k: &DMatrix<f64>, setpoint: &[f64]) -> (f64, Option<String>) {
     model
         .vars_of(VarKind::Control)
         .enumerate()
@@ -350,13 +356,20 @@ pub fn c_u(model: &Model, k: &DMatrix<f64>, setpoint: &[f64]) -> f64 {
             let us = setpoint[v.index()];
             let room = (var.hi - us).min(us - var.lo);
             let gain = k.row(i).norm();
-            if gain == 0.0 {
+            let c = if gain == 0.0 {
                 f64::INFINITY
             } else {
                 room.max(0.0) / gain
+            };
+            (c, var.name.as_str())
+        })
+        .fold((f64::INFINITY, None), |best, (c, name)| {
+            if c < best.0 {
+                (c, Some(name.to_string()))
+            } else {
+                best
             }
         })
-        .fold(f64::INFINITY, f64::min)
 }
 
 /// One-step simulations under the LQR law from sampled states: the points
@@ -458,6 +471,7 @@ pub fn construct(
     setpoint: &[f64],
     step: f64,
     rho: (f64, f64),
+    sigma_rule: SigmaRule,
     sampling: &Sampling,
     given_radius: Option<f64>,
     progress: &(dyn Fn() + Sync),
@@ -475,6 +489,7 @@ pub fn construct(
         model,
         setpoint,
         &lq,
+        sigma_rule,
         ln_m.exp(),
         q,
         given_radius,
@@ -489,28 +504,41 @@ pub fn region(
     model: &Model,
     setpoint: &[f64],
     lq: &Lqr,
+    sigma_rule: SigmaRule,
     m: f64,
     q: f64,
     given_radius: Option<f64>,
     points: Vec<(f64, f64)>,
     failed: usize,
 ) -> Result<TerminalRegion, String> {
-    if lq.sigma_max_ak >= 1.0 {
+    let sigma = match sigma_rule {
+        SigmaRule::SingularValue => lq.sigma_max_ak,
+        SigmaRule::SpectralRadius => lq.spectral_radius_ak,
+    };
+    if sigma >= 1.0 {
+        let hint = match sigma_rule {
+            SigmaRule::SingularValue if lq.spectral_radius_ak < 1.0 => {
+                "; `qih(..., sigma = spectral_radius)` uses the spectral radius instead, as the thesis's tables do (a heuristic: the region is then not proven invariant), or give `radius`"
+            }
+            _ => "; give `radius` in the scenario",
+        };
         return Err(format!(
-            "sigma_max(A - BK) = {:.6} >= 1 (spectral radius {:.6}, lambda_max_W = {:.6}, lambda_min_W = {:.6}): the bound (4.12) on P does not hold, so eq. 4.16 gives no region; give `radius` in the scenario",
+            "sigma_max(A - BK) = {:.6} >= 1 (spectral radius {:.6}, lambda_max_W = {:.6}, lambda_min_W = {:.6}): the bound (4.12) on P does not hold, so eq. 4.16 gives no region{hint}",
             lq.sigma_max_ak, lq.spectral_radius_ak, lq.lambda_max_w, lq.lambda_min_w
         ));
     }
-    let c_f = c_f(lq.sigma_max_ak, lq.lambda_max_w, lq.lambda_min_w, m, q);
-    let c_u = c_u(model, &lq.k, setpoint);
+    let c_f = c_f(sigma, lq.lambda_max_w, lq.lambda_min_w, m, q);
+    let (c_u, c_u_control) = c_u(model, &lq.k, setpoint);
     Ok(TerminalRegion {
         m,
         q,
         c_f,
         c_u,
+        c_u_control,
         radius: given_radius.unwrap_or(c_f.min(c_u)),
         sigma_max_ak: lq.sigma_max_ak,
         spectral_radius_ak: lq.spectral_radius_ak,
+        sigma_rule: sigma_rule.keyword(),
         lambda_max_w: lq.lambda_max_w,
         lambda_min_w: lq.lambda_min_w,
         samples: points.len() + failed,
@@ -521,8 +549,14 @@ pub fn region(
     })
 }
 
-/// The scenario's QIH settings: (rho_x, rho_u, samples, sample radius, radius).
-type QihSettings = (f64, f64, usize, Option<f64>, Option<f64>);
+/// The scenario's QIH settings.
+struct QihSettings {
+    rho: (f64, f64),
+    samples: usize,
+    sample_radius: Option<f64>,
+    radius: Option<f64>,
+    sigma: SigmaRule,
+}
 
 fn qih_settings(spec: &OcpSpec) -> Option<QihSettings> {
     match &spec.qih {
@@ -532,7 +566,14 @@ fn qih_settings(spec: &OcpSpec) -> Option<QihSettings> {
             samples,
             sample_radius,
             radius,
-        }) => Some((*rho_x, *rho_u, *samples, *sample_radius, *radius)),
+            sigma,
+        }) => Some(QihSettings {
+            rho: (*rho_x, *rho_u),
+            samples: *samples,
+            sample_radius: *sample_radius,
+            radius: *radius,
+            sigma: *sigma,
+        }),
         _ => None,
     }
 }
@@ -558,12 +599,14 @@ pub fn for_scenario(
     threads: usize,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Option<TerminalRegion>, String> {
-    let Some((rho_x, rho_u, count, sample_radius, radius)) = qih_settings(spec) else {
+    let Some(qih) = qih_settings(spec) else {
         return Ok(None);
     };
     let sampling = Sampling {
-        count: samples.unwrap_or(count),
-        radius: sample_radius.unwrap_or_else(|| default_sample_radius(model, &spec.setpoint)),
+        count: samples.unwrap_or(qih.samples),
+        radius: qih
+            .sample_radius
+            .unwrap_or_else(|| default_sample_radius(model, &spec.setpoint)),
         seed,
         threads,
     };
@@ -574,9 +617,10 @@ pub fn for_scenario(
         &spec.objective,
         &spec.setpoint,
         spec.step,
-        (rho_x, rho_u),
+        qih.rho,
+        qih.sigma,
         &sampling,
-        radius,
+        qih.radius,
         progress,
     )
     .map(Some)
@@ -592,8 +636,7 @@ pub fn at_new_setpoint(
     spec: &OcpSpec,
     first: &TerminalRegion,
 ) -> Result<TerminalRegion, String> {
-    let (rho_x, rho_u, _, _, radius) =
-        qih_settings(spec).ok_or("the scenario has no QIH terminal conditions")?;
+    let qih = qih_settings(spec).ok_or("the scenario has no QIH terminal conditions")?;
     let mut plant = Plant::new(model, set, ev, 3).map_err(|e| e.0)?;
     let (a, b) = linearize(
         model,
@@ -603,17 +646,56 @@ pub fn at_new_setpoint(
         &PlantOptions::default(),
     )?;
     let weights = weights(model, set, ev, &spec.objective, &spec.setpoint)?;
-    let lq = lqr(&Linearization { a, b, weights }, rho_x, rho_u)?;
+    let lq = lqr(&Linearization { a, b, weights }, qih.rho.0, qih.rho.1)?;
     region(
         model,
         &spec.setpoint,
         &lq,
+        qih.sigma,
         first.m,
         first.q,
-        radius,
+        qih.radius,
         Vec::new(),
         0,
     )
+}
+
+/// The regions at a scenario's later setpoints (4.28, with the first region's
+/// M and q), each with the step it takes effect: the same setpoints the closed
+/// loop computes, with the disturbances scheduled up to that step.
+pub fn along_schedule(
+    model: &Model,
+    set: &KernelSet,
+    ev: &Evaluator,
+    sc: &Scenario,
+    spec: &OcpSpec,
+    first: &TerminalRegion,
+) -> Result<Vec<(usize, TerminalRegion)>, String> {
+    let mut later: Vec<&Scheduled<SetpointSpec>> =
+        sc.setpoints.iter().filter(|s| s.at > 0).collect();
+    later.sort_by_key(|s| s.at);
+    let mut out = Vec::with_capacity(later.len());
+    for s in later {
+        let mut nominal = base_values(model, sc);
+        let mut changes: Vec<_> = sc
+            .disturbance_steps
+            .iter()
+            .filter(|d| d.at > 0 && d.at <= s.at)
+            .collect();
+        changes.sort_by_key(|d| d.at);
+        for d in changes {
+            for &(v, val) in &d.value {
+                nominal[v.index()] = val;
+            }
+        }
+        let mut at = spec.clone();
+        at.setpoint = point_values(model, set, ev, &s.value, &nominal)
+            .map_err(|e| format!("setpoint at step {}: {e}", s.at))?;
+        let region = at_new_setpoint(model, set, ev, &at, first)
+            .map_err(|e| format!("terminal region at step {}: {e}", s.at))?;
+        out.push((s.at, region));
+    }
+    Ok(out)
 }
 
 impl TerminalRegion {

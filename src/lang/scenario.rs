@@ -9,8 +9,8 @@ use crate::lang::ast::{
 use crate::lang::diag::{closest, Diagnostic};
 use crate::lang::resolve::{Reported, ScenarioCx};
 use crate::model::{
-    Adaptive, CostSampling, Distribution, Noise, Scenario, Scheduled, SetpointSpec, Stabilizing,
-    Terminal, VarId,
+    Adaptive, CostSampling, Distribution, Noise, Scenario, Scheduled, SetpointSpec, SigmaRule,
+    Stabilizing, Terminal, VarId,
 };
 use std::collections::HashMap;
 
@@ -449,7 +449,14 @@ fn terminal<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Terminal> {
                 cx,
                 name,
                 args,
-                &["rho_x", "rho_u", "samples", "sample_radius", "radius"],
+                &[
+                    "rho_x",
+                    "rho_u",
+                    "samples",
+                    "sample_radius",
+                    "radius",
+                    "sigma",
+                ],
             )?;
             let rho_x = match a.get("rho_x") {
                 Some(e) => nonneg(cx, e, "rho_x")?,
@@ -480,12 +487,32 @@ fn terminal<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Terminal> {
                 .get("radius")
                 .map(|e| nonneg(cx, e, "radius"))
                 .transpose()?;
+            let sigma = match a.get("sigma") {
+                None => SigmaRule::SingularValue,
+                Some(e) => match bare(e) {
+                    Some("singular_value") => SigmaRule::SingularValue,
+                    Some("spectral_radius") => SigmaRule::SpectralRadius,
+                    _ => {
+                        return Err(cx.error(
+                            Diagnostic::error(
+                                e.span,
+                                "`sigma` is `singular_value` or `spectral_radius`",
+                            )
+                            .with_label("unexpected value")
+                            .with_hint(
+                                "the norm of A_K in eq. 4.16: the largest singular value (eq. 4.12, the default) or the spectral radius (as the thesis's Tables 4.7 and 6.4; a heuristic)",
+                            ),
+                        ))
+                    }
+                },
+            };
             Ok(Terminal::Qih {
                 rho_x,
                 rho_u,
                 samples,
                 sample_radius,
                 radius,
+                sigma,
             })
         }
         _ => Err(shape(

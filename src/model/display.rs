@@ -173,6 +173,7 @@ impl Model {
                         samples,
                         sample_radius,
                         radius,
+                        sigma,
                     } => {
                         let mut a = format!(
                             "qih(rho_x = {}, rho_u = {}, samples = {samples}",
@@ -184,6 +185,9 @@ impl Model {
                         }
                         if let Some(r) = radius {
                             let _ = write!(a, ", radius = {}", fmt_num(*r));
+                        }
+                        if *sigma != SigmaRule::SingularValue {
+                            let _ = write!(a, ", sigma = {}", sigma.keyword());
                         }
                         a.push(')');
                         a

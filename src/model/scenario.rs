@@ -44,7 +44,32 @@ pub enum Terminal {
         sample_radius: Option<f64>,
         /// A given terminal radius, replacing the computed one (thesis 6.5.2 uses 1).
         radius: Option<f64>,
+        /// Which norm of A_K enters eq. 4.16.
+        sigma: SigmaRule,
     },
+}
+
+/// The contraction factor of A_K = A - BK in eq. 4.16 (`qih(sigma = ...)`).
+///
+/// Eq. 4.12 bounds P with the largest singular value, the only choice for
+/// which the region is proven invariant. The thesis's distillation tables
+/// (4.7, 6.4) print A_K's spectral radius under that name (0.9096 for
+/// setpoint 1, where the singular value is 1.378 and no region exists), so the
+/// spectral radius is offered to reproduce them, as a heuristic.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SigmaRule {
+    #[default]
+    SingularValue,
+    SpectralRadius,
+}
+
+impl SigmaRule {
+    pub fn keyword(self) -> &'static str {
+        match self {
+            SigmaRule::SingularValue => "singular_value",
+            SigmaRule::SpectralRadius => "spectral_radius",
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
