@@ -873,12 +873,12 @@ fn run(cli: Cli) -> Result<bool, String> {
                     let name = scenario.ok_or("--emit nl needs --scenario NAME")?;
                     let sc = find_scenario(m, &name)?;
                     let (set, ev) = kernels(m, true)?;
-                    let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
-                    if spec.qih.is_some() {
-                        return Err(format!(
-                            "scenario `{name}` has QIH terminal conditions, which the .nl writer does not write yet; its NLP without them would not be the NLP nmpcc solves"
-                        ));
-                    }
+                    let mut spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+                    // The region nmpcc would solve with (same seed), so the file
+                    // is the NLP of `solve --scenario`.
+                    let region =
+                        terminal_region(m, &set, &ev, &spec, sc.seed.unwrap_or(0), None, false)?;
+                    spec.terminal = region.as_ref().map(|r| r.spec());
                     let reduced = ControllerCode::new(m, &set, &ev, nlp_args, true)?;
                     let c = reduced.code();
                     let mut nlp = nmpcc::transcribe::CollocatedNlp::new(c.model, c.set, c.ev, spec)

@@ -298,11 +298,16 @@ fn ipopt_on(nl: &str, tag: &str) -> serde_json::Value {
     })
 }
 
+/// Also with QIH terminal cost and region (chen_allgower, hicks_reactor) and
+/// with explicit algebraics substituted (cstr_abcd, as the CLI writes it).
 #[test]
 fn ipopt_on_the_nl_file_finds_nmpccs_optimum() {
-    for (rel, scenario) in [
-        ("models/scalar_lqr.nmpc", "iss_uniform"),
-        ("models/cstr_abcd.nmpc", "iss_noise"),
+    for (rel, scenario, substitute) in [
+        ("models/scalar_lqr.nmpc", "iss_uniform", false),
+        ("models/cstr_abcd.nmpc", "iss_noise", false),
+        ("models/cstr_abcd.nmpc", "iss_noise", true),
+        ("models/chen_allgower.nmpc", "qih", false),
+        ("models/hicks_reactor.nmpc", "qih", false),
     ] {
         let model = common::compile_repo_file(rel, &Options::default())
             .model
@@ -310,8 +315,30 @@ fn ipopt_on_the_nl_file_finds_nmpccs_optimum() {
         let set = build(&model);
         let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
         let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
-        let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
-        let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+        let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+        let region = nmpcc::control::terminal::for_scenario(
+            &model,
+            &set,
+            &ev,
+            &spec,
+            1,
+            Some(500),
+            2,
+            &|| {},
+        )
+        .unwrap();
+        spec.terminal = region.map(|r| r.spec());
+        let reduced = controller_model(&model, !substitute);
+        assert_eq!(reduced.is_some(), substitute);
+        let reduced_code = reduced.as_ref().map(|m| {
+            let set = build(m);
+            let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+            (set, ev)
+        });
+        let mut nlp = match (&reduced, &reduced_code) {
+            (Some(m), Some((set, ev))) => CollocatedNlp::new(m, set, ev, spec).unwrap(),
+            _ => CollocatedNlp::new(&model, &set, &ev, spec).unwrap(),
+        };
         let ours = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
         assert!(ours.status.is_success());
         let v = ipopt_on(&nlp.to_nl(), scenario);

@@ -674,7 +674,11 @@ pub fn solve<P: Problem + ?Sized>(
             slack[i] = Some(sl_bounds.len());
             gl[i] = lo;
             gu[i] = hi;
-            sl_bounds.push((relax(lo, -1.0), relax(hi, 1.0)));
+            sl_bounds.push(if p.exact_row(i) {
+                (lo, hi)
+            } else {
+                (relax(lo, -1.0), relax(hi, 1.0))
+            });
         }
     }
     let mi = sl_bounds.len();

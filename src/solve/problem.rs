@@ -64,6 +64,12 @@ pub trait Problem {
     fn exact_bound(&self, _j: usize) -> bool {
         false
     }
+    /// Inequality rows whose bounds must not be relaxed, for the same reason:
+    /// rows an elastic slack absorbs (soft constraints, a soft terminal
+    /// region), where a relaxed bound is a saving of ρ·1e-8 in the objective.
+    fn exact_row(&self, _i: usize) -> bool {
+        false
+    }
     /// Called with every accepted iterate; `true` ends the solve there with
     /// status `Stopped` (the restoration phase stops this way once the regular
     /// phase's filter accepts its point).

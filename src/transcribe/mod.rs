@@ -196,6 +196,8 @@ pub struct CollocatedNlp<'a> {
     endpoint_rows: Vec<(usize, usize)>,
     /// Variables from here on are elastic slacks (penalized, bounds kept exact).
     first_slack: usize,
+    /// Rows with an elastic slack in them (bounds kept exact too).
+    elastic_rows: Vec<bool>,
     /// z_N, per state; the terminal region's row; Jacobian entries of that row
     /// per state; Hessian entries (index, i, j) of the terminal terms.
     end_vars: Vec<usize>,
@@ -535,6 +537,12 @@ impl<'a> CollocatedNlp<'a> {
             terminal_row = Some(row);
         }
         let m = gl.len();
+        let mut elastic_rows = vec![false; m];
+        for (row, terms, _) in &linear {
+            if terms.iter().any(|&(j, _)| j >= first_slack) {
+                elastic_rows[*row] = true;
+            }
+        }
 
         // Objective blocks.
         for &(w, k) in &spec.objective {
@@ -710,6 +718,7 @@ impl<'a> CollocatedNlp<'a> {
             row_names,
             endpoint_rows,
             first_slack,
+            elastic_rows,
             end_vars,
             terminal_row,
             terminal_jac,
@@ -1063,6 +1072,10 @@ impl Problem for CollocatedNlp<'_> {
 
     fn exact_bound(&self, j: usize) -> bool {
         j >= self.first_slack
+    }
+
+    fn exact_row(&self, i: usize) -> bool {
+        self.elastic_rows.get(i).copied().unwrap_or(false)
     }
 
     fn constraint_name(&self, i: usize) -> String {

@@ -63,13 +63,107 @@ pub enum InputValue {
 }
 
 /// One constraint body or objective term: a kernel value at a point (inputs by
-/// slot), plus linear terms and a constant.
+/// slot), plus linear terms and a constant, plus a quadratic form.
 pub struct Term<'a> {
     pub node: Option<NodeId>,
     pub inputs: &'a [InputValue],
     pub weight: f64,
     pub linear: Vec<(usize, f64)>,
     pub constant: f64,
+    pub quadratic: Option<Quadratic>,
+}
+
+/// `d'Md` with `d_i = x[vars[i]] - center[i]`; `entries` (i, j, M_ij) with
+/// i <= j, off-diagonal ones standing for both triangles.
+pub struct Quadratic {
+    pub vars: Vec<usize>,
+    pub center: Vec<f64>,
+    pub entries: Vec<(usize, usize, f64)>,
+}
+
+const NO_INPUTS: &[InputValue] = &[];
+
+impl<'a> Term<'a> {
+    /// `weight` times a kernel value at a point.
+    pub fn kernel(node: NodeId, inputs: &'a [InputValue], weight: f64) -> Term<'a> {
+        Term {
+            node: Some(node),
+            inputs,
+            weight,
+            linear: Vec::new(),
+            constant: 0.0,
+            quadratic: None,
+        }
+    }
+
+    pub fn linear(terms: Vec<(usize, f64)>, constant: f64) -> Term<'a> {
+        Term {
+            node: None,
+            inputs: NO_INPUTS,
+            weight: 1.0,
+            linear: terms,
+            constant,
+            quadratic: None,
+        }
+    }
+
+    pub fn quadratic(q: Quadratic) -> Term<'a> {
+        Term {
+            quadratic: Some(q),
+            ..Term::linear(Vec::new(), 0.0)
+        }
+    }
+}
+
+/// Operands summed: `o0` for two, the n-ary `o54` (sumlist) for more, so
+/// that long sums do not nest thousands deep.
+fn sum(out: &mut String, parts: Vec<String>) {
+    match parts.len() {
+        0 => out.push_str("n0\n"),
+        1 | 2 => {
+            if parts.len() == 2 {
+                out.push_str("o0\n");
+            }
+            for p in parts {
+                out.push_str(&p);
+            }
+        }
+        k => {
+            let _ = writeln!(out, "o54\n{k}");
+            for p in parts {
+                out.push_str(&p);
+            }
+        }
+    }
+}
+
+fn write_quadratic(q: &Quadratic, out: &mut String) {
+    let dev = |s: &mut String, i: usize| {
+        s.push_str("o1\n");
+        let _ = writeln!(s, "v{}", q.vars[i]);
+        num(s, q.center[i]);
+    };
+    let parts = q
+        .entries
+        .iter()
+        .filter(|e| e.2 != 0.0)
+        .map(|&(i, j, c)| {
+            let mut s = String::new();
+            s.push_str("o2\n");
+            num(&mut s, if i == j { c } else { 2.0 * c });
+            if i == j {
+                s.push_str("o5\n");
+                dev(&mut s, i);
+                num(&mut s, 2.0);
+            } else {
+                s.push_str("o2\n");
+                dev(&mut s, i);
+                dev(&mut s, j);
+            }
+            s
+        })
+        .collect();
+    sum(out, parts);
 }
 
 /// Everything a `.nl` file says.
@@ -142,17 +236,13 @@ fn write_terms(g: &Graph, terms: &[Term], out: &mut String) {
             linear(&mut s, &t.linear, t.constant);
             parts.push(s);
         }
+        if let Some(q) = &t.quadratic {
+            let mut s = String::new();
+            write_quadratic(q, &mut s);
+            parts.push(s);
+        }
     }
-    if parts.is_empty() {
-        out.push_str("n0\n");
-        return;
-    }
-    for _ in 1..parts.len() {
-        out.push_str("o0\n");
-    }
-    for p in parts {
-        out.push_str(&p);
-    }
+    sum(out, parts);
 }
 
 impl NlProblem<'_> {
@@ -277,48 +367,56 @@ impl CollocatedNlp<'_> {
         for blk in &self.blocks {
             let Some(r0) = blk.row0 else { continue };
             for (i, &node) in self.set.kernels[blk.kernel].values.iter().enumerate() {
-                rows[r0 + i].push(Term {
-                    node: Some(node),
-                    inputs: &inputs[blk.point],
-                    weight: 1.0,
-                    linear: Vec::new(),
-                    constant: 0.0,
-                });
+                rows[r0 + i].push(Term::kernel(node, &inputs[blk.point], 1.0));
             }
         }
-        let empty: Vec<InputValue> = Vec::new();
         for (row, terms, k) in &self.linear {
-            rows[*row].push(Term {
-                node: None,
-                inputs: &empty,
-                weight: 1.0,
-                linear: terms.clone(),
-                constant: *k,
-            });
+            rows[*row].push(Term::linear(terms.clone(), *k));
         }
         let mut objective: Vec<Term> = self
             .blocks
             .iter()
             .filter(|b| b.row0.is_none())
-            .map(|b| Term {
-                node: Some(self.set.kernels[b.kernel].values[0]),
-                inputs: &inputs[b.point],
-                weight: b.weight,
-                linear: Vec::new(),
-                constant: 0.0,
+            .map(|b| {
+                Term::kernel(
+                    self.set.kernels[b.kernel].values[0],
+                    &inputs[b.point],
+                    b.weight,
+                )
             })
             .collect();
         if !self.linear_obj.is_empty() {
-            objective.push(Term {
-                node: None,
-                inputs: &empty,
-                weight: 1.0,
-                linear: self.linear_obj.clone(),
-                constant: 0.0,
-            });
+            objective.push(Term::linear(self.linear_obj.clone(), 0.0));
+        }
+        // QIH terminal cost d'Pd and the region row's |d|^2 (3.1, 3.2g).
+        if let Some(ts) = &self.spec.terminal {
+            let nx = self.end_vars.len();
+            let center: Vec<f64> = self
+                .states
+                .iter()
+                .map(|v| self.spec.setpoint[v.index()])
+                .collect();
+            let form = |entries| Quadratic {
+                vars: self.end_vars.clone(),
+                center: center.clone(),
+                entries,
+            };
+            let p_upper = (0..nx)
+                .flat_map(|i| (i..nx).map(move |j| (i, j)))
+                .map(|(i, j)| (i, j, 0.5 * (ts.p[i * nx + j] + ts.p[j * nx + i])))
+                .collect();
+            objective.push(Term::quadratic(form(p_upper)));
+            if let Some(row) = self.terminal_row {
+                rows[row].push(Term::quadratic(form(
+                    (0..nx).map(|i| (i, i, 1.0)).collect(),
+                )));
+            }
         }
         let mut gradient: BTreeSet<usize> = self.grad_plan.iter().map(|t| t.2).collect();
         gradient.extend(self.linear_obj.iter().map(|t| t.0));
+        if self.spec.terminal.is_some() {
+            gradient.extend(&self.end_vars);
+        }
         NlProblem {
             graph: &self.set.graph,
             xl,

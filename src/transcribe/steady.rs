@@ -312,23 +312,11 @@ impl SteadyNlp<'_> {
         let mut rows = Vec::new();
         for k in [Some(self.dae), self.cons].into_iter().flatten() {
             for &node in &self.set.kernels[k].values {
-                rows.push(vec![Term {
-                    node: Some(node),
-                    inputs: &inputs,
-                    weight: 1.0,
-                    linear: Vec::new(),
-                    constant: 0.0,
-                }]);
+                rows.push(vec![Term::kernel(node, &inputs, 1.0)]);
             }
         }
         let objective = match self.cost {
-            Some(k) => vec![Term {
-                node: Some(self.set.kernels[k].values[0]),
-                inputs: &inputs,
-                weight: 1.0,
-                linear: Vec::new(),
-                constant: 0.0,
-            }],
+            Some(k) => vec![Term::kernel(self.set.kernels[k].values[0], &inputs, 1.0)],
             None => Vec::new(),
         };
         let gradient = self.cost.map_or(Default::default(), |k| {
