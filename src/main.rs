@@ -139,6 +139,9 @@ enum Command {
         /// Give the NLP of step K no iterations, to drill the fallback (repeatable)
         #[arg(long, value_name = "K")]
         inject_failure: Vec<usize>,
+        /// One-step simulations for a QIH terminal region (default: the scenario's `samples`)
+        #[arg(long)]
+        samples: Option<usize>,
         /// No progress bar
         #[arg(short, long)]
         quiet: bool,
@@ -640,6 +643,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             steps,
             seed,
             inject_failure,
+            samples,
             quiet,
             nlp,
             model,
@@ -659,7 +663,12 @@ fn run(cli: Cli) -> Result<bool, String> {
                 inject_failures: inject_failure,
                 ..Default::default()
             };
-            let out = Outputs { csv, json, plot };
+            let out = LoopArgs {
+                csv,
+                json,
+                plot,
+                samples,
+            };
             simulate_closed_loop(&file, &scenario, &settings, &out, quiet, nlp, &model)
         }
         Command::Steady {
@@ -1021,10 +1030,13 @@ fn simulate_open_loop(
 }
 
 /// Where `simulate` writes its results.
-struct Outputs {
+/// The closed loop's command-line extras: its outputs and the terminal
+/// region's sample count.
+struct LoopArgs {
     csv: Option<String>,
     json: Option<String>,
     plot: Option<String>,
+    samples: Option<usize>,
 }
 
 /// `simulate --scenario S`: the closed loop, with a progress bar and its outputs.
@@ -1032,7 +1044,7 @@ fn simulate_closed_loop(
     file: &str,
     scenario: &str,
     settings: &nmpcc::control::closed_loop::LoopSettings,
-    out: &Outputs,
+    out: &LoopArgs,
     quiet: bool,
     nlp: NlpArgs,
     model: &ModelArgs,
@@ -1046,7 +1058,7 @@ fn simulate_closed_loop(
     let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
     let seed = settings.seed.or(sc.seed).unwrap_or(0);
     let mut settings = settings.clone();
-    settings.terminal = terminal_region(m, &set, &ev, &spec, seed, None, quiet)?;
+    settings.terminal = terminal_region(m, &set, &ev, &spec, seed, out.samples, quiet)?;
     let total = settings.steps.or(sc.steps).unwrap_or(0) as u64;
     let bar = progress_bar(
         total,

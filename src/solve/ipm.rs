@@ -183,6 +183,15 @@ const KAPPA_W_PLUS_BAR: f64 = 100.0;
 /// CSTR and with 1e-11 the train end in a failed restoration phase, so the
 /// restoration phase, not this value, is what needs to become robust.
 const QUASI_DEFINITE_DC: f64 = 1e-9;
+/// A Newton step whose refined KKT residual stays above this (relative) is
+/// treated as coming from a singular matrix, as IPOPT's
+/// `residual_ratio_singular`: the matrix is perturbed more and the step
+/// recomputed. Without pivoting, an ill-conditioned KKT matrix can factor with
+/// the right inertia and still give a step of no use (the train's N = 25
+/// restoration phase: residuals 1e-4 to 4e-2).
+const RESIDUAL_RATIO_SINGULAR: f64 = 1e-5;
+/// How many times a step is recomputed with more perturbation.
+const MAX_ACCURACY_RETRIES: usize = 4;
 const DELTA_C_BAR: f64 = 1e-8;
 const KAPPA_C: f64 = 0.25;
 const MAX_RESTORATION_ITER: usize = 200;
@@ -385,11 +394,36 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
     /// `min_delta_c` keeps the constraint regularization above zero (see
     /// `QUASI_DEFINITE_DC`).
     fn factor(&mut self, sigma_diag: &[f64], mu: f64, min_delta_c: f64) -> Option<(f64, f64)> {
+        self.factor_from(sigma_diag, mu, min_delta_c, 0.0)
+    }
+
+    /// [`Self::factor`] with δw at least `min_delta_w` (> 0: the step of the
+    /// last factorization was inaccurate, so δc is switched on too).
+    fn factor_from(
+        &mut self,
+        sigma_diag: &[f64],
+        mu: f64,
+        min_delta_c: f64,
+        min_delta_w: f64,
+    ) -> Option<(f64, f64)> {
         let want = Inertia {
             positive: self.nw,
             negative: self.m,
             zero: 0,
         };
+        if min_delta_w > 0.0 {
+            let delta_c = (DELTA_C_BAR * mu.powf(KAPPA_C)).max(min_delta_c);
+            let mut delta_w = min_delta_w;
+            while delta_w <= DELTA_W_MAX {
+                self.assemble(sigma_diag, true, delta_w, delta_c);
+                if self.kkt.factor() == want {
+                    self.kkt.delta_w_last = delta_w;
+                    return Some((delta_w, delta_c));
+                }
+                delta_w *= KAPPA_W_PLUS;
+            }
+            return None;
+        }
         self.assemble(sigma_diag, true, 0.0, min_delta_c);
         let inertia = self.kkt.factor();
         if inertia == want {
@@ -1024,8 +1058,8 @@ fn run<P: Problem + ?Sized>(
         // The Newton step.
         ipm.hess(&w, 1.0, &y);
         let sigma = ipm.sigma(&sl, &su, &zl, &zu);
-        let Some((delta_w, _)) = ipm.factor(&sigma, mu, QUASI_DEFINITE_DC * mu.powf(KAPPA_C))
-        else {
+        let min_dc = QUASI_DEFINITE_DC * mu.powf(KAPPA_C);
+        let Some((mut delta_w, _)) = ipm.factor(&sigma, mu, min_dc) else {
             return finish(
                 ipm,
                 Status::SingularKkt,
@@ -1057,7 +1091,23 @@ fn run<P: Problem + ?Sized>(
         for i in 0..m {
             rhs[nw + i] = -c[i];
         }
-        ipm.solve_kkt(&mut rhs);
+        let original = rhs.clone();
+        let mut res = ipm.solve_kkt(&mut rhs);
+        let mut retries = 0;
+        while !(res <= RESIDUAL_RATIO_SINGULAR) && retries < MAX_ACCURACY_RETRIES {
+            let from = if delta_w == 0.0 {
+                DELTA_W_0
+            } else {
+                KAPPA_W_PLUS * delta_w
+            };
+            let Some((dw, _)) = ipm.factor_from(&sigma, mu, min_dc, from) else {
+                break;
+            };
+            delta_w = dw;
+            rhs.copy_from_slice(&original);
+            res = ipm.solve_kkt(&mut rhs);
+            retries += 1;
+        }
         let dw = rhs[..nw].to_vec();
         let dy = rhs[nw..].to_vec();
         if !finite(&dw) || !finite(&dy) {
