@@ -1094,7 +1094,7 @@ fn run<P: Problem + ?Sized>(
         let original = rhs.clone();
         let mut res = ipm.solve_kkt(&mut rhs);
         let mut retries = 0;
-        while !(res <= RESIDUAL_RATIO_SINGULAR) && retries < MAX_ACCURACY_RETRIES {
+        while (res > RESIDUAL_RATIO_SINGULAR || res.is_nan()) && retries < MAX_ACCURACY_RETRIES {
             let from = if delta_w == 0.0 {
                 DELTA_W_0
             } else {
