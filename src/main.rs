@@ -5,7 +5,7 @@ use nmpcc::jit::kernels::Evaluator;
 use nmpcc::jit::JitOptions;
 use nmpcc::lang::{self, diag, Compiled, Options};
 use nmpcc::report;
-use nmpcc::transcribe::ModelCode;
+use nmpcc::transcribe::{ControllerCode, ModelCode};
 use std::io::IsTerminal;
 use std::process::ExitCode;
 
@@ -298,44 +298,16 @@ fn kernels(
     Ok((set, ev))
 }
 
-/// The controller's model and its code, borrowing the user's where nothing is
-/// substituted.
-struct ControllerCode<'a> {
-    full: ModelCode<'a>,
-    reduced: Option<(
-        nmpcc::model::Model,
-        nmpcc::expr::kernel::KernelSet,
-        Evaluator,
-    )>,
-}
-
-impl<'a> ControllerCode<'a> {
-    fn new(
-        m: &'a nmpcc::model::Model,
-        set: &'a nmpcc::expr::kernel::KernelSet,
-        ev: &'a Evaluator,
-        args: NlpArgs,
-        jit: bool,
-    ) -> Result<Self, String> {
-        let reduced = match nmpcc::transcribe::controller_model(m, args.keep_algebraics) {
-            Some(r) => {
-                let (set, ev) = kernels(&r, jit)?;
-                Some((r, set, ev))
-            }
-            None => None,
-        };
-        Ok(ControllerCode {
-            full: ModelCode { model: m, set, ev },
-            reduced,
-        })
-    }
-
-    fn code(&self) -> ModelCode<'_> {
-        match &self.reduced {
-            Some((model, set, ev)) => ModelCode { model, set, ev },
-            None => self.full,
-        }
-    }
+/// The controller's code for the command line's `--keep-algebraics`.
+fn controller_code<'a>(
+    model: &'a nmpcc::model::Model,
+    set: &'a nmpcc::expr::kernel::KernelSet,
+    ev: &'a Evaluator,
+    args: NlpArgs,
+    jit: bool,
+) -> Result<ControllerCode<'a>, String> {
+    ControllerCode::new(ModelCode { model, set, ev }, args.keep_algebraics, jit)
+        .map_err(|e| e.to_string())
 }
 
 /// Compile a file with the command line's overrides and print its diagnostics.
@@ -505,7 +477,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             let mut spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
             let region = terminal_region(m, &set, &ev, &spec, sc.seed.unwrap_or(0), None, false)?;
             spec.terminal = region.as_ref().map(|r| r.spec());
-            let reduced = ControllerCode::new(m, &set, &ev, nlp_args, !no_jit)?;
+            let reduced = controller_code(m, &set, &ev, nlp_args, !no_jit)?;
             let c = reduced.code();
             let mut nlp = nmpcc::transcribe::CollocatedNlp::new(c.model, c.set, c.ev, spec)
                 .map_err(|e| e.to_string())?;
@@ -888,7 +860,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                     let region =
                         terminal_region(m, &set, &ev, &spec, sc.seed.unwrap_or(0), None, false)?;
                     spec.terminal = region.as_ref().map(|r| r.spec());
-                    let reduced = ControllerCode::new(m, &set, &ev, nlp_args, true)?;
+                    let reduced = controller_code(m, &set, &ev, nlp_args, true)?;
                     let c = reduced.code();
                     let mut nlp = nmpcc::transcribe::CollocatedNlp::new(c.model, c.set, c.ev, spec)
                         .map_err(|e| e.to_string())?;
@@ -903,7 +875,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                         spec.terminal =
                             Some(nmpcc::transcribe::TerminalSpec::placeholder(spec.x0.len()));
                     }
-                    let reduced = ControllerCode::new(m, &set, &ev, nlp_args, true)?;
+                    let reduced = controller_code(m, &set, &ev, nlp_args, true)?;
                     let c = reduced.code();
                     let nlp = nmpcc::transcribe::CollocatedNlp::new(c.model, c.set, c.ev, spec)
                         .map_err(|e| e.to_string())?;
@@ -1066,7 +1038,7 @@ fn simulate_closed_loop(
         "{bar:40} {pos}/{len} steps  {per_sec}  eta {eta}  {msg}",
     )?;
     let mut failures = 0usize;
-    let reduced = ControllerCode::new(m, &set, &ev, nlp, true)?;
+    let reduced = controller_code(m, &set, &ev, nlp, true)?;
     let plant = ModelCode {
         model: m,
         set: &set,

@@ -9,7 +9,7 @@ use nmpcc::jit::kernels::Evaluator;
 use nmpcc::jit::JitOptions;
 use nmpcc::lang::Options;
 use nmpcc::solve::Status;
-use nmpcc::transcribe::{controller_model, ModelCode};
+use nmpcc::transcribe::{ControllerCode, ModelCode};
 
 fn simulate(rel: &str, scenario: &str, settings: &LoopSettings) -> LoopRun {
     let model = common::compile_repo_file(rel, &Options::default())
@@ -28,17 +28,8 @@ fn simulate(rel: &str, scenario: &str, settings: &LoopSettings) -> LoopRun {
         ev: &ev,
     };
     // The controller as the CLI builds it: explicit algebraics substituted.
-    let reduced = controller_model(&model, false);
-    let code = reduced.as_ref().map(|m| {
-        let set = build(m);
-        let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
-        (set, ev)
-    });
-    let controller = match (&reduced, &code) {
-        (Some(model), Some((set, ev))) => ModelCode { model, set, ev },
-        _ => plant,
-    };
-    run(plant, controller, sc, settings, &mut |_| {}).expect("closed loop runs")
+    let controller = ControllerCode::new(plant, false, true).unwrap();
+    run(plant, controller.code(), sc, settings, &mut |_| {}).expect("closed loop runs")
 }
 
 #[test]

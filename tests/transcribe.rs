@@ -4,13 +4,14 @@
 mod common;
 
 use nmpcc::expr::kernel::build;
-use nmpcc::expr::kernel::KernelSet;
 use nmpcc::jit::kernels::Evaluator;
 use nmpcc::jit::JitOptions;
 use nmpcc::lang::Options;
-use nmpcc::model::Model;
+use nmpcc::model::{Model, VarKind};
 use nmpcc::solve::Problem;
-use nmpcc::transcribe::{controller_model, scenario::ocp_spec, CollocatedNlp};
+use nmpcc::transcribe::{
+    controller_model, scenario::ocp_spec, CollocatedNlp, ControllerCode, ModelCode,
+};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
@@ -207,35 +208,31 @@ fn nlp_sizes_of_every_scenario() {
             .unwrap();
         let set = build(&model);
         let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
-        let reduced = controller_model(&model, false);
-        let reduced_code = reduced.as_ref().map(|m| {
-            let set = build(m);
-            let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
-            (set, ev)
-        });
+        let plant = ModelCode {
+            model: &model,
+            set: &set,
+            ev: &ev,
+        };
+        let substituted = controller_model(&model, false).is_some();
+        let controller = ControllerCode::new(plant, false, true).unwrap();
         for sc in &model.scenarios {
             let spec = ocp_spec(&model, &set, &ev, sc);
-            let sizes = |m: &Model, set: &KernelSet, ev: &Evaluator| match spec.clone() {
+            let sizes = |c: ModelCode| match spec.clone() {
                 Err(e) => format!("refused: {e}"),
                 Ok(mut spec) => {
                     if spec.qih.is_some() {
                         spec.terminal =
                             Some(nmpcc::transcribe::TerminalSpec::placeholder(spec.x0.len()));
                     }
-                    let nlp = CollocatedNlp::new(m, set, ev, spec).unwrap();
+                    let nlp = CollocatedNlp::new(c.model, c.set, c.ev, spec).unwrap();
                     serde_json::to_string(&nlp.sizes()).unwrap()
                 }
             };
-            let kept = sizes(&model, &set, &ev);
-            match (&reduced, &reduced_code) {
-                (Some(m), Some((rset, rev))) => {
-                    let default = sizes(m, rset, rev);
-                    out.push_str(&format!("{rel} {}: {default}\n", sc.name));
-                    if default != kept {
-                        out.push_str(&format!("{rel} {} --keep-algebraics: {kept}\n", sc.name));
-                    }
-                }
-                _ => out.push_str(&format!("{rel} {}: {kept}\n", sc.name)),
+            let default = sizes(controller.code());
+            out.push_str(&format!("{rel} {}: {default}\n", sc.name));
+            let kept = sizes(plant);
+            if substituted && default != kept {
+                out.push_str(&format!("{rel} {} --keep-algebraics: {kept}\n", sc.name));
             }
         }
     }
@@ -328,17 +325,18 @@ fn ipopt_on_the_nl_file_finds_nmpccs_optimum() {
         )
         .unwrap();
         spec.terminal = region.map(|r| r.spec());
-        let reduced = controller_model(&model, !substitute);
-        assert_eq!(reduced.is_some(), substitute);
-        let reduced_code = reduced.as_ref().map(|m| {
-            let set = build(m);
-            let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
-            (set, ev)
-        });
-        let mut nlp = match (&reduced, &reduced_code) {
-            (Some(m), Some((set, ev))) => CollocatedNlp::new(m, set, ev, spec).unwrap(),
-            _ => CollocatedNlp::new(&model, &set, &ev, spec).unwrap(),
+        let plant = ModelCode {
+            model: &model,
+            set: &set,
+            ev: &ev,
         };
+        let controller = ControllerCode::new(plant, !substitute, true).unwrap();
+        let c = controller.code();
+        assert_eq!(
+            c.model.vars_of(VarKind::Substituted).count() > 0,
+            substitute
+        );
+        let mut nlp = CollocatedNlp::new(c.model, c.set, c.ev, spec).unwrap();
         let ours = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
         assert!(ours.status.is_success());
         let v = ipopt_on(&nlp.to_nl(), scenario);
@@ -404,7 +402,7 @@ fn a_chain_of_explicit_algebraics_is_inlined_in_dependency_order() {
     );
     assert_eq!(names(&s), ["a", "b"]);
     assert_eq!(s.model.equations.len(), 1);
-    assert_eq!(s.model.count(nmpcc::model::VarKind::Algebraic), 0);
+    assert_eq!(s.model.count(VarKind::Algebraic), 0);
     let rhs = s.model.expr_to_string(&s.model.equations[0].rhs);
     assert_eq!(rhs, "-(2*(x + u)) + u");
 }
@@ -422,7 +420,7 @@ fn bounded_and_cyclic_algebraics_are_kept() {
     assert_eq!(s.model.equations.len(), 3);
     let kept: Vec<&str> = s
         .model
-        .vars_of(nmpcc::model::VarKind::Algebraic)
+        .vars_of(VarKind::Algebraic)
         .map(|(_, v)| v.name.as_str())
         .collect();
     assert_eq!(kept, ["c", "a"]);
@@ -461,9 +459,5 @@ fn substitution_keeps_the_optimum_and_the_kernel_order() {
         |m: &Model| -> Vec<String> { build(m).kernels.iter().map(|k| k.name.clone()).collect() };
     assert_eq!(kernel_names(&train), kernel_names(&reduced));
     // V and L of both columns: 2 * (40 + 40).
-    assert_eq!(
-        reduced.count(nmpcc::model::VarKind::Substituted),
-        160,
-        "substituted"
-    );
+    assert_eq!(reduced.count(VarKind::Substituted), 160, "substituted");
 }

@@ -53,6 +53,39 @@ pub fn controller_model(model: &Model, keep_algebraics: bool) -> Option<Model> {
     (!s.substituted.is_empty()).then_some(s.model)
 }
 
+/// The controller's model with its code: borrowed from the plant's where
+/// nothing is substituted, owned (compiled once more) where it is.
+pub struct ControllerCode<'a> {
+    plant: ModelCode<'a>,
+    reduced: Option<(Model, KernelSet, Evaluator)>,
+}
+
+impl<'a> ControllerCode<'a> {
+    /// `jit`: native code (else the interpreter) for the reduced model.
+    pub fn new(
+        plant: ModelCode<'a>,
+        keep_algebraics: bool,
+        jit: bool,
+    ) -> Result<Self, crate::jit::JitError> {
+        let reduced = match controller_model(plant.model, keep_algebraics) {
+            Some(m) => {
+                let set = crate::expr::kernel::build(&m);
+                let ev = Evaluator::new(&set, jit, &crate::jit::JitOptions::default())?;
+                Some((m, set, ev))
+            }
+            None => None,
+        };
+        Ok(ControllerCode { plant, reduced })
+    }
+
+    pub fn code(&self) -> ModelCode<'_> {
+        match &self.reduced {
+            Some((model, set, ev)) => ModelCode { model, set, ev },
+            None => self.plant,
+        }
+    }
+}
+
 /// What the transcription needs from a scenario, resolved to numbers.
 #[derive(Debug, Clone)]
 pub struct OcpSpec {
