@@ -169,6 +169,12 @@ enum Command {
         /// Seed of the sampling (default: the scenario's `seed`)
         #[arg(long)]
         seed: Option<u64>,
+        /// Replace the scenario's rho_x (for tuning sweeps, Tables 4.3-4.4)
+        #[arg(long)]
+        rho_x: Option<f64>,
+        /// Replace the scenario's rho_u
+        #[arg(long)]
+        rho_u: Option<f64>,
         #[arg(short, long)]
         quiet: bool,
         #[command(flatten)]
@@ -245,7 +251,19 @@ fn restore_default_sigpipe() {
 
 fn main() -> ExitCode {
     restore_default_sigpipe();
-    let cli = Cli::parse();
+    // Usage errors exit with 1, as every other bad input does (clap's own
+    // convention is 2); --help and --version still exit with 0.
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() {
+                ExitCode::from(1)
+            } else {
+                ExitCode::SUCCESS
+            };
+        }
+    };
     let worker = std::thread::Builder::new()
         .name("nmpcc".into())
         .stack_size(STACK_BYTES)
@@ -729,6 +747,8 @@ fn run(cli: Cli) -> Result<bool, String> {
             plot,
             samples,
             seed,
+            rho_x,
+            rho_u,
             quiet,
             model,
         } => {
@@ -738,7 +758,22 @@ fn run(cli: Cli) -> Result<bool, String> {
             };
             let sc = find_scenario(m, &scenario)?;
             let (set, ev) = kernels(m, true)?;
-            let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+            let mut spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+            if let Some(nmpcc::model::Terminal::Qih {
+                rho_x: rx,
+                rho_u: ru,
+                ..
+            }) = &mut spec.qih
+            {
+                for (given, flag, slot) in [(rho_x, "--rho-x", rx), (rho_u, "--rho-u", ru)] {
+                    if let Some(v) = given {
+                        if !(v >= 0.0 && v.is_finite()) {
+                            return Err(format!("{flag} must be a finite number >= 0, not {v}"));
+                        }
+                        *slot = v;
+                    }
+                }
+            }
             let seed = seed.or(sc.seed).unwrap_or(0);
             let region =
                 terminal_region(m, &set, &ev, &spec, seed, samples, quiet)?.ok_or_else(|| {

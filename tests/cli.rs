@@ -392,3 +392,48 @@ fn keep_algebraics_reports_the_unreduced_nlp() {
         150
     );
 }
+
+#[test]
+fn usage_errors_exit_with_1_and_the_terminal_flags_are_checked() {
+    let (code, _, err) = nmpcc(&["frobnicate"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("unrecognized subcommand"), "{err}");
+    let (code, _, err) = nmpcc(&[
+        "terminal",
+        "models/hicks_reactor.nmpc",
+        "--scenario",
+        "qih",
+        "--rho-u=-1",
+    ]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("--rho-u must be a finite number >= 0"),
+        "{err}"
+    );
+    let (code, _, _) = nmpcc(&["--help"]);
+    assert_eq!(code, 0);
+}
+
+/// A tuning sweep from the command line: --rho-u replaces the scenario's, so
+/// c_f changes (Table 4.3's trend: smaller regions for larger rho_u).
+#[test]
+fn terminal_rho_overrides_change_the_region() {
+    let c_f = |rho_u: &str| -> f64 {
+        let (code, out, err) = nmpcc(&[
+            "terminal",
+            "models/hicks_reactor.nmpc",
+            "--scenario",
+            "qih",
+            "--samples",
+            "500",
+            "--rho-u",
+            rho_u,
+            "--json",
+            "-q",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        v["c_f"].as_f64().unwrap()
+    };
+    assert!(c_f("20") > c_f("100"));
+}
