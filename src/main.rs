@@ -142,6 +142,9 @@ enum Command {
         /// One-step simulations for a QIH terminal region (default: the scenario's `samples`)
         #[arg(long)]
         samples: Option<usize>,
+        /// A QIH nonlinearity bound |phi| <= M |x|^q to use instead of sampling
+        #[arg(long, value_name = "M,q")]
+        bound: Option<String>,
         /// No progress bar
         #[arg(short, long)]
         quiet: bool,
@@ -169,6 +172,9 @@ enum Command {
         /// Seed of the sampling (default: the scenario's `seed`)
         #[arg(long)]
         seed: Option<u64>,
+        /// Use this nonlinearity bound |phi| <= M |x|^q instead of sampling
+        #[arg(long, value_name = "M,q")]
+        bound: Option<String>,
         /// Replace the scenario's rho_x (for tuning sweeps, Tables 4.3-4.4)
         #[arg(long)]
         rho_x: Option<f64>,
@@ -634,6 +640,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             seed,
             inject_failure,
             samples,
+            bound,
             quiet,
             nlp,
             model,
@@ -658,6 +665,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 json,
                 plot,
                 samples,
+                bound: bound.as_deref().map(parse_bound).transpose()?,
             };
             simulate_closed_loop(&file, &scenario, &settings, &out, quiet, nlp, &model)
         }
@@ -747,6 +755,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             plot,
             samples,
             seed,
+            bound,
             rho_x,
             rho_u,
             quiet,
@@ -775,12 +784,21 @@ fn run(cli: Cli) -> Result<bool, String> {
                 }
             }
             let seed = seed.or(sc.seed).unwrap_or(0);
-            let region =
-                terminal_region(m, &set, &ev, &spec, seed, samples, quiet)?.ok_or_else(|| {
-                    format!(
-                        "scenario `{scenario}` has no `terminal = qih(...)`: nothing to compute"
-                    )
-                })?;
+            if spec.qih.is_none() {
+                return Err(format!(
+                    "scenario `{scenario}` has no `terminal = qih(...)`: nothing to compute"
+                ));
+            }
+            if bound.is_some() && plot.is_some() {
+                return Err("--plot draws the sampled points, and --bound skips the sampling: give one of them".into());
+            }
+            let region = match bound.as_deref().map(parse_bound).transpose()? {
+                Some((bm, bq)) => {
+                    nmpcc::control::terminal::from_bound(m, &set, &ev, &spec, bm, bq)?
+                }
+                None => terminal_region(m, &set, &ev, &spec, seed, samples, quiet)?
+                    .ok_or("no QIH terminal conditions")?,
+            };
             if let Some(p) = &plot {
                 report::terminal::bound_plot(
                     &region,
@@ -806,13 +824,19 @@ fn run(cli: Cli) -> Result<bool, String> {
                     serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
                 );
             } else {
+                let source = if region.samples == 0 {
+                    "given (--bound)".to_string()
+                } else {
+                    format!(
+                        "from {} samples ({} failed)",
+                        region.samples, region.failed_samples
+                    )
+                };
                 println!(
-                    "nonlinearity bound: M = {:.6e} (ln M = {:.4}), q = {:.4} from {} samples ({} failed)",
+                    "nonlinearity bound: M = {:.6e} (ln M = {:.4}), q = {:.4} {source}",
                     region.m,
                     region.m.ln(),
                     region.q,
-                    region.samples,
-                    region.failed_samples
                 );
                 println!(
                     "{:>5}  {:>12}  {:>12}  {:>12}  {:>12}  {:>12}  {:>12}  {:>12}  c_u set by",
@@ -1044,6 +1068,20 @@ struct LoopArgs {
     json: Option<String>,
     plot: Option<String>,
     samples: Option<usize>,
+    bound: Option<(f64, f64)>,
+}
+
+/// `--bound M,q`: both finite, M > 0 and q > 1 (eq. 4.16 divides by q - 1).
+fn parse_bound(text: &str) -> Result<(f64, f64), String> {
+    let parsed = text
+        .split_once(',')
+        .and_then(|(m, q)| Some((m.trim().parse::<f64>().ok()?, q.trim().parse::<f64>().ok()?)));
+    match parsed {
+        Some((m, q)) if m > 0.0 && m.is_finite() && q > 1.0 && q.is_finite() => Ok((m, q)),
+        _ => Err(format!(
+            "--bound takes `M,q` with M > 0 and q > 1 (for example --bound 0.0743,1.8), not `{text}`"
+        )),
+    }
 }
 
 /// `simulate --scenario S`: the closed loop, with a progress bar and its outputs.
@@ -1065,7 +1103,12 @@ fn simulate_closed_loop(
     let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
     let seed = settings.seed.or(sc.seed).unwrap_or(0);
     let mut settings = settings.clone();
-    settings.terminal = terminal_region(m, &set, &ev, &spec, seed, out.samples, quiet)?;
+    settings.terminal = match out.bound {
+        Some((bm, bq)) if spec.qih.is_some() => Some(nmpcc::control::terminal::from_bound(
+            m, &set, &ev, &spec, bm, bq,
+        )?),
+        _ => terminal_region(m, &set, &ev, &spec, seed, out.samples, quiet)?,
+    };
     let total = settings.steps.or(sc.steps).unwrap_or(0) as u64;
     let bar = progress_bar(
         total,

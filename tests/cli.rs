@@ -437,3 +437,34 @@ fn terminal_rho_overrides_change_the_region() {
     };
     assert!(c_f("20") > c_f("100"));
 }
+
+/// `--bound M,q` skips the sampling: with the thesis's bound for Table 4.3's
+/// rho_u = 35 row (M = 25.79, q = 2.2), eq. 4.16 gives the thesis's c_f =
+/// 0.00204 within 2%, so LQR and eq. 4.16 agree and only the fit differs.
+#[test]
+fn terminal_with_a_given_bound_reproduces_table_4_3() {
+    let (code, out, err) = nmpcc(&[
+        "terminal",
+        "models/hicks_reactor.nmpc",
+        "--scenario",
+        "qih",
+        "--bound",
+        "25.79,2.2",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["samples"], 0);
+    let c_f = v["c_f"].as_f64().unwrap();
+    assert!((c_f / 0.00204 - 1.0).abs() < 0.02, "c_f = {c_f}");
+    let (code, _, err) = nmpcc(&[
+        "terminal",
+        "models/hicks_reactor.nmpc",
+        "--scenario",
+        "qih",
+        "--bound",
+        "25.79",
+    ]);
+    assert_eq!(code, 1);
+    assert!(err.contains("--bound takes `M,q`"), "{err}");
+}

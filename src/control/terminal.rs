@@ -636,6 +636,20 @@ pub fn at_new_setpoint(
     spec: &OcpSpec,
     first: &TerminalRegion,
 ) -> Result<TerminalRegion, String> {
+    from_bound(model, set, ev, spec, first.m, first.q)
+}
+
+/// The region at the spec's setpoint from a given nonlinearity bound
+/// |phi| <= M |x|^q, without sampling: a bound fitted once (Assumption 29(E)),
+/// or a published one (`nmpcc terminal --bound M,q`).
+pub fn from_bound(
+    model: &Model,
+    set: &KernelSet,
+    ev: &Evaluator,
+    spec: &OcpSpec,
+    m: f64,
+    q: f64,
+) -> Result<TerminalRegion, String> {
     let qih = qih_settings(spec).ok_or("the scenario has no QIH terminal conditions")?;
     let mut plant = Plant::new(model, set, ev, 3).map_err(|e| e.0)?;
     let (a, b) = linearize(
@@ -652,8 +666,8 @@ pub fn at_new_setpoint(
         &spec.setpoint,
         &lq,
         qih.sigma,
-        first.m,
-        first.q,
+        m,
+        q,
         qih.radius,
         Vec::new(),
         0,
