@@ -4,9 +4,6 @@
 mod common;
 
 use nmpcc::control::closed_loop::{run, LoopRun, LoopSettings};
-use nmpcc::expr::kernel::build;
-use nmpcc::jit::kernels::Evaluator;
-use nmpcc::jit::JitOptions;
 use nmpcc::lang::Options;
 use nmpcc::solve::Status;
 use nmpcc::transcribe::{ControllerCode, ModelCode};
@@ -15,8 +12,7 @@ fn simulate(rel: &str, scenario: &str, settings: &LoopSettings) -> LoopRun {
     let model = common::compile_repo_file(rel, &Options::default())
         .model
         .expect("model compiles");
-    let set = build(&model);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&model);
     let sc = model
         .scenarios
         .iter()

@@ -4,9 +4,6 @@
 mod common;
 
 use nmpcc::control::plant::{Plant, PlantOptions};
-use nmpcc::expr::kernel::build;
-use nmpcc::jit::kernels::Evaluator;
-use nmpcc::jit::JitOptions;
 use nmpcc::lang::Options;
 use nmpcc::model::Model;
 use nmpcc::transcribe::{scenario::ocp_spec, CollocatedNlp};
@@ -20,8 +17,7 @@ fn model(rel: &str) -> Model {
 #[test]
 fn the_scalar_system_matches_its_exact_discrete_map() {
     let m = model("models/scalar_lqr.nmpc");
-    let set = build(&m);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&m);
     let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
     let u = m.var_by_name("u").unwrap();
     for (x0, uv) in [(10.0, 0.0), (10.0, 2.0), (-3.0, 5.0)] {
@@ -41,8 +37,7 @@ fn the_scalar_system_matches_its_exact_discrete_map() {
 #[test]
 fn fixed_step_radau_has_order_2k_minus_1() {
     let m = model("models/scalar_lqr.nmpc");
-    let set = build(&m);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&m);
     for k in 1..=3 {
         let mut plant = Plant::new(&m, &set, &ev, k).unwrap();
         // x' = ln(0.75) x from 10 over 4: exact 10 * 0.75^4.
@@ -67,8 +62,7 @@ fn fixed_step_radau_has_order_2k_minus_1() {
 #[test]
 fn algebraic_variables_come_out_consistent() {
     let m = model("models/cstr_abcd.nmpc");
-    let set = build(&m);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&m);
     let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
     let x0: Vec<f64> = m
         .vars_of(nmpcc::model::VarKind::State)
@@ -86,8 +80,7 @@ fn algebraic_variables_come_out_consistent() {
 #[test]
 fn the_open_loop_prediction_replays_on_the_plant() {
     let m = model("models/cstr_periodic.nmpc");
-    let set = build(&m);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&m);
     let sc = m.scenarios.iter().find(|s| s.name == "tracking").unwrap();
     let mut spec = ocp_spec(&m, &set, &ev, sc).unwrap();
     // Five Radau points (order 9): the prediction is then accurate enough to be
@@ -128,8 +121,7 @@ fn the_open_loop_prediction_replays_on_the_plant() {
 #[test]
 fn the_quad_tank_open_loop_prediction_replays_on_the_plant() {
     let m = model("models/quad_tank.nmpc");
-    let set = build(&m);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&m);
     let sc = m.scenarios.iter().find(|s| s.name == "nmpc").unwrap();
     let mut spec = ocp_spec(&m, &set, &ev, sc).unwrap();
     let region =

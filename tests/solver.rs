@@ -119,8 +119,7 @@ fn a_nan_at_the_start_is_an_evaluation_error_naming_the_function() {
     let model = common::compile_at("models/nlp/tmp.nmpc", text, &Options::default())
         .model
         .unwrap();
-    let set = build(&model);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&model);
     let mut nlp = StaticNlp::new(&model, &set, &ev);
     let sol = solve::solve(&mut nlp, &solve::Options::default(), None);
     assert_eq!(sol.status, Status::EvaluationError);
@@ -148,8 +147,7 @@ fn sensitivities_agree_with_finite_differences_of_resolved_problems() {
         let model = common::compile_at("models/nlp/tmp.nmpc", text.to_string(), &opts)
             .model
             .unwrap();
-        let set = build(&model);
-        let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+        let (set, ev) = common::kernels(&model);
         let mut nlp = StaticNlp::new(&model, &set, &ev);
         let names: Vec<String> = model.params.iter().map(|p| p.name.clone()).collect();
         (solve::solve(&mut nlp, &tight, None), names)
@@ -196,8 +194,7 @@ fn a_warm_start_from_the_solution_converges_in_a_few_iterations() {
     let model = common::compile_repo_file("models/nlp/hs071.nmpc", &Options::default())
         .model
         .unwrap();
-    let set = build(&model);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&model);
     let mut nlp = StaticNlp::new(&model, &set, &ev);
     let cold = solve::solve(&mut nlp, &solve::Options::default(), None);
     assert_eq!(cold.status, Status::Optimal);

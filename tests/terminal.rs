@@ -5,9 +5,6 @@ mod common;
 use nalgebra::DMatrix;
 use nmpcc::control::plant::{Plant, PlantOptions};
 use nmpcc::control::terminal::{self, c_f, dare, fit_bound, lqr_gain};
-use nmpcc::expr::kernel::build;
-use nmpcc::jit::kernels::Evaluator;
-use nmpcc::jit::JitOptions;
 use nmpcc::lang::Options;
 use nmpcc::model::{VarId, VarKind};
 use nmpcc::transcribe::scenario::ocp_spec;
@@ -55,8 +52,7 @@ fn the_plant_linearization_is_the_exact_discrete_map_and_matches_differences() {
     let m = common::compile_repo_file("models/scalar_lqr.nmpc", &Options::default())
         .model
         .unwrap();
-    let set = build(&m);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&m);
     let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
     let (_, a, b) = plant
         .linearize(&[3.0], &[], 1.0, &PlantOptions::default())
@@ -69,8 +65,7 @@ fn the_plant_linearization_is_the_exact_discrete_map_and_matches_differences() {
     let m = common::compile_repo_file("models/quad_tank.nmpc", &Options::default())
         .model
         .unwrap();
-    let set = build(&m);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&m);
     let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
     let controls: Vec<VarId> = m.vars_of(VarKind::Control).map(|(v, _)| v).collect();
     let u = [3.1, 2.7];
@@ -159,8 +154,7 @@ fn the_hicks_reactor_region_is_reproducible_and_consistent() {
     let m = common::compile_repo_file("models/hicks_reactor.nmpc", &Options::default())
         .model
         .unwrap();
-    let set = build(&m);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&m);
     let sc = m.scenarios.iter().find(|s| s.name == "qih").unwrap();
     let spec = ocp_spec(&m, &set, &ev, sc).unwrap();
     let region = |threads| {
@@ -202,8 +196,7 @@ fn the_sigma_rule_and_the_setpoint_schedule_reach_c_f() {
     let m = common::compile_at(path, text, &Options::default())
         .model
         .unwrap();
-    let set = build(&m);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&m);
     let sc = m.scenarios.iter().find(|s| s.name == "qih").unwrap();
     let spec = ocp_spec(&m, &set, &ev, sc).unwrap();
     let first = terminal::for_scenario(&m, &set, &ev, &spec, 1, None, 2, &|| {})

@@ -19,8 +19,7 @@ fn check(rel: &str, scenario: &str, horizon: usize) {
     let model = common::compile_repo_file(rel, &Options::default())
         .model
         .unwrap();
-    let set = build(&model);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&model);
     let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
     let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
     spec.horizon = horizon;
@@ -129,8 +128,7 @@ fn open_loop(rel: &str, scenario: &str) -> OpenLoop {
     let model = common::compile_repo_file(rel, &Options::default())
         .model
         .unwrap();
-    let set = build(&model);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&model);
     let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
     let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
     let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
@@ -187,8 +185,7 @@ fn scenarios_with_features_not_built_yet_are_refused() {
         let model = common::compile_repo_file(rel, &Options::default())
             .model
             .unwrap();
-        let set = build(&model);
-        let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+        let (set, ev) = common::kernels(&model);
         let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
         let err = ocp_spec(&model, &set, &ev, sc).unwrap_err();
         assert!(err.contains("yet"), "{err}");
@@ -206,8 +203,7 @@ fn nlp_sizes_of_every_scenario() {
         let model = common::compile_repo_file(&rel, &Options::default())
             .model
             .unwrap();
-        let set = build(&model);
-        let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+        let (set, ev) = common::kernels(&model);
         let plant = ModelCode {
             model: &model,
             set: &set,
@@ -244,8 +240,7 @@ fn the_shifted_warm_start_moves_every_element_one_step() {
     let model = common::compile_repo_file("models/scalar_lqr.nmpc", &Options::default())
         .model
         .unwrap();
-    let set = build(&model);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&model);
     let sc = &model.scenarios[0];
     let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
     spec.guess = nmpcc::transcribe::Guess::Linear;
@@ -309,8 +304,7 @@ fn ipopt_on_the_nl_file_finds_nmpccs_optimum() {
         let model = common::compile_repo_file(rel, &Options::default())
             .model
             .unwrap();
-        let set = build(&model);
-        let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+        let (set, ev) = common::kernels(&model);
         let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
         let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
         let region = nmpcc::control::terminal::for_scenario(
@@ -357,8 +351,7 @@ fn ipopt_on_the_steady_state_nl_file_finds_the_same_optimum() {
     let model = common::compile_repo_file("models/cstr_abcd.nmpc", &Options::default())
         .model
         .unwrap();
-    let set = build(&model);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&model);
     let cost = set.kernels.iter().position(|k| k.name == "cost economic");
     let guess: Vec<f64> = model.vars.iter().map(|v| v.init.unwrap_or(0.0)).collect();
     let mut nlp =
@@ -434,8 +427,7 @@ fn substitution_keeps_the_optimum_and_the_kernel_order() {
     let model = common::compile_repo_file("models/cstr_abcd.nmpc", &Options::default())
         .model
         .unwrap();
-    let set = build(&model);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
+    let (set, ev) = common::kernels(&model);
     let reduced = controller_model(&model, false).expect("F_T is explicit");
     let rset = build(&reduced);
     let rev = Evaluator::new(&rset, true, &JitOptions::default()).unwrap();

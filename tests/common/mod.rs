@@ -43,3 +43,16 @@ pub fn files_in(rel: &str, ext: &str) -> Vec<String> {
     out.sort();
     out
 }
+
+/// A model's kernels and their native code, as every numeric test needs them.
+pub fn kernels(
+    model: &nmpcc::model::Model,
+) -> (
+    nmpcc::expr::kernel::KernelSet,
+    nmpcc::jit::kernels::Evaluator,
+) {
+    let set = nmpcc::expr::kernel::build(model);
+    let ev = nmpcc::jit::kernels::Evaluator::new(&set, true, &nmpcc::jit::JitOptions::default())
+        .expect("native code");
+    (set, ev)
+}
