@@ -109,6 +109,22 @@ fn a_failed_nlp_applies_the_shifted_previous_plan() {
     // The controller recovers at step 5.
     assert!(!f[5].fallback);
     assert_eq!(faulty.summary().failures, 2);
+
+    // Before any plan exists the plant keeps the initial point's controls
+    // (cstr_abcd's `init` values here), not the setpoint's.
+    let first = simulate(
+        "models/cstr_abcd.nmpc",
+        "iss_noise",
+        &LoopSettings {
+            steps: Some(2),
+            seed: Some(3),
+            inject_failures: vec![0],
+            ..Default::default()
+        },
+    );
+    assert!(first.records[0].fallback);
+    assert_eq!(first.records[0].u, vec![14.65, 9.305, 0.0]);
+    assert_ne!(first.records[0].u, first.records[0].setpoint_u);
 }
 
 #[test]

@@ -5,8 +5,10 @@
 //!
 //! Invariants: the plant is never left without a control — when an NLP fails,
 //! the controller applies the next control of its previous plan (the shifted
-//! plan) and the record says so; with no plan yet it holds the setpoint's
-//! controls. The same seed gives the same trajectory (one seeded generator,
+//! plan) and the record says so; with no plan yet it holds the initial
+//! point's controls (the train's first NLP failing and the new setpoint's
+//! controls applied to the old steady state drained a holdup in one step, so
+//! the plant left its model's domain). The same seed gives the same trajectory (one seeded generator,
 //! drawn in a fixed order).
 
 use super::plant::{Plant, PlantOptions};
@@ -306,7 +308,7 @@ pub fn run(
             }
             match plan.first() {
                 Some(u) => u.clone(),
-                None => controls.iter().map(|v| setpoint[v.index()]).collect(),
+                None => nlp.spec.u0.clone(),
             }
         };
 

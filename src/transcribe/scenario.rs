@@ -130,6 +130,10 @@ pub fn ocp_spec(
         }
     }
     let states: Vec<VarId> = model.vars_of(VarKind::State).map(|(v, _)| v).collect();
+    let u0 = model
+        .vars_of(VarKind::Control)
+        .map(|(v, _)| initial[v.index()])
+        .collect();
     Ok(OcpSpec {
         horizon,
         step,
@@ -141,6 +145,7 @@ pub fn ocp_spec(
         penalty: sc.penalty.unwrap_or(DEFAULT_PENALTY),
         setpoint,
         x0: states.iter().map(|v| initial[v.index()]).collect(),
+        u0,
         fixed: base,
         // The linear guess of thesis 3.5.2 is available (`Guess::Linear`); the
         // periodic CSTR with its 1e8 penalties currently solves better from the
