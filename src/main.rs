@@ -334,6 +334,27 @@ fn controller_code<'a>(
         .map_err(|e| e.to_string())
 }
 
+/// A scenario of a compiled model, the model's kernels, and the scenario's
+/// first NLP as numbers (setpoints and initial point solved).
+fn scenario_spec<'m>(
+    m: &'m nmpcc::model::Model,
+    name: &str,
+    jit: bool,
+) -> Result<
+    (
+        &'m nmpcc::model::Scenario,
+        nmpcc::expr::kernel::KernelSet,
+        Evaluator,
+        nmpcc::transcribe::OcpSpec,
+    ),
+    String,
+> {
+    let sc = find_scenario(m, name)?;
+    let (set, ev) = kernels(m, jit)?;
+    let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+    Ok((sc, set, ev, spec))
+}
+
 /// Compile a file with the command line's overrides and print its diagnostics.
 fn compile_and_report(file: &str, model: &ModelArgs) -> Result<Compiled, String> {
     let opts = parse_overrides(model)?;
@@ -496,9 +517,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             let Some(m) = &compiled.model else {
                 return Ok(false);
             };
-            let sc = find_scenario(m, &scenario)?;
-            let (set, ev) = kernels(m, !no_jit)?;
-            let mut spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+            let (sc, set, ev, mut spec) = scenario_spec(m, &scenario, !no_jit)?;
             let region = terminal_region(m, &set, &ev, &spec, sc.seed.unwrap_or(0), None, false)?;
             spec.terminal = region.as_ref().map(|r| r.spec());
             let reduced = controller_code(m, &set, &ev, nlp_args, !no_jit)?;
@@ -765,9 +784,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             let Some(m) = &compiled.model else {
                 return Ok(false);
             };
-            let sc = find_scenario(m, &scenario)?;
-            let (set, ev) = kernels(m, true)?;
-            let mut spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+            let (sc, set, ev, mut spec) = scenario_spec(m, &scenario, true)?;
             if let Some(nmpcc::model::Terminal::Qih {
                 rho_x: rx,
                 rho_u: ru,
@@ -911,9 +928,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 Emit::Dae => m.to_string(),
                 Emit::Nl => {
                     let name = scenario.ok_or("--emit nl needs --scenario NAME")?;
-                    let sc = find_scenario(m, &name)?;
-                    let (set, ev) = kernels(m, true)?;
-                    let mut spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+                    let (sc, set, ev, mut spec) = scenario_spec(m, &name, true)?;
                     // The region nmpcc would solve with (same seed), so the file
                     // is the NLP of `solve --scenario`.
                     let region =
@@ -927,9 +942,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 }
                 Emit::Nlp => {
                     let name = scenario.ok_or("--emit nlp needs --scenario NAME")?;
-                    let sc = find_scenario(m, &name)?;
-                    let (set, ev) = kernels(m, true)?;
-                    let mut spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+                    let (_, set, ev, mut spec) = scenario_spec(m, &name, true)?;
                     if spec.qih.is_some() {
                         spec.terminal =
                             Some(nmpcc::transcribe::TerminalSpec::placeholder(spec.x0.len()));
@@ -1098,9 +1111,7 @@ fn simulate_closed_loop(
     let Some(m) = &compiled.model else {
         return Ok(false);
     };
-    let sc = find_scenario(m, scenario)?;
-    let (set, ev) = kernels(m, true)?;
-    let spec = nmpcc::transcribe::scenario::ocp_spec(m, &set, &ev, sc)?;
+    let (sc, set, ev, spec) = scenario_spec(m, scenario, true)?;
     let seed = settings.seed.or(sc.seed).unwrap_or(0);
     let mut settings = settings.clone();
     settings.terminal = match out.bound {
