@@ -518,7 +518,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 return Ok(false);
             };
             let (sc, set, ev, mut spec) = scenario_spec(m, &scenario, !no_jit)?;
-            let region = terminal_region(m, &set, &ev, &spec, sc.seed.unwrap_or(0), None, false)?;
+            let region = terminal_region(m, &set, &ev, &spec, &RegionArgs::seeded(sc.seed))?;
             spec.terminal = region.as_ref().map(|r| r.spec());
             let reduced = controller_code(m, &set, &ev, nlp_args, !no_jit)?;
             let c = reduced.code();
@@ -809,13 +809,14 @@ fn run(cli: Cli) -> Result<bool, String> {
             if bound.is_some() && plot.is_some() {
                 return Err("--plot draws the sampled points, and --bound skips the sampling: give one of them".into());
             }
-            let region = match bound.as_deref().map(parse_bound).transpose()? {
-                Some((bm, bq)) => {
-                    nmpcc::control::terminal::from_bound(m, &set, &ev, &spec, bm, bq)?
-                }
-                None => terminal_region(m, &set, &ev, &spec, seed, samples, quiet)?
-                    .ok_or("no QIH terminal conditions")?,
+            let how = RegionArgs {
+                seed,
+                samples,
+                bound: bound.as_deref().map(parse_bound).transpose()?,
+                quiet,
             };
+            let region =
+                terminal_region(m, &set, &ev, &spec, &how)?.ok_or("no QIH terminal conditions")?;
             if let Some(p) = &plot {
                 report::terminal::bound_plot(
                     &region,
@@ -932,7 +933,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                     // The region nmpcc would solve with (same seed), so the file
                     // is the NLP of `solve --scenario`.
                     let region =
-                        terminal_region(m, &set, &ev, &spec, sc.seed.unwrap_or(0), None, false)?;
+                        terminal_region(m, &set, &ev, &spec, &RegionArgs::seeded(sc.seed))?;
                     spec.terminal = region.as_ref().map(|r| r.spec());
                     let reduced = controller_code(m, &set, &ev, nlp_args, true)?;
                     let c = reduced.code();
@@ -1084,6 +1085,27 @@ struct LoopArgs {
     bound: Option<(f64, f64)>,
 }
 
+/// How a QIH region is obtained: sampled (with a seed and a sample count) or
+/// from a given bound (`--bound M,q`).
+struct RegionArgs {
+    seed: u64,
+    samples: Option<usize>,
+    bound: Option<(f64, f64)>,
+    quiet: bool,
+}
+
+impl RegionArgs {
+    /// The scenario's own sampling and seed, with a progress bar.
+    fn seeded(seed: Option<u64>) -> RegionArgs {
+        RegionArgs {
+            seed: seed.unwrap_or(0),
+            samples: None,
+            bound: None,
+            quiet: false,
+        }
+    }
+}
+
 /// `--bound M,q`: both finite, M > 0 and q > 1 (eq. 4.16 divides by q - 1).
 fn parse_bound(text: &str) -> Result<(f64, f64), String> {
     let parsed = text
@@ -1114,12 +1136,13 @@ fn simulate_closed_loop(
     let (sc, set, ev, spec) = scenario_spec(m, scenario, true)?;
     let seed = settings.seed.or(sc.seed).unwrap_or(0);
     let mut settings = settings.clone();
-    settings.terminal = match out.bound {
-        Some((bm, bq)) if spec.qih.is_some() => Some(nmpcc::control::terminal::from_bound(
-            m, &set, &ev, &spec, bm, bq,
-        )?),
-        _ => terminal_region(m, &set, &ev, &spec, seed, out.samples, quiet)?,
+    let how = RegionArgs {
+        seed,
+        samples: out.samples,
+        bound: out.bound,
+        quiet,
     };
+    settings.terminal = terminal_region(m, &set, &ev, &spec, &how)?;
     let total = settings.steps.or(sc.steps).unwrap_or(0) as u64;
     let bar = progress_bar(
         total,
@@ -1180,23 +1203,30 @@ fn terminal_region(
     set: &nmpcc::expr::kernel::KernelSet,
     ev: &Evaluator,
     spec: &nmpcc::transcribe::OcpSpec,
-    seed: u64,
-    samples: Option<usize>,
-    quiet: bool,
+    how: &RegionArgs,
 ) -> Result<Option<nmpcc::control::terminal::TerminalRegion>, String> {
     let Some(nmpcc::model::Terminal::Qih { samples: n, .. }) = &spec.qih else {
         return Ok(None);
     };
+    if let Some((bm, bq)) = how.bound {
+        return nmpcc::control::terminal::from_bound(m, set, ev, spec, bm, bq).map(Some);
+    }
     let bar = progress_bar(
-        samples.unwrap_or(*n) as u64,
-        quiet,
+        how.samples.unwrap_or(*n) as u64,
+        how.quiet,
         "terminal region: {bar:40} {pos}/{len} one-step simulations  {per_sec}  eta {eta}",
     )?;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let region =
-        nmpcc::control::terminal::for_scenario(m, set, ev, spec, seed, samples, threads, &|| {
-            bar.inc(1)
-        });
+    let region = nmpcc::control::terminal::for_scenario(
+        m,
+        set,
+        ev,
+        spec,
+        how.seed,
+        how.samples,
+        threads,
+        &|| bar.inc(1),
+    );
     bar.finish_and_clear();
     region
 }

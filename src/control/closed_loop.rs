@@ -8,8 +8,8 @@
 //! plan) and the record says so; with no plan yet it holds the initial
 //! point's controls (the train's first NLP failing and the new setpoint's
 //! controls applied to the old steady state drained a holdup in one step, so
-//! the plant left its model's domain). The same seed gives the same trajectory (one seeded generator,
-//! drawn in a fixed order).
+//! the plant left its model's domain). The same seed gives the same
+//! trajectory (one seeded generator, drawn in a fixed order).
 
 use super::plant::{Plant, PlantOptions};
 use super::terminal::{self, TerminalRegion};

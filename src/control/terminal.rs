@@ -307,6 +307,8 @@ pub struct Sampling {
 pub struct Lqr {
     pub p: DMatrix<f64>,
     pub k: DMatrix<f64>,
+    /// A_K = A - BK, the closed loop's linear part.
+    pub a_k: DMatrix<f64>,
     pub sigma_max_ak: f64,
     /// The spectral radius of A_K (<= sigma_max; < 1 for a stabilizing K).
     pub spectral_radius_ak: f64,
@@ -320,9 +322,9 @@ pub fn lqr(lin: &Linearization, rho_x: f64, rho_u: f64) -> Result<Lqr, String> {
     let r_t = r * (1.0 + rho_u);
     let p = dare(&lin.a, &lin.b, &q_t, &r_t)?;
     let k = lqr_gain(&lin.a, &lin.b, &r_t, &p)?;
-    let ak = &lin.a - &lin.b * &k;
-    let sigma_max_ak = ak.singular_values().iter().fold(0.0f64, |m, v| m.max(*v));
-    let spectral_radius_ak = ak
+    let a_k = &lin.a - &lin.b * &k;
+    let sigma_max_ak = a_k.singular_values().iter().fold(0.0f64, |m, v| m.max(*v));
+    let spectral_radius_ak = a_k
         .complex_eigenvalues()
         .iter()
         .fold(0.0f64, |m, e| m.max(e.norm()));
@@ -339,6 +341,7 @@ pub fn lqr(lin: &Linearization, rho_x: f64, rho_u: f64) -> Result<Lqr, String> {
     Ok(Lqr {
         p,
         k,
+        a_k,
         sigma_max_ak,
         spectral_radius_ak,
         lambda_max_w,
@@ -382,7 +385,6 @@ pub fn sample_nonlinearity(
     setpoint: &[f64],
     step: f64,
     lqr: &Lqr,
-    a_k: &DMatrix<f64>,
     sampling: &Sampling,
     progress: &(dyn Fn() + Sync),
 ) -> Result<(Vec<(f64, f64)>, usize), String> {
@@ -417,7 +419,7 @@ pub fn sample_nonlinearity(
             let x0: Vec<f64> = (0..nx).map(|s| xs[s] + d[s]).collect();
             match plant.integrate(&x0, &zs, step, &opts) {
                 Ok(next) => {
-                    let lin = a_k * &d;
+                    let lin = &lqr.a_k * &d;
                     let phi = (0..nx)
                         .map(|s| (next.x[s] - xs[s] - lin[s]).powi(2))
                         .sum::<f64>()
@@ -461,6 +463,23 @@ pub fn sample_nonlinearity(
     Ok((points.into_iter().map(|(_, l, y)| (l, y)).collect(), failed))
 }
 
+/// The LQR data at a setpoint: the plant's one-step map linearized there, Q
+/// and R from the objective's Hessian, weighted by (1 + rho).
+pub fn lqr_at(
+    model: &Model,
+    set: &KernelSet,
+    ev: &Evaluator,
+    objective: &[(f64, usize)],
+    setpoint: &[f64],
+    step: f64,
+    rho: (f64, f64),
+) -> Result<Lqr, String> {
+    let mut plant = Plant::new(model, set, ev, 3).map_err(|e| e.0)?;
+    let (a, b) = linearize(model, &mut plant, setpoint, step, &PlantOptions::default())?;
+    let weights = weights(model, set, ev, objective, setpoint)?;
+    lqr(&Linearization { a, b, weights }, rho.0, rho.1)
+}
+
 /// The whole construction at one setpoint.
 #[allow(clippy::too_many_arguments)]
 pub fn construct(
@@ -476,14 +495,9 @@ pub fn construct(
     given_radius: Option<f64>,
     progress: &(dyn Fn() + Sync),
 ) -> Result<TerminalRegion, String> {
-    let mut plant = Plant::new(model, set, ev, 3).map_err(|e| e.0)?;
-    let (a, b) = linearize(model, &mut plant, setpoint, step, &PlantOptions::default())?;
-    let weights = weights(model, set, ev, objective, setpoint)?;
-    let lin = Linearization { a, b, weights };
-    let lq = lqr(&lin, rho.0, rho.1)?;
-    let a_k = &lin.a - &lin.b * &lq.k;
+    let lq = lqr_at(model, set, ev, objective, setpoint, step, rho)?;
     let (points, failed) =
-        sample_nonlinearity(model, set, setpoint, step, &lq, &a_k, sampling, progress)?;
+        sample_nonlinearity(model, set, setpoint, step, &lq, sampling, progress)?;
     let (ln_m, q) = fit_bound(&points)?;
     region(
         model,
@@ -651,16 +665,15 @@ pub fn from_bound(
     q: f64,
 ) -> Result<TerminalRegion, String> {
     let qih = qih_settings(spec).ok_or("the scenario has no QIH terminal conditions")?;
-    let mut plant = Plant::new(model, set, ev, 3).map_err(|e| e.0)?;
-    let (a, b) = linearize(
+    let lq = lqr_at(
         model,
-        &mut plant,
+        set,
+        ev,
+        &spec.objective,
         &spec.setpoint,
         spec.step,
-        &PlantOptions::default(),
+        qih.rho,
     )?;
-    let weights = weights(model, set, ev, &spec.objective, &spec.setpoint)?;
-    let lq = lqr(&Linearization { a, b, weights }, qih.rho.0, qih.rho.1)?;
     region(
         model,
         &spec.setpoint,

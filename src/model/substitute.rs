@@ -23,7 +23,7 @@
 //! same for the full and the reduced model; the plant keeps the full model.
 
 use super::{Expr, Model, VarId, VarKind};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 /// Largest inlined definition, in expression nodes.
 pub const MAX_NODES: usize = 64;
@@ -59,16 +59,11 @@ pub fn substitute_algebraics(model: &Model) -> Substitution {
         .collect();
 
     let mut reduced = model.clone();
-    let defining: Vec<usize> = accepted.keys().map(|v| candidates[v].0).collect();
-    let mut keep = vec![true; model.equations.len()];
-    for i in defining {
-        keep[i] = false;
-    }
-    let mut i = 0;
-    reduced.equations.retain(|_| {
-        i += 1;
-        keep[i - 1]
-    });
+    let defining: HashSet<usize> = accepted.keys().map(|v| candidates[v].0).collect();
+    reduced.equations = (model.equations.iter().enumerate())
+        .filter(|(i, _)| !defining.contains(i))
+        .map(|(_, eq)| eq.clone())
+        .collect();
     for eq in &mut reduced.equations {
         eq.lhs = inline(&eq.lhs, &accepted);
         eq.rhs = inline(&eq.rhs, &accepted);

@@ -394,36 +394,7 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
     /// `min_delta_c` keeps the constraint regularization above zero (see
     /// `QUASI_DEFINITE_DC`).
     fn factor(&mut self, sigma_diag: &[f64], mu: f64, min_delta_c: f64) -> Option<(f64, f64)> {
-        self.factor_from(sigma_diag, mu, min_delta_c, 0.0)
-    }
-
-    /// [`Self::factor`] with δw at least `min_delta_w` (> 0: the step of the
-    /// last factorization was inaccurate, so δc is switched on too).
-    fn factor_from(
-        &mut self,
-        sigma_diag: &[f64],
-        mu: f64,
-        min_delta_c: f64,
-        min_delta_w: f64,
-    ) -> Option<(f64, f64)> {
-        let want = Inertia {
-            positive: self.nw,
-            negative: self.m,
-            zero: 0,
-        };
-        if min_delta_w > 0.0 {
-            let delta_c = (DELTA_C_BAR * mu.powf(KAPPA_C)).max(min_delta_c);
-            let mut delta_w = min_delta_w;
-            while delta_w <= DELTA_W_MAX {
-                self.assemble(sigma_diag, true, delta_w, delta_c);
-                if self.kkt.factor() == want {
-                    self.kkt.delta_w_last = delta_w;
-                    return Some((delta_w, delta_c));
-                }
-                delta_w *= KAPPA_W_PLUS;
-            }
-            return None;
-        }
+        let want = self.wanted_inertia();
         self.assemble(sigma_diag, true, 0.0, min_delta_c);
         let inertia = self.kkt.factor();
         if inertia == want {
@@ -447,12 +418,36 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
                 return Some((0.0, delta_c));
             }
         }
-        let mut delta_c = delta_c;
-        let mut delta_w = if self.kkt.delta_w_last == 0.0 {
-            DELTA_W_0
+        let (delta_w, growth) = if self.kkt.delta_w_last == 0.0 {
+            (DELTA_W_0, KAPPA_W_PLUS_BAR)
         } else {
-            (KAPPA_W_MINUS * self.kkt.delta_w_last).max(DELTA_W_MIN)
+            (
+                (KAPPA_W_MINUS * self.kkt.delta_w_last).max(DELTA_W_MIN),
+                KAPPA_W_PLUS,
+            )
         };
+        self.regularize(sigma_diag, mu, delta_w, delta_c, growth)
+    }
+
+    fn wanted_inertia(&self) -> Inertia {
+        Inertia {
+            positive: self.nw,
+            negative: self.m,
+            zero: 0,
+        }
+    }
+
+    /// Steps IC-4 to IC-6: factor with δw, raised by `growth`, until the
+    /// inertia is right. Returns (δw, δc), or None past `DELTA_W_MAX`.
+    fn regularize(
+        &mut self,
+        sigma_diag: &[f64],
+        mu: f64,
+        mut delta_w: f64,
+        mut delta_c: f64,
+        growth: f64,
+    ) -> Option<(f64, f64)> {
+        let want = self.wanted_inertia();
         loop {
             self.assemble(sigma_diag, true, delta_w, delta_c);
             let got = self.kkt.factor();
@@ -466,14 +461,10 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
                 delta_c = DELTA_C_BAR * mu.powf(KAPPA_C);
                 continue;
             }
-            delta_w *= if self.kkt.delta_w_last == 0.0 {
-                KAPPA_W_PLUS_BAR
-            } else {
-                KAPPA_W_PLUS
-            };
+            delta_w *= growth;
             if delta_w > DELTA_W_MAX {
                 if std::env::var("NMPCC_DEBUG_KKT").is_ok() {
-                    eprintln!("inertia: want {want:?}, got {got:?} (first {inertia:?}), delta_c {delta_c}");
+                    eprintln!("inertia: want {want:?}, got {got:?}, delta_c {delta_c}");
                 }
                 return None;
             }
@@ -1100,7 +1091,9 @@ fn run<P: Problem + ?Sized>(
             } else {
                 KAPPA_W_PLUS * delta_w
             };
-            let Some((dw, _)) = ipm.factor_from(&sigma, mu, min_dc, from) else {
+            // Treated as singular: δc on, δw from `from` up.
+            let delta_c = (DELTA_C_BAR * mu.powf(KAPPA_C)).max(min_dc);
+            let Some((dw, _)) = ipm.regularize(&sigma, mu, from, delta_c, KAPPA_W_PLUS) else {
                 break;
             };
             delta_w = dw;

@@ -34,24 +34,27 @@ fn num(out: &mut String, v: f64) {
     let _ = writeln!(out, "n{v:e}");
 }
 
-/// A linear combination of variables plus a constant, in prefix form.
+/// A linear combination of variables plus a constant, in prefix form (the
+/// slacks' penalty term has thousands of terms, so it goes through `sum`).
 fn linear(out: &mut String, terms: &[(usize, f64)], constant: f64) {
-    let count = terms.len() + usize::from(constant != 0.0 || terms.is_empty());
-    for _ in 1..count {
-        out.push_str("o0\n");
+    let mut parts: Vec<String> = terms
+        .iter()
+        .map(|&(v, a)| {
+            let mut s = String::new();
+            if a != 1.0 {
+                s.push_str("o2\n");
+                num(&mut s, a);
+            }
+            let _ = writeln!(s, "v{v}");
+            s
+        })
+        .collect();
+    if constant != 0.0 {
+        let mut s = String::new();
+        num(&mut s, constant);
+        parts.push(s);
     }
-    for &(v, a) in terms {
-        if a == 1.0 {
-            let _ = writeln!(out, "v{v}");
-        } else {
-            out.push_str("o2\n");
-            num(out, a);
-            let _ = writeln!(out, "v{v}");
-        }
-    }
-    if constant != 0.0 || terms.is_empty() {
-        num(out, constant);
-    }
+    sum(out, parts);
 }
 
 /// How a kernel input appears in a row: a linear combination of NLP variables,
