@@ -31,6 +31,29 @@ struct NlpArgs {
     keep_algebraics: bool,
 }
 
+/// How `solve`, `simulate` and `compile --emit nl` get a scenario's QIH
+/// terminal region.
+#[derive(clap::Args, Clone, Default)]
+struct QihArgs {
+    /// One-step simulations for a QIH terminal region (default: the scenario's `samples`)
+    #[arg(long)]
+    samples: Option<usize>,
+    /// A QIH nonlinearity bound |phi| <= M |x|^q to use instead of sampling
+    #[arg(long, value_name = "M,q")]
+    bound: Option<String>,
+}
+
+impl QihArgs {
+    fn region(&self, seed: Option<u64>, quiet: bool) -> Result<RegionArgs, String> {
+        Ok(RegionArgs {
+            seed: seed.unwrap_or(0),
+            samples: self.samples,
+            bound: self.bound.as_deref().map(parse_bound).transpose()?,
+            quiet,
+        })
+    }
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Parse and check model files; one summary line per model
@@ -58,6 +81,8 @@ enum Command {
         /// JSON instead of text (for --emit nlp)
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        qih: QihArgs,
         #[command(flatten)]
         nlp: NlpArgs,
         #[command(flatten)]
@@ -103,6 +128,8 @@ enum Command {
         #[arg(long)]
         max_seconds: Option<f64>,
         #[command(flatten)]
+        qih: QihArgs,
+        #[command(flatten)]
         nlp: NlpArgs,
         #[command(flatten)]
         model: ModelArgs,
@@ -139,12 +166,11 @@ enum Command {
         /// Give the NLP of step K no iterations, to drill the fallback (repeatable)
         #[arg(long, value_name = "K")]
         inject_failure: Vec<usize>,
-        /// One-step simulations for a QIH terminal region (default: the scenario's `samples`)
-        #[arg(long)]
-        samples: Option<usize>,
-        /// A QIH nonlinearity bound |phi| <= M |x|^q to use instead of sampling
-        #[arg(long, value_name = "M,q")]
-        bound: Option<String>,
+        #[command(flatten)]
+        qih: QihArgs,
+        /// Write every step's solver iteration log to FILE (as it runs)
+        #[arg(long, value_name = "FILE")]
+        solver_log: Option<String>,
         /// No progress bar
         #[arg(short, long)]
         quiet: bool,
@@ -510,6 +536,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             tol,
             max_iter,
             max_seconds,
+            qih,
             nlp: nlp_args,
             model,
         } => {
@@ -518,7 +545,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 return Ok(false);
             };
             let (sc, set, ev, mut spec) = scenario_spec(m, &scenario, !no_jit)?;
-            let region = terminal_region(m, &set, &ev, &spec, &RegionArgs::seeded(sc.seed))?;
+            let region = terminal_region(m, &set, &ev, &spec, &qih.region(sc.seed, false)?)?;
             spec.terminal = region.as_ref().map(|r| r.spec());
             let reduced = controller_code(m, &set, &ev, nlp_args, !no_jit)?;
             let c = reduced.code();
@@ -600,6 +627,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             tol,
             max_iter,
             max_seconds,
+            qih: _,
             nlp: _,
             model,
         } => {
@@ -658,8 +686,8 @@ fn run(cli: Cli) -> Result<bool, String> {
             steps,
             seed,
             inject_failure,
-            samples,
-            bound,
+            qih,
+            solver_log,
             quiet,
             nlp,
             model,
@@ -683,8 +711,8 @@ fn run(cli: Cli) -> Result<bool, String> {
                 csv,
                 json,
                 plot,
-                samples,
-                bound: bound.as_deref().map(parse_bound).transpose()?,
+                qih,
+                solver_log,
             };
             simulate_closed_loop(&file, &scenario, &settings, &out, quiet, nlp, &model)
         }
@@ -918,6 +946,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             output,
             scenario,
             json,
+            qih,
             nlp: nlp_args,
             model,
         } => {
@@ -933,7 +962,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                     // The region nmpcc would solve with (same seed), so the file
                     // is the NLP of `solve --scenario`.
                     let region =
-                        terminal_region(m, &set, &ev, &spec, &RegionArgs::seeded(sc.seed))?;
+                        terminal_region(m, &set, &ev, &spec, &qih.region(sc.seed, false)?)?;
                     spec.terminal = region.as_ref().map(|r| r.spec());
                     let reduced = controller_code(m, &set, &ev, nlp_args, true)?;
                     let c = reduced.code();
@@ -1075,14 +1104,14 @@ fn simulate_open_loop(
 }
 
 /// Where `simulate` writes its results.
-/// The closed loop's command-line extras: its outputs and the terminal
-/// region's sample count.
+/// The closed loop's command-line extras: its outputs and how to get the
+/// terminal region.
 struct LoopArgs {
     csv: Option<String>,
     json: Option<String>,
     plot: Option<String>,
-    samples: Option<usize>,
-    bound: Option<(f64, f64)>,
+    qih: QihArgs,
+    solver_log: Option<String>,
 }
 
 /// How a QIH region is obtained: sampled (with a seed and a sample count) or
@@ -1092,18 +1121,6 @@ struct RegionArgs {
     samples: Option<usize>,
     bound: Option<(f64, f64)>,
     quiet: bool,
-}
-
-impl RegionArgs {
-    /// The scenario's own sampling and seed, with a progress bar.
-    fn seeded(seed: Option<u64>) -> RegionArgs {
-        RegionArgs {
-            seed: seed.unwrap_or(0),
-            samples: None,
-            bound: None,
-            quiet: false,
-        }
-    }
 }
 
 /// `--bound M,q`: both finite, M > 0 and q > 1 (eq. 4.16 divides by q - 1).
@@ -1136,13 +1153,7 @@ fn simulate_closed_loop(
     let (sc, set, ev, spec) = scenario_spec(m, scenario, true)?;
     let seed = settings.seed.or(sc.seed).unwrap_or(0);
     let mut settings = settings.clone();
-    let how = RegionArgs {
-        seed,
-        samples: out.samples,
-        bound: out.bound,
-        quiet,
-    };
-    settings.terminal = terminal_region(m, &set, &ev, &spec, &how)?;
+    settings.terminal = terminal_region(m, &set, &ev, &spec, &out.qih.region(Some(seed), quiet)?)?;
     let total = settings.steps.or(sc.steps).unwrap_or(0) as u64;
     let bar = progress_bar(
         total,
@@ -1156,7 +1167,19 @@ fn simulate_closed_loop(
         set: &set,
         ev: &ev,
     };
+    let mut log = match &out.solver_log {
+        Some(p) => Some(std::io::BufWriter::new(
+            std::fs::File::create(p).map_err(|e| format!("cannot write `{p}`: {e}"))?,
+        )),
+        None => None,
+    };
     let run = nmpcc::control::closed_loop::run(plant, reduced.code(), sc, &settings, &mut |r| {
+        if let Some(f) = &mut log {
+            use std::io::Write;
+            let text = report::iter_log(&r.log);
+            // A full disk loses the log, not the run.
+            let _ = writeln!(f, "step {} ({:?})\n{text}", r.step, r.status).and_then(|_| f.flush());
+        }
         if r.fallback {
             failures += 1;
             bar.println(format!(

@@ -262,6 +262,62 @@ fn the_shifted_warm_start_moves_every_element_one_step() {
     );
 }
 
+/// The time after the last `@` of a variable or row name (`cB@1.155`,
+/// `slack cB@3`), if any.
+fn time_of(name: &str) -> Option<f64> {
+    name.rsplit_once('@').and_then(|(_, t)| t.parse().ok())
+}
+
+/// The name without its time.
+fn base_of(name: &str) -> &str {
+    name.rsplit_once('@').map_or(name, |(b, _)| b)
+}
+
+#[test]
+fn the_shift_moves_slacks_and_multipliers_with_their_element() {
+    // Soft state bounds (slacks per element) and an endpoint (rows of no element).
+    let model = common::compile_repo_file("models/cstr_periodic.nmpc", &Options::default())
+        .model
+        .unwrap();
+    let (set, ev) = common::kernels(&model);
+    let sc = model
+        .scenarios
+        .iter()
+        .find(|s| s.name == "tracking")
+        .unwrap();
+    let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+    let ne = 4;
+    spec.horizon = ne;
+    let nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+    let check = |count: usize, map: Vec<f64>, name: &dyn Fn(usize) -> String| {
+        let mut moved = 0;
+        for (i, &src) in map.iter().enumerate() {
+            let (to, from) = (name(i), name(src as usize));
+            if src as usize == i {
+                // Kept: no element (x_0, endpoint), or the last one.
+                let t = time_of(&to);
+                assert!(
+                    t.is_none_or(|t| t == 0.0 || t >= (ne - 1) as f64),
+                    "{to} is not shifted"
+                );
+            } else {
+                moved += 1;
+                assert_eq!(base_of(&to), base_of(&from), "{to} takes {from}");
+                let (t, f) = (time_of(&to).unwrap(), time_of(&from).unwrap());
+                assert!((f - t - 1.0).abs() < 1e-12, "{to} takes {from}");
+            }
+        }
+        assert!(moved > count / 2, "only {moved} of {count} moved");
+    };
+    let vars: Vec<f64> = (0..nlp.n()).map(|i| i as f64).collect();
+    let rows: Vec<f64> = (0..nlp.m()).map(|i| i as f64).collect();
+    assert!((0..nlp.n()).any(|j| nlp.variable_name(j).starts_with("slack cB@1")));
+    check(nlp.n(), nlp.shifted_vars(&vars), &|j| nlp.variable_name(j));
+    check(nlp.m(), nlp.shifted_rows(&rows), &|i| {
+        nlp.constraint_name(i)
+    });
+}
+
 /// The `.nl` file of a collocated NLP, solved by IPOPT (CasADi, through
 /// benches/ipopt_nl.py; `.ci/run` installs CasADi), gives nmpcc's optimum.
 /// IPOPT's JSON report (benches/ipopt_nl.py) on the `.nl` text `nl`.

@@ -223,10 +223,15 @@ pub fn ir(set: &KernelSet, ev: &Evaluator, select: Option<&str>) -> String {
 
 /// The iteration log in IPOPT's layout.
 pub fn solve_log(sol: &crate::solve::Solution) -> String {
+    iter_log(&sol.log)
+}
+
+/// Iteration log lines in IPOPT's columns.
+pub fn iter_log(log: &[crate::solve::IterLog]) -> String {
     let mut out = String::from(
         "iter    objective    inf_pr   inf_du lg(mu)  ||d||  lg(rg) alpha_du alpha_pr  ls\n",
     );
-    for l in &sol.log {
+    for l in log {
         let rg = l.lg_rg.map_or("   -  ".to_string(), |r| format!("{r:6.1}"));
         let _ = writeln!(
             out,

@@ -236,12 +236,38 @@ pub struct CollocatedNlp<'a> {
     first_slack: usize,
     /// Rows with an elastic slack in them (bounds kept exact too).
     elastic_rows: Vec<bool>,
+    /// The receding-horizon shift: variable (row) i of a warm start takes the
+    /// previous solution's variable (multiplier) `shift_var[i]` (`shift_row[i]`),
+    /// the same quantity one element later.
+    shift_var: Vec<usize>,
+    shift_row: Vec<usize>,
     /// z_N, per state; the terminal region's row; Jacobian entries of that row
     /// per state; Hessian entries (index, i, j) of the terminal terms.
     end_vars: Vec<usize>,
     terminal_row: Option<usize>,
     terminal_jac: Vec<usize>,
     terminal_hess: Vec<(usize, usize, usize)>,
+}
+
+/// The receding-horizon shift as an index map: the r-th item of element e
+/// takes the r-th item of element e + 1; items of the last element and items
+/// of no element keep their own.
+fn shift_map(elem_of: &[Option<usize>], ne: usize) -> Vec<usize> {
+    let mut members: Vec<Vec<usize>> = vec![Vec::new(); ne];
+    for (i, e) in elem_of.iter().enumerate() {
+        if let Some(e) = e {
+            members[*e].push(i);
+        }
+    }
+    let mut map: Vec<usize> = (0..elem_of.len()).collect();
+    for e in 0..ne.saturating_sub(1) {
+        if members[e].len() == members[e + 1].len() {
+            for (&to, &from) in members[e].iter().zip(&members[e + 1]) {
+                map[to] = from;
+            }
+        }
+    }
+    map
 }
 
 /// Errors building the NLP (a scenario that asks for what the model cannot do).
@@ -303,6 +329,12 @@ impl<'a> CollocatedNlp<'a> {
         let uv = |e: usize, c: usize| elem + e * per_elem + kk * nx + kk * nz + c;
         let mut n = elem + ne * per_elem;
         let first_slack = n;
+        // The element each variable and row belongs to (None: x_0, endpoint and
+        // terminal parts), for the receding-horizon shift.
+        let mut var_elem: Vec<Option<usize>> = (0..n)
+            .map(|j| (j >= elem).then(|| (j - elem) / per_elem))
+            .collect();
+        let mut row_elem: Vec<Option<usize>> = Vec::new();
 
         // Column maps: the kernel columns are [der(states), states, algebraics, controls].
         let kernel0: &Kernel = &set.kernels[dae];
@@ -433,6 +465,7 @@ impl<'a> CollocatedNlp<'a> {
             gl.push(spec.x0[s]);
             gu.push(spec.x0[s]);
             row_names.push(format!("initial {}", name(states[s])));
+            row_elem.push(None);
         }
         let constraints = set
             .kernels
@@ -452,6 +485,7 @@ impl<'a> CollocatedNlp<'a> {
                     gl.push(0.0);
                     gu.push(0.0);
                     row_names.push(format!("{r}@{}", e as f64 + radau.tau[k]));
+                    row_elem.push(Some(e));
                 }
                 if let Some(ck) = constraints {
                     let row0 = gl.len();
@@ -480,6 +514,7 @@ impl<'a> CollocatedNlp<'a> {
                                     xu.push(f64::INFINITY);
                                     x_init.push(0.0);
                                     var_names.push(format!("slack lo {}@{e}", c.name));
+                                    var_elem.push(Some(e));
                                     n += 1;
                                 }
                                 if c.hi.is_finite() {
@@ -489,12 +524,14 @@ impl<'a> CollocatedNlp<'a> {
                                     xu.push(f64::INFINITY);
                                     x_init.push(0.0);
                                     var_names.push(format!("slack hi {}@{e}", c.name));
+                                    var_elem.push(Some(e));
                                     n += 1;
                                 }
                                 linear.push((row0 + i, terms, 0.0));
                             }
                         }
                         row_names.push(format!("{}@{}", c.name, e as f64 + radau.tau[k]));
+                        row_elem.push(Some(e));
                     }
                 }
             }
@@ -522,11 +559,13 @@ impl<'a> CollocatedNlp<'a> {
                         if is_lo { "lower" } else { "upper" },
                         v.name
                     ));
+                    row_elem.push(Some(e));
                     linear_obj.push((n, rho));
                     xl.push(0.0);
                     xu.push(f64::INFINITY);
                     x_init.push(0.0);
                     var_names.push(format!("slack {}@{e}", v.name));
+                    var_elem.push(Some(e));
                     n += 1;
                 }
             }
@@ -546,6 +585,7 @@ impl<'a> CollocatedNlp<'a> {
                         xu.push(f64::INFINITY);
                         x_init.push(0.0);
                         var_names.push(format!("slack endpoint {side} {}", name(sv)));
+                        var_elem.push(None);
                         n += 1;
                     }
                 }
@@ -553,6 +593,7 @@ impl<'a> CollocatedNlp<'a> {
                 gl.push(target);
                 gu.push(target);
                 row_names.push(format!("endpoint {}", name(sv)));
+                row_elem.push(None);
             }
         }
         // QIH terminal region (3.2g): |z_N - x_ss|^2 - eps_f <= c_f^2, eps_f >= 0
@@ -568,13 +609,18 @@ impl<'a> CollocatedNlp<'a> {
             xu.push(f64::INFINITY);
             x_init.push(0.0);
             var_names.push("slack terminal region".into());
+            var_elem.push(None);
             n += 1;
             gl.push(f64::NEG_INFINITY);
             gu.push(ts.radius * ts.radius);
             row_names.push("terminal region".into());
+            row_elem.push(None);
             terminal_row = Some(row);
         }
         let m = gl.len();
+        debug_assert_eq!((var_elem.len(), row_elem.len()), (n, m));
+        let shift_var = shift_map(&var_elem, ne);
+        let shift_row = shift_map(&row_elem, ne);
         let mut elastic_rows = vec![false; m];
         for (row, terms, _) in &linear {
             if terms.iter().any(|&(j, _)| j >= first_slack) {
@@ -757,6 +803,8 @@ impl<'a> CollocatedNlp<'a> {
             endpoint_rows,
             first_slack,
             elastic_rows,
+            shift_var,
+            shift_row,
             end_vars,
             terminal_row,
             terminal_jac,
@@ -853,25 +901,25 @@ impl<'a> CollocatedNlp<'a> {
     }
 
     /// A previous solution shifted by one element (the receding-horizon warm
-    /// start): element e takes element e + 1's values, the last element repeats,
-    /// and `x_0` takes the new initial state. Slacks are kept.
+    /// start): element e takes element e + 1's values (its states, algebraics,
+    /// controls and the slacks of its soft constraints), the last element
+    /// repeats, and `x_0` takes the new initial state.
     pub fn shifted(&self, prev: &[f64], x0: &[f64]) -> Vec<f64> {
-        let (nx, nz, nu, kk) = (
-            self.states.len(),
-            self.algebraics.len(),
-            self.controls.len(),
-            self.radau.k,
-        );
-        let per_elem = kk * nx + kk * nz + nu;
-        let ne = self.spec.horizon;
-        let mut out = prev.to_vec();
-        out[..nx].copy_from_slice(x0);
-        for e in 0..ne {
-            let src = (e + 1).min(ne - 1);
-            let (a, b) = (nx + e * per_elem, nx + src * per_elem);
-            out[a..a + per_elem].copy_from_slice(&prev[b..b + per_elem]);
-        }
+        let mut out = self.shifted_vars(prev);
+        out[..x0.len()].copy_from_slice(x0);
         out
+    }
+
+    /// Per-variable values (bound multipliers, say) shifted by one element.
+    pub fn shifted_vars(&self, prev: &[f64]) -> Vec<f64> {
+        self.shift_var.iter().map(|&j| prev[j]).collect()
+    }
+
+    /// Per-row values (constraint multipliers) shifted by one element: a
+    /// collocation row's multiplier is the adjoint of its state there, which
+    /// moves with the state.
+    pub fn shifted_rows(&self, prev: &[f64]) -> Vec<f64> {
+        self.shift_row.iter().map(|&i| prev[i]).collect()
     }
 
     /// The state trajectory at element ends (time, values per state) and the
