@@ -51,6 +51,13 @@ impl Default for LoopSettings {
             steps: None,
             solver: solve::Options {
                 max_iter: 500,
+                // A controller needs a good control now, not the eighth digit:
+                // the train's warm-started N = 10 NLP stalled at an unscaled
+                // dual infeasibility of 2e-4 (against penalty gradients of 1e4,
+                // a relative 2e-8) and violation 7e-9, and was reported failed.
+                // A point that stays within 1e-3 for `acceptable_iter`
+                // iterations, or where the line search ends, is taken.
+                acceptable_tol: 1e-3,
                 ..Default::default()
             },
             plant: PlantOptions::default(),

@@ -266,6 +266,13 @@ pub(super) fn restore<P: Problem + ?Sized>(ipm: &mut Ipm<'_, P>, start: Start<'_
         max_seconds: (ipm.opts.max_seconds - ipm.start.elapsed().as_secs_f64()).max(0.0),
         bound_relax: 0.0,
         warm_start_bound_push: 1e-12,
+        // Whether the constraints are infeasible is judged from this solve's
+        // end point: a caller's loose acceptance (a controller's) must not end
+        // it early and call a feasible problem infeasible.
+        acceptable_tol: ipm
+            .opts
+            .acceptable_tol
+            .min(Options::default().acceptable_tol),
         restoration: false,
         sensitivity: false,
         ..ipm.opts.clone()
