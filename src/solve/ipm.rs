@@ -929,7 +929,9 @@ fn run<P: Problem + ?Sized>(
     // the sufficient-decrease test but was rejected by the filter, and resets.
     let (mut filter_blocked, mut filter_resets) = (0usize, 0usize);
     let mut acceptable_count = 0;
-    let mut last_e0: f64;
+    // The last iterate within the acceptable tolerance: IPOPT's
+    // StoreAcceptablePoint, returned when the restoration phase fails later.
+    let mut acceptable_point: Option<Iterate> = None;
     let mut last = (0.0f64, 0.0f64, 0usize, 'f', None::<f64>, 0.0f64);
     let mut atb = vec![0.0; nw];
 
@@ -956,7 +958,15 @@ fn run<P: Problem + ?Sized>(
         let s_d = S_MAX.max((norm_1(&y) + zsum) / ((m + nw).max(1) as f64)) / S_MAX;
         let s_c = S_MAX.max(zsum / (nw.max(1) as f64)) / S_MAX;
         let e0 = (inf_du / s_d).max(inf_pr).max(compl(0.0) / s_c);
-        last_e0 = e0;
+        if e0 <= ipm.opts.acceptable_tol {
+            acceptable_point = Some(Iterate {
+                w: w.clone(),
+                y: y.clone(),
+                zl: zl.clone(),
+                zu: zu.clone(),
+                iter,
+            });
+        }
         // Unscaled measures (IPOPT's absolute tests).
         let viol_unscaled = (0..m)
             .map(|i| c[i].abs() / ipm.con_scale[i])
@@ -1308,22 +1318,43 @@ fn run<P: Problem + ?Sized>(
             None => {
                 // Feasibility restoration (section 3.3): see `restoration`.
                 filter.push(((1.0 - GAMMA_THETA) * theta, phi - GAMMA_PHI * theta));
-                let acceptable_tol = ipm.opts.acceptable_tol;
-                let stalled = |msg: String| {
-                    // As IPOPT: a point that meets the acceptable tolerance is
-                    // returned as such when the method cannot go on from it.
-                    if last_e0 <= acceptable_tol {
-                        (
-                            Status::Acceptable,
-                            format!("the step stalled at a point within the acceptable tolerance ({msg})"),
-                        )
-                    } else {
-                        (Status::RestorationFailed, msg)
+                // As IPOPT: when the method cannot go on, the last iterate
+                // that met the acceptable tolerance is returned as such (it
+                // may be this one).
+                let stalled = |ipm: &mut Ipm<'_, P>, log: Vec<IterLog>, msg: String| {
+                    match &acceptable_point {
+                        Some(a) => {
+                            let msg = format!(
+                            "the step stalled; returned iteration {}, within the acceptable tolerance ({msg})",
+                            a.iter
+                        );
+                            finish(
+                                ipm,
+                                Status::Acceptable,
+                                &a.w,
+                                &a.y,
+                                &a.zl,
+                                &a.zu,
+                                iter,
+                                log,
+                                msg,
+                            )
+                        }
+                        None => finish(
+                            ipm,
+                            Status::RestorationFailed,
+                            &w,
+                            &y,
+                            &zl,
+                            &zu,
+                            iter,
+                            log,
+                            msg,
+                        ),
                     }
                 };
                 if !ipm.opts.restoration {
-                    let (status, msg) = stalled("the line search failed".into());
-                    return finish(ipm, status, &w, &y, &zl, &zu, iter, log, msg);
+                    return stalled(ipm, log, "the line search failed".into());
                 }
                 let start = restoration::Start {
                     w: &w,
@@ -1340,10 +1371,7 @@ fn run<P: Problem + ?Sized>(
                         return finish(ipm, Status::LocallyInfeasible, &w, &y, &zl, &zu, iter, log,
                             "the constraints are locally infeasible: the restoration phase converged to a point of nonzero violation".into());
                     }
-                    restoration::Outcome::Failed(msg) => {
-                        let (status, msg) = stalled(msg);
-                        return finish(ipm, status, &w, &y, &zl, &zu, iter, log, msg);
-                    }
+                    restoration::Outcome::Failed(msg) => return stalled(ipm, log, msg),
                 }
                 f = ipm.f(&w);
                 ipm.c(&w, &mut c);
@@ -1407,6 +1435,15 @@ fn run<P: Problem + ?Sized>(
         }
     }
     unreachable!("the loop returns at max_iter")
+}
+
+/// A stored iterate: primal (with slacks), constraint and bound multipliers.
+struct Iterate {
+    w: Vec<f64>,
+    y: Vec<f64>,
+    zl: Vec<f64>,
+    zu: Vec<f64>,
+    iter: usize,
 }
 
 /// An accepted trial point of the line search.
