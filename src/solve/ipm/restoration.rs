@@ -52,9 +52,6 @@ struct RestorationNlp<'a, 'p, P: Problem + ?Sized> {
     /// The reference point x_R and its weights D_R² (x part of w only).
     x_ref: Vec<f64>,
     d2: Vec<f64>,
-    /// The regular objective's (constant, scaled) gradient in each elastic
-    /// slack of the problem (`Problem::exact_bound`), else 0: see `restore`.
-    slack_cost: Vec<f64>,
     zeta: f64,
     mu: f64,
     theta_ref: f64,
@@ -116,17 +113,14 @@ impl<P: Problem + ?Sized> Problem for RestorationNlp<'_, '_, P> {
         let prox: f64 = (0..self.ipm.n)
             .map(|j| self.d2[j] * (v[j] - self.x_ref[j]).powi(2))
             .sum();
-        let slacks: f64 = (0..self.ipm.n)
-            .map(|j| self.slack_cost[j] * (v[j] - self.x_ref[j]))
-            .sum();
-        RHO * elastic + 0.5 * self.zeta * prox + slacks
+        RHO * elastic + 0.5 * self.zeta * prox
     }
 
     fn gradient(&mut self, v: &[f64], g: &mut [f64]) {
         let (n, nw) = (self.ipm.n, self.nw());
         for j in 0..nw {
             g[j] = if j < n {
-                self.zeta * self.d2[j] * (v[j] - self.x_ref[j]) + self.slack_cost[j]
+                self.zeta * self.d2[j] * (v[j] - self.x_ref[j])
             } else {
                 0.0
             };
@@ -289,26 +283,9 @@ pub(super) fn restore<P: Problem + ?Sized>(ipm: &mut Ipm<'_, P>, start: Start<'_
         z_lower,
         z_upper,
     };
-    // The problem's own elastic slacks keep their price: without it the
-    // restoration phase is free to buy feasibility with them. On the train's
-    // warm-started QIH NLP it moved the terminal states far off and let the
-    // terminal region's slack absorb that, the objective went from 1e3 to 1e6,
-    // and the regular phase spent hundreds of iterations bringing it back.
-    let mut grad = vec![0.0; nw];
-    ipm.grad_f(start.w, &mut grad);
-    let slack_cost: Vec<f64> = (0..n)
-        .map(|j| {
-            if ipm.p.exact_bound(j) {
-                grad[j].max(0.0)
-            } else {
-                0.0
-            }
-        })
-        .collect();
     let mut nlp = RestorationNlp {
         x_ref,
         d2,
-        slack_cost,
         zeta: start.mu.sqrt(),
         mu: start.mu,
         theta_ref,
