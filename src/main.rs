@@ -6,7 +6,7 @@ use nmpcc::jit::JitOptions;
 use nmpcc::lang::{self, diag, Compiled, Options};
 use nmpcc::report;
 use nmpcc::transcribe::{ControllerCode, ModelCode};
-use std::io::IsTerminal;
+use std::io::{IsTerminal, Write};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -1167,18 +1167,37 @@ fn simulate_closed_loop(
         set: &set,
         ev: &ev,
     };
-    let mut log = match &out.solver_log {
-        Some(p) => Some(std::io::BufWriter::new(
-            std::fs::File::create(p).map_err(|e| format!("cannot write `{p}`: {e}"))?,
-        )),
-        None => None,
+    // The CSV and the solver log are written as the run goes: a long run
+    // (minutes a step on the train) leaves its steps so far if stopped.
+    let create = |p: &str| {
+        std::fs::File::create(p)
+            .map(std::io::BufWriter::new)
+            .map_err(|e| format!("cannot write `{p}`: {e}"))
     };
+    let mut log = out.solver_log.as_deref().map(create).transpose()?;
+    let mut rows = out.csv.as_deref().map(create).transpose()?;
+    if let Some(f) = &mut rows {
+        let names = |kind| {
+            m.vars_of(kind)
+                .map(|(_, v)| v.name.clone())
+                .collect::<Vec<_>>()
+        };
+        let header = report::closed_loop::csv_header(
+            &names(nmpcc::model::VarKind::State),
+            &names(nmpcc::model::VarKind::Control),
+        );
+        f.write_all(header.as_bytes())
+            .map_err(|e| format!("cannot write the CSV: {e}"))?;
+    }
     let run = nmpcc::control::closed_loop::run(plant, reduced.code(), sc, &settings, &mut |r| {
+        // A full disk loses the file's rest, not the run.
         if let Some(f) = &mut log {
-            use std::io::Write;
             let text = report::iter_log(&r.log);
-            // A full disk loses the log, not the run.
             let _ = writeln!(f, "step {} ({:?})\n{text}", r.step, r.status).and_then(|_| f.flush());
+        }
+        if let Some(f) = &mut rows {
+            let row = report::closed_loop::csv_row(r);
+            let _ = f.write_all(row.as_bytes()).and_then(|_| f.flush());
         }
         if r.fallback {
             failures += 1;
@@ -1199,9 +1218,6 @@ fn simulate_closed_loop(
     let write = |path: &str, text: String| {
         std::fs::write(path, text).map_err(|e| format!("cannot write `{path}`: {e}"))
     };
-    if let Some(p) = &out.csv {
-        write(p, report::closed_loop::csv(&run))?;
-    }
     let summary_json = serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?;
     if let Some(p) = &out.json {
         write(p, summary_json.clone())?;

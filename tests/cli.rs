@@ -287,6 +287,7 @@ fn simulate_runs_the_closed_loop_and_writes_csv_json_and_a_plot() {
     let dir = std::env::temp_dir().join(format!("nmpcc_sim_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let (csv, json, svg) = (dir.join("t.csv"), dir.join("t.json"), dir.join("t.svg"));
+    let log = dir.join("t.log");
     let (code, out, err) = nmpcc(&[
         "simulate",
         "models/cstr_periodic.nmpc",
@@ -294,6 +295,8 @@ fn simulate_runs_the_closed_loop_and_writes_csv_json_and_a_plot() {
         "tracking",
         "--steps",
         "4",
+        "--solver-log",
+        log.to_str().unwrap(),
         "--csv",
         csv.to_str().unwrap(),
         "--json",
@@ -341,7 +344,23 @@ fn simulate_runs_the_closed_loop_and_writes_csv_json_and_a_plot() {
             "no column {col}: {header}"
         );
     }
-    assert_eq!(lines.count(), 4);
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 4);
+    // Every step's iteration log, as many lines as the CSV says it iterated.
+    let text = std::fs::read_to_string(&log).unwrap();
+    let iterations_col = header.split(',').position(|c| c == "iterations").unwrap();
+    for (k, row) in rows.iter().enumerate() {
+        let iterations: usize = row.split(',').nth(iterations_col).unwrap().parse().unwrap();
+        let block = text
+            .split(&format!("step {k} ("))
+            .nth(1)
+            .unwrap_or_else(|| panic!("no log of step {k}: {text}"));
+        let block = block.split("\nstep ").next().unwrap();
+        let lines = block
+            .lines()
+            .filter(|l| l.trim_start().starts_with(char::is_numeric));
+        assert_eq!(lines.count(), iterations + 1, "step {k}: {block}");
+    }
     let picture = std::fs::read_to_string(&svg).unwrap();
     assert!(picture.starts_with("<svg") && picture.contains("polyline"));
     let _ = std::fs::remove_dir_all(&dir);

@@ -2,43 +2,47 @@
 //! and an SVG figure (states, controls, distance to the setpoint, solve times).
 
 use super::csv_field;
-use crate::control::closed_loop::LoopRun;
+use crate::control::closed_loop::{LoopRun, StepRecord};
 use plotters::prelude::*;
 use std::fmt::Write;
 
-/// One row per sampling step.
-pub fn csv(run: &LoopRun) -> String {
+/// The CSV's header line (one row per sampling step follows), apart from the
+/// rows so that a long run can be written as it goes.
+pub fn csv_header(state_names: &[String], control_names: &[String]) -> String {
     let mut out = String::from("step,time");
-    for n in run.state_names.iter().chain(&run.control_names) {
+    for n in state_names.iter().chain(control_names) {
         let _ = write!(out, ",{}", csv_field(n));
     }
-    for n in run.state_names.iter().chain(&run.control_names) {
+    for n in state_names.iter().chain(control_names) {
         let _ = write!(out, ",{}", csv_field(&format!("ss({n})")));
     }
     out.push_str(
         ",tracking_cost,economic_cost,distance,solve_seconds,iterations,horizon,status,fallback\n",
     );
-    for r in &run.records {
-        let _ = write!(out, "{},{}", r.step, r.time);
-        for v in
-            r.x.iter()
-                .chain(&r.u)
-                .chain(&r.setpoint_x)
-                .chain(&r.setpoint_u)
-        {
-            let _ = write!(out, ",{v}");
-        }
-        let econ = r.economic_cost.map(|v| v.to_string()).unwrap_or_default();
-        let status = serde_json::to_value(r.status)
-            .ok()
-            .and_then(|v| v.as_str().map(str::to_string))
-            .unwrap_or_default();
-        let _ = writeln!(
-            out,
-            ",{},{econ},{},{},{},{},{status},{}",
-            r.tracking_cost, r.distance, r.solve_seconds, r.iterations, r.horizon, r.fallback
-        );
+    out
+}
+
+/// One step's CSV line.
+pub fn csv_row(r: &StepRecord) -> String {
+    let mut out = format!("{},{}", r.step, r.time);
+    for v in
+        r.x.iter()
+            .chain(&r.u)
+            .chain(&r.setpoint_x)
+            .chain(&r.setpoint_u)
+    {
+        let _ = write!(out, ",{v}");
     }
+    let econ = r.economic_cost.map(|v| v.to_string()).unwrap_or_default();
+    let status = serde_json::to_value(r.status)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default();
+    let _ = writeln!(
+        out,
+        ",{},{econ},{},{},{},{},{status},{}",
+        r.tracking_cost, r.distance, r.solve_seconds, r.iterations, r.horizon, r.fallback
+    );
     out
 }
 
