@@ -192,6 +192,46 @@ fn draw(rng: &mut ChaCha8Rng, d: Distribution) -> f64 {
     }
 }
 
+/// The previous solution moved one element on, from the measured state `x0`.
+/// Multipliers move with their element too: on the noisy ABCD CSTR this took
+/// the iterations from 22.9 to 18.5 a step (the most from 516 to 87).
+fn shift(nlp: &CollocatedNlp, w: &WarmStart, x0: &[f64]) -> WarmStart {
+    WarmStart {
+        x: nlp.shifted(&w.x, x0),
+        lambda: nlp.shifted_rows(&w.lambda),
+        z_lower: nlp.shifted_vars(&w.z_lower),
+        z_upper: nlp.shifted_vars(&w.z_upper),
+    }
+}
+
+/// One step's NLP: from the shifted plan (barrier from `warm_mu`) if there is
+/// one, and from the cold guess if that fails.
+fn solve_step(
+    nlp: &mut CollocatedNlp,
+    opts: &solve::Options,
+    warm_mu: f64,
+    start: Option<&WarmStart>,
+) -> solve::Solution {
+    let Some(start) = start else {
+        return solve::solve(nlp, opts, None);
+    };
+    let warm_opts = solve::Options {
+        mu_init: warm_mu,
+        ..opts.clone()
+    };
+    let first = solve::solve(nlp, &warm_opts, Some(start));
+    if first.status.is_success() || opts.max_iter == 0 {
+        return first;
+    }
+    // A shifted plan can start the solver in a bad region; the cold guess
+    // from the measured state is the second try.
+    let mut sol = solve::solve(nlp, opts, None);
+    sol.iterations += first.iterations;
+    sol.seconds += first.seconds;
+    sol.log = [first.log, sol.log].concat();
+    sol
+}
+
 /// Run a scenario's closed loop. `on_step` sees every record as it is made (for
 /// progress bars).
 ///
@@ -279,31 +319,8 @@ pub fn run(
         if settings.inject_failures.contains(&k) {
             opts.max_iter = 0;
         }
-        // Multipliers move with their element too: on the noisy ABCD CSTR this
-        // took the iterations from 22.9 to 18.5 a step (the most from 516 to 87).
-        let start = warm.as_ref().map(|w| WarmStart {
-            x: nlp.shifted(&w.x, &x),
-            lambda: nlp.shifted_rows(&w.lambda),
-            z_lower: nlp.shifted_vars(&w.z_lower),
-            z_upper: nlp.shifted_vars(&w.z_upper),
-        });
-        let first_try = match start {
-            Some(_) => solve::Options {
-                mu_init: settings.warm_mu_init,
-                ..opts.clone()
-            },
-            None => opts.clone(),
-        };
-        let mut sol = solve::solve(&mut nlp, &first_try, start.as_ref());
-        if !sol.status.is_success() && start.is_some() && opts.max_iter > 0 {
-            // A shifted plan can start the solver in a bad region; the cold
-            // guess from the measured state is the second try.
-            let first = sol;
-            sol = solve::solve(&mut nlp, &opts, None);
-            sol.iterations += first.iterations;
-            sol.seconds += first.seconds;
-            sol.log = [first.log, sol.log].concat();
-        }
+        let start = warm.as_ref().map(|w| shift(&nlp, w, &x));
+        let mut sol = solve_step(&mut nlp, &opts, settings.warm_mu_init, start.as_ref());
         let ok = sol.status.is_success();
         let u: Vec<f64> = if ok {
             let (_, us) = nlp.trajectory(&sol.x);
@@ -316,9 +333,7 @@ pub fn run(
                 if plan.len() > 1 {
                     plan.remove(0);
                 }
-                if let Some(w) = &mut warm {
-                    w.x = nlp.shifted(&w.x, &x);
-                }
+                warm = start;
             }
             match plan.first() {
                 Some(u) => u.clone(),
