@@ -213,3 +213,105 @@ fn a_warm_start_from_the_solution_converges_in_a_few_iterations() {
         cold.iterations
     );
 }
+
+/// min (x0 - 1)^2 + (x1 - 2)^2 s.t. x0 + x1 = 3, x >= 0, whose functions turn
+/// NaN everywhere after `healthy` objective evaluations: a solver that breaks
+/// down on its way.
+struct BreaksDown {
+    healthy: usize,
+    evaluations: usize,
+}
+
+impl BreaksDown {
+    fn broken(&self) -> bool {
+        self.evaluations > self.healthy
+    }
+}
+
+impl solve::Problem for BreaksDown {
+    fn n(&self) -> usize {
+        2
+    }
+    fn m(&self) -> usize {
+        1
+    }
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+        (vec![0.0; 2], vec![f64::INFINITY; 2], vec![0.0], vec![0.0])
+    }
+    fn initial_point(&self) -> Vec<f64> {
+        vec![5.0, 5.0]
+    }
+    fn objective(&mut self, x: &[f64]) -> f64 {
+        self.evaluations += 1;
+        if self.broken() {
+            return f64::NAN;
+        }
+        (x[0] - 1.0).powi(2) + (x[1] - 2.0).powi(2)
+    }
+    fn gradient(&mut self, x: &[f64], g: &mut [f64]) {
+        g[0] = 2.0 * (x[0] - 1.0);
+        g[1] = 2.0 * (x[1] - 2.0);
+    }
+    fn constraints(&mut self, x: &[f64], c: &mut [f64]) {
+        c[0] = if self.broken() {
+            f64::NAN
+        } else {
+            x[0] + x[1] - 3.0
+        };
+    }
+    fn jacobian_structure(&self) -> Vec<(usize, usize)> {
+        vec![(0, 0), (0, 1)]
+    }
+    fn jacobian(&mut self, _x: &[f64], values: &mut [f64]) {
+        values.copy_from_slice(&[1.0, 1.0]);
+    }
+    fn hessian_structure(&self) -> Vec<(usize, usize)> {
+        vec![(0, 0), (1, 1)]
+    }
+    fn hessian(&mut self, _x: &[f64], sigma: f64, _lambda: &[f64], values: &mut [f64]) {
+        values.copy_from_slice(&[2.0 * sigma, 2.0 * sigma]);
+    }
+}
+
+#[test]
+fn a_solve_that_breaks_down_returns_its_last_acceptable_iterate() {
+    // Never optimal (tol 1e-30), every iterate acceptable, and no count of
+    // acceptable iterations ends it: it ends when the functions break down.
+    let opts = solve::Options {
+        tol: 1e-30,
+        acceptable_tol: 1e3,
+        acceptable_iter: 1000,
+        ..Default::default()
+    };
+    let mut p = BreaksDown {
+        healthy: 6,
+        evaluations: 0,
+    };
+    let sol = solve::solve(&mut p, &opts, None);
+    assert_eq!(sol.status, Status::Acceptable, "{}", sol.message);
+    assert!(
+        sol.message.contains("returned iteration"),
+        "{}",
+        sol.message
+    );
+    assert!(sol.x.iter().all(|v| v.is_finite()), "{:?}", sol.x);
+    // The point is an iterate of the healthy phase: feasible for the linear
+    // constraint (a Newton step satisfies it exactly).
+    assert!((sol.x[0] + sol.x[1] - 3.0).abs() < 1e-6, "{:?}", sol.x);
+    // Without an acceptable iterate it is a failure, not a success.
+    let strict = solve::Options {
+        acceptable_tol: 0.0,
+        ..opts
+    };
+    let mut p = BreaksDown {
+        healthy: 6,
+        evaluations: 0,
+    };
+    let sol = solve::solve(&mut p, &strict, None);
+    assert!(
+        !sol.status.is_success(),
+        "{:?}: {}",
+        sol.status,
+        sol.message
+    );
+}
