@@ -544,78 +544,79 @@ fn run(cli: Cli) -> Result<bool, String> {
             let Some(m) = &compiled.model else {
                 return Ok(false);
             };
-            let (sc, set, ev, mut spec) = scenario_spec(m, &scenario, !no_jit)?;
-            let region = terminal_region(m, &set, &ev, &spec, &qih.region(sc.seed, false)?)?;
-            spec.terminal = region.as_ref().map(|r| r.spec());
-            let reduced = controller_code(m, &set, &ev, nlp_args, !no_jit)?;
-            let c = reduced.code();
-            let mut nlp = nmpcc::transcribe::CollocatedNlp::new(c.model, c.set, c.ev, spec)
-                .map_err(|e| e.to_string())?;
-            let sopts = nmpcc::solve::Options {
-                tol,
-                max_iter,
-                max_seconds: max_seconds.unwrap_or(f64::INFINITY),
-                ..Default::default()
+            let build = ScenarioNlp {
+                scenario: &scenario,
+                qih: &qih,
+                nlp: nlp_args,
+                jit: !no_jit,
             };
-            let sol = nmpcc::solve::solve(&mut nlp, &sopts, None);
-            if verbose {
-                eprint!("{}", report::solve_log(&sol));
-            }
-            let (states, controls) = nlp.trajectory(&sol.x);
-            if let Some(path) = csv {
-                std::fs::write(
-                    &path,
-                    report::trajectory_csv(
+            with_scenario_nlp(m, &build, |nlp| {
+                let sopts = nmpcc::solve::Options {
+                    tol,
+                    max_iter,
+                    max_seconds: max_seconds.unwrap_or(f64::INFINITY),
+                    ..Default::default()
+                };
+                let sol = nmpcc::solve::solve(nlp, &sopts, None);
+                if verbose {
+                    eprint!("{}", report::solve_log(&sol));
+                }
+                let (states, controls) = nlp.trajectory(&sol.x);
+                if let Some(path) = csv {
+                    std::fs::write(
+                        &path,
+                        report::trajectory_csv(
+                            &nlp.state_names(),
+                            &nlp.control_names(),
+                            &states,
+                            &controls,
+                        ),
+                    )
+                    .map_err(|e| format!("cannot write `{path}`: {e}"))?;
+                }
+                if json {
+                    let mut v = serde_json::json!({
+                        "status": sol.status,
+                        "message": sol.message,
+                        "objective": sol.objective,
+                        "iterations": sol.iterations,
+                        "solve_seconds": sol.seconds,
+                        "eval_seconds": sol.eval_seconds,
+                        "linear_solver_seconds": sol.linear_solver_seconds,
+                        "constraint_violation": sol.constraint_violation,
+                        "nlp": nlp.sizes(),
+                    });
+                    v["trajectory"] = report::trajectory_json(
                         &nlp.state_names(),
                         &nlp.control_names(),
                         &states,
                         &controls,
-                    ),
-                )
-                .map_err(|e| format!("cannot write `{path}`: {e}"))?;
-            }
-            if json {
-                let mut v = serde_json::json!({
-                    "status": sol.status,
-                    "message": sol.message,
-                    "objective": sol.objective,
-                    "iterations": sol.iterations,
-                    "solve_seconds": sol.seconds,
-                    "eval_seconds": sol.eval_seconds,
-                    "linear_solver_seconds": sol.linear_solver_seconds,
-                    "constraint_violation": sol.constraint_violation,
-                    "nlp": nlp.sizes(),
-                });
-                v["trajectory"] = report::trajectory_json(
-                    &nlp.state_names(),
-                    &nlp.control_names(),
-                    &states,
-                    &controls,
-                );
-                println!(
-                    "{}",
-                    serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
-                );
-            } else {
-                println!("status: {:?} ({})", sol.status, sol.message);
-                println!("objective: {:.10e}", sol.objective);
-                println!(
+                    );
+                    println!(
+                        "{}",
+                        serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
+                    );
+                } else {
+                    println!("status: {:?} ({})", sol.status, sol.message);
+                    println!("objective: {:.10e}", sol.objective);
+                    println!(
                     "iterations: {}, solve time: {:.4} s ({:.4} s in functions and derivatives, {:.4} s in the linear solver)",
                     sol.iterations, sol.seconds, sol.eval_seconds, sol.linear_solver_seconds
                 );
-                let s = nlp.sizes();
-                println!(
-                    "NLP: {} variables, {} equality and {} inequality constraints",
-                    s.variables, s.equality_constraints, s.inequality_constraints
-                );
-            }
-            if !sol.status.is_success() {
-                eprintln!(
-                    "error: the solver stopped: {:?} ({})",
-                    sol.status, sol.message
-                );
-            }
-            Ok(sol.status.is_success())
+                    let s = nlp.sizes();
+                    println!(
+                        "NLP: {} variables, {} equality and {} inequality constraints",
+                        s.variables, s.equality_constraints, s.inequality_constraints
+                    );
+                }
+                if !sol.status.is_success() {
+                    eprintln!(
+                        "error: the solver stopped: {:?} ({})",
+                        sol.status, sol.message
+                    );
+                }
+                Ok(sol.status.is_success())
+            })
         }
         Command::Solve {
             file,
@@ -958,17 +959,15 @@ fn run(cli: Cli) -> Result<bool, String> {
                 Emit::Dae => m.to_string(),
                 Emit::Nl => {
                     let name = scenario.ok_or("--emit nl needs --scenario NAME")?;
-                    let (sc, set, ev, mut spec) = scenario_spec(m, &name, true)?;
                     // The region nmpcc would solve with (same seed), so the file
                     // is the NLP of `solve --scenario`.
-                    let region =
-                        terminal_region(m, &set, &ev, &spec, &qih.region(sc.seed, false)?)?;
-                    spec.terminal = region.as_ref().map(|r| r.spec());
-                    let reduced = controller_code(m, &set, &ev, nlp_args, true)?;
-                    let c = reduced.code();
-                    let mut nlp = nmpcc::transcribe::CollocatedNlp::new(c.model, c.set, c.ev, spec)
-                        .map_err(|e| e.to_string())?;
-                    nlp.to_nl()
+                    let build = ScenarioNlp {
+                        scenario: &name,
+                        qih: &qih,
+                        nlp: nlp_args,
+                        jit: true,
+                    };
+                    with_scenario_nlp(m, &build, |nlp| Ok(nlp.to_nl()))?
                 }
                 Emit::Nlp => {
                     let name = scenario.ok_or("--emit nlp needs --scenario NAME")?;
@@ -1121,6 +1120,32 @@ struct RegionArgs {
     samples: Option<usize>,
     bound: Option<(f64, f64)>,
     quiet: bool,
+}
+
+/// What `solve --scenario` and `compile --emit nl` build: a scenario's first
+/// NLP, with its QIH region computed as asked.
+struct ScenarioNlp<'a> {
+    scenario: &'a str,
+    qih: &'a QihArgs,
+    nlp: NlpArgs,
+    jit: bool,
+}
+
+/// Build a scenario's first NLP (the controller's model, terminal region
+/// included) and hand it to `f`: the NLP borrows the kernels made here.
+fn with_scenario_nlp<T>(
+    m: &nmpcc::model::Model,
+    how: &ScenarioNlp,
+    f: impl FnOnce(&mut nmpcc::transcribe::CollocatedNlp) -> Result<T, String>,
+) -> Result<T, String> {
+    let (sc, set, ev, mut spec) = scenario_spec(m, how.scenario, how.jit)?;
+    let region = terminal_region(m, &set, &ev, &spec, &how.qih.region(sc.seed, false)?)?;
+    spec.terminal = region.as_ref().map(|r| r.spec());
+    let reduced = controller_code(m, &set, &ev, how.nlp, how.jit)?;
+    let c = reduced.code();
+    let mut nlp = nmpcc::transcribe::CollocatedNlp::new(c.model, c.set, c.ev, spec)
+        .map_err(|e| e.to_string())?;
+    f(&mut nlp)
 }
 
 /// `--bound M,q`: both finite, M > 0 and q > 1 (eq. 4.16 divides by q - 1).
