@@ -314,4 +314,23 @@ fn a_solve_that_breaks_down_returns_its_last_acceptable_iterate() {
         sol.status,
         sol.message
     );
+    // Broken from the first trial on: only the start (violation 7) was seen,
+    // acceptable unless its violation is held against it.
+    for (viol_tol, success) in [(1e2, true), (1.0, false)] {
+        let opts = solve::Options {
+            acceptable_constr_viol_tol: viol_tol,
+            ..opts.clone()
+        };
+        let mut p = BreaksDown {
+            healthy: 1,
+            evaluations: 0,
+        };
+        let sol = solve::solve(&mut p, &opts, None);
+        assert_eq!(
+            sol.status.is_success(),
+            success,
+            "{viol_tol}: {}",
+            sol.message
+        );
+    }
 }

@@ -52,12 +52,14 @@ impl Default for LoopSettings {
             solver: solve::Options {
                 max_iter: 500,
                 // A controller needs a good control now, not the eighth digit:
-                // the train's warm-started N = 10 NLP stalled at an unscaled
-                // dual infeasibility of 2e-4 (against penalty gradients of 1e4,
-                // a relative 2e-8) and violation 7e-9, and was reported failed.
-                // A point that stays within 1e-3 for `acceptable_iter`
-                // iterations, or where the line search ends, is taken.
-                acceptable_tol: 1e-3,
+                // the train's warm-started N = 10 NLPs stall at unscaled dual
+                // infeasibilities of 2e-4 to 2e-2 (against penalty gradients
+                // of 1e4, relative 2e-8 to 2e-6) with violations below 1e-7,
+                // and were reported failed. A point within 1e-2 and feasible
+                // to 1e-6 for `acceptable_iter` iterations, or where the line
+                // search ends, is taken.
+                acceptable_tol: 1e-2,
+                acceptable_constr_viol_tol: 1e-6,
                 ..Default::default()
             },
             plant: PlantOptions::default(),

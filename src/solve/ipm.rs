@@ -30,6 +30,9 @@ pub struct Options {
     pub acceptable_tol: f64,
     /// Consecutive acceptable iterations that end the solve as `Acceptable`.
     pub acceptable_iter: usize,
+    /// An acceptable iterate also violates no constraint by more than this,
+    /// unscaled (IPOPT `acceptable_constr_viol_tol`).
+    pub acceptable_constr_viol_tol: f64,
     pub max_iter: usize,
     pub max_seconds: f64,
     pub mu_init: f64,
@@ -57,6 +60,7 @@ impl Default for Options {
             tol: 1e-8,
             acceptable_tol: 1e-6,
             acceptable_iter: 15,
+            acceptable_constr_viol_tol: 1e-2,
             max_iter: 3000,
             max_seconds: f64::INFINITY,
             mu_init: 0.1,
@@ -958,7 +962,13 @@ fn run<P: Problem + ?Sized>(
         let s_d = S_MAX.max((norm_1(&y) + zsum) / ((m + nw).max(1) as f64)) / S_MAX;
         let s_c = S_MAX.max(zsum / (nw.max(1) as f64)) / S_MAX;
         let e0 = (inf_du / s_d).max(inf_pr).max(compl(0.0) / s_c);
-        if e0 <= ipm.opts.acceptable_tol {
+        // Unscaled measures (IPOPT's absolute tests).
+        let viol_unscaled = (0..m)
+            .map(|i| c[i].abs() / ipm.con_scale[i])
+            .fold(0.0f64, f64::max);
+        let acceptable =
+            e0 <= ipm.opts.acceptable_tol && viol_unscaled <= ipm.opts.acceptable_constr_viol_tol;
+        if acceptable {
             acceptable_point = Some(Iterate {
                 w: w.clone(),
                 y: y.clone(),
@@ -967,10 +977,6 @@ fn run<P: Problem + ?Sized>(
                 iter,
             });
         }
-        // Unscaled measures (IPOPT's absolute tests).
-        let viol_unscaled = (0..m)
-            .map(|i| c[i].abs() / ipm.con_scale[i])
-            .fold(0.0f64, f64::max);
         let du_unscaled = inf_du / ipm.obj_scale;
         log.push(IterLog {
             iter,
@@ -1002,7 +1008,7 @@ fn run<P: Problem + ?Sized>(
                 "optimal".into(),
             );
         }
-        if e0 <= ipm.opts.acceptable_tol {
+        if acceptable {
             acceptable_count += 1;
             if acceptable_count >= ipm.opts.acceptable_iter {
                 return finish(
