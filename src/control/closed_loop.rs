@@ -60,6 +60,14 @@ impl Default for LoopSettings {
                 // search ends, is taken.
                 acceptable_tol: 1e-2,
                 acceptable_constr_viol_tol: 1e-6,
+                // IPOPT's default: the shifted plan's variables and
+                // multipliers at least 1e-3 inside their bounds. At 1e-9,
+                // pairs with both near zero left the first Newton step no
+                // room (the train's N = 10 warm starts: a step of 1.6e-6, then
+                // restoration; 350, 866 and 844 iterations at steps 1 to 3,
+                // two failed). At 1e-3: 103, 63; the noisy ABCD CSTR 15.4
+                // iterations a step (18.5), the periodic CSTR 4.1 (5.6).
+                warm_start_bound_push: 1e-3,
                 ..Default::default()
             },
             plant: PlantOptions::default(),
