@@ -969,13 +969,25 @@ fn run<P: Problem + ?Sized>(
         let acceptable =
             e0 <= ipm.opts.acceptable_tol && viol_unscaled <= ipm.opts.acceptable_constr_viol_tol;
         if acceptable {
-            acceptable_point = Some(Iterate {
-                w: w.clone(),
-                y: y.clone(),
-                zl: zl.clone(),
-                zu: zu.clone(),
-                iter,
-            });
+            // Late iterations are mostly acceptable: reuse the buffers.
+            match &mut acceptable_point {
+                Some(a) => {
+                    a.w.clone_from(&w);
+                    a.y.clone_from(&y);
+                    a.zl.clone_from(&zl);
+                    a.zu.clone_from(&zu);
+                    a.iter = iter;
+                }
+                None => {
+                    acceptable_point = Some(Iterate {
+                        w: w.clone(),
+                        y: y.clone(),
+                        zl: zl.clone(),
+                        zu: zu.clone(),
+                        iter,
+                    })
+                }
+            }
         }
         let du_unscaled = inf_du / ipm.obj_scale;
         log.push(IterLog {
@@ -1328,36 +1340,18 @@ fn run<P: Problem + ?Sized>(
                 // that met the acceptable tolerance is returned as such (it
                 // may be this one).
                 let stalled = |ipm: &mut Ipm<'_, P>, log: Vec<IterLog>, msg: String| {
-                    match &acceptable_point {
-                        Some(a) => {
-                            let msg = format!(
-                            "the step stalled; returned iteration {}, within the acceptable tolerance ({msg})",
-                            a.iter
-                        );
-                            finish(
-                                ipm,
-                                Status::Acceptable,
-                                &a.w,
-                                &a.y,
-                                &a.zl,
-                                &a.zu,
-                                iter,
-                                log,
-                                msg,
-                            )
-                        }
-                        None => finish(
-                            ipm,
-                            Status::RestorationFailed,
-                            &w,
-                            &y,
-                            &zl,
-                            &zu,
-                            iter,
-                            log,
-                            msg,
+                    let (status, msg, at) = match &acceptable_point {
+                        Some(a) => (
+                            Status::Acceptable,
+                            format!(
+                                "the step stalled; returned iteration {}, within the acceptable tolerance ({msg})",
+                                a.iter
+                            ),
+                            (&a.w, &a.y, &a.zl, &a.zu),
                         ),
-                    }
+                        None => (Status::RestorationFailed, msg, (&w, &y, &zl, &zu)),
+                    };
+                    finish(ipm, status, at.0, at.1, at.2, at.3, iter, log, msg)
                 };
                 if !ipm.opts.restoration {
                     return stalled(ipm, log, "the line search failed".into());
