@@ -7,6 +7,7 @@ not depend on anything outside the clone (`pip install casadi` is all).
 
     python3 benches/ipopt_nl.py FILE.nl [--tol 1e-8] [--max-iter 3000]
                                         [--bound-relax-factor 1e-8]
+                                        [--log FILE] [--max-wall-time S]
 
 IPOPT relaxes every bound by bound_relax_factor (1e-8 relative); an elastic
 slack with a penalty rho then gains rho * 1e-8 below zero, which nmpcc's solver
@@ -24,6 +25,8 @@ def main():
     ap.add_argument("--tol", type=float, default=1e-8)
     ap.add_argument("--max-iter", type=int, default=3000)
     ap.add_argument("--bound-relax-factor", type=float, default=1e-8)
+    ap.add_argument("--log", help="IPOPT's iteration log (print level 5) to this file")
+    ap.add_argument("--max-wall-time", type=float, help="IPOPT's max_wall_time, seconds")
     a = ap.parse_args()
     import casadi as ca
 
@@ -38,6 +41,11 @@ def main():
         "ipopt.print_level": 0,
         "print_time": False,
     }
+    if a.log:
+        options["ipopt.output_file"] = a.log
+        options["ipopt.file_print_level"] = 5
+    if a.max_wall_time:
+        options["ipopt.max_wall_time"] = a.max_wall_time
     solver = ca.nlpsol("reference", "ipopt", problem, options)
     start = time.perf_counter()
     sol = solver(

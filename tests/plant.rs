@@ -3,7 +3,7 @@
 
 mod common;
 
-use nmpcc::control::plant::{Plant, PlantOptions};
+use nmpcc::control::plant::{ControlProfile, Plant, PlantOptions};
 use nmpcc::lang::Options;
 use nmpcc::model::Model;
 use nmpcc::transcribe::{scenario::ocp_spec, CollocatedNlp};
@@ -157,5 +157,45 @@ fn the_quad_tank_open_loop_prediction_replays_on_the_plant() {
     assert!(
         worst < 1e-6,
         "largest relative deviation of the plant from the prediction: {worst:e}"
+    );
+}
+
+/// With `controls = points` the plant follows the polynomial through an
+/// element's control values, which is what the collocation equations
+/// discretize: the open-loop prediction replays as with held controls.
+#[test]
+fn control_values_at_points_replay_on_the_plant_as_their_polynomial() {
+    let m = model("models/cstr_periodic.nmpc");
+    let (set, ev) = common::kernels(&m);
+    let sc = m.scenarios.iter().find(|s| s.name == "tracking").unwrap();
+    let mut spec = ocp_spec(&m, &set, &ev, sc).unwrap();
+    spec.collocation = 5;
+    spec.controls = nmpcc::model::ControlHold::Points;
+    spec.sampling = nmpcc::model::CostSampling::Quadrature;
+    let mut nlp = CollocatedNlp::new(&m, &set, &ev, spec).unwrap();
+    let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
+    assert!(sol.status.is_success(), "{:?}: {}", sol.status, sol.message);
+    let (states, controls) = nlp.trajectory(&sol.x);
+    assert!(controls.iter().all(|u| u.len() == 5));
+    let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
+    let mut x = states[0].1.clone();
+    let mut worst = 0.0f64;
+    for (e, u) in controls.iter().enumerate() {
+        plant.set_control_profile(Some(ControlProfile {
+            tau: nlp.radau().tau.clone(),
+            values: u.iter().map(|v| vec![*v]).collect(),
+            length: 1.0,
+        }));
+        x = plant
+            .integrate(&x, &[], 1.0, &PlantOptions::default())
+            .unwrap()
+            .x;
+        for (a, b) in x.iter().zip(&states[e + 1].1) {
+            worst = worst.max((a - b).abs());
+        }
+    }
+    assert!(
+        worst < 1e-6,
+        "largest deviation of the plant from the prediction: {worst:e}"
     );
 }

@@ -7,15 +7,15 @@ use nmpcc::expr::kernel::build;
 use nmpcc::jit::kernels::Evaluator;
 use nmpcc::jit::JitOptions;
 use nmpcc::lang::Options;
-use nmpcc::model::{Model, VarKind};
-use nmpcc::solve::Problem;
+use nmpcc::model::{ControlHold, CostSampling, Model, VarKind};
+use nmpcc::solve::{Problem, Status};
 use nmpcc::transcribe::{
     controller_model, scenario::ocp_spec, CollocatedNlp, ControllerCode, ModelCode,
 };
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
-fn check(rel: &str, scenario: &str, horizon: usize) {
+fn check(rel: &str, scenario: &str, horizon: usize, controls: ControlHold) {
     let model = common::compile_repo_file(rel, &Options::default())
         .model
         .unwrap();
@@ -23,6 +23,10 @@ fn check(rel: &str, scenario: &str, horizon: usize) {
     let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
     let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
     spec.horizon = horizon;
+    spec.controls = controls;
+    if controls == ControlHold::Points {
+        spec.sampling = CostSampling::Quadrature;
+    }
     // A small penalty keeps the objective's magnitude, and the rounding error of
     // its finite differences, small.
     spec.penalty = 1.0;
@@ -113,8 +117,19 @@ fn check(rel: &str, scenario: &str, horizon: usize) {
 
 #[test]
 fn collocated_derivatives_match_finite_differences() {
-    check("models/cstr_periodic.nmpc", "tracking", 3);
-    check("models/cstr_abcd.nmpc", "iss_noise", 2);
+    check(
+        "models/cstr_periodic.nmpc",
+        "tracking",
+        3,
+        ControlHold::Element,
+    );
+    check(
+        "models/cstr_abcd.nmpc",
+        "iss_noise",
+        2,
+        ControlHold::Element,
+    );
+    check("models/cstr_abcd.nmpc", "iss_noise", 2, ControlHold::Points);
 }
 
 struct OpenLoop {
@@ -508,4 +523,77 @@ fn substitution_keeps_the_optimum_and_the_kernel_order() {
     assert_eq!(kernel_names(&train), kernel_names(&reduced));
     // V and L of both columns: 2 * (40 + 40).
     assert_eq!(reduced.count(VarKind::Substituted), 160, "substituted");
+}
+
+/// A double integrator (x1' = u, x2' = x1) to be moved from rest at 0 to rest
+/// at 1 within one element: an endpoint of two states for one held control
+/// value is infeasible (x1(h) = u h and x2(h) = u h^2 / 2 cannot both be what
+/// they must), while three values, one per collocation point, can do it. The
+/// distillation train's endpoint (246 states, 8 controls) needs this at N = 25.
+const DOUBLE_INTEGRATOR: &str = r#"
+model di "double integrator"
+state x1 init 0
+state x2 init 0
+control u in [-100, 100] init 0
+der(x1) = u
+der(x2) = x1
+cost c = (x1 - ss(x1))^2 + (x2 - ss(x2))^2 + 0.01*(u - ss(u))^2
+scenario held {
+  horizon = 1
+  step = 1
+  objective = c
+  terminal = endpoint
+  setpoint = {x1 = 0, x2 = 1, u = 0}
+  stage_cost = quadrature
+}
+scenario points extends held { controls = points }
+"#;
+
+fn double_integrator(scenario: &str) -> (nmpcc::solve::Solution, Vec<f64>, Vec<String>) {
+    let model = common::compile_at(
+        "models/di.nmpc",
+        DOUBLE_INTEGRATOR.into(),
+        &Options::default(),
+    )
+    .model
+    .unwrap();
+    let (set, ev) = common::kernels(&model);
+    let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
+    let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+    let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+    let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
+    let (states, _) = nlp.trajectory(&sol.x);
+    (sol, states[1].1.clone(), nlp.control_names())
+}
+
+#[test]
+fn control_values_at_collocation_points_reach_an_endpoint_one_held_value_cannot() {
+    let (held, _, names) = double_integrator("held");
+    assert_eq!(held.status, Status::LocallyInfeasible, "{}", held.message);
+    assert_eq!(names, ["u"]);
+    let (points, end, names) = double_integrator("points");
+    assert!(
+        points.status.is_success(),
+        "{:?}: {}",
+        points.status,
+        points.message
+    );
+    assert!(
+        (end[0] - 0.0).abs() < 1e-8 && (end[1] - 1.0).abs() < 1e-8,
+        "{end:?}"
+    );
+    assert_eq!(names, ["u@p1", "u@p2", "u@p3"]);
+}
+
+#[test]
+fn control_values_at_points_need_their_costs_integrated() {
+    let text = DOUBLE_INTEGRATOR.replace("  stage_cost = quadrature\n", "");
+    let model = common::compile_at("models/di.nmpc", text, &Options::default())
+        .model
+        .unwrap();
+    let (set, ev) = common::kernels(&model);
+    let sc = model.scenarios.iter().find(|s| s.name == "points").unwrap();
+    let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+    let err = CollocatedNlp::new(&model, &set, &ev, spec).err().unwrap();
+    assert!(err.0.contains("stage_cost = quadrature"), "{}", err.0);
 }

@@ -11,7 +11,7 @@
 //! the plant left its model's domain). The same seed gives the same
 //! trajectory (one seeded generator, drawn in a fixed order).
 
-use super::plant::{Plant, PlantOptions};
+use super::plant::{ControlProfile, Plant, PlantOptions};
 use super::terminal::{self, TerminalRegion};
 use crate::expr::kernel::KernelSet;
 use crate::jit::kernels::{Evaluator, Part};
@@ -332,7 +332,9 @@ pub fn run(
         let start = warm.as_ref().map(|w| shift(&nlp, w, &x));
         let mut sol = solve_step(&mut nlp, &opts, settings.warm_mu_init, start.as_ref());
         let ok = sol.status.is_success();
-        let u: Vec<f64> = if ok {
+        // The element's control values: one value per control, or pieces
+        // (`controls = points`); the initial controls are one value.
+        let u_elem: Vec<f64> = if ok {
             let (_, us) = nlp.trajectory(&sol.x);
             plan = us;
             warm = Some(WarmStart::from_solution(&sol));
@@ -350,6 +352,16 @@ pub fn run(
                 None => nlp.spec.u0.clone(),
             }
         };
+
+        // With values at the collocation points the plant follows their
+        // polynomial; the record shows the first point's values.
+        let nu = controls.len();
+        let profile = (u_elem.len() > nu).then(|| ControlProfile {
+            tau: nlp.radau().tau.clone(),
+            values: u_elem.chunks(nu).map(<[f64]>::to_vec).collect(),
+            length: step_len,
+        });
+        let u = u_elem[..nu].to_vec();
 
         // Stage costs at (x_k, u_k), with the plant's algebraics.
         let mut values = nominal.clone();
@@ -399,6 +411,7 @@ pub fn run(
         for (c, v) in controls.iter().enumerate() {
             plant.set_input(*v, u[c]);
         }
+        plant.set_control_profile(profile);
         for (i, var) in model.vars.iter().enumerate() {
             if var.kind == VarKind::Disturbance {
                 let v = VarId(i as u32);

@@ -67,11 +67,48 @@ pub struct Plant<'a> {
     states: Vec<VarId>,
     algebraics: Vec<VarId>,
     controls: Vec<VarId>,
+    /// The controls' bounds, which a control profile is kept within.
+    control_bounds: Vec<(f64, f64)>,
+    /// Controls that vary over the interval (`controls = points`), else the
+    /// values set with [`Plant::set_input`] hold.
+    profile: Option<ControlProfile>,
     /// Kernel column -> what it is: der(state s), state s, algebraic a, other.
     cols: Vec<Col>,
     inputs: Vec<f64>,
     scratch: Vec<f64>,
     names: Vec<String>,
+}
+
+/// Controls over an interval as the collocated NLP sees them with
+/// `controls = points`: the polynomial through the values at the collocation
+/// points (Lagrange interpolation in t / length, extrapolated before the
+/// first point), which the NLP's collocation equations are the discretization
+/// of. Kept within the controls' bounds, which the NLP enforces only at the
+/// points.
+#[derive(Debug, Clone)]
+pub struct ControlProfile {
+    /// The points, as fractions of the interval.
+    pub tau: Vec<f64>,
+    /// Per point, a value per control (model order).
+    pub values: Vec<Vec<f64>>,
+    /// The interval's length.
+    pub length: f64,
+}
+
+impl ControlProfile {
+    /// Control c at time t from the interval's start (unclipped).
+    pub fn value(&self, c: usize, t: f64) -> f64 {
+        let s = t / self.length;
+        (0..self.tau.len())
+            .map(|j| {
+                let basis: f64 = (0..self.tau.len())
+                    .filter(|&m| m != j)
+                    .map(|m| (s - self.tau[m]) / (self.tau[j] - self.tau[m]))
+                    .product();
+                basis * self.values[j][c]
+            })
+            .sum()
+    }
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -164,7 +201,12 @@ impl<'a> Plant<'a> {
             names: set.kernels[dae].rows.clone(),
             states,
             algebraics,
+            control_bounds: controls
+                .iter()
+                .map(|v| (model.var(*v).lo, model.var(*v).hi))
+                .collect(),
             controls,
+            profile: None,
             cols,
             inputs: set.layout.default_inputs(model),
             scratch: Vec::new(),
@@ -184,10 +226,17 @@ impl<'a> Plant<'a> {
         self.inputs[self.set.layout.var(v) as usize] = value;
     }
 
+    /// Controls that follow a profile over the next [`Plant::integrate`]
+    /// (its time counted from that call's start), or `None` for the values
+    /// set with [`Plant::set_input`]. Linearizations need constant controls.
+    pub fn set_control_profile(&mut self, profile: Option<ControlProfile>) {
+        self.profile = profile;
+    }
+
     /// Residuals of one step's collocation equations at the stage values `u`
     /// (per stage: states then algebraics), their Jacobian, and with `params`
     /// also their derivatives with respect to x0 and the controls.
-    fn assemble(&mut self, x0: &[f64], u: &[f64], hs: f64, params: bool) -> Assembled {
+    fn assemble(&mut self, t: f64, x0: &[f64], u: &[f64], hs: f64, params: bool) -> Assembled {
         let (nx, nz, k) = (self.states.len(), self.algebraics.len(), self.radau.k);
         let nv = nx + nz;
         let n = k * nv;
@@ -203,7 +252,7 @@ impl<'a> Plant<'a> {
             j_u: DMatrix::zeros(if params { n } else { 0 }, nu),
         };
         for s in 0..k {
-            self.load_stage(s, x0, u, hs);
+            self.load_stage(t, s, x0, u, hs);
             self.ev.eval(
                 self.dae,
                 Part::Values,
@@ -249,7 +298,14 @@ impl<'a> Plant<'a> {
     /// values. Returns the stage values (X_1..X_K, Z_1..Z_K), and with `sens`
     /// the derivatives of the step's end state with respect to x0 and the
     /// controls (implicit function theorem at the converged stages), or None.
-    fn radau_step(&mut self, x0: &[f64], z0: &[f64], hs: f64, sens: bool) -> Option<StageValues> {
+    fn radau_step(
+        &mut self,
+        t: f64,
+        x0: &[f64],
+        z0: &[f64],
+        hs: f64,
+        sens: bool,
+    ) -> Option<StageValues> {
         let (nx, nz, k) = (self.states.len(), self.algebraics.len(), self.radau.k);
         let nv = nx + nz;
         let n = k * nv;
@@ -259,7 +315,7 @@ impl<'a> Plant<'a> {
             u[s * nv + nx..(s + 1) * nv].copy_from_slice(z0);
         }
         for _iter in 0..25 {
-            let a = self.assemble(x0, &u, hs, false);
+            let a = self.assemble(t, x0, &u, hs, false);
             if a.r.iter().any(|v| !v.is_finite()) {
                 return None;
             }
@@ -282,7 +338,7 @@ impl<'a> Plant<'a> {
                     .flat_map(|s| u[s * nv + nx..(s + 1) * nv].to_vec())
                     .collect();
                 let sensitivity = if sens {
-                    let a = self.assemble(x0, &u, hs, true);
+                    let a = self.assemble(t, x0, &u, hs, true);
                     let lu = NewtonLu::new(n, &a.j)?;
                     let du_dx0 = lu.solve(&(-&a.j_x0))?;
                     let du_du = lu.solve(&(-&a.j_u))?;
@@ -300,10 +356,18 @@ impl<'a> Plant<'a> {
         None
     }
 
-    fn load_stage(&mut self, s: usize, x0: &[f64], u: &[f64], hs: f64) {
+    /// The kernel inputs at stage s of a step that starts at time t.
+    fn load_stage(&mut self, t: f64, s: usize, x0: &[f64], u: &[f64], hs: f64) {
         let (nx, k) = (self.states.len(), self.radau.k);
         let nv = nx + self.algebraics.len();
         let layout = &self.set.layout;
+        if let Some(p) = &self.profile {
+            let ts = t + self.radau.tau[s] * hs;
+            for (c, v) in self.controls.iter().enumerate() {
+                let (lo, hi) = self.control_bounds[c];
+                self.inputs[layout.var(*v) as usize] = p.value(c, ts).clamp(lo, hi);
+            }
+        }
         for (i, v) in self.states.iter().enumerate() {
             self.inputs[layout.var(*v) as usize] = u[s * nv + i];
             let mut d = self.radau.d[s][0] * x0[i];
@@ -342,6 +406,11 @@ impl<'a> Plant<'a> {
         h: f64,
         opts: &PlantOptions,
     ) -> Result<(PlantStep, DMatrix<f64>, DMatrix<f64>), PlantError> {
+        if self.profile.is_some() {
+            return Err(PlantError(
+                "a linearization needs constant controls: clear the control profile".into(),
+            ));
+        }
         let (step, ab) = self.run(x0, z0, h, opts, true)?;
         let (a, b) = ab.ok_or_else(|| PlantError("no sensitivity computed".into()))?;
         Ok((step, a, b))
@@ -384,7 +453,7 @@ impl<'a> Plant<'a> {
             hs = hs.min(h - t);
             if let Some(fixed) = opts.fixed_step {
                 hs = fixed.min(h - t);
-                let Some((xs, zs, ds)) = self.radau_step(&x, &z, hs, sens) else {
+                let Some((xs, zs, ds)) = self.radau_step(t, &x, &z, hs, sens) else {
                     return Err(self.failure(t, hs));
                 };
                 chain(&mut s_x, &mut s_u, &ds);
@@ -398,10 +467,10 @@ impl<'a> Plant<'a> {
             // With sensitivities, the error estimate covers them too: at a
             // steady state the state's own estimate is zero and would accept
             // one step of any length, whose Jacobian is then only that step's.
-            let full = self.radau_step(&x, &z, hs, sens);
-            let half1 = self.radau_step(&x, &z, hs / 2.0, sens);
+            let full = self.radau_step(t, &x, &z, hs, sens);
+            let half1 = self.radau_step(t, &x, &z, hs / 2.0, sens);
             let half = half1.and_then(|(xs, zs, d1)| {
-                self.radau_step(&end_x(&xs), &end_z(&zs), hs / 2.0, sens)
+                self.radau_step(t + hs / 2.0, &end_x(&xs), &end_z(&zs), hs / 2.0, sens)
                     .map(|(x2, z2, d2)| (x2, z2, d1, d2))
             });
             match (full, half) {

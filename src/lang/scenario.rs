@@ -9,8 +9,8 @@ use crate::lang::ast::{
 use crate::lang::diag::{closest, Diagnostic};
 use crate::lang::resolve::{Reported, ScenarioCx};
 use crate::model::{
-    Adaptive, CostSampling, Distribution, Noise, Scenario, Scheduled, SetpointSpec, SigmaRule,
-    Stabilizing, Terminal, VarId,
+    Adaptive, ControlHold, CostSampling, Distribution, Noise, Scenario, Scheduled, SetpointSpec,
+    SigmaRule, Stabilizing, Terminal, VarId,
 };
 use std::collections::HashMap;
 
@@ -35,6 +35,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("disturbance_noise", "random additive disturbance at every step: `{F = normal(0, 0.1)}`"),
     ("adaptive", "adaptive horizon (Algorithm 48): `horizon(n_max = 25, n_safety = 5)`"),
     ("stage_cost", "`quadrature` or `element_start` (as the thesis's AMPL models)"),
+    ("controls", "`element` (one value per element, held; the default) or `points` (one value per collocation point)"),
 ];
 
 const SCHEDULED: &[&str] = &["setpoint", "reset", "disturbance"];
@@ -66,6 +67,7 @@ pub(crate) fn scenario<'a>(
         disturbance_steps: Vec::new(),
         adaptive: None,
         stage_cost: None,
+        controls: None,
     };
     let mut seen: HashMap<&str, &'a Setting> = HashMap::new();
     let mut failed = false;
@@ -236,6 +238,14 @@ fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) 
                 Some("quadrature") => CostSampling::Quadrature,
                 Some("element_start") => CostSampling::ElementStart,
                 _ => return Err(shape(cx, e.span, key, "`quadrature` or `element_start`")),
+            });
+        }
+        "controls" => {
+            let e = expr(cx, s)?;
+            out.controls = Some(match bare(e) {
+                Some("element") => ControlHold::Element,
+                Some("points") => ControlHold::Points,
+                _ => return Err(shape(cx, e.span, key, "`element` or `points`")),
             });
         }
         _ => unreachable!("KEYS lists {key}"),

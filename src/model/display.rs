@@ -258,6 +258,15 @@ impl Model {
                 }
             ));
         }
+        if let Some(c) = &s.controls {
+            parts.push(format!(
+                "controls = {}",
+                match c {
+                    ControlHold::Element => "element",
+                    ControlHold::Points => "points",
+                }
+            ));
+        }
         let _ = writeln!(out, "  {} {{", s.name);
         for p in parts {
             let _ = writeln!(out, "    {p}");

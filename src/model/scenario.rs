@@ -108,6 +108,22 @@ pub enum CostSampling {
     ElementStart,
 }
 
+/// How the controls vary within an element of the collocated NLP.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ControlHold {
+    /// One value per element, held over it (a zero-order hold at the
+    /// sampling time: what a plant's control system applies).
+    #[default]
+    Element,
+    /// One value per collocation point (Biegler's simultaneous approach), so
+    /// an element has K times the control freedom; the plant follows the
+    /// polynomial through the values, which is what the collocation
+    /// equations discretize (held within the bounds). An endpoint
+    /// constraint on nx states needs nu * N >= nx with `Element` but only
+    /// nu * K * N >= nx with `Points`.
+    Points,
+}
+
 #[derive(Debug, Clone)]
 pub struct Scenario {
     pub name: String,
@@ -134,4 +150,5 @@ pub struct Scenario {
     pub disturbance_steps: Vec<Scheduled<Vec<(VarId, f64)>>>,
     pub adaptive: Option<Adaptive>,
     pub stage_cost: Option<CostSampling>,
+    pub controls: Option<ControlHold>,
 }

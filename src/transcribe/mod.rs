@@ -4,7 +4,8 @@
 //! Variables: the initial state `x_0`, then per element `e` the states at its
 //! collocation points `x_{e,1..K}` (the last is the element's end and the next
 //! element's start, so states are continuous), the algebraics at its points
-//! `z_{e,1..K}` and its piecewise-constant controls `u_e`, then slacks of soft
+//! `z_{e,1..K}` and its controls (`u_e`, held over the element, or `u_{e,1..K}`
+//! with `controls = points`, see [`ControlHold`]), then slacks of soft
 //! bounds and soft constraints. Rows: `x_0 = p` (the initial state, a parameter),
 //! the DAE residual at every collocation point with `xdot` from the collocation
 //! polynomial, path constraints at collocation points, soft bounds at element
@@ -25,7 +26,7 @@ pub mod steady;
 
 use crate::expr::kernel::{Kernel, KernelKind, KernelSet};
 use crate::jit::kernels::{Evaluator, Part};
-use crate::model::{CostSampling, Model, VarId, VarKind};
+use crate::model::{ControlHold, CostSampling, Model, VarId, VarKind};
 use crate::solve::Problem;
 use radau::Radau;
 use std::collections::HashMap;
@@ -95,6 +96,8 @@ pub struct OcpSpec {
     /// Objective: weight and cost kernel index.
     pub objective: Vec<(f64, usize)>,
     pub sampling: CostSampling,
+    /// Control values per element: one, or one per collocation point.
+    pub controls: ControlHold,
     pub endpoint: bool,
     /// The endpoint constraint softened with l1-penalized slacks (thesis 3.2g).
     pub soft_endpoint: bool,
@@ -168,6 +171,55 @@ type ColMap = Vec<Vec<(usize, f64)>>;
 /// States at element ends: (time, value of each state).
 pub type StatePath = Vec<(f64, Vec<f64>)>;
 
+/// Where the per-element variables sit: `x_0`, then per element its states at
+/// the K collocation points, its algebraics there and its control values.
+#[derive(Debug, Clone, Copy)]
+struct Layout {
+    nx: usize,
+    nz: usize,
+    nu: usize,
+    kk: usize,
+    /// Control values per element: 1, or K with `controls = points`.
+    ku: usize,
+}
+
+impl Layout {
+    fn per_elem(&self) -> usize {
+        self.kk * self.nx + self.kk * self.nz + self.ku * self.nu
+    }
+
+    fn base(&self, e: usize) -> usize {
+        self.nx + e * self.per_elem()
+    }
+
+    /// State s of element e at j = 0 (its start, the previous element's end,
+    /// or x_0) or at collocation point j = 1..K.
+    fn xv(&self, e: usize, j: usize, s: usize) -> usize {
+        match (j, e) {
+            (0, 0) => s,
+            (0, _) => self.base(e - 1) + (self.kk - 1) * self.nx + s,
+            _ => self.base(e) + (j - 1) * self.nx + s,
+        }
+    }
+
+    /// Algebraic a at collocation point k = 0..K-1 of element e.
+    fn zv(&self, e: usize, k: usize, a: usize) -> usize {
+        self.base(e) + self.kk * self.nx + k * self.nz + a
+    }
+
+    /// Control c in force at collocation point k = 0..K-1 of element e.
+    fn uv(&self, e: usize, k: usize, c: usize) -> usize {
+        let piece = if self.ku == 1 { 0 } else { k };
+        self.base(e) + self.kk * (self.nx + self.nz) + piece * self.nu + c
+    }
+
+    /// Element e's control values, pieces in time order.
+    fn controls(&self, e: usize) -> std::ops::Range<usize> {
+        let start = self.uv(e, 0, 0);
+        start..start + self.ku * self.nu
+    }
+}
+
 /// A linear row: its index, its terms (variable, coefficient) and a constant.
 type LinearRow = (usize, Vec<(usize, f64)>, f64);
 
@@ -201,8 +253,9 @@ pub struct CollocatedNlp<'a> {
     pub spec: OcpSpec,
     radau: Radau,
     states: Vec<VarId>,
-    algebraics: Vec<VarId>,
     controls: Vec<VarId>,
+    /// Sizes and where each element's variables sit (algebraics included).
+    layout: Layout,
     n: usize,
     m: usize,
     points: Vec<ColMap>,
@@ -309,25 +362,23 @@ impl<'a> CollocatedNlp<'a> {
         }
         let radau = Radau::new(kk);
         let h = spec.step;
-        // Variable layout.
+        let layout = Layout {
+            nx,
+            nz,
+            nu,
+            kk,
+            ku: match spec.controls {
+                ControlHold::Element => 1,
+                ControlHold::Points => kk,
+            },
+        };
         let x0_at = |s: usize| s;
         let elem = nx;
-        let per_elem = kk * nx + kk * nz + nu;
-        let xv = |e: usize, j: usize, s: usize| -> usize {
-            // j = 0: element start; j = 1..K: collocation points.
-            if j == 0 {
-                if e == 0 {
-                    x0_at(s)
-                } else {
-                    elem + (e - 1) * per_elem + (kk - 1) * nx + s
-                }
-            } else {
-                elem + e * per_elem + (j - 1) * nx + s
-            }
-        };
-        let zv = |e: usize, k: usize, a: usize| elem + e * per_elem + kk * nx + k * nz + a;
-        let uv = |e: usize, c: usize| elem + e * per_elem + kk * nx + kk * nz + c;
-        let mut n = elem + ne * per_elem;
+        let per_elem = layout.per_elem();
+        let xv = |e, j, s| layout.xv(e, j, s);
+        let zv = |e, k, a| layout.zv(e, k, a);
+        let uv = |e, k, c| layout.uv(e, k, c);
+        let mut n = layout.base(ne);
         let first_slack = n;
         // The element each variable and row belongs to (None: x_0, endpoint and
         // terminal parts), for the receding-horizon shift.
@@ -353,7 +404,7 @@ impl<'a> CollocatedNlp<'a> {
                     cm[2 * nx + a] = vec![(zv(e, k, a), 1.0)];
                 }
                 for c in 0..nu {
-                    cm[2 * nx + nz + c] = vec![(uv(e, c), 1.0)];
+                    cm[2 * nx + nz + c] = vec![(uv(e, k, c), 1.0)];
                 }
                 *slot = points.len();
                 points.push(cm);
@@ -365,8 +416,9 @@ impl<'a> CollocatedNlp<'a> {
             for s in 0..nx {
                 cm[nx + s] = vec![(xv(e, 0, s), 1.0)];
             }
+            // The element's first control value is in force at its start.
             for c in 0..nu {
-                cm[2 * nx + nz + c] = vec![(uv(e, c), 1.0)];
+                cm[2 * nx + nz + c] = vec![(uv(e, 0, c), 1.0)];
             }
             *slot = points.len();
             points.push(cm);
@@ -380,7 +432,7 @@ impl<'a> CollocatedNlp<'a> {
                 cm[2 * nx + a] = vec![(zv(ne - 1, kk - 1, a), 1.0)];
             }
             for c in 0..nu {
-                cm[2 * nx + nz + c] = vec![(uv(ne - 1, c), 1.0)];
+                cm[2 * nx + nz + c] = vec![(uv(ne - 1, kk - 1, c), 1.0)];
             }
             points.push(cm);
             points.len() - 1
@@ -415,12 +467,18 @@ impl<'a> CollocatedNlp<'a> {
                     var_names[j] = format!("{}@{}", v.name, e as f64 + radau.tau[k]);
                 }
             }
-            for c in 0..nu {
-                let v = model.var(controls[c]);
-                let j = uv(e, c);
-                xl[j] = v.lo;
-                xu[j] = v.hi;
-                var_names[j] = format!("{}@{e}", v.name);
+            for piece in 0..layout.ku {
+                for c in 0..nu {
+                    let v = model.var(controls[c]);
+                    let j = uv(e, piece, c);
+                    xl[j] = v.lo;
+                    xu[j] = v.hi;
+                    var_names[j] = if layout.ku == 1 {
+                        format!("{}@{e}", v.name)
+                    } else {
+                        format!("{}@{}", v.name, e as f64 + radau.tau[piece])
+                    };
+                }
             }
         }
         // Initial guess (see `Guess`).
@@ -448,8 +506,10 @@ impl<'a> CollocatedNlp<'a> {
                     x_init[zv(e, k, a)] = other(algebraics[a]);
                 }
             }
-            for c in 0..nu {
-                x_init[uv(e, c)] = other(controls[c]);
+            for piece in 0..layout.ku {
+                for c in 0..nu {
+                    x_init[uv(e, piece, c)] = other(controls[c]);
+                }
             }
         }
 
@@ -646,6 +706,12 @@ impl<'a> CollocatedNlp<'a> {
             }
             match spec.sampling {
                 CostSampling::ElementStart => {
+                    if layout.ku > 1 {
+                        return Err(TranscribeError(format!(
+                            "{} is sampled at element starts, where only the first of an element's control values is in force: with `controls = points` use `stage_cost = quadrature`, so that every value is weighed",
+                            cost.name
+                        )));
+                    }
                     let uses_z = cost
                         .jac
                         .entries
@@ -776,8 +842,8 @@ impl<'a> CollocatedNlp<'a> {
             spec,
             radau,
             states,
-            algebraics,
             controls,
+            layout,
             n,
             m,
             points,
@@ -823,16 +889,14 @@ impl<'a> CollocatedNlp<'a> {
             self.gu[s] = v;
         }
         self.spec.x0 = x0.to_vec();
-        let per_elem = kk * nx + kk * self.algebraics.len() + self.controls.len();
         let ne = self.spec.horizon;
         for s in 0..nx {
             let target = self.spec.setpoint[self.states[s].index()];
             self.x_init[s] = x0[s];
             for e in 0..ne {
-                for j in 0..kk {
-                    let t = (e as f64 + self.radau.tau[j]) / ne as f64;
-                    self.x_init[nx + e * per_elem + j * nx + s] =
-                        self.spec.guess.state(x0[s], target, t);
+                for j in 1..=kk {
+                    let t = (e as f64 + self.radau.tau[j - 1]) / ne as f64;
+                    self.x_init[self.layout.xv(e, j, s)] = self.spec.guess.state(x0[s], target, t);
                 }
             }
         }
@@ -923,22 +987,17 @@ impl<'a> CollocatedNlp<'a> {
     }
 
     /// The state trajectory at element ends (time, values per state) and the
-    /// controls per element, from an NLP solution.
+    /// controls per element, from an NLP solution: a value per control, or
+    /// with `controls = points` a value per control at each collocation
+    /// point in turn (named as in [`CollocatedNlp::control_names`]).
     pub fn trajectory(&self, x: &[f64]) -> (StatePath, Vec<Vec<f64>>) {
-        let nx = self.states.len();
-        let nz = self.algebraics.len();
-        let nu = self.controls.len();
-        let kk = self.radau.k;
-        let per_elem = kk * nx + kk * nz + nu;
+        let (nx, kk) = (self.states.len(), self.radau.k);
         let mut states = vec![(0.0, x[..nx].to_vec())];
         let mut controls = Vec::new();
         for e in 0..self.spec.horizon {
-            let base = nx + e * per_elem;
-            states.push((
-                (e + 1) as f64 * self.spec.step,
-                x[base + (kk - 1) * nx..base + kk * nx].to_vec(),
-            ));
-            controls.push(x[base + kk * nx + kk * nz..base + per_elem].to_vec());
+            let end = self.layout.xv(e, kk, 0);
+            states.push(((e + 1) as f64 * self.spec.step, x[end..end + nx].to_vec()));
+            controls.push(x[self.layout.controls(e)].to_vec());
         }
         (states, controls)
     }
@@ -950,10 +1009,19 @@ impl<'a> CollocatedNlp<'a> {
             .collect()
     }
 
+    /// Names of an element's control values: the controls, or with
+    /// `controls = points` each control at each point (`u@p2`: at point 2).
     pub fn control_names(&self) -> Vec<String> {
-        self.controls
+        let names = self
+            .controls
             .iter()
-            .map(|v| self.model.var(*v).name.clone())
+            .map(|v| self.model.var(*v).name.clone());
+        if self.layout.ku == 1 {
+            return names.collect();
+        }
+        let names: Vec<String> = names.collect();
+        (1..=self.layout.ku)
+            .flat_map(|k| names.iter().map(move |n| format!("{n}@p{k}")))
             .collect()
     }
 

@@ -140,6 +140,7 @@ pub fn ocp_spec(
         collocation: sc.collocation.unwrap_or(3),
         objective,
         sampling: sc.stage_cost.unwrap_or(CostSampling::ElementStart),
+        controls: sc.controls.unwrap_or_default(),
         endpoint,
         soft_endpoint,
         penalty: sc.penalty.unwrap_or(DEFAULT_PENALTY),
