@@ -551,16 +551,8 @@ fn run(cli: Cli) -> Result<bool, String> {
                 jit: !no_jit,
             };
             with_scenario_nlp(m, &build, |nlp| {
-                let sopts = nmpcc::solve::Options {
-                    tol,
-                    max_iter,
-                    max_seconds: max_seconds.unwrap_or(f64::INFINITY),
-                    ..Default::default()
-                };
+                let sopts = solver_options(tol, max_iter, max_seconds, verbose);
                 let sol = nmpcc::solve::solve(nlp, &sopts, None);
-                if verbose {
-                    eprint!("{}", report::solve_log(&sol));
-                }
                 let (states, controls) = nlp.trajectory(&sol.x);
                 if let Some(path) = csv {
                     std::fs::write(
@@ -645,16 +637,8 @@ fn run(cli: Cli) -> Result<bool, String> {
             }
             let (set, ev) = kernels(m, !no_jit)?;
             let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev);
-            let sopts = nmpcc::solve::Options {
-                tol,
-                max_iter,
-                max_seconds: max_seconds.unwrap_or(f64::INFINITY),
-                ..Default::default()
-            };
+            let sopts = solver_options(tol, max_iter, max_seconds, verbose);
             let sol = nmpcc::solve::solve(&mut nlp, &sopts, None);
-            if verbose {
-                eprint!("{}", report::solve_log(&sol));
-            }
             if !sol.status.is_success() {
                 eprintln!(
                     "error: the solver stopped: {:?} ({})",
@@ -765,10 +749,9 @@ fn run(cli: Cli) -> Result<bool, String> {
                 std::fs::write(path, nlp.to_nl())
                     .map_err(|e| format!("cannot write `{path}`: {e}"))?;
             }
-            let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
-            if verbose {
-                eprint!("{}", report::solve_log(&sol));
-            }
+            let defaults = nmpcc::solve::Options::default();
+            let sopts = solver_options(defaults.tol, defaults.max_iter, None, verbose);
+            let sol = nmpcc::solve::solve(&mut nlp, &sopts, None);
             let values = nlp.values(&sol.x);
             if json {
                 let vals: serde_json::Map<String, serde_json::Value> = m
@@ -1129,6 +1112,29 @@ struct ScenarioNlp<'a> {
     qih: &'a QihArgs,
     nlp: NlpArgs,
     jit: bool,
+}
+
+/// Solver settings from the CLI's flags; with `verbose` the iteration log
+/// goes to stderr line by line as the solve runs.
+fn solver_options(
+    tol: f64,
+    max_iter: usize,
+    max_seconds: Option<f64>,
+    verbose: bool,
+) -> nmpcc::solve::Options {
+    fn show(line: &nmpcc::solve::IterLog) {
+        eprintln!("{}", report::iter_line(line));
+    }
+    if verbose {
+        eprintln!("{}", report::ITER_HEADER);
+    }
+    nmpcc::solve::Options {
+        tol,
+        max_iter,
+        max_seconds: max_seconds.unwrap_or(f64::INFINITY),
+        on_iteration: verbose.then_some(show as fn(&nmpcc::solve::IterLog)),
+        ..Default::default()
+    }
 }
 
 /// Build a scenario's first NLP (the controller's model, terminal region

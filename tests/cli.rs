@@ -145,12 +145,17 @@ fn solve_hs071_reports_json_with_the_published_objective() {
 
 #[test]
 fn solve_logs_iterations_with_verbose() {
-    let (code, _, err) = nmpcc(&["solve", "models/nlp/hs071.nmpc", "-v"]);
+    let (code, out, err) = nmpcc(&["solve", "models/nlp/hs071.nmpc", "-v", "--json"]);
     assert_eq!(code, 0);
     assert!(
         err.contains("inf_pr") && err.contains("lg(mu)") && err.contains("alpha_pr"),
         "{err}"
     );
+    // The header, then one line per iterate (0 to the last), written as the
+    // solve goes.
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let iterations = v["iterations"].as_u64().unwrap() as usize;
+    assert_eq!(err.lines().count(), iterations + 2, "{err}");
 }
 
 #[test]

@@ -221,35 +221,37 @@ pub fn ir(set: &KernelSet, ev: &Evaluator, select: Option<&str>) -> String {
     out
 }
 
-/// The iteration log in IPOPT's layout.
-pub fn solve_log(sol: &crate::solve::Solution) -> String {
-    iter_log(&sol.log)
-}
+/// The header of the iteration log, IPOPT's columns.
+pub const ITER_HEADER: &str =
+    "iter    objective    inf_pr   inf_du lg(mu)  ||d||  lg(rg) alpha_du alpha_pr  ls";
 
-/// Iteration log lines in IPOPT's columns.
+/// Iteration log lines under [`ITER_HEADER`].
 pub fn iter_log(log: &[crate::solve::IterLog]) -> String {
-    let mut out = String::from(
-        "iter    objective    inf_pr   inf_du lg(mu)  ||d||  lg(rg) alpha_du alpha_pr  ls\n",
-    );
+    let mut out = format!("{ITER_HEADER}\n");
     for l in log {
-        let rg = l.lg_rg.map_or("   -  ".to_string(), |r| format!("{r:6.1}"));
-        let _ = writeln!(
-            out,
-            "{:4}{} {:13.7e} {:8.2e} {:8.2e} {:5.1} {:8.2e} {} {:8.2e} {:8.2e} {:3}",
-            l.iter,
-            if l.iter == 0 { ' ' } else { l.tag },
-            l.objective,
-            l.inf_pr,
-            l.inf_du,
-            l.lg_mu,
-            l.d_norm,
-            rg,
-            l.alpha_du,
-            l.alpha_pr,
-            l.ls
-        );
+        out.push_str(&iter_line(l));
+        out.push('\n');
     }
     out
+}
+
+/// One iteration's log line.
+pub fn iter_line(l: &crate::solve::IterLog) -> String {
+    let rg = l.lg_rg.map_or("   -  ".to_string(), |r| format!("{r:6.1}"));
+    format!(
+        "{:4}{} {:13.7e} {:8.2e} {:8.2e} {:5.1} {:8.2e} {} {:8.2e} {:8.2e} {:3}",
+        l.iter,
+        if l.iter == 0 { ' ' } else { l.tag },
+        l.objective,
+        l.inf_pr,
+        l.inf_du,
+        l.lg_mu,
+        l.d_norm,
+        rg,
+        l.alpha_du,
+        l.alpha_pr,
+        l.ls
+    )
 }
 
 /// A summary of a static solve for people.

@@ -52,6 +52,9 @@ pub struct Options {
     /// Use the feasibility restoration phase when the line search fails (off
     /// inside the restoration phase itself, which must not recurse).
     pub restoration: bool,
+    /// Called with each iteration's log line as soon as it is made: a solve
+    /// of the train can take many minutes, and `-v` shows it as it goes.
+    pub on_iteration: Option<fn(&IterLog)>,
 }
 
 impl Default for Options {
@@ -71,6 +74,7 @@ impl Default for Options {
             warm_start_bound_push: 1e-9,
             sensitivity: false,
             restoration: true,
+            on_iteration: None,
         }
     }
 }
@@ -1003,6 +1007,9 @@ fn run<P: Problem + ?Sized>(
             ls: last.2,
             tag: last.3,
         });
+        if let (Some(show), Some(line)) = (ipm.opts.on_iteration, log.last()) {
+            show(line);
+        }
         if e0 <= ipm.opts.tol
             && viol_unscaled <= ipm.opts.constr_viol_tol
             && du_unscaled <= ipm.opts.dual_inf_tol
