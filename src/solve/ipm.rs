@@ -942,6 +942,22 @@ fn run<P: Problem + ?Sized>(
     let mut acceptable_point: Option<Iterate> = None;
     let mut last = (0.0f64, 0.0f64, 0usize, 'f', None::<f64>, 0.0f64);
     let mut atb = vec![0.0; nw];
+    // Ends the solve at the current iterate.
+    macro_rules! end_here {
+        ($status:expr, $iterations:expr, $message:expr) => {
+            return finish(
+                ipm,
+                $status,
+                &w,
+                &y,
+                &zl,
+                &zu,
+                $iterations,
+                log,
+                $message.into(),
+            )
+        };
+    }
 
     for iter in 0..=ipm.opts.max_iter {
         // Optimality error (section 2.1).
@@ -1015,61 +1031,21 @@ fn run<P: Problem + ?Sized>(
             && du_unscaled <= ipm.opts.dual_inf_tol
             && compl(0.0) / ipm.obj_scale <= ipm.opts.compl_inf_tol
         {
-            return finish(
-                ipm,
-                Status::Optimal,
-                &w,
-                &y,
-                &zl,
-                &zu,
-                iter,
-                log,
-                "optimal".into(),
-            );
+            end_here!(Status::Optimal, iter, "optimal");
         }
         if acceptable {
             acceptable_count += 1;
             if acceptable_count >= ipm.opts.acceptable_iter {
-                return finish(
-                    ipm,
-                    Status::Acceptable,
-                    &w,
-                    &y,
-                    &zl,
-                    &zu,
-                    iter,
-                    log,
-                    "acceptable".into(),
-                );
+                end_here!(Status::Acceptable, iter, "acceptable");
             }
         } else {
             acceptable_count = 0;
         }
         if iter == ipm.opts.max_iter {
-            return finish(
-                ipm,
-                Status::MaxIterations,
-                &w,
-                &y,
-                &zl,
-                &zu,
-                iter,
-                log,
-                "iteration limit reached".into(),
-            );
+            end_here!(Status::MaxIterations, iter, "iteration limit reached");
         }
         if !ipm.time_left() {
-            return finish(
-                ipm,
-                Status::MaxTime,
-                &w,
-                &y,
-                &zl,
-                &zu,
-                iter,
-                log,
-                "time limit reached".into(),
-            );
+            end_here!(Status::MaxTime, iter, "time limit reached");
         }
         // Barrier update (section 3.1, monotone Fiacco-McCormick).
         loop {
@@ -1086,16 +1062,10 @@ fn run<P: Problem + ?Sized>(
         let sigma = ipm.sigma(&sl, &su, &zl, &zu);
         let min_dc = QUASI_DEFINITE_DC * mu.powf(KAPPA_C);
         let Some((mut delta_w, _)) = ipm.factor(&sigma, mu, min_dc) else {
-            return finish(
-                ipm,
+            end_here!(
                 Status::SingularKkt,
-                &w,
-                &y,
-                &zl,
-                &zu,
                 iter,
-                log,
-                "no regularization gives the KKT matrix the right inertia".into(),
+                "no regularization gives the KKT matrix the right inertia"
             );
         };
         let grad_phi: Vec<f64> = (0..nw)
@@ -1139,17 +1109,7 @@ fn run<P: Problem + ?Sized>(
         let dw = rhs[..nw].to_vec();
         let dy = rhs[nw..].to_vec();
         if !finite(&dw) || !finite(&dy) {
-            return finish(
-                ipm,
-                Status::SingularKkt,
-                &w,
-                &y,
-                &zl,
-                &zu,
-                iter,
-                log,
-                "the step is not finite".into(),
-            );
+            end_here!(Status::SingularKkt, iter, "the step is not finite");
         }
         let dzl: Vec<f64> = (0..nw)
             .map(|j| {
@@ -1327,16 +1287,10 @@ fn run<P: Problem + ?Sized>(
                 }
                 last = (a, d_norm, trials, tag, reg, alpha_z);
                 if ipm.p.stop_at(&w[..n]) {
-                    return finish(
-                        ipm,
+                    end_here!(
                         Status::Stopped,
-                        &w,
-                        &y,
-                        &zl,
-                        &zu,
                         iter + 1,
-                        log,
-                        "stopped at the problem's request".into(),
+                        "stopped at the problem's request"
                     );
                 }
             }
@@ -1375,24 +1329,17 @@ fn run<P: Problem + ?Sized>(
                 match restoration::restore(ipm, start) {
                     restoration::Outcome::Accepted(wr) => w = wr,
                     restoration::Outcome::Infeasible => {
-                        return finish(ipm, Status::LocallyInfeasible, &w, &y, &zl, &zu, iter, log,
-                            "the constraints are locally infeasible: the restoration phase converged to a point of nonzero violation".into());
+                        end_here!(Status::LocallyInfeasible, iter, "the constraints are locally infeasible: the restoration phase converged to a point of nonzero violation");
                     }
                     restoration::Outcome::Failed(msg) => return stalled(ipm, log, msg),
                 }
                 f = ipm.f(&w);
                 ipm.c(&w, &mut c);
                 if !f.is_finite() || !finite(&c) {
-                    return finish(
-                        ipm,
+                    end_here!(
                         Status::EvaluationError,
-                        &w,
-                        &y,
-                        &zl,
-                        &zu,
                         iter,
-                        log,
-                        "a function is not finite after restoration".into(),
+                        "a function is not finite after restoration"
                     );
                 }
                 // Fresh multipliers after restoration.
@@ -1428,16 +1375,10 @@ fn run<P: Problem + ?Sized>(
         ipm.grad_f(&w, &mut grad);
         ipm.jac(&w);
         if !finite(&grad) || !finite(&ipm.jac_vals) {
-            return finish(
-                ipm,
+            end_here!(
                 Status::EvaluationError,
-                &w,
-                &y,
-                &zl,
-                &zu,
                 iter,
-                log,
-                "a derivative is not finite at the accepted point".into(),
+                "a derivative is not finite at the accepted point"
             );
         }
     }
