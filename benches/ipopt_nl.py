@@ -8,6 +8,11 @@ not depend on anything outside the clone (`pip install casadi` is all).
     python3 benches/ipopt_nl.py FILE.nl [--tol 1e-8] [--max-iter 3000]
                                         [--bound-relax-factor 1e-8]
                                         [--log FILE] [--max-wall-time S]
+                                        [--solution FILE]
+
+`--solution FILE` writes IPOPT's point and multipliers as JSON (`x`, `lambda`,
+`z_lower`, `z_upper`, in nmpcc's sign convention), which
+`nmpcc solve ... --start FILE` starts from.
 
 IPOPT relaxes every bound by bound_relax_factor (1e-8 relative); an elastic
 slack with a penalty rho then gains rho * 1e-8 below zero, which nmpcc's solver
@@ -27,6 +32,7 @@ def main():
     ap.add_argument("--bound-relax-factor", type=float, default=1e-8)
     ap.add_argument("--log", help="IPOPT's iteration log (print level 5) to this file")
     ap.add_argument("--max-wall-time", type=float, help="IPOPT's max_wall_time, seconds")
+    ap.add_argument("--solution", help="write the solution and multipliers as JSON to this file")
     a = ap.parse_args()
     import casadi as ca
 
@@ -65,6 +71,18 @@ def main():
         "n_variables": int(x.numel()),
         "n_constraints": len(builder.g),
     }
+    if a.solution:
+        lam_x = [float(v) for v in sol["lam_x"].full().ravel()]
+        with open(a.solution, "w") as f:
+            json.dump(
+                {
+                    "x": [float(v) for v in sol["x"].full().ravel()],
+                    "lambda": [float(v) for v in sol["lam_g"].full().ravel()],
+                    "z_lower": [max(-v, 0.0) for v in lam_x],
+                    "z_upper": [max(v, 0.0) for v in lam_x],
+                },
+                f,
+            )
     json.dump(out, sys.stdout)
     sys.stdout.write("\n")
 

@@ -5,6 +5,7 @@ use nmpcc::jit::kernels::Evaluator;
 use nmpcc::jit::JitOptions;
 use nmpcc::lang::{self, diag, Compiled, Options};
 use nmpcc::report;
+use nmpcc::solve::Problem;
 use nmpcc::transcribe::{ControllerCode, ModelCode};
 use std::io::{IsTerminal, Write};
 use std::process::ExitCode;
@@ -127,6 +128,12 @@ enum Command {
         /// Wall-time limit of the solve, seconds
         #[arg(long)]
         max_seconds: Option<f64>,
+        /// Start a scenario's NLP from this point: JSON with `x` (one value
+        /// per NLP variable) and optionally `lambda`, `z_lower`, `z_upper`, as
+        /// `benches/ipopt_nl.py --solution` writes them; the barrier starts at
+        /// 1e-6. Shows whether another solver's optimum is one of ours too.
+        #[arg(long, value_name = "FILE")]
+        start: Option<String>,
         #[command(flatten)]
         qih: QihArgs,
         #[command(flatten)]
@@ -536,6 +543,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             tol,
             max_iter,
             max_seconds,
+            start,
             qih,
             nlp: nlp_args,
             model,
@@ -551,8 +559,16 @@ fn run(cli: Cli) -> Result<bool, String> {
                 jit: !no_jit,
             };
             with_scenario_nlp(m, &build, |nlp| {
-                let sopts = solver_options(tol, max_iter, max_seconds, verbose);
-                let sol = nmpcc::solve::solve(nlp, &sopts, None);
+                let mut sopts = solver_options(tol, max_iter, max_seconds, verbose);
+                let warm = match &start {
+                    Some(path) => {
+                        sopts.mu_init = 1e-6;
+                        sopts.warm_start_bound_push = 1e-6;
+                        Some(read_start(path, Problem::n(nlp), Problem::m(nlp))?)
+                    }
+                    None => None,
+                };
+                let sol = nmpcc::solve::solve(nlp, &sopts, warm.as_ref());
                 let (states, controls) = nlp.trajectory(&sol.x);
                 if let Some(path) = csv {
                     std::fs::write(
@@ -620,10 +636,14 @@ fn run(cli: Cli) -> Result<bool, String> {
             tol,
             max_iter,
             max_seconds,
+            start,
             qih: _,
             nlp: _,
             model,
         } => {
+            if start.is_some() {
+                return Err("--start applies to a scenario's NLP: give --scenario NAME".into());
+            }
             let compiled = compile_and_report(&file, &model)?;
             let Some(m) = &compiled.model else {
                 return Ok(false);
@@ -1112,6 +1132,43 @@ struct ScenarioNlp<'a> {
     qih: &'a QihArgs,
     nlp: NlpArgs,
     jit: bool,
+}
+
+/// A starting point for `solve --start`: `x`, and multipliers where given
+/// (zeros where not), each checked against the NLP's size.
+fn read_start(path: &str, n: usize, m: usize) -> Result<nmpcc::solve::WarmStart, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read `{path}`: {e}"))?;
+    let v: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| format!("{path}:{}:{}: not JSON: {e}", e.line(), e.column()))?;
+    let field = |key: &str, len: usize, required: bool| -> Result<Vec<f64>, String> {
+        let Some(a) = v.get(key) else {
+            return if required {
+                Err(format!(
+                    "{path}: no `{key}` array (one number per NLP variable)"
+                ))
+            } else {
+                Ok(vec![0.0; len])
+            };
+        };
+        let values: Option<Vec<f64>> = a
+            .as_array()
+            .map(|a| a.iter().map(serde_json::Value::as_f64).collect())
+            .unwrap_or(None);
+        match values {
+            Some(x) if x.len() == len => Ok(x),
+            Some(x) => Err(format!(
+                "{path}: `{key}` has {} values, the NLP needs {len}: was it written for this scenario and these flags?",
+                x.len()
+            )),
+            None => Err(format!("{path}: `{key}` must be an array of numbers")),
+        }
+    };
+    Ok(nmpcc::solve::WarmStart {
+        x: field("x", n, true)?,
+        lambda: field("lambda", m, false)?,
+        z_lower: field("z_lower", n, false)?,
+        z_upper: field("z_upper", n, false)?,
+    })
 }
 
 /// Solver settings from the CLI's flags; with `verbose` the iteration log

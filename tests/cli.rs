@@ -492,3 +492,70 @@ fn terminal_with_a_given_bound_reproduces_table_4_3() {
     assert_eq!(code, 1);
     assert!(err.contains("--bound takes `M,q`"), "{err}");
 }
+
+/// `solve --start` takes IPOPT's solution of nmpcc's own `.nl` file
+/// (benches/ipopt_nl.py --solution) and stays at it: the way to tell whether
+/// two solvers' different optima are both local optima of the same NLP.
+#[test]
+fn solve_starts_from_ipopts_solution_and_stays_there() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_start_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (nl, sol) = (dir.join("abcd.nl"), dir.join("ipopt.json"));
+    let (code, _, err) = nmpcc(&[
+        "compile",
+        "models/cstr_abcd.nmpc",
+        "--scenario",
+        "iss_noise",
+        "--emit",
+        "nl",
+        "-o",
+        nl.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let out = Command::new("python3")
+        .arg("benches/ipopt_nl.py")
+        .arg(&nl)
+        .args(["--bound-relax-factor", "0", "--tol", "1e-12", "--solution"])
+        .arg(&sol)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("python3 (pip install casadi)");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let ipopt: serde_json::Value = serde_json::from_str(stdout.lines().last().unwrap_or_default())
+        .unwrap_or_else(|_| panic!("ipopt_nl.py: {stdout}"));
+    let (code, out, err) = nmpcc(&[
+        "solve",
+        "models/cstr_abcd.nmpc",
+        "--scenario",
+        "iss_noise",
+        "--json",
+        "--start",
+        sol.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let (ours, theirs) = (
+        v["objective"].as_f64().unwrap(),
+        ipopt["objective"].as_f64().unwrap(),
+    );
+    assert!(
+        (ours - theirs).abs() <= 1e-7 * theirs.abs(),
+        "{ours} vs {theirs}"
+    );
+    // A cold solve takes 23 iterations.
+    assert!(v["iterations"].as_u64().unwrap() <= 10, "{v}");
+
+    // A start written for another NLP is refused with both sizes.
+    std::fs::write(&sol, r#"{"x": [1, 2, 3]}"#).unwrap();
+    let (code, _, err) = nmpcc(&[
+        "solve",
+        "models/cstr_abcd.nmpc",
+        "--scenario",
+        "iss_noise",
+        "--start",
+        sol.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1);
+    assert!(err.contains("`x` has 3 values, the NLP needs 762"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
