@@ -254,7 +254,10 @@ impl Ldlt {
     }
 
     /// The inertia from a dense symmetric eigendecomposition (a debugging aid:
-    /// `NMPCC_CHECK_INERTIA=1` compares it with the factorization's).
+    /// `NMPCC_CHECK_INERTIA=1` compares it with the factorization's), of the
+    /// equilibrated matrix: the same inertia (Sylvester), and entries of at
+    /// most 1 where the barrier terms make the raw ones 1e10 and more, so that
+    /// the zero threshold does not swallow the spectrum.
     fn dense_inertia(&self) -> Inertia {
         let mut a = nalgebra::DMatrix::<f64>::zeros(self.n, self.n);
         let cp = self.pattern.col_ptr();
@@ -262,8 +265,8 @@ impl Ldlt {
         for j in 0..self.n {
             for p in cp[j]..cp[j + 1] {
                 let i = ri[p];
-                a[(i, j)] = self.values[p];
-                a[(j, i)] = self.values[p];
+                a[(i, j)] = self.scaled[p];
+                a[(j, i)] = self.scaled[p];
             }
         }
         let eig = nalgebra::SymmetricEigen::new(a);
