@@ -547,6 +547,7 @@ scenario held {
   stage_cost = quadrature
 }
 scenario points extends held { controls = points }
+scenario linear extends held { guess = linear }
 "#;
 
 fn double_integrator(scenario: &str) -> (nmpcc::solve::Solution, Vec<f64>, Vec<String>) {
@@ -596,4 +597,28 @@ fn control_values_at_points_need_their_costs_integrated() {
     let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
     let err = CollocatedNlp::new(&model, &set, &ev, spec).err().unwrap();
     assert!(err.0.contains("stage_cost = quadrature"), "{}", err.0);
+}
+
+/// `guess = linear` (thesis 3.5.2): the cold guess runs from the initial
+/// state to the setpoint; the default holds the initial state.
+#[test]
+fn a_scenario_chooses_the_linear_initial_guess() {
+    let model = common::compile_at(
+        "models/di.nmpc",
+        DOUBLE_INTEGRATOR.into(),
+        &Options::default(),
+    )
+    .model
+    .unwrap();
+    let (set, ev) = common::kernels(&model);
+    let end_guess = |scenario: &str| {
+        let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
+        let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+        let nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+        let x = nlp.initial_point();
+        let (states, _) = nlp.trajectory(&x);
+        states[1].1.clone()
+    };
+    assert_eq!(end_guess("held"), [0.0, 0.0]);
+    assert_eq!(end_guess("linear"), [0.0, 1.0]);
 }

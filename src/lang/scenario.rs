@@ -9,8 +9,8 @@ use crate::lang::ast::{
 use crate::lang::diag::{closest, Diagnostic};
 use crate::lang::resolve::{Reported, ScenarioCx};
 use crate::model::{
-    Adaptive, ControlHold, CostSampling, Distribution, Noise, Scenario, Scheduled, SetpointSpec,
-    SigmaRule, Stabilizing, Terminal, VarId,
+    Adaptive, ControlHold, CostSampling, Distribution, Guess, Noise, Scenario, Scheduled,
+    SetpointSpec, SigmaRule, Stabilizing, Terminal, VarId,
 };
 use std::collections::HashMap;
 
@@ -36,6 +36,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("adaptive", "adaptive horizon (Algorithm 48): `horizon(n_max = 25, n_safety = 5)`"),
     ("stage_cost", "`quadrature` or `element_start` (as the thesis's AMPL models)"),
     ("controls", "`element` (one value per element, held; the default) or `points` (one value per collocation point)"),
+    ("guess", "cold initial guess: `constant` (states at the initial state; the default) or `linear` (states linear in time to the setpoint, thesis 3.5.2)"),
 ];
 
 const SCHEDULED: &[&str] = &["setpoint", "reset", "disturbance"];
@@ -68,6 +69,7 @@ pub(crate) fn scenario<'a>(
         adaptive: None,
         stage_cost: None,
         controls: None,
+        guess: None,
     };
     let mut seen: HashMap<&str, &'a Setting> = HashMap::new();
     let mut failed = false;
@@ -238,6 +240,14 @@ fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) 
                 Some("quadrature") => CostSampling::Quadrature,
                 Some("element_start") => CostSampling::ElementStart,
                 _ => return Err(shape(cx, e.span, key, "`quadrature` or `element_start`")),
+            });
+        }
+        "guess" => {
+            let e = expr(cx, s)?;
+            out.guess = Some(match bare(e) {
+                Some("constant") => Guess::Constant,
+                Some("linear") => Guess::Linear,
+                _ => return Err(shape(cx, e.span, key, "`constant` or `linear`")),
             });
         }
         "controls" => {

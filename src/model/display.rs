@@ -258,6 +258,15 @@ impl Model {
                 }
             ));
         }
+        if let Some(g) = &s.guess {
+            parts.push(format!(
+                "guess = {}",
+                match g {
+                    Guess::Constant => "constant",
+                    Guess::Linear => "linear",
+                }
+            ));
+        }
         if let Some(c) = &s.controls {
             parts.push(format!(
                 "controls = {}",

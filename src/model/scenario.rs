@@ -108,6 +108,19 @@ pub enum CostSampling {
     ElementStart,
 }
 
+/// The cold initial guess of a scenario's NLP (the first one of a closed
+/// loop, and any re-solve after a failed warm start).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Guess {
+    /// Every state at the initial state; controls and algebraics at their
+    /// `init` values.
+    #[default]
+    Constant,
+    /// States linear in time from the initial state to the setpoint (thesis
+    /// 3.5.2), controls and algebraics at the setpoint's.
+    Linear,
+}
+
 /// How the controls vary within an element of the collocated NLP.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ControlHold {
@@ -151,4 +164,5 @@ pub struct Scenario {
     pub adaptive: Option<Adaptive>,
     pub stage_cost: Option<CostSampling>,
     pub controls: Option<ControlHold>,
+    pub guess: Option<Guess>,
 }

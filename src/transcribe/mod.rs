@@ -26,6 +26,7 @@ pub mod steady;
 
 use crate::expr::kernel::{Kernel, KernelKind, KernelSet};
 use crate::jit::kernels::{Evaluator, Part};
+pub use crate::model::Guess;
 use crate::model::{ControlHold, CostSampling, Model, VarId, VarKind};
 use crate::solve::Problem;
 use radau::Radau;
@@ -143,24 +144,11 @@ impl TerminalSpec {
     }
 }
 
-/// Initial guesses of the NLP's states (controls and algebraics start at their
-/// `init` values, or the setpoint's).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Guess {
-    /// Every state at the initial state.
-    Constant,
-    /// States linear in time from the initial state to the setpoint (thesis
-    /// 3.5.2), controls at the setpoint's.
-    Linear,
-}
-
-impl Guess {
-    /// A state's guess at the fraction `t` of the horizon.
-    fn state(self, x0: f64, target: f64, t: f64) -> f64 {
-        match self {
-            Guess::Constant => x0,
-            Guess::Linear => x0 + (target - x0) * t,
-        }
+/// A state's guess at the fraction `t` of the horizon.
+fn guessed_state(guess: Guess, x0: f64, target: f64, t: f64) -> f64 {
+    match guess {
+        Guess::Constant => x0,
+        Guess::Linear => x0 + (target - x0) * t,
     }
 }
 
@@ -486,7 +474,7 @@ impl<'a> CollocatedNlp<'a> {
         let horizon_time = ne as f64 * h;
         let state_at = |s: usize, t: f64| {
             let target = spec.setpoint[states[s].index()];
-            spec.guess.state(spec.x0[s], target, t / horizon_time)
+            guessed_state(spec.guess, spec.x0[s], target, t / horizon_time)
         };
         for s in 0..nx {
             x_init[x0_at(s)] = spec.x0[s];
@@ -896,7 +884,8 @@ impl<'a> CollocatedNlp<'a> {
             for e in 0..ne {
                 for j in 1..=kk {
                     let t = (e as f64 + self.radau.tau[j - 1]) / ne as f64;
-                    self.x_init[self.layout.xv(e, j, s)] = self.spec.guess.state(x0[s], target, t);
+                    self.x_init[self.layout.xv(e, j, s)] =
+                        guessed_state(self.spec.guess, x0[s], target, t);
                 }
             }
         }

@@ -148,10 +148,9 @@ pub fn ocp_spec(
         x0: states.iter().map(|v| initial[v.index()]).collect(),
         u0,
         fixed: base,
-        // The linear guess of thesis 3.5.2 is available (`Guess::Linear`); the
-        // periodic CSTR with its 1e8 penalties currently solves better from the
-        // constant one.
-        guess: super::Guess::Constant,
+        // Constant by default: the periodic CSTR with its 1e8 penalties solves
+        // better from it than from the linear guess of thesis 3.5.2.
+        guess: sc.guess.unwrap_or_default(),
         qih: sc
             .terminal
             .clone()
