@@ -298,6 +298,13 @@ fn a_solve_that_breaks_down_returns_its_last_acceptable_iterate() {
     // The point is an iterate of the healthy phase: feasible for the linear
     // constraint (a Newton step satisfies it exactly).
     assert!((sol.x[0] + sol.x[1] - 3.0).abs() < 1e-6, "{:?}", sol.x);
+    // The line search failed at that feasible point, so the restoration phase
+    // (which judges only the violation) was not entered.
+    assert!(
+        sol.message.contains("at a feasible point"),
+        "{}",
+        sol.message
+    );
     // Without an acceptable iterate it is a failure, not a success.
     let strict = solve::Options {
         acceptable_tol: 0.0,

@@ -1317,6 +1317,22 @@ fn run<P: Problem + ?Sized>(
                 if !ipm.opts.restoration {
                     return stalled(ipm, log, "the line search failed".into());
                 }
+                // At a point that is already feasible, the restoration phase
+                // has nothing to restore and judges only the violation: from a
+                // near-optimal warm start of the train it jumped to a point 1e5
+                // times costlier and a local optimum whose first control
+                // drained a reboiler. With an acceptable iterate at hand, as
+                // IPOPT when "restoration phase is called at almost feasible
+                // point", that iterate is the answer.
+                if acceptable_point.is_some()
+                    && viol_unscaled <= ipm.opts.acceptable_constr_viol_tol
+                {
+                    return stalled(
+                        ipm,
+                        log,
+                        "the line search failed at a feasible point".into(),
+                    );
+                }
                 let start = restoration::Start {
                     w: &w,
                     zl: &zl,
