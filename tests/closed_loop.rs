@@ -12,18 +12,14 @@ fn simulate(rel: &str, scenario: &str, settings: &LoopSettings) -> LoopRun {
     let model = common::compile_repo_file(rel, &Options::default())
         .model
         .expect("model compiles");
-    simulate_model(&model, scenario, settings)
-}
-
-fn simulate_model(model: &nmpcc::model::Model, scenario: &str, settings: &LoopSettings) -> LoopRun {
-    let (set, ev) = common::kernels(model);
+    let (set, ev) = common::kernels(&model);
     let sc = model
         .scenarios
         .iter()
         .find(|s| s.name == scenario)
         .expect("scenario");
     let plant = ModelCode {
-        model,
+        model: &model,
         set: &set,
         ev: &ev,
     };
@@ -174,29 +170,11 @@ fn the_quad_tank_recovers_from_every_reset_of_table_6_2() {
 /// here, so the plant lands on the setpoint after one step and stays.
 #[test]
 fn a_closed_loop_with_control_values_at_points_reaches_its_endpoint() {
-    let text = r#"
-model di "double integrator"
-state x1 init 0
-state x2 init 0
-control u in [-100, 100] init 0
-der(x1) = u
-der(x2) = x1
-cost c = (x1 - ss(x1))^2 + (x2 - ss(x2))^2 + 0.01*(u - ss(u))^2
-scenario points {
-  horizon = 1
-  step = 1
-  steps = 3
-  objective = c
-  terminal = endpoint
-  controls = points
-  stage_cost = quadrature
-  setpoint = {x1 = 0, x2 = 1, u = 0}
-}
-"#;
-    let model = common::compile_at("models/di.nmpc", text.into(), &Options::default())
-        .model
-        .expect("model compiles");
-    let run = simulate_model(&model, "points", &LoopSettings::default());
+    let run = simulate(
+        "tests/data/double_integrator.nmpc",
+        "closed_loop",
+        &LoopSettings::default(),
+    );
     let s = run.summary();
     assert_eq!(s.failures, 0);
     assert!(run.records[0].distance > 0.99);

@@ -14,6 +14,34 @@ fn model(rel: &str) -> Model {
         .unwrap()
 }
 
+/// Replays an open-loop plan on the plant element by element (`apply` sets
+/// an element's controls) and returns the largest deviation of the plant's
+/// states from the predicted ones at element ends (relative to 1 + |x| with
+/// `relative`).
+fn replay_deviation(
+    plant: &mut Plant,
+    states: &nmpcc::transcribe::StatePath,
+    controls: &[Vec<f64>],
+    h: f64,
+    relative: bool,
+    mut apply: impl FnMut(&mut Plant, &[f64]),
+) -> f64 {
+    let mut x = states[0].1.clone();
+    let mut worst = 0.0f64;
+    for (e, u) in controls.iter().enumerate() {
+        apply(plant, u);
+        x = plant
+            .integrate(&x, &[], h, &PlantOptions::default())
+            .unwrap()
+            .x;
+        for (a, b) in x.iter().zip(&states[e + 1].1) {
+            let scale = if relative { 1.0 + b.abs() } else { 1.0 };
+            worst = worst.max((a - b).abs() / scale);
+        }
+    }
+    worst
+}
+
 #[test]
 fn the_scalar_system_matches_its_exact_discrete_map() {
     let m = model("models/scalar_lqr.nmpc");
@@ -93,18 +121,9 @@ fn the_open_loop_prediction_replays_on_the_plant() {
     let (states, controls) = nlp.trajectory(&sol.x);
     let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
     let q = m.var_by_name("q").unwrap();
-    let mut x = states[0].1.clone();
-    let mut worst = 0.0f64;
-    for (e, u) in controls.iter().enumerate() {
-        plant.set_input(q, u[0]);
-        x = plant
-            .integrate(&x, &[], 1.0, &PlantOptions::default())
-            .unwrap()
-            .x;
-        for (a, b) in x.iter().zip(&states[e + 1].1) {
-            worst = worst.max((a - b).abs());
-        }
-    }
+    let worst = replay_deviation(&mut plant, &states, &controls, 1.0, false, |p, u| {
+        p.set_input(q, u[0])
+    });
     assert!(
         worst < 1e-6,
         "largest deviation of the plant from the prediction: {worst:e}"
@@ -140,20 +159,11 @@ fn the_quad_tank_open_loop_prediction_replays_on_the_plant() {
         .vars_of(nmpcc::model::VarKind::Control)
         .map(|(v, _)| v)
         .collect();
-    let mut x = states[0].1.clone();
-    let mut worst = 0.0f64;
-    for (e, u) in controls.iter().enumerate() {
+    let worst = replay_deviation(&mut plant, &states, &controls, 10.0, true, |p, u| {
         for (v, value) in inputs.iter().zip(u) {
-            plant.set_input(*v, *value);
+            p.set_input(*v, *value);
         }
-        x = plant
-            .integrate(&x, &[], 10.0, &PlantOptions::default())
-            .unwrap()
-            .x;
-        for (a, b) in x.iter().zip(&states[e + 1].1) {
-            worst = worst.max((a - b).abs() / (1.0 + b.abs()));
-        }
-    }
+    });
     assert!(
         worst < 1e-6,
         "largest relative deviation of the plant from the prediction: {worst:e}"
@@ -178,22 +188,14 @@ fn control_values_at_points_replay_on_the_plant_as_their_polynomial() {
     let (states, controls) = nlp.trajectory(&sol.x);
     assert!(controls.iter().all(|u| u.len() == 5));
     let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
-    let mut x = states[0].1.clone();
-    let mut worst = 0.0f64;
-    for (e, u) in controls.iter().enumerate() {
-        plant.set_control_profile(Some(ControlProfile {
-            tau: nlp.radau().tau.clone(),
+    let tau = nlp.radau().tau.clone();
+    let worst = replay_deviation(&mut plant, &states, &controls, 1.0, false, |p, u| {
+        p.set_control_profile(Some(ControlProfile {
+            tau: tau.clone(),
             values: u.iter().map(|v| vec![*v]).collect(),
             length: 1.0,
-        }));
-        x = plant
-            .integrate(&x, &[], 1.0, &PlantOptions::default())
-            .unwrap()
-            .x;
-        for (a, b) in x.iter().zip(&states[e + 1].1) {
-            worst = worst.max((a - b).abs());
-        }
-    }
+        }))
+    });
     assert!(
         worst < 1e-6,
         "largest deviation of the plant from the prediction: {worst:e}"

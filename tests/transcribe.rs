@@ -525,39 +525,22 @@ fn substitution_keeps_the_optimum_and_the_kernel_order() {
     assert_eq!(reduced.count(VarKind::Substituted), 160, "substituted");
 }
 
-/// A double integrator (x1' = u, x2' = x1) to be moved from rest at 0 to rest
+/// A double integrator (x1' = u, x2' = x1, tests/data/double_integrator.nmpc)
+/// to be moved from rest at 0 to rest
 /// at 1 within one element: an endpoint of two states for one held control
 /// value is infeasible (x1(h) = u h and x2(h) = u h^2 / 2 cannot both be what
 /// they must), while three values, one per collocation point, can do it. The
 /// distillation train's endpoint (246 states, 8 controls) needs this at N = 25.
-const DOUBLE_INTEGRATOR: &str = r#"
-model di "double integrator"
-state x1 init 0
-state x2 init 0
-control u in [-100, 100] init 0
-der(x1) = u
-der(x2) = x1
-cost c = (x1 - ss(x1))^2 + (x2 - ss(x2))^2 + 0.01*(u - ss(u))^2
-scenario held {
-  horizon = 1
-  step = 1
-  objective = c
-  terminal = endpoint
-  setpoint = {x1 = 0, x2 = 1, u = 0}
-  stage_cost = quadrature
+const DOUBLE_INTEGRATOR: &str = "tests/data/double_integrator.nmpc";
+
+fn double_integrator_model() -> Model {
+    common::compile_repo_file(DOUBLE_INTEGRATOR, &Options::default())
+        .model
+        .unwrap()
 }
-scenario points extends held { controls = points }
-scenario linear extends held { guess = linear }
-"#;
 
 fn double_integrator(scenario: &str) -> (nmpcc::solve::Solution, Vec<f64>, Vec<String>) {
-    let model = common::compile_at(
-        "models/di.nmpc",
-        DOUBLE_INTEGRATOR.into(),
-        &Options::default(),
-    )
-    .model
-    .unwrap();
+    let model = double_integrator_model();
     let (set, ev) = common::kernels(&model);
     let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
     let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
@@ -588,8 +571,10 @@ fn control_values_at_collocation_points_reach_an_endpoint_one_held_value_cannot(
 
 #[test]
 fn control_values_at_points_need_their_costs_integrated() {
-    let text = DOUBLE_INTEGRATOR.replace("  stage_cost = quadrature\n", "");
-    let model = common::compile_at("models/di.nmpc", text, &Options::default())
+    let text = std::fs::read_to_string(common::root().join(DOUBLE_INTEGRATOR))
+        .unwrap()
+        .replace("  stage_cost = quadrature\n", "");
+    let model = common::compile_at(DOUBLE_INTEGRATOR, text, &Options::default())
         .model
         .unwrap();
     let (set, ev) = common::kernels(&model);
@@ -603,13 +588,7 @@ fn control_values_at_points_need_their_costs_integrated() {
 /// state to the setpoint; the default holds the initial state.
 #[test]
 fn a_scenario_chooses_the_linear_initial_guess() {
-    let model = common::compile_at(
-        "models/di.nmpc",
-        DOUBLE_INTEGRATOR.into(),
-        &Options::default(),
-    )
-    .model
-    .unwrap();
+    let model = double_integrator_model();
     let (set, ev) = common::kernels(&model);
     let end_guess = |scenario: &str| {
         let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
