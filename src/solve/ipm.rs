@@ -1319,13 +1319,18 @@ fn run<P: Problem + ?Sized>(
                 }
                 // At a point that is already feasible, the restoration phase
                 // has nothing to restore and judges only the violation: from a
-                // near-optimal warm start of the train it jumped to a point 1e5
-                // times costlier and a local optimum whose first control
-                // drained a reboiler. With an acceptable iterate at hand, as
-                // IPOPT when "restoration phase is called at almost feasible
-                // point", that iterate is the answer.
-                if acceptable_point.is_some()
-                    && viol_unscaled <= ipm.opts.acceptable_constr_viol_tol
+                // near-optimal warm start of the train it moved the elastic
+                // slacks to a point 1e5 times costlier, and the solve ended at
+                // a local optimum whose first control drove the plant
+                // simulation out of its domain. As IPOPT when "restoration
+                // phase is called at almost feasible point", the solve stops
+                // there: with its acceptable iterate if it has one, else as a
+                // failure (a closed loop then retries cold).
+                if viol_unscaled
+                    <= ipm
+                        .opts
+                        .constr_viol_tol
+                        .min(ipm.opts.acceptable_constr_viol_tol)
                 {
                     return stalled(
                         ipm,
