@@ -235,28 +235,31 @@ fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) 
             out.adaptive = Some(adaptive(cx, e)?);
         }
         "stage_cost" => {
-            let e = expr(cx, s)?;
-            out.stage_cost = Some(match bare(e) {
-                Some("quadrature") => CostSampling::Quadrature,
-                Some("element_start") => CostSampling::ElementStart,
-                _ => return Err(shape(cx, e.span, key, "`quadrature` or `element_start`")),
-            });
+            out.stage_cost = Some(word(
+                cx,
+                s,
+                &[
+                    ("quadrature", CostSampling::Quadrature),
+                    ("element_start", CostSampling::ElementStart),
+                ],
+            )?)
         }
         "guess" => {
-            let e = expr(cx, s)?;
-            out.guess = Some(match bare(e) {
-                Some("constant") => Guess::Constant,
-                Some("linear") => Guess::Linear,
-                _ => return Err(shape(cx, e.span, key, "`constant` or `linear`")),
-            });
+            out.guess = Some(word(
+                cx,
+                s,
+                &[("constant", Guess::Constant), ("linear", Guess::Linear)],
+            )?)
         }
         "controls" => {
-            let e = expr(cx, s)?;
-            out.controls = Some(match bare(e) {
-                Some("element") => ControlHold::Element,
-                Some("points") => ControlHold::Points,
-                _ => return Err(shape(cx, e.span, key, "`element` or `points`")),
-            });
+            out.controls = Some(word(
+                cx,
+                s,
+                &[
+                    ("element", ControlHold::Element),
+                    ("points", ControlHold::Points),
+                ],
+            )?)
         }
         _ => unreachable!("KEYS lists {key}"),
     }
@@ -298,6 +301,16 @@ fn expr<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting) -> R<&'a ast::Expr> {
             "a single value, not a map or list",
         )),
     }
+}
+
+/// A setting whose value is one of a few bare words, each naming a choice.
+fn word<'a, T: Copy>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, choices: &[(&str, T)]) -> R<T> {
+    let e = expr(cx, s)?;
+    if let Some(&(_, value)) = bare(e).and_then(|w| choices.iter().find(|(c, _)| *c == w)) {
+        return Ok(value);
+    }
+    let want: Vec<String> = choices.iter().map(|(c, _)| format!("`{c}`")).collect();
+    Err(shape(cx, e.span, &s.key.name, &want.join(" or ")))
 }
 
 fn bare(e: &ast::Expr) -> Option<&str> {

@@ -180,6 +180,11 @@ impl Layout {
         self.nx + e * self.per_elem()
     }
 
+    /// The element of a state, algebraic or control variable (None: x_0).
+    fn element_of(&self, j: usize) -> Option<usize> {
+        (j >= self.nx).then(|| (j - self.nx) / self.per_elem())
+    }
+
     /// State s of element e at j = 0 (its start, the previous element's end,
     /// or x_0) or at collocation point j = 1..K.
     fn xv(&self, e: usize, j: usize, s: usize) -> usize {
@@ -361,8 +366,6 @@ impl<'a> CollocatedNlp<'a> {
             },
         };
         let x0_at = |s: usize| s;
-        let elem = nx;
-        let per_elem = layout.per_elem();
         let xv = |e, j, s| layout.xv(e, j, s);
         let zv = |e, k, a| layout.zv(e, k, a);
         let uv = |e, k, c| layout.uv(e, k, c);
@@ -370,9 +373,7 @@ impl<'a> CollocatedNlp<'a> {
         let first_slack = n;
         // The element each variable and row belongs to (None: x_0, endpoint and
         // terminal parts), for the receding-horizon shift.
-        let mut var_elem: Vec<Option<usize>> = (0..n)
-            .map(|j| (j >= elem).then(|| (j - elem) / per_elem))
-            .collect();
+        let mut var_elem: Vec<Option<usize>> = (0..n).map(|j| layout.element_of(j)).collect();
         let mut row_elem: Vec<Option<usize>> = Vec::new();
 
         // Column maps: the kernel columns are [der(states), states, algebraics, controls].
@@ -1001,14 +1002,14 @@ impl<'a> CollocatedNlp<'a> {
     /// Names of an element's control values: the controls, or with
     /// `controls = points` each control at each point (`u@p2`: at point 2).
     pub fn control_names(&self) -> Vec<String> {
-        let names = self
+        let names: Vec<String> = self
             .controls
             .iter()
-            .map(|v| self.model.var(*v).name.clone());
+            .map(|v| self.model.var(*v).name.clone())
+            .collect();
         if self.layout.ku == 1 {
-            return names.collect();
+            return names;
         }
-        let names: Vec<String> = names.collect();
         (1..=self.layout.ku)
             .flat_map(|k| names.iter().map(move |n| format!("{n}@p{k}")))
             .collect()
