@@ -173,6 +173,10 @@ enum Command {
         /// Give the NLP of step K no iterations, to drill the fallback (repeatable)
         #[arg(long, value_name = "K")]
         inject_failure: Vec<usize>,
+        /// Apply solved plans without first simulating their first move on the
+        /// model (to measure what the check costs)
+        #[arg(long)]
+        no_plan_check: bool,
         #[command(flatten)]
         qih: QihArgs,
         /// Write every step's solver iteration log to FILE (as it runs)
@@ -691,6 +695,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             steps,
             seed,
             inject_failure,
+            no_plan_check,
             qih,
             solver_log,
             quiet,
@@ -710,6 +715,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 steps,
                 seed,
                 inject_failures: inject_failure,
+                check_plan: !no_plan_check,
                 ..Default::default()
             };
             let out = LoopArgs {
@@ -1289,9 +1295,13 @@ fn simulate_closed_loop(
         }
         if r.fallback {
             failures += 1;
+            let why = match &r.rejected {
+                Some(e) => format!("the NLP's plan failed the one-step model check ({e})"),
+                None => format!("the NLP failed ({:?})", r.status),
+            };
             bar.println(format!(
-                "step {}: the NLP failed ({:?}); applied the shifted previous plan",
-                r.step, r.status
+                "step {}: {why}; applied the shifted previous plan",
+                r.step
             ));
         }
         bar.set_message(format!(

@@ -9,6 +9,14 @@ use nmpcc::solve::Status;
 use nmpcc::transcribe::{ControllerCode, ModelCode};
 
 fn simulate(rel: &str, scenario: &str, settings: &LoopSettings) -> LoopRun {
+    try_simulate(rel, scenario, settings).expect("closed loop runs")
+}
+
+fn try_simulate(
+    rel: &str,
+    scenario: &str,
+    settings: &LoopSettings,
+) -> Result<LoopRun, nmpcc::control::closed_loop::LoopError> {
     let model = common::compile_repo_file(rel, &Options::default())
         .model
         .expect("model compiles");
@@ -25,7 +33,7 @@ fn simulate(rel: &str, scenario: &str, settings: &LoopSettings) -> LoopRun {
     };
     // The controller as the CLI builds it: explicit algebraics substituted.
     let controller = ControllerCode::new(plant, false, true).unwrap();
-    run(plant, controller.code(), sc, settings, &mut |_| {}).expect("closed loop runs")
+    run(plant, controller.code(), sc, settings, &mut |_| {})
 }
 
 #[test]
@@ -79,6 +87,48 @@ fn the_same_seed_gives_the_same_trajectory() {
     // The noise moves the state from step to step.
     let r = &a.records;
     assert!(r.len() == 8 && r[1].x != r[0].x);
+}
+
+#[test]
+fn a_plan_that_leaves_the_model_domain_within_the_step_is_rejected() {
+    // The NLP (implicit Euler) predicts a smooth descent to the new setpoint
+    // at step 2; the plant swings through p = 0 within the minute.
+    let unchecked = LoopSettings {
+        check_plan: false,
+        ..Default::default()
+    };
+    let e = try_simulate("tests/data/oscillator_wall.nmpc", "drop", &unchecked)
+        .expect_err("without the check the plant leaves its domain");
+    assert!(
+        e.0.starts_with("step 2: the plant simulation failed"),
+        "{e}"
+    );
+
+    let run = simulate(
+        "tests/data/oscillator_wall.nmpc",
+        "drop",
+        &LoopSettings::default(),
+    );
+    let r = &run.records;
+    assert_eq!(r.len(), 4);
+    for k in [0, 1] {
+        assert!(!r[k].fallback && r[k].rejected.is_none(), "step {k}");
+    }
+    for k in [2, 3] {
+        // Solved, but rejected: the shifted steady plan (u = 100) holds p = 1.
+        assert!(r[k].status.is_success(), "step {k}");
+        let why = r[k].rejected.as_deref().expect("the plan is rejected");
+        assert!(why.contains("plant simulation failed"), "{why}");
+        assert!(r[k].fallback);
+        assert!(
+            (r[k].u[0] - 100.0).abs() < 1e-6,
+            "step {k}: u = {:?}",
+            r[k].u
+        );
+    }
+    assert!((r[3].x[0] - 1.0).abs() < 1e-6);
+    let s = run.summary();
+    assert_eq!((s.failures, s.rejected_plans), (2, 2));
 }
 
 #[test]

@@ -10,6 +10,15 @@
 //! controls applied to the old steady state drained a holdup in one step, so
 //! the plant left its model's domain). The same seed gives the same
 //! trajectory (one seeded generator, drawn in a fixed order).
+//!
+//! A solved NLP's plan is not applied unchecked: the controller first
+//! simulates its model over one step with the plan's first move at the nominal
+//! disturbances (it does not know the plant's noise). The NLP sees its states
+//! only at collocation points, and an element can hide what happens between
+//! them: on the train (terminal_n10_noise, step 101) an acceptable plan with
+//! both bottoms flows at 0 and V_B1 = 7.5 ran a tray dry within the minute and
+//! the plant left its model's domain. A plan whose simulation fails is
+//! rejected like a failed NLP: the shifted previous plan is applied.
 
 use super::plant::{ControlProfile, Plant, PlantOptions};
 use super::terminal::{self, TerminalRegion};
@@ -43,6 +52,9 @@ pub struct LoopSettings {
     /// The QIH terminal region at the first setpoint, if already computed
     /// (else it is computed here, without progress output).
     pub terminal: Option<TerminalRegion>,
+    /// Simulate each new plan's first move on the model before applying it
+    /// (see the module's doc). Off only to measure what the check costs.
+    pub check_plan: bool,
 }
 
 impl Default for LoopSettings {
@@ -75,6 +87,7 @@ impl Default for LoopSettings {
             inject_failures: Vec::new(),
             warm_mu_init: 1e-3,
             terminal: None,
+            check_plan: true,
         }
     }
 }
@@ -99,8 +112,12 @@ pub struct StepRecord {
     pub iterations: usize,
     pub horizon: usize,
     pub status: Status,
-    /// The control came from the shifted previous plan (the NLP failed).
+    /// The control came from the shifted previous plan (the NLP failed, or
+    /// its plan was rejected).
     pub fallback: bool,
+    /// Why the NLP's plan was rejected although the solve succeeded: the
+    /// error of the model's one-step simulation under its first move.
+    pub rejected: Option<String>,
     /// The plan in force after this step: the new solution's controls, or the
     /// shifted previous plan after a failure (its first entry was applied).
     #[serde(skip)]
@@ -126,6 +143,9 @@ pub struct Summary {
     pub solve_seconds: Stat,
     pub iterations: Stat,
     pub failures: usize,
+    /// Of the failures, the plans that were solved but failed the one-step
+    /// simulation check.
+    pub rejected_plans: usize,
     pub final_distance: f64,
 }
 
@@ -211,6 +231,42 @@ fn shift(nlp: &CollocatedNlp, w: &WarmStart, x0: &[f64]) -> WarmStart {
         lambda: nlp.shifted_rows(&w.lambda),
         z_lower: nlp.shifted_vars(&w.z_lower),
         z_upper: nlp.shifted_vars(&w.z_upper),
+    }
+}
+
+/// The plant's input over one element: with a value per collocation point
+/// (`u_elem` longer than the controls), the polynomial through them.
+fn control_profile(
+    nlp: &CollocatedNlp,
+    u_elem: &[f64],
+    nu: usize,
+    length: f64,
+) -> Option<ControlProfile> {
+    (u_elem.len() > nu).then(|| ControlProfile {
+        tau: nlp.radau().tau.clone(),
+        values: u_elem.chunks(nu).map(<[f64]>::to_vec).collect(),
+        length,
+    })
+}
+
+/// Set the plant's controls (the element's first values, and the profile if
+/// any) and its disturbances (from `values`, every model variable).
+fn apply_inputs(
+    plant: &mut Plant<'_>,
+    model: &Model,
+    controls: &[VarId],
+    u_elem: &[f64],
+    profile: Option<ControlProfile>,
+    values: &[f64],
+) {
+    for (c, v) in controls.iter().enumerate() {
+        plant.set_input(*v, u_elem[c]);
+    }
+    plant.set_control_profile(profile);
+    for (i, var) in model.vars.iter().enumerate() {
+        if var.kind == VarKind::Disturbance {
+            plant.set_input(VarId(i as u32), values[i]);
+        }
     }
 }
 
@@ -331,36 +387,51 @@ pub fn run(
         }
         let start = warm.as_ref().map(|w| shift(&nlp, w, &x));
         let mut sol = solve_step(&mut nlp, &opts, settings.warm_mu_init, start.as_ref());
-        let ok = sol.status.is_success();
+        let nu = controls.len();
+        let mut ok = sol.status.is_success();
+        let mut rejected = None;
+        let solved_plan = ok.then(|| nlp.trajectory(&sol.x).1);
+        if let Some(candidate) = solved_plan.as_ref().filter(|_| settings.check_plan) {
+            let profile = control_profile(&nlp, &candidate[0], nu, step_len);
+            apply_inputs(
+                &mut plant,
+                model,
+                &controls,
+                &candidate[0],
+                profile,
+                &nominal,
+            );
+            if let Err(e) = plant.integrate(&x, &z, step_len, &settings.plant) {
+                rejected = Some(e.0);
+                ok = false;
+            }
+        }
         // The element's control values: one value per control, or pieces
         // (`controls = points`); the initial controls are one value.
-        let u_elem: Vec<f64> = if ok {
-            let (_, us) = nlp.trajectory(&sol.x);
-            plan = us;
-            warm = Some(WarmStart::from_solution(&sol));
-            plan[0].clone()
-        } else {
-            if !plan.is_empty() {
-                // Shift the previous plan: its next control, holding the last.
-                if plan.len() > 1 {
-                    plan.remove(0);
-                }
-                warm = start;
+        let u_elem: Vec<f64> = match solved_plan.filter(|_| ok) {
+            Some(us) => {
+                plan = us;
+                warm = Some(WarmStart::from_solution(&sol));
+                plan[0].clone()
             }
-            match plan.first() {
-                Some(u) => u.clone(),
-                None => nlp.spec.u0.clone(),
+            None => {
+                if !plan.is_empty() {
+                    // Shift the previous plan: its next control, holding the last.
+                    if plan.len() > 1 {
+                        plan.remove(0);
+                    }
+                    warm = start;
+                }
+                match plan.first() {
+                    Some(u) => u.clone(),
+                    None => nlp.spec.u0.clone(),
+                }
             }
         };
 
         // With values at the collocation points the plant follows their
         // polynomial; the record shows the first point's values.
-        let nu = controls.len();
-        let profile = (u_elem.len() > nu).then(|| ControlProfile {
-            tau: nlp.radau().tau.clone(),
-            values: u_elem.chunks(nu).map(<[f64]>::to_vec).collect(),
-            length: step_len,
-        });
+        let profile = control_profile(&nlp, &u_elem, nu, step_len);
         let u = u_elem[..nu].to_vec();
 
         // Stage costs at (x_k, u_k), with the plant's algebraics.
@@ -401,6 +472,7 @@ pub fn run(
             horizon: nlp.spec.horizon,
             status: sol.status,
             fallback: !ok,
+            rejected,
             plan: plan.clone(),
             log: std::mem::take(&mut sol.log),
         };
@@ -408,22 +480,16 @@ pub fn run(
         records.push(record);
 
         // The plant: controls, disturbances with their noise, one step.
-        for (c, v) in controls.iter().enumerate() {
-            plant.set_input(*v, u[c]);
-        }
-        plant.set_control_profile(profile);
+        let mut disturbed = nominal.clone();
         for (i, var) in model.vars.iter().enumerate() {
             if var.kind == VarKind::Disturbance {
                 let v = VarId(i as u32);
-                let noise = sc
-                    .disturbance_noise
-                    .iter()
-                    .find(|(w, _)| *w == v)
-                    .map(|&(_, d)| draw(&mut rng, d))
-                    .unwrap_or(0.0);
-                plant.set_input(v, nominal[i] + noise);
+                if let Some(&(_, d)) = sc.disturbance_noise.iter().find(|(w, _)| *w == v) {
+                    disturbed[i] += draw(&mut rng, d);
+                }
             }
         }
+        apply_inputs(&mut plant, model, &controls, &u_elem, profile, &disturbed);
         let next = plant
             .integrate(&x, &z, step_len, &settings.plant)
             .map_err(|e| format!("step {k}: {e}"))?;
@@ -477,6 +543,7 @@ impl LoopRun {
             solve_seconds: stat(&|r| r.solve_seconds),
             iterations: stat(&|r| r.iterations as f64),
             failures: self.records.iter().filter(|r| r.fallback).count(),
+            rejected_plans: self.records.iter().filter(|r| r.rejected.is_some()).count(),
             final_distance: self.records.last().map(|r| r.distance).unwrap_or(0.0),
         }
     }

@@ -17,7 +17,7 @@ pub fn csv_header(state_names: &[String], control_names: &[String]) -> String {
         let _ = write!(out, ",{}", csv_field(&format!("ss({n})")));
     }
     out.push_str(
-        ",tracking_cost,economic_cost,distance,solve_seconds,iterations,horizon,status,fallback\n",
+        ",tracking_cost,economic_cost,distance,solve_seconds,iterations,horizon,status,fallback,rejected\n",
     );
     out
 }
@@ -40,8 +40,14 @@ pub fn csv_row(r: &StepRecord) -> String {
         .unwrap_or_default();
     let _ = writeln!(
         out,
-        ",{},{econ},{},{},{},{},{status},{}",
-        r.tracking_cost, r.distance, r.solve_seconds, r.iterations, r.horizon, r.fallback
+        ",{},{econ},{},{},{},{},{status},{},{}",
+        r.tracking_cost,
+        r.distance,
+        r.solve_seconds,
+        r.iterations,
+        r.horizon,
+        r.fallback,
+        r.rejected.is_some()
     );
     out
 }
@@ -249,7 +255,7 @@ pub fn plot(run: &LoopRun, path: &str) -> Result<(), String> {
     let dist: Vec<f64> = run.records.iter().map(|r| r.distance).collect();
     log_panel(
         &panels[2],
-        "|x - x_ss|^2 (red: NLP failed, shifted plan applied)",
+        "|x - x_ss|^2 (red: NLP failed or plan rejected, shifted plan applied)",
         &times,
         &dist,
         &failed,
