@@ -315,12 +315,8 @@ fn a_solve_that_breaks_down_returns_its_last_acceptable_iterate() {
         evaluations: 0,
     };
     let sol = solve::solve(&mut p, &strict, None);
-    assert!(
-        !sol.status.is_success(),
-        "{:?}: {}",
-        sol.status,
-        sol.message
-    );
+    // A status of its own: the restoration phase was not entered.
+    assert_eq!(sol.status, Status::LineSearchFailed, "{}", sol.message);
     // Broken from the first trial on: only the start (violation 7) was seen,
     // acceptable unless its violation is held against it.
     for (viol_tol, success) in [(1e2, true), (1.0, false)] {

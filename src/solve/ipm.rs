@@ -94,6 +94,10 @@ pub enum Status {
     MaxTime,
     /// The restoration phase could not find a point acceptable to the filter.
     RestorationFailed,
+    /// The line search found no acceptable step and the restoration phase was
+    /// not entered: it is switched off, or the point is already feasible (see
+    /// the solve loop).
+    LineSearchFailed,
     /// A function gave NaN or infinity where the method cannot step around it.
     EvaluationError,
     /// The KKT system could not be made to have the right inertia.
@@ -1300,7 +1304,10 @@ fn run<P: Problem + ?Sized>(
                 // As IPOPT: when the method cannot go on, the last iterate
                 // that met the acceptable tolerance is returned as such (it
                 // may be this one).
-                let stalled = |ipm: &mut Ipm<'_, P>, log: Vec<IterLog>, msg: String| {
+                let stalled = |ipm: &mut Ipm<'_, P>,
+                               log: Vec<IterLog>,
+                               failed: Status,
+                               msg: String| {
                     let (status, msg, at) = match &acceptable_point {
                         Some(a) => (
                             Status::Acceptable,
@@ -1310,12 +1317,17 @@ fn run<P: Problem + ?Sized>(
                             ),
                             (&a.w, &a.y, &a.zl, &a.zu),
                         ),
-                        None => (Status::RestorationFailed, msg, (&w, &y, &zl, &zu)),
+                        None => (failed, msg, (&w, &y, &zl, &zu)),
                     };
                     finish(ipm, status, at.0, at.1, at.2, at.3, iter, log, msg)
                 };
                 if !ipm.opts.restoration {
-                    return stalled(ipm, log, "the line search failed".into());
+                    return stalled(
+                        ipm,
+                        log,
+                        Status::LineSearchFailed,
+                        "the line search failed".into(),
+                    );
                 }
                 // At a point that is already feasible, the restoration phase
                 // has nothing to restore and judges only the violation: from a
@@ -1335,6 +1347,7 @@ fn run<P: Problem + ?Sized>(
                     return stalled(
                         ipm,
                         log,
+                        Status::LineSearchFailed,
                         "the line search failed at a feasible point".into(),
                     );
                 }
@@ -1352,7 +1365,9 @@ fn run<P: Problem + ?Sized>(
                     restoration::Outcome::Infeasible => {
                         end_here!(Status::LocallyInfeasible, iter, "the constraints are locally infeasible: the restoration phase converged to a point of nonzero violation");
                     }
-                    restoration::Outcome::Failed(msg) => return stalled(ipm, log, msg),
+                    restoration::Outcome::Failed(msg) => {
+                        return stalled(ipm, log, Status::RestorationFailed, msg)
+                    }
                 }
                 f = ipm.f(&w);
                 ipm.c(&w, &mut c);
