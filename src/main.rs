@@ -155,7 +155,7 @@ enum Command {
         #[arg(long, value_name = "CSV")]
         controls: Option<String>,
         /// Write one row per step (closed loop: states, controls, setpoint, costs,
-        /// solve time, iterations, status; open loop: the states)
+        /// solve and plan-check times, iterations, status; open loop: the states)
         #[arg(long, value_name = "FILE")]
         csv: Option<String>,
         /// Write the summary as JSON (closed loop)

@@ -119,7 +119,7 @@ fn a_plan_that_leaves_the_model_domain_within_the_step_is_rejected() {
         assert!(r[k].status.is_success(), "step {k}");
         let why = r[k].rejected.as_deref().expect("the plan is rejected");
         assert!(why.contains("plant simulation failed"), "{why}");
-        assert!(r[k].fallback);
+        assert!(r[k].fallback && r[k].check_seconds > 0.0);
         assert!(
             (r[k].u[0] - 100.0).abs() < 1e-6,
             "step {k}: u = {:?}",

@@ -109,6 +109,9 @@ pub struct StepRecord {
     /// Squared distance of the state to the setpoint.
     pub distance: f64,
     pub solve_seconds: f64,
+    /// The plan check's one-step simulation (0 when there was no plan to
+    /// check): controller time on top of the NLP's.
+    pub check_seconds: f64,
     pub iterations: usize,
     pub horizon: usize,
     pub status: Status,
@@ -141,6 +144,7 @@ pub struct Summary {
     pub tracking_cost_sum: f64,
     pub economic_cost_sum: Option<f64>,
     pub solve_seconds: Stat,
+    pub check_seconds: Stat,
     pub iterations: Stat,
     pub failures: usize,
     /// Of the failures, the plans that were solved but failed the one-step
@@ -391,7 +395,11 @@ pub fn run(
         let mut ok = sol.status.is_success();
         let mut rejected = None;
         let solved_plan = ok.then(|| nlp.trajectory(&sol.x).1);
+        let mut check_seconds = 0.0;
         if let Some(candidate) = solved_plan.as_ref().filter(|_| settings.check_plan) {
+            // At the plant's own tolerance: at 1e-6 the train's step 101
+            // (module doc) stepped over the dry tray and passed.
+            let clock = std::time::Instant::now();
             let profile = control_profile(&nlp, &candidate[0], nu, step_len);
             apply_inputs(
                 &mut plant,
@@ -405,6 +413,7 @@ pub fn run(
                 rejected = Some(e.0);
                 ok = false;
             }
+            check_seconds = clock.elapsed().as_secs_f64();
         }
         // The element's control values: one value per control, or pieces
         // (`controls = points`); the initial controls are one value.
@@ -468,6 +477,7 @@ pub fn run(
             economic_cost,
             distance,
             solve_seconds: sol.seconds,
+            check_seconds,
             iterations: sol.iterations,
             horizon: nlp.spec.horizon,
             status: sol.status,
@@ -541,6 +551,7 @@ impl LoopRun {
                 economic
             },
             solve_seconds: stat(&|r| r.solve_seconds),
+            check_seconds: stat(&|r| r.check_seconds),
             iterations: stat(&|r| r.iterations as f64),
             failures: self.records.iter().filter(|r| r.fallback).count(),
             rejected_plans: self.records.iter().filter(|r| r.rejected.is_some()).count(),

@@ -17,7 +17,7 @@ pub fn csv_header(state_names: &[String], control_names: &[String]) -> String {
         let _ = write!(out, ",{}", csv_field(&format!("ss({n})")));
     }
     out.push_str(
-        ",tracking_cost,economic_cost,distance,solve_seconds,iterations,horizon,status,fallback,rejected\n",
+        ",tracking_cost,economic_cost,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected\n",
     );
     out
 }
@@ -40,10 +40,11 @@ pub fn csv_row(r: &StepRecord) -> String {
         .unwrap_or_default();
     let _ = writeln!(
         out,
-        ",{},{econ},{},{},{},{},{status},{},{}",
+        ",{},{econ},{},{},{},{},{},{status},{},{}",
         r.tracking_cost,
         r.distance,
         r.solve_seconds,
+        r.check_seconds,
         r.iterations,
         r.horizon,
         r.fallback,
