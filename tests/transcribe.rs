@@ -132,6 +132,99 @@ fn collocated_derivatives_match_finite_differences() {
     check("models/cstr_abcd.nmpc", "iss_noise", 2, ControlHold::Points);
 }
 
+/// Gradient, Jacobian and Hessian along random directions against central
+/// differences: cheap enough for the train's 246 states, where a dense check
+/// is not.
+fn check_directions(rel: &str, scenario: &str, horizon: usize) {
+    let model = common::compile_repo_file(rel, &Options::default())
+        .model
+        .unwrap();
+    let (set, ev) = common::kernels(&model);
+    let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
+    let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+    spec.horizon = horizon;
+    spec.penalty = 1.0;
+    let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+    let (n, m) = (nlp.n(), nlp.m());
+    let mut rng = StdRng::seed_from_u64(5);
+    let x: Vec<f64> = nlp
+        .initial_point()
+        .iter()
+        .map(|v| v * (1.0 + rng.gen_range(-0.02..0.02)) + rng.gen_range(-0.005..0.005))
+        .collect();
+    let lambda: Vec<f64> = (0..m).map(|_| rng.gen_range(-1.0..1.0)).collect();
+    let sigma = 0.7;
+    let js = nlp.jacobian_structure();
+    let hs = nlp.hessian_structure();
+    let lag_grad = |nlp: &mut CollocatedNlp, y: &[f64]| {
+        let mut g = vec![0.0; n];
+        nlp.gradient(y, &mut g);
+        let mut jv = vec![0.0; js.len()];
+        nlp.jacobian(y, &mut jv);
+        let mut out: Vec<f64> = g.iter().map(|v| sigma * v).collect();
+        for (k, &(i, c)) in js.iter().enumerate() {
+            out[c] += lambda[i] * jv[k];
+        }
+        (g, jv, out)
+    };
+    let (g, jv, _) = lag_grad(&mut nlp, &x);
+    let mut hv = vec![0.0; hs.len()];
+    nlp.hessian(&x, sigma, &lambda, &mut hv);
+    for trial in 0..3 {
+        let d: Vec<f64> = (0..n).map(|_| rng.gen_range(-1.0..1.0)).collect();
+        let h = 1e-6;
+        let xp: Vec<f64> = x.iter().zip(&d).map(|(a, b)| a + h * b).collect();
+        let xm: Vec<f64> = x.iter().zip(&d).map(|(a, b)| a - h * b).collect();
+        let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-5 * scale.max(1.0);
+        let gd: f64 = g.iter().zip(&d).map(|(a, b)| a * b).sum();
+        let fd = (nlp.objective(&xp) - nlp.objective(&xm)) / (2.0 * h);
+        assert!(close(gd, fd, gd.abs()), "{scenario}: g'd {gd} vs {fd}");
+        let mut jd = vec![0.0; m];
+        for (k, &(i, c)) in js.iter().enumerate() {
+            jd[i] += jv[k] * d[c];
+        }
+        let (mut cp, mut cm) = (vec![0.0; m], vec![0.0; m]);
+        nlp.constraints(&xp, &mut cp);
+        nlp.constraints(&xm, &mut cm);
+        let jscale = jd.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        for i in 0..m {
+            let fdi = (cp[i] - cm[i]) / (2.0 * h);
+            assert!(
+                close(jd[i], fdi, jscale),
+                "{scenario}, direction {trial}: (J d) of {}: {} vs {fdi}",
+                nlp.constraint_name(i),
+                jd[i]
+            );
+        }
+        let mut hd = vec![0.0; n];
+        for (k, &(r, c)) in hs.iter().enumerate() {
+            hd[r] += hv[k] * d[c];
+            if r != c {
+                hd[c] += hv[k] * d[r];
+            }
+        }
+        let (_, _, lp) = lag_grad(&mut nlp, &xp);
+        let (_, _, lm) = lag_grad(&mut nlp, &xm);
+        let hscale = hd.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        for r in 0..n {
+            let fdr = (lp[r] - lm[r]) / (2.0 * h);
+            assert!(
+                close(hd[r], fdr, hscale),
+                "{scenario}, direction {trial}: (H d) at {}: {} vs {fdr}",
+                nlp.variable_name(r),
+                hd[r]
+            );
+        }
+    }
+}
+
+#[test]
+fn the_trains_collocated_derivatives_match_finite_differences_along_directions() {
+    for scenario in ["endpoint_n25_soft", "endpoint_n25", "bench_n5"] {
+        check_directions("models/distillation_train.nmpc", scenario, 2);
+    }
+}
+
 struct OpenLoop {
     sol: nmpcc::solve::Solution,
     sizes: nmpcc::transcribe::NlpSizes,
