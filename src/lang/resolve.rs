@@ -1765,6 +1765,23 @@ impl<'a> Resolver<'a> {
                 }),
                 None => None,
             };
+            // The NLP softens state bounds at element starts (thesis 3.2);
+            // any other kind has no such point, and a `soft` that is not
+            // enforced would be a silent wrong answer.
+            if soft.is_some() && v.kind != VarKind::State {
+                let span = v.soft.as_ref().map_or(v.span, |s| s.span);
+                return Err(self.err(
+                    Diagnostic::error(
+                        span,
+                        format!(
+                            "only a state's bounds can be soft; `{}` is not a state",
+                            v.name.name
+                        ),
+                    )
+                    .with_label("soft bounds need a state")
+                    .with_hint("make the bounds hard, or drop them where other bounds imply them"),
+                ));
+            }
             if soft.is_some() && v.bounds.is_none() {
                 let span = v.soft.as_ref().map_or(v.span, |s| s.span);
                 return Err(self.err(
