@@ -8,11 +8,13 @@ not depend on anything outside the clone (`pip install casadi` is all).
     python3 benches/ipopt_nl.py FILE.nl [--tol 1e-8] [--max-iter 3000]
                                         [--bound-relax-factor 1e-8]
                                         [--log FILE] [--max-wall-time S]
-                                        [--solution FILE]
+                                        [--solution FILE] [--start FILE]
 
 `--solution FILE` writes IPOPT's point and multipliers as JSON (`x`, `lambda`,
 `z_lower`, `z_upper`, in nmpcc's sign convention), which
-`nmpcc solve ... --start FILE` starts from.
+`nmpcc solve ... --start FILE` starts from. `--start FILE` is the other way
+round: IPOPT starts from such a file (`nmpcc solve ... --write-point FILE`),
+with IPOPT's warm-start options and mu_init 1e-6.
 
 IPOPT relaxes every bound by bound_relax_factor (1e-8 relative); an elastic
 slack with a penalty rho then gains rho * 1e-8 below zero, which nmpcc's solver
@@ -33,6 +35,7 @@ def main():
     ap.add_argument("--log", help="IPOPT's iteration log (print level 5) to this file")
     ap.add_argument("--max-wall-time", type=float, help="IPOPT's max_wall_time, seconds")
     ap.add_argument("--solution", help="write the solution and multipliers as JSON to this file")
+    ap.add_argument("--start", help="start from this JSON point and multipliers (nmpcc's convention)")
     a = ap.parse_args()
     import casadi as ca
 
@@ -52,15 +55,28 @@ def main():
         options["ipopt.file_print_level"] = 5
     if a.max_wall_time:
         options["ipopt.max_wall_time"] = a.max_wall_time
+    args = {
+        "x0": builder.x_init,
+        "lbx": builder.x_lb,
+        "ubx": builder.x_ub,
+        "lbg": builder.g_lb,
+        "ubg": builder.g_ub,
+    }
+    if a.start:
+        with open(a.start) as f:
+            point = json.load(f)
+        args["x0"] = point["x"]
+        if "lambda" in point:
+            args["lam_g0"] = point["lambda"]
+        if "z_lower" in point and "z_upper" in point:
+            args["lam_x0"] = [u - l for l, u in zip(point["z_lower"], point["z_upper"])]
+        options["ipopt.warm_start_init_point"] = "yes"
+        options["ipopt.mu_init"] = 1e-6
+        options["ipopt.warm_start_bound_push"] = 1e-6
+        options["ipopt.warm_start_mult_bound_push"] = 1e-6
     solver = ca.nlpsol("reference", "ipopt", problem, options)
     start = time.perf_counter()
-    sol = solver(
-        x0=builder.x_init,
-        lbx=builder.x_lb,
-        ubx=builder.x_ub,
-        lbg=builder.g_lb,
-        ubg=builder.g_ub,
-    )
+    sol = solver(**args)
     seconds = time.perf_counter() - start
     stats = solver.stats()
     out = {

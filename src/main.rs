@@ -134,6 +134,11 @@ enum Command {
         /// 1e-6. Shows whether another solver's optimum is one of ours too.
         #[arg(long, value_name = "FILE")]
         start: Option<String>,
+        /// Write the solution and its multipliers as JSON in `--start`'s
+        /// format, which `benches/ipopt_nl.py --start` reads: shows whether
+        /// our optimum is one of another solver's too
+        #[arg(long, value_name = "FILE")]
+        write_point: Option<String>,
         #[command(flatten)]
         qih: QihArgs,
         #[command(flatten)]
@@ -548,6 +553,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             max_iter,
             max_seconds,
             start,
+            write_point,
             qih,
             nlp: nlp_args,
             model,
@@ -573,6 +579,16 @@ fn run(cli: Cli) -> Result<bool, String> {
                     None => None,
                 };
                 let sol = nmpcc::solve::solve(nlp, &sopts, warm.as_ref());
+                if let Some(path) = &write_point {
+                    let point = serde_json::json!({
+                        "x": sol.x,
+                        "lambda": sol.lambda,
+                        "z_lower": sol.z_lower,
+                        "z_upper": sol.z_upper,
+                    });
+                    std::fs::write(path, point.to_string())
+                        .map_err(|e| format!("cannot write `{path}`: {e}"))?;
+                }
                 let (states, controls) = nlp.trajectory(&sol.x);
                 if let Some(path) = csv {
                     std::fs::write(
@@ -641,12 +657,16 @@ fn run(cli: Cli) -> Result<bool, String> {
             max_iter,
             max_seconds,
             start,
+            write_point,
             qih: _,
             nlp: _,
             model,
         } => {
-            if start.is_some() {
-                return Err("--start applies to a scenario's NLP: give --scenario NAME".into());
+            if start.is_some() || write_point.is_some() {
+                return Err(
+                    "--start and --write-point apply to a scenario's NLP: give --scenario NAME"
+                        .into(),
+                );
             }
             let compiled = compile_and_report(&file, &model)?;
             let Some(m) = &compiled.model else {

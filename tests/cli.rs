@@ -494,7 +494,8 @@ fn terminal_with_a_given_bound_reproduces_table_4_3() {
 }
 
 /// `solve --start` takes IPOPT's solution of nmpcc's own `.nl` file
-/// (benches/ipopt_nl.py --solution) and stays at it: the way to tell whether
+/// (benches/ipopt_nl.py --solution) and stays at it, and IPOPT takes ours
+/// (`solve --write-point`, `ipopt_nl.py --start`): the way to tell whether
 /// two solvers' different optima are both local optima of the same NLP.
 #[test]
 fn solve_starts_from_ipopts_solution_and_stays_there() {
@@ -557,5 +558,44 @@ fn solve_starts_from_ipopts_solution_and_stays_there() {
     ]);
     assert_eq!(code, 1);
     assert!(err.contains("`x` has 3 values, the NLP needs 762"), "{err}");
+
+    // The other way round: IPOPT from nmpcc's point (`--write-point`).
+    let ours_point = dir.join("nmpcc.json");
+    let (code, out, err) = nmpcc(&[
+        "solve",
+        "models/cstr_abcd.nmpc",
+        "--scenario",
+        "iss_noise",
+        "--json",
+        "--tol",
+        "1e-12",
+        "--write-point",
+        ours_point.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let cold: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let out = Command::new("python3")
+        .arg("benches/ipopt_nl.py")
+        .arg(&nl)
+        .args(["--bound-relax-factor", "0", "--tol", "1e-12", "--start"])
+        .arg(&ours_point)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("python3 (pip install casadi)");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let warm: serde_json::Value = serde_json::from_str(stdout.lines().last().unwrap_or_default())
+        .unwrap_or_else(|_| panic!("ipopt_nl.py: {stdout}"));
+    let (ours, theirs) = (
+        cold["objective"].as_f64().unwrap(),
+        warm["objective"].as_f64().unwrap(),
+    );
+    assert_eq!(warm["status"], "Solve_Succeeded", "{warm}");
+    assert!(
+        (ours - theirs).abs() <= 1e-7 * ours.abs(),
+        "{ours} vs {theirs}"
+    );
+    // IPOPT's cold solve at this tolerance takes 30 iterations; from our
+    // point 14 (it tightens the complementarity from its own μ = 1e-6).
+    assert!(warm["iterations"].as_u64().unwrap() <= 20, "{warm}");
     let _ = std::fs::remove_dir_all(&dir);
 }
