@@ -694,3 +694,62 @@ fn a_scenario_chooses_the_linear_initial_guess() {
     assert_eq!(end_guess("held"), [0.0, 0.0]);
     assert_eq!(end_guess("linear"), [0.0, 1.0]);
 }
+
+/// An algebraic variable's soft bounds: held in the steady-state problem, left
+/// out of the dynamic NLP (it has no value at the element starts where a
+/// state's are softened); a state's soft bounds become slacks there.
+#[test]
+fn soft_algebraic_bounds_hold_at_steady_state_only() {
+    let text = r#"model m
+state x in [0, 2] soft init 1
+algebraic y in [0, 1] soft guess 0.5
+control u in [0, 1] init 0.5
+der(x) = u - x
+y*(1 + x) = x
+cost c = (x - ss(x))^2 + (u - ss(u))^2
+scenario s {
+  horizon = 2
+  step = 1
+  objective = c
+  terminal = none
+  setpoint = {x = 0.5, u = 0.5}
+}
+"#;
+    let c = common::compile_at(
+        "models/soft_test.nmpc",
+        text.to_string(),
+        &Options::default(),
+    );
+    let model = c.model.expect("compiles");
+    let (set, ev) = common::kernels(&model);
+    let sc = &model.scenarios[0];
+    let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+    let nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+    let (xl, xu, _, _) = nlp.bounds();
+    let named = |prefix: &str| -> Vec<usize> {
+        (0..nlp.n())
+            .filter(|&j| nlp.variable_name(j).starts_with(prefix))
+            .collect()
+    };
+    let ys = named("y@");
+    assert!(!ys.is_empty());
+    for j in ys {
+        assert!(
+            xl[j] == f64::NEG_INFINITY && xu[j] == f64::INFINITY,
+            "{}",
+            nlp.variable_name(j)
+        );
+    }
+    // The state's soft bounds: two slacks per element, no bounds on x itself.
+    assert_eq!(named("slack x@").len(), 4);
+    assert!(named("x@").iter().all(|&j| xl[j] == f64::NEG_INFINITY));
+
+    let guess: Vec<f64> = model.vars.iter().map(|v| v.init.unwrap_or(0.5)).collect();
+    let steady =
+        nmpcc::transcribe::steady::SteadyNlp::new(&model, &set, &ev, None, &[], &guess).unwrap();
+    let (sl, su, _, _) = steady.bounds();
+    let y = (0..steady.n())
+        .find(|&j| steady.variable_name(j) == "y")
+        .expect("y in the steady-state problem");
+    assert_eq!((sl[y], su[y]), (0.0, 1.0));
+}

@@ -1765,21 +1765,23 @@ impl<'a> Resolver<'a> {
                 }),
                 None => None,
             };
-            // The NLP softens state bounds at element starts (thesis 3.2);
-            // any other kind has no such point, and a `soft` that is not
-            // enforced would be a silent wrong answer.
-            if soft.is_some() && v.kind != VarKind::State {
+            // The dynamic NLP softens a state's bounds at element starts
+            // (thesis 3.2) and leaves an algebraic's free; the steady-state
+            // problem holds both. A control's or a `var`'s bounds are always
+            // hard, so a `soft` on them would be silently ignored.
+            if soft.is_some() && !matches!(v.kind, VarKind::State | VarKind::Algebraic) {
                 let span = v.soft.as_ref().map_or(v.span, |s| s.span);
                 return Err(self.err(
                     Diagnostic::error(
                         span,
                         format!(
-                            "only a state's bounds can be soft; `{}` is not a state",
-                            v.name.name
+                            "only states and algebraic variables can have soft bounds; `{}` is a {}",
+                            v.name.name,
+                            v.kind.keyword()
                         ),
                     )
-                    .with_label("soft bounds need a state")
-                    .with_hint("make the bounds hard, or drop them where other bounds imply them"),
+                    .with_label("bounds here are hard")
+                    .with_hint("drop `soft`; to let the controller violate a limit at a cost, put it on a state"),
                 ));
             }
             if soft.is_some() && v.bounds.is_none() {
