@@ -493,6 +493,22 @@ fn terminal_with_a_given_bound_reproduces_table_4_3() {
     assert!(err.contains("--bound takes `M,q`"), "{err}");
 }
 
+/// IPOPT on `nl` with exact bounds at tolerance 1e-12, and one more option
+/// naming a file (`--solution` to write, `--start` to read): its JSON line.
+fn ipopt_nl(nl: &std::path::Path, flag: &str, file: &std::path::Path) -> serde_json::Value {
+    let out = Command::new("python3")
+        .arg("benches/ipopt_nl.py")
+        .arg(nl)
+        .args(["--bound-relax-factor", "0", "--tol", "1e-12", flag])
+        .arg(file)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("python3 (pip install casadi)");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    serde_json::from_str(stdout.lines().last().unwrap_or_default())
+        .unwrap_or_else(|_| panic!("ipopt_nl.py: {stdout}"))
+}
+
 /// `solve --start` takes IPOPT's solution of nmpcc's own `.nl` file
 /// (benches/ipopt_nl.py --solution) and stays at it, and IPOPT takes ours
 /// (`solve --write-point`, `ipopt_nl.py --start`): the way to tell whether
@@ -513,17 +529,7 @@ fn solve_starts_from_ipopts_solution_and_stays_there() {
         nl.to_str().unwrap(),
     ]);
     assert_eq!(code, 0, "{err}");
-    let out = Command::new("python3")
-        .arg("benches/ipopt_nl.py")
-        .arg(&nl)
-        .args(["--bound-relax-factor", "0", "--tol", "1e-12", "--solution"])
-        .arg(&sol)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("python3 (pip install casadi)");
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    let ipopt: serde_json::Value = serde_json::from_str(stdout.lines().last().unwrap_or_default())
-        .unwrap_or_else(|_| panic!("ipopt_nl.py: {stdout}"));
+    let ipopt = ipopt_nl(&nl, "--solution", &sol);
     let (code, out, err) = nmpcc(&[
         "solve",
         "models/cstr_abcd.nmpc",
@@ -574,17 +580,7 @@ fn solve_starts_from_ipopts_solution_and_stays_there() {
     ]);
     assert_eq!(code, 0, "{err}");
     let cold: serde_json::Value = serde_json::from_str(&out).unwrap();
-    let out = Command::new("python3")
-        .arg("benches/ipopt_nl.py")
-        .arg(&nl)
-        .args(["--bound-relax-factor", "0", "--tol", "1e-12", "--start"])
-        .arg(&ours_point)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("python3 (pip install casadi)");
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    let warm: serde_json::Value = serde_json::from_str(stdout.lines().last().unwrap_or_default())
-        .unwrap_or_else(|_| panic!("ipopt_nl.py: {stdout}"));
+    let warm = ipopt_nl(&nl, "--start", &ours_point);
     let (ours, theirs) = (
         cold["objective"].as_f64().unwrap(),
         warm["objective"].as_f64().unwrap(),

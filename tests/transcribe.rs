@@ -15,6 +15,20 @@ use nmpcc::transcribe::{
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
+/// sigma * grad f + J' lambda at `x`.
+fn lagrangian_gradient(nlp: &mut CollocatedNlp, x: &[f64], sigma: f64, lambda: &[f64]) -> Vec<f64> {
+    let mut g = vec![0.0; nlp.n()];
+    nlp.gradient(x, &mut g);
+    let js = nlp.jacobian_structure();
+    let mut jv = vec![0.0; js.len()];
+    nlp.jacobian(x, &mut jv);
+    let mut out: Vec<f64> = g.iter().map(|v| sigma * v).collect();
+    for (k, &(i, c)) in js.iter().enumerate() {
+        out[c] += lambda[i] * jv[k];
+    }
+    out
+}
+
 fn check(rel: &str, scenario: &str, horizon: usize, controls: ControlHold) {
     let model = common::compile_repo_file(rel, &Options::default())
         .model
@@ -90,18 +104,10 @@ fn check(rel: &str, scenario: &str, horizon: usize, controls: ControlHold) {
             );
         }
         // Hessian column j from the gradient of the Lagrangian.
-        let lag_grad = |nlp: &mut CollocatedNlp, y: &[f64]| {
-            let mut gg = vec![0.0; n];
-            nlp.gradient(y, &mut gg);
-            let mut jj = vec![0.0; js.len()];
-            nlp.jacobian(y, &mut jj);
-            let mut out: Vec<f64> = gg.iter().map(|v| sigma * v).collect();
-            for (k, &(i, c)) in js.iter().enumerate() {
-                out[c] += lambda[i] * jj[k];
-            }
-            out
-        };
-        let (gp, gm) = (lag_grad(&mut nlp, &xp), lag_grad(&mut nlp, &xm));
+        let (gp, gm) = (
+            lagrangian_gradient(&mut nlp, &xp, sigma, &lambda),
+            lagrangian_gradient(&mut nlp, &xm, sigma, &lambda),
+        );
         for r in 0..n {
             let fd = (gp[r] - gm[r]) / (2.0 * h);
             assert!(
@@ -156,18 +162,10 @@ fn check_directions(rel: &str, scenario: &str, horizon: usize) {
     let sigma = 0.7;
     let js = nlp.jacobian_structure();
     let hs = nlp.hessian_structure();
-    let lag_grad = |nlp: &mut CollocatedNlp, y: &[f64]| {
-        let mut g = vec![0.0; n];
-        nlp.gradient(y, &mut g);
-        let mut jv = vec![0.0; js.len()];
-        nlp.jacobian(y, &mut jv);
-        let mut out: Vec<f64> = g.iter().map(|v| sigma * v).collect();
-        for (k, &(i, c)) in js.iter().enumerate() {
-            out[c] += lambda[i] * jv[k];
-        }
-        (g, jv, out)
-    };
-    let (g, jv, _) = lag_grad(&mut nlp, &x);
+    let mut g = vec![0.0; n];
+    nlp.gradient(&x, &mut g);
+    let mut jv = vec![0.0; js.len()];
+    nlp.jacobian(&x, &mut jv);
     let mut hv = vec![0.0; hs.len()];
     nlp.hessian(&x, sigma, &lambda, &mut hv);
     for trial in 0..3 {
@@ -203,8 +201,8 @@ fn check_directions(rel: &str, scenario: &str, horizon: usize) {
                 hd[c] += hv[k] * d[r];
             }
         }
-        let (_, _, lp) = lag_grad(&mut nlp, &xp);
-        let (_, _, lm) = lag_grad(&mut nlp, &xm);
+        let lp = lagrangian_gradient(&mut nlp, &xp, sigma, &lambda);
+        let lm = lagrangian_gradient(&mut nlp, &xm, sigma, &lambda);
         let hscale = hd.iter().fold(0.0f64, |a, v| a.max(v.abs()));
         for r in 0..n {
             let fdr = (lp[r] - lm[r]) / (2.0 * h);
