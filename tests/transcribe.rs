@@ -138,6 +138,28 @@ fn collocated_derivatives_match_finite_differences() {
     check("models/cstr_abcd.nmpc", "iss_noise", 2, ControlHold::Points);
 }
 
+/// `analytic[i]` against `(plus[i] - minus[i]) / 2h`, to 1e-5 relative to
+/// the largest analytic entry (at least 1).
+fn assert_central_difference(
+    label: &str,
+    analytic: &[f64],
+    plus: &[f64],
+    minus: &[f64],
+    h: f64,
+    name: impl Fn(usize) -> String,
+) {
+    let scale = analytic.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+    for i in 0..analytic.len() {
+        let fd = (plus[i] - minus[i]) / (2.0 * h);
+        assert!(
+            (analytic[i] - fd).abs() <= 1e-5 * scale,
+            "{label} at {}: {} vs {fd}",
+            name(i),
+            analytic[i]
+        );
+    }
+}
+
 /// Gradient, Jacobian and Hessian along random directions against central
 /// differences: cheap enough for the train's 246 states, where a dense check
 /// is not.
@@ -173,10 +195,11 @@ fn check_directions(rel: &str, scenario: &str, horizon: usize) {
         let h = 1e-6;
         let xp: Vec<f64> = x.iter().zip(&d).map(|(a, b)| a + h * b).collect();
         let xm: Vec<f64> = x.iter().zip(&d).map(|(a, b)| a - h * b).collect();
-        let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-5 * scale.max(1.0);
         let gd: f64 = g.iter().zip(&d).map(|(a, b)| a * b).sum();
-        let fd = (nlp.objective(&xp) - nlp.objective(&xm)) / (2.0 * h);
-        assert!(close(gd, fd, gd.abs()), "{scenario}: g'd {gd} vs {fd}");
+        let (fp, fm) = (nlp.objective(&xp), nlp.objective(&xm));
+        assert_central_difference(&format!("{scenario}: g'd"), &[gd], &[fp], &[fm], h, |_| {
+            "f".into()
+        });
         let mut jd = vec![0.0; m];
         for (k, &(i, c)) in js.iter().enumerate() {
             jd[i] += jv[k] * d[c];
@@ -184,16 +207,8 @@ fn check_directions(rel: &str, scenario: &str, horizon: usize) {
         let (mut cp, mut cm) = (vec![0.0; m], vec![0.0; m]);
         nlp.constraints(&xp, &mut cp);
         nlp.constraints(&xm, &mut cm);
-        let jscale = jd.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        for i in 0..m {
-            let fdi = (cp[i] - cm[i]) / (2.0 * h);
-            assert!(
-                close(jd[i], fdi, jscale),
-                "{scenario}, direction {trial}: (J d) of {}: {} vs {fdi}",
-                nlp.constraint_name(i),
-                jd[i]
-            );
-        }
+        let label = format!("{scenario}, direction {trial}: (J d)");
+        assert_central_difference(&label, &jd, &cp, &cm, h, |i| nlp.constraint_name(i));
         let mut hd = vec![0.0; n];
         for (k, &(r, c)) in hs.iter().enumerate() {
             hd[r] += hv[k] * d[c];
@@ -203,16 +218,8 @@ fn check_directions(rel: &str, scenario: &str, horizon: usize) {
         }
         let lp = lagrangian_gradient(&mut nlp, &xp, sigma, &lambda);
         let lm = lagrangian_gradient(&mut nlp, &xm, sigma, &lambda);
-        let hscale = hd.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        for r in 0..n {
-            let fdr = (lp[r] - lm[r]) / (2.0 * h);
-            assert!(
-                close(hd[r], fdr, hscale),
-                "{scenario}, direction {trial}: (H d) at {}: {} vs {fdr}",
-                nlp.variable_name(r),
-                hd[r]
-            );
-        }
+        let label = format!("{scenario}, direction {trial}: (H d)");
+        assert_central_difference(&label, &hd, &lp, &lm, h, |r| nlp.variable_name(r));
     }
 }
 
