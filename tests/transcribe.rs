@@ -424,7 +424,7 @@ fn the_shift_moves_slacks_and_multipliers_with_their_element() {
     };
     let vars: Vec<f64> = (0..nlp.n()).map(|i| i as f64).collect();
     let rows: Vec<f64> = (0..nlp.m()).map(|i| i as f64).collect();
-    assert!((0..nlp.n()).any(|j| nlp.variable_name(j).starts_with("slack cB@1")));
+    assert!((0..nlp.n()).any(|j| nlp.variable_name(j).starts_with("slack lower cB@1")));
     check(nlp.n(), nlp.shifted_vars(&vars), &|j| nlp.variable_name(j));
     check(nlp.m(), nlp.shifted_rows(&rows), &|i| {
         nlp.constraint_name(i)
@@ -700,17 +700,20 @@ fn a_scenario_chooses_the_linear_initial_guess() {
     assert_eq!(end_guess("linear"), [0.0, 1.0]);
 }
 
-/// An algebraic variable's soft bounds: held in the steady-state problem, left
-/// out of the dynamic NLP (it has no value at the element starts where a
-/// state's are softened); a state's soft bounds become slacks there.
+/// Soft bounds of states and algebraics: slacks at the element ends t = 1..N
+/// in the dynamic NLP (x_0 is fixed), no bounds on the variables themselves;
+/// hard bounds in the steady-state problem.
 #[test]
-fn soft_algebraic_bounds_hold_at_steady_state_only() {
+fn soft_bounds_are_penalized_at_element_ends_and_held_at_steady_state() {
     let text = r#"model m
 state x in [0, 2] soft init 1
 algebraic y in [0, 1] soft guess 0.5
+algebraic w in [0, 3] soft 0 guess 1
 control u in [0, 1] init 0.5
 der(x) = u - x
 y*(1 + x) = x
+w*w = x + 1
+constraint cap: x + u <= 4 soft 0
 cost c = (x - ss(x))^2 + (u - ss(u))^2
 scenario s {
   horizon = 2
@@ -745,9 +748,38 @@ scenario s {
             nlp.variable_name(j)
         );
     }
-    // The state's soft bounds: two slacks per element, no bounds on x itself.
-    assert_eq!(named("slack x@").len(), 4);
     assert!(named("x@").iter().all(|&j| xl[j] == f64::NEG_INFINITY));
+    // Two slacks per variable and element, at t = 1 and t = 2.
+    let mut slacks: Vec<String> = named("slack ")
+        .into_iter()
+        .map(|j| nlp.variable_name(j))
+        .collect();
+    slacks.sort();
+    let expected = [
+        "lower x@1",
+        "lower x@2",
+        "lower y@1",
+        "lower y@2",
+        "upper x@1",
+    ];
+    let expected: Vec<String> = expected
+        .iter()
+        .chain(&["upper x@2", "upper y@1", "upper y@2"])
+        .map(|s| format!("slack {s}"))
+        .collect();
+    assert_eq!(slacks, expected);
+    // `soft 0`: no slack, no bound, and the constraint's rows are free.
+    assert!(named("w@")
+        .iter()
+        .all(|&j| xl[j] == f64::NEG_INFINITY && xu[j] == f64::INFINITY));
+    let (_, _, gl, gu) = nlp.bounds();
+    let caps: Vec<usize> = (0..nlp.m())
+        .filter(|&i| nlp.constraint_name(i).starts_with("cap@"))
+        .collect();
+    assert_eq!(caps.len(), 6);
+    assert!(caps
+        .iter()
+        .all(|&i| gl[i] == f64::NEG_INFINITY && gu[i] == f64::INFINITY));
 
     let guess: Vec<f64> = model.vars.iter().map(|v| v.init.unwrap_or(0.5)).collect();
     let steady =
@@ -757,4 +789,44 @@ scenario s {
         .find(|&j| steady.variable_name(j) == "y")
         .expect("y in the steady-state problem");
     assert_eq!((sl[y], su[y]), (0.0, 1.0));
+    let w = (0..steady.n())
+        .find(|&j| steady.variable_name(j) == "w")
+        .expect("w in the steady-state problem");
+    assert_eq!((sl[w], su[w]), (0.0, 3.0));
+}
+
+/// The horizon's end state is bounded too: a cost that pays for a large x
+/// would otherwise run the last element past a soft bound nothing checks.
+#[test]
+fn soft_bounds_hold_at_the_end_of_the_horizon() {
+    let text = r#"model m
+state x in [0, 1] soft 100 init 0.5
+control u in [-1, 1] init 0
+der(x) = u
+cost c = -x + 0.01*u^2
+scenario s {
+  horizon = 2
+  step = 1
+  objective = c
+  terminal = none
+  stage_cost = quadrature
+  setpoint = {x = 0.5, u = 0}
+}
+"#;
+    let c = common::compile_at(
+        "models/soft_end_test.nmpc",
+        text.to_string(),
+        &Options::default(),
+    );
+    let model = c.model.expect("compiles");
+    let (set, ev) = common::kernels(&model);
+    let spec = ocp_spec(&model, &set, &ev, &model.scenarios[0]).unwrap();
+    let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+    let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
+    assert_eq!(sol.status, Status::Optimal);
+    let (path, _) = nlp.trajectory(&sol.x);
+    let ends: Vec<f64> = path.iter().map(|(_, x)| x[0]).collect();
+    // Full speed up to the bound, then held there: x = 0.5, 1, 1.
+    assert!((ends[1] - 1.0).abs() < 1e-6, "x at element ends: {ends:?}");
+    assert!((ends[2] - 1.0).abs() < 1e-6, "x at element ends: {ends:?}");
 }

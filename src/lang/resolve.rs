@@ -954,6 +954,34 @@ impl<'a> Resolver<'a> {
         Ok(v as i64)
     }
 
+    /// A `soft` clause's penalty: None without `soft`, Some(None) for the
+    /// scenario's penalty. Zero is allowed and means "no bound in the dynamic
+    /// NLP" (the steady-state problem still holds it); a negative penalty
+    /// would pay for violations and make the NLP unbounded.
+    fn soft_penalty(
+        &mut self,
+        scope: usize,
+        env: &Env,
+        soft: Option<&'a ast::Soft>,
+    ) -> R<Option<Option<f64>>> {
+        let Some(s) = soft else { return Ok(None) };
+        let Some(p) = &s.penalty else {
+            return Ok(Some(None));
+        };
+        let pen = self.eval_num(scope, env, p)?;
+        if !(pen >= 0.0 && pen.is_finite()) {
+            return Err(self.err(
+                Diagnostic::error(
+                    p.span,
+                    format!("a soft penalty must be zero or positive and finite, this is {pen}"),
+                )
+                .with_label("bad penalty")
+                .with_hint("write `soft RHO` with RHO > 0, or `soft 0` to hold the bound at steady state only"),
+            ));
+        }
+        Ok(Some(Some(pen)))
+    }
+
     fn eval_num(&mut self, scope: usize, env: &Env, e: &'a ast::Expr) -> R<f64> {
         match self.eval_const(scope, env, e)? {
             CVal::Num(v) => Ok(v),
@@ -1749,26 +1777,11 @@ impl<'a> Resolver<'a> {
                 }
                 None => (f64::NEG_INFINITY, f64::INFINITY),
             };
-            let soft = match &v.soft {
-                Some(s) => Some(match &s.penalty {
-                    Some(p) => {
-                        let pen = self.eval_num(scope, &env, p)?;
-                        if !(pen > 0.0 && pen.is_finite()) {
-                            return Err(self.err(
-                                Diagnostic::error(p.span, format!("a soft-constraint penalty must be positive and finite, this is {pen}"))
-                                    .with_label("bad penalty"),
-                            ));
-                        }
-                        Some(pen)
-                    }
-                    None => None,
-                }),
-                None => None,
-            };
-            // The dynamic NLP softens a state's bounds at element starts
-            // (thesis 3.2) and leaves an algebraic's free; the steady-state
-            // problem holds both. A control's or a `var`'s bounds are always
-            // hard, so a `soft` on them would be silently ignored.
+            let soft = self.soft_penalty(scope, &env, v.soft.as_ref())?;
+            // The dynamic NLP softens the bounds of states and algebraics at
+            // element ends (thesis 3.2); the steady-state problem holds them.
+            // A control's or a `var`'s bounds are always hard, so a `soft` on
+            // them would be silently ignored.
             if soft.is_some() && !matches!(v.kind, VarKind::State | VarKind::Algebraic) {
                 let span = v.soft.as_ref().map_or(v.span, |s| s.span);
                 return Err(self.err(
@@ -2066,13 +2079,7 @@ impl<'a> Resolver<'a> {
                 .with_label("mixed directions"),
             ));
         }
-        let soft = match &c.soft {
-            Some(s) => Some(match &s.penalty {
-                Some(p) => Some(self.eval_num(scope, &Env::default(), p)?),
-                None => None,
-            }),
-            None => None,
-        };
+        let soft = self.soft_penalty(scope, &Env::default(), c.soft.as_ref())?;
         let prefix = self.scopes[scope].prefix.clone();
         let base = match &c.label {
             Some(l) => format!("{prefix}{}", l.name),

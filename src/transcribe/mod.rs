@@ -550,6 +550,11 @@ impl<'a> CollocatedNlp<'a> {
                                 gl.push(c.lo);
                                 gu.push(c.hi);
                             }
+                            // `soft 0`: held at steady state only.
+                            Some(Some(0.0)) => {
+                                gl.push(f64::NEG_INFINITY);
+                                gu.push(f64::INFINITY);
+                            }
                             Some(pen) => {
                                 // g + eps_lo - eps_hi within [lo, hi], eps >= 0.
                                 gl.push(c.lo);
@@ -585,17 +590,38 @@ impl<'a> CollocatedNlp<'a> {
                 }
             }
         }
-        // Soft bounds of states at element starts: x + eps_lo >= lo, x - eps_hi <= hi.
+        // Soft bounds at element ends, the sampling instants 1..N (thesis 3.2c-d;
+        // x_0 is fixed, so its bounds would only add a constant): x + eps_lo >= lo,
+        // x - eps_hi <= hi, for states and for algebraics (defined at the end
+        // point, which Radau collocates). At element starts instead, z_N was
+        // free: the train's N = 5 optimum ran its last element out of the model's
+        // domain (a condenser holdup of -0.40, x = 7.76 at t = 5) for a gain of
+        // 0.01 in the objective, and the warm start that inherited it took 384
+        // iterations against 47 cold; with the end bounds, 20.
+        // Entry k: state k, or algebraic k - nx; its value at element e's end.
+        let at_end = |e: usize, k: usize| {
+            if k < nx {
+                xv(e, kk, k)
+            } else {
+                zv(e, kk - 1, k - nx)
+            }
+        };
+        let soft_at_end: Vec<(usize, VarId)> = states
+            .iter()
+            .chain(&algebraics)
+            .copied()
+            .enumerate()
+            .filter(|(_, v)| matches!(model.var(*v).soft, Some(p) if p != Some(0.0)))
+            .collect();
         for e in 0..ne {
-            for (s, &sv) in states.iter().enumerate() {
+            for &(k, sv) in &soft_at_end {
                 let v = model.var(sv);
-                let Some(pen) = v.soft else { continue };
-                let rho = pen.unwrap_or(spec.penalty);
+                let rho = v.soft.flatten().unwrap_or(spec.penalty);
                 for (bound, sign, is_lo) in [(v.lo, 1.0, true), (v.hi, -1.0, false)] {
                     if !bound.is_finite() {
                         continue;
                     }
-                    linear.push((gl.len(), vec![(xv(e, 0, s), 1.0), (n, sign)], 0.0));
+                    linear.push((gl.len(), vec![(at_end(e, k), 1.0), (n, sign)], 0.0));
                     if is_lo {
                         gl.push(bound);
                         gu.push(f64::INFINITY);
@@ -603,17 +629,14 @@ impl<'a> CollocatedNlp<'a> {
                         gl.push(f64::NEG_INFINITY);
                         gu.push(bound);
                     }
-                    row_names.push(format!(
-                        "soft {} {}@{e}",
-                        if is_lo { "lower" } else { "upper" },
-                        v.name
-                    ));
+                    let side = if is_lo { "lower" } else { "upper" };
+                    row_names.push(format!("soft {side} {}@{}", v.name, e + 1));
                     row_elem.push(Some(e));
                     linear_obj.push((n, rho));
                     xl.push(0.0);
                     xu.push(f64::INFINITY);
                     x_init.push(0.0);
-                    var_names.push(format!("slack {}@{e}", v.name));
+                    var_names.push(format!("slack {side} {}@{}", v.name, e + 1));
                     var_elem.push(Some(e));
                     n += 1;
                 }
