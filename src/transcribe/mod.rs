@@ -297,7 +297,10 @@ pub struct CollocatedNlp<'a> {
 
 /// The receding-horizon shift as an index map: the r-th item of element e
 /// takes the r-th item of element e + 1; items of the last element and items
-/// of no element keep their own.
+/// of no element keep their own. Elements may differ in their trailing items
+/// only (the last element has no soft-bound slacks under a terminal
+/// condition, and those are created last), so the common prefix is what
+/// corresponds.
 fn shift_map(elem_of: &[Option<usize>], ne: usize) -> Vec<usize> {
     let mut members: Vec<Vec<usize>> = vec![Vec::new(); ne];
     for (i, e) in elem_of.iter().enumerate() {
@@ -307,10 +310,8 @@ fn shift_map(elem_of: &[Option<usize>], ne: usize) -> Vec<usize> {
     }
     let mut map: Vec<usize> = (0..elem_of.len()).collect();
     for e in 0..ne.saturating_sub(1) {
-        if members[e].len() == members[e + 1].len() {
-            for (&to, &from) in members[e].iter().zip(&members[e + 1]) {
-                map[to] = from;
-            }
+        for (&to, &from) in members[e].iter().zip(&members[e + 1]) {
+            map[to] = from;
         }
     }
     map
@@ -590,14 +591,23 @@ impl<'a> CollocatedNlp<'a> {
                 }
             }
         }
-        // Soft bounds at element ends, the sampling instants 1..N (thesis 3.2c-d;
-        // x_0 is fixed, so its bounds would only add a constant): x + eps_lo >= lo,
-        // x - eps_hi <= hi, for states and for algebraics (defined at the end
-        // point, which Radau collocates). At element starts instead, z_N was
-        // free: the train's N = 5 optimum ran its last element out of the model's
-        // domain (a condenser holdup of -0.40, x = 7.76 at t = 5) for a gain of
-        // 0.01 in the objective, and the warm start that inherited it took 384
-        // iterations against 47 cold; with the end bounds, 20.
+        // Soft bounds at element ends, the sampling instants t = 1..N-1, and
+        // t = N where no terminal condition holds z_N (thesis 3.2c-d with
+        // 3.2g, and 2.17 whose sums run to N; x_0 is fixed, so bounds there
+        // would only add a constant): x + eps_lo >= lo, x - eps_hi <= hi, for
+        // states and for algebraics (defined at the end point, which Radau
+        // collocates). At element starts, z_N was free: the train's N = 5
+        // optimum ran its last element out of the model's domain (a condenser
+        // holdup of -0.40, x = 7.76 at t = 5) for a gain of 0.01 in the
+        // objective, and the warm start that inherited it took 384 iterations
+        // against 47 cold; with the end bounds, 20. Next to an endpoint they
+        // are redundant and degenerate: the soft-endpoint NLP at N = 25 then
+        // ended `line_search_failed` instead of optimal.
+        let bounded_ends = if spec.endpoint || spec.terminal.is_some() {
+            ne - 1
+        } else {
+            ne
+        };
         // Entry k: state k, or algebraic k - nx; its value at element e's end.
         let at_end = |e: usize, k: usize| {
             if k < nx {
@@ -613,7 +623,7 @@ impl<'a> CollocatedNlp<'a> {
             .enumerate()
             .filter(|(_, v)| matches!(model.var(*v).soft, Some(p) if p != Some(0.0)))
             .collect();
-        for e in 0..ne {
+        for e in 0..bounded_ends {
             for &(k, sv) in &soft_at_end {
                 let v = model.var(sv);
                 let rho = v.soft.flatten().unwrap_or(spec.penalty);
