@@ -600,9 +600,8 @@ impl<'a> CollocatedNlp<'a> {
         // optimum ran its last element out of the model's domain (a condenser
         // holdup of -0.40, x = 7.76 at t = 5) for a gain of 0.01 in the
         // objective, and the warm start that inherited it took 384 iterations
-        // against 47 cold; with the end bounds, 20. Next to an endpoint they
-        // are redundant and degenerate: the soft-endpoint NLP at N = 25 then
-        // ended `line_search_failed` instead of optimal.
+        // against 47 cold; with the end bounds, 20. With an endpoint or a
+        // terminal region, that holds z_N instead, as in 3.2.
         let bounded_ends = if spec.endpoint || spec.terminal.is_some() {
             ne - 1
         } else {
