@@ -536,16 +536,18 @@ fn ipopt_on_the_steady_state_nl_file_finds_the_same_optimum() {
     );
 }
 
-fn substituted(text: &str) -> nmpcc::model::substitute::Substitution {
-    let c = common::compile_at(
-        "models/subst_test.nmpc",
-        text.to_string(),
-        &Options::default(),
-    );
+/// A model written in a test, compiled as if it were the file `rel`; its
+/// diagnostics are the panic message if it does not compile.
+fn model_of(rel: &str, text: &str) -> Model {
+    let c = common::compile_at(rel, text.to_string(), &Options::default());
     let Some(model) = c.model.clone() else {
         panic!("{}", common::rendered(&c));
     };
-    nmpcc::model::substitute::substitute_algebraics(&model)
+    model
+}
+
+fn substituted(text: &str) -> nmpcc::model::substitute::Substitution {
+    nmpcc::model::substitute::substitute_algebraics(&model_of("models/subst_test.nmpc", text))
 }
 
 fn names(s: &nmpcc::model::substitute::Substitution) -> Vec<String> {
@@ -723,12 +725,7 @@ scenario s {
   setpoint = {x = 0.5, u = 0.5}
 }
 "#;
-    let c = common::compile_at(
-        "models/soft_test.nmpc",
-        text.to_string(),
-        &Options::default(),
-    );
-    let model = c.model.expect("compiles");
+    let model = model_of("models/soft_test.nmpc", text);
     let (set, ev) = common::kernels(&model);
     let sc = &model.scenarios[0];
     let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
@@ -813,12 +810,7 @@ scenario s {
   setpoint = {x = 0.5, u = 0}
 }
 "#;
-    let c = common::compile_at(
-        "models/soft_end_test.nmpc",
-        text.to_string(),
-        &Options::default(),
-    );
-    let model = c.model.expect("compiles");
+    let model = model_of("models/soft_end_test.nmpc", text);
     let (set, ev) = common::kernels(&model);
     let spec = ocp_spec(&model, &set, &ev, &model.scenarios[0]).unwrap();
     let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
