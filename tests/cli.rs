@@ -518,27 +518,16 @@ fn solve_starts_from_ipopts_solution_and_stays_there() {
     let dir = std::env::temp_dir().join(format!("nmpcc_start_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let (nl, sol) = (dir.join("abcd.nl"), dir.join("ipopt.json"));
-    let (code, _, err) = nmpcc(&[
-        "compile",
-        "models/cstr_abcd.nmpc",
-        "--scenario",
-        "iss_noise",
-        "--emit",
-        "nl",
-        "-o",
-        nl.to_str().unwrap(),
-    ]);
+    // `nmpcc CMD models/cstr_abcd.nmpc --scenario iss_noise ARGS...`
+    let abcd = |cmd: &str, args: &[&str]| {
+        let mut all = vec![cmd, "models/cstr_abcd.nmpc", "--scenario", "iss_noise"];
+        all.extend_from_slice(args);
+        nmpcc(&all)
+    };
+    let (code, _, err) = abcd("compile", &["--emit", "nl", "-o", nl.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
     let ipopt = ipopt_nl(&nl, "--solution", &sol);
-    let (code, out, err) = nmpcc(&[
-        "solve",
-        "models/cstr_abcd.nmpc",
-        "--scenario",
-        "iss_noise",
-        "--json",
-        "--start",
-        sol.to_str().unwrap(),
-    ]);
+    let (code, out, err) = abcd("solve", &["--json", "--start", sol.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let (ours, theirs) = (
@@ -554,30 +543,22 @@ fn solve_starts_from_ipopts_solution_and_stays_there() {
 
     // A start written for another NLP is refused with both sizes.
     std::fs::write(&sol, r#"{"x": [1, 2, 3]}"#).unwrap();
-    let (code, _, err) = nmpcc(&[
-        "solve",
-        "models/cstr_abcd.nmpc",
-        "--scenario",
-        "iss_noise",
-        "--start",
-        sol.to_str().unwrap(),
-    ]);
+    let (code, _, err) = abcd("solve", &["--start", sol.to_str().unwrap()]);
     assert_eq!(code, 1);
     assert!(err.contains("`x` has 3 values, the NLP needs 762"), "{err}");
 
     // The other way round: IPOPT from nmpcc's point (`--write-point`).
     let ours_point = dir.join("nmpcc.json");
-    let (code, out, err) = nmpcc(&[
+    let (code, out, err) = abcd(
         "solve",
-        "models/cstr_abcd.nmpc",
-        "--scenario",
-        "iss_noise",
-        "--json",
-        "--tol",
-        "1e-12",
-        "--write-point",
-        ours_point.to_str().unwrap(),
-    ]);
+        &[
+            "--json",
+            "--tol",
+            "1e-12",
+            "--write-point",
+            ours_point.to_str().unwrap(),
+        ],
+    );
     assert_eq!(code, 0, "{err}");
     let cold: serde_json::Value = serde_json::from_str(&out).unwrap();
     let warm = ipopt_nl(&nl, "--start", &ours_point);
