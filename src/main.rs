@@ -223,6 +223,11 @@ enum Command {
         /// Replace the scenario's rho_u
         #[arg(long)]
         rho_u: Option<f64>,
+        /// Write the plant's one-step map linearized at the first setpoint as
+        /// JSON: `step`, `states`, `controls`, `x_ss`, `u_ss`, `A` = dx+/dx and
+        /// `B` = dx+/du (row-major lists of rows), for analyses of one's own
+        #[arg(long, value_name = "FILE.json")]
+        linearization: Option<String>,
         #[arg(short, long)]
         quiet: bool,
         #[command(flatten)]
@@ -835,6 +840,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             bound,
             rho_x,
             rho_u,
+            linearization,
             quiet,
             model,
         } => {
@@ -866,6 +872,18 @@ fn run(cli: Cli) -> Result<bool, String> {
             }
             if bound.is_some() && plot.is_some() {
                 return Err("--plot draws the sampled points, and --bound skips the sampling: give one of them".into());
+            }
+            if let Some(path) = &linearization {
+                let (a, b) = nmpcc::control::terminal::linearize_at(
+                    m,
+                    &set,
+                    &ev,
+                    &spec.setpoint,
+                    spec.step,
+                )?;
+                let v = report::terminal::linearization_json(m, &spec.setpoint, spec.step, &a, &b);
+                std::fs::write(path, v.to_string())
+                    .map_err(|e| format!("cannot write `{path}`: {e}"))?;
             }
             let how = RegionArgs {
                 seed,

@@ -493,6 +493,47 @@ fn terminal_with_a_given_bound_reproduces_table_4_3() {
     assert!(err.contains("--bound takes `M,q`"), "{err}");
 }
 
+/// `--linearization` writes the one-step map's Jacobians. Chen and Allgower's
+/// system linearized at the origin is x' = [[0, 1], [1, 0]] x + [mu, mu] u,
+/// so over T: A = [[cosh T, sinh T], [sinh T, cosh T]] and
+/// B = mu (e^T - 1) [1, 1].
+#[test]
+fn terminal_writes_the_linearized_one_step_map() {
+    let path = std::env::temp_dir().join(format!("nmpcc_lin_{}.json", std::process::id()));
+    let (code, _, err) = nmpcc(&[
+        "terminal",
+        "models/chen_allgower.nmpc",
+        "--scenario",
+        "qih",
+        "--bound",
+        "1,2",
+        "--linearization",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    std::fs::remove_file(&path).ok();
+    assert_eq!(v["states"], serde_json::json!(["x1", "x2"]));
+    assert_eq!(v["controls"], serde_json::json!(["u"]));
+    let t: f64 = 0.1;
+    assert_eq!(v["step"].as_f64(), Some(t));
+    let (c, s, b) = (t.cosh(), t.sinh(), 0.5 * (t.exp() - 1.0));
+    let expected = [("A", [[c, s], [s, c]].concat()), ("B", vec![b, b])];
+    for (name, want) in expected {
+        let got: Vec<f64> = v[name]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|row| row.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()))
+            .collect();
+        assert_eq!(got.len(), want.len(), "{name}");
+        for (g, w) in got.iter().zip(&want) {
+            assert!((g - w).abs() < 1e-8, "{name}: {got:?} against {want:?}");
+        }
+    }
+}
+
 /// IPOPT on `nl` with exact bounds at tolerance 1e-12, and one more option
 /// naming a file (`--solution` to write, `--start` to read): its JSON line.
 fn ipopt_nl(nl: &std::path::Path, flag: &str, file: &std::path::Path) -> serde_json::Value {

@@ -463,6 +463,18 @@ pub fn sample_nonlinearity(
     Ok((points.into_iter().map(|(_, l, y)| (l, y)).collect(), failed))
 }
 
+/// A, B of the one-step map at a setpoint, with a plant of its own.
+pub fn linearize_at(
+    model: &Model,
+    set: &KernelSet,
+    ev: &Evaluator,
+    setpoint: &[f64],
+    step: f64,
+) -> Result<(DMatrix<f64>, DMatrix<f64>), String> {
+    let mut plant = Plant::new(model, set, ev, 3).map_err(|e| e.0)?;
+    linearize(model, &mut plant, setpoint, step, &PlantOptions::default())
+}
+
 /// The LQR data at a setpoint: the plant's one-step map linearized there, Q
 /// and R from the objective's Hessian, weighted by (1 + rho).
 pub fn lqr_at(
@@ -474,8 +486,7 @@ pub fn lqr_at(
     step: f64,
     rho: (f64, f64),
 ) -> Result<Lqr, String> {
-    let mut plant = Plant::new(model, set, ev, 3).map_err(|e| e.0)?;
-    let (a, b) = linearize(model, &mut plant, setpoint, step, &PlantOptions::default())?;
+    let (a, b) = linearize_at(model, set, ev, setpoint, step)?;
     let weights = weights(model, set, ev, objective, setpoint)?;
     lqr(&Linearization { a, b, weights }, rho.0, rho.1)
 }

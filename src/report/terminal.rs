@@ -2,6 +2,8 @@
 //! sampled state, with the fitted line ln M + q ln|x| (thesis Figures 4.1, 4.10).
 
 use crate::control::terminal::TerminalRegion;
+use crate::model::{Model, VarKind};
+use nalgebra::DMatrix;
 use plotters::prelude::*;
 
 pub fn bound_plot(region: &TerminalRegion, title: &str, path: &str) -> Result<(), String> {
@@ -71,4 +73,38 @@ pub fn bound_plot(region: &TerminalRegion, title: &str, path: &str) -> Result<()
         .map_err(|e| e.to_string())?;
     root.present().map_err(|e| e.to_string())?;
     Ok(())
+}
+
+/// The one-step map's Jacobians at a setpoint as JSON, rows as lists, with
+/// the names that index them: for users who analyse the linear model
+/// elsewhere (controllability, observers, their own LQR).
+pub fn linearization_json(
+    model: &Model,
+    setpoint: &[f64],
+    step: f64,
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+) -> serde_json::Value {
+    let of_kind = |kind: VarKind| -> (Vec<String>, Vec<f64>) {
+        model
+            .vars_of(kind)
+            .map(|(v, var)| (var.name.clone(), setpoint[v.index()]))
+            .unzip()
+    };
+    let rows = |m: &DMatrix<f64>| -> Vec<Vec<f64>> {
+        (0..m.nrows())
+            .map(|i| m.row(i).iter().copied().collect())
+            .collect()
+    };
+    let (states, x_ss) = of_kind(VarKind::State);
+    let (controls, u_ss) = of_kind(VarKind::Control);
+    serde_json::json!({
+        "step": step,
+        "states": states,
+        "controls": controls,
+        "x_ss": x_ss,
+        "u_ss": u_ss,
+        "A": rows(a),
+        "B": rows(b),
+    })
 }
