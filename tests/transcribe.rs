@@ -10,7 +10,7 @@ use nmpcc::lang::Options;
 use nmpcc::model::{ControlHold, CostSampling, Model, VarKind};
 use nmpcc::solve::{Problem, Status};
 use nmpcc::transcribe::{
-    controller_model, scenario::ocp_spec, CollocatedNlp, ControllerCode, ModelCode,
+    controller_model, scenario::ocp_spec, CollocatedNlp, ControllerCode, ModelCode, OcpSpec,
 };
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
@@ -164,6 +164,11 @@ fn assert_central_difference(
 /// differences: cheap enough for the train's 246 states, where a dense check
 /// is not.
 fn check_directions(rel: &str, scenario: &str, horizon: usize) {
+    check_directions_of(rel, scenario, horizon, |_| {});
+}
+
+/// As `check_directions`, with the scenario's OCP changed by `edit` first.
+fn check_directions_of(rel: &str, scenario: &str, horizon: usize, edit: fn(&mut OcpSpec)) {
     let model = common::compile_repo_file(rel, &Options::default())
         .model
         .unwrap();
@@ -172,6 +177,7 @@ fn check_directions(rel: &str, scenario: &str, horizon: usize) {
     let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
     spec.horizon = horizon;
     spec.penalty = 1.0;
+    edit(&mut spec);
     let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
     let (n, m) = (nlp.n(), nlp.m());
     let mut rng = StdRng::seed_from_u64(5);
@@ -228,6 +234,16 @@ fn the_trains_collocated_derivatives_match_finite_differences_along_directions()
     for scenario in ["endpoint_n25_soft", "endpoint_n25", "bench_n5"] {
         check_directions("models/distillation_train.nmpc", scenario, 2);
     }
+    // Values at the collocation points, costs by quadrature.
+    check_directions_of(
+        "models/distillation_train.nmpc",
+        "endpoint_n25",
+        2,
+        |spec| {
+            spec.controls = ControlHold::Points;
+            spec.sampling = CostSampling::Quadrature;
+        },
+    );
 }
 
 struct OpenLoop {
