@@ -15,7 +15,8 @@ k directions fit the control bounds (an LP, with scipy's HiGHS).
     python3 benches/endpoint_reach.py lin.json traj.csv --horizon 25
 
 `traj.csv`'s first row is the initial state (any CSV with the states as
-columns and the state at time 0 first will do). Prints JSON.
+columns and the state at time 0 first will do). Prints JSON. Needs numpy and
+scipy (`python3 -m pip install scipy`).
 """
 import argparse
 import csv

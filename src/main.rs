@@ -1364,7 +1364,7 @@ fn simulate_closed_loop(
     println!("{summary_json}");
     if summary.failures > 0 {
         eprintln!(
-            "warning: {} of {} NLPs failed; the controller applied its shifted previous plan there",
+            "warning: {} of {} NLPs failed; the controller applied its shifted previous plan there (the initial controls while it had none)",
             summary.failures, summary.steps
         );
     }
