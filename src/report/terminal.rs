@@ -1,5 +1,6 @@
 //! The nonlinearity bound as a figure: ln|phi| against ln|x - x_ss| for every
 //! sampled state, with the fitted line ln M + q ln|x| (thesis Figures 4.1, 4.10).
+//! And the linearization behind it, as JSON (`terminal --linearization`).
 
 use crate::control::terminal::TerminalRegion;
 use crate::model::{Model, VarKind};
