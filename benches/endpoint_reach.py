@@ -52,6 +52,7 @@ def main():
     u, s, vt = np.linalg.svd(c, full_matrices=False)
     t_u = u.T @ target
     v_ls = np.linalg.lstsq(c, target, rcond=None)[0]
+    u_ls = u_ss + v_ls.reshape(big_n, m)
 
     bounds = list(zip(np.tile(args.u_min - u_ss, big_n), np.tile(args.u_max - u_ss, big_n)))
     within = {}
@@ -77,8 +78,7 @@ def main():
         "least_squares": {
             "residual": float(np.linalg.norm(c @ v_ls - target)),
             "max_abs_move": float(np.abs(v_ls).max()),
-            "within_bounds": bool(np.all((u_ss + v_ls.reshape(big_n, m) >= args.u_min)
-                                         & (u_ss + v_ls.reshape(big_n, m) <= args.u_max))),
+            "within_bounds": bool(np.all((u_ls >= args.u_min) & (u_ls <= args.u_max))),
         },
         "leading_directions": within,
     }, indent=2))

@@ -873,18 +873,6 @@ fn run(cli: Cli) -> Result<bool, String> {
             if bound.is_some() && plot.is_some() {
                 return Err("--plot draws the sampled points, and --bound skips the sampling: give one of them".into());
             }
-            if let Some(path) = &linearization {
-                let (a, b) = nmpcc::control::terminal::linearize_at(
-                    m,
-                    &set,
-                    &ev,
-                    &spec.setpoint,
-                    spec.step,
-                )?;
-                let v = report::terminal::linearization_json(m, &spec.setpoint, spec.step, &a, &b);
-                std::fs::write(path, v.to_string())
-                    .map_err(|e| format!("cannot write `{path}`: {e}"))?;
-            }
             let how = RegionArgs {
                 seed,
                 samples,
@@ -893,6 +881,17 @@ fn run(cli: Cli) -> Result<bool, String> {
             };
             let region =
                 terminal_region(m, &set, &ev, &spec, &how)?.ok_or("no QIH terminal conditions")?;
+            if let Some(path) = &linearization {
+                let v = report::terminal::linearization_json(
+                    m,
+                    &spec.setpoint,
+                    spec.step,
+                    &region.a,
+                    &region.b,
+                );
+                std::fs::write(path, v.to_string())
+                    .map_err(|e| format!("cannot write `{path}`: {e}"))?;
+            }
             if let Some(p) = &plot {
                 report::terminal::bound_plot(
                     &region,

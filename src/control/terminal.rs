@@ -181,6 +181,11 @@ pub struct TerminalRegion {
     pub p: DMatrix<f64>,
     #[serde(skip)]
     pub k: DMatrix<f64>,
+    /// The one-step map's A and B at the setpoint (`terminal --linearization`).
+    #[serde(skip)]
+    pub a: DMatrix<f64>,
+    #[serde(skip)]
+    pub b: DMatrix<f64>,
 }
 
 /// The linear-quadratic data at a setpoint.
@@ -305,6 +310,9 @@ pub struct Sampling {
 /// LQR data at a setpoint: P, K and the eigen/singular values of eq. 4.16.
 #[derive(Debug, Clone)]
 pub struct Lqr {
+    /// The linearization it was computed from.
+    pub a: DMatrix<f64>,
+    pub b: DMatrix<f64>,
     pub p: DMatrix<f64>,
     pub k: DMatrix<f64>,
     /// A_K = A - BK, the closed loop's linear part.
@@ -339,6 +347,8 @@ pub fn lqr(lin: &Linearization, rho_x: f64, rho_u: f64) -> Result<Lqr, String> {
         (sym_eig(w_tilde).max(), sym_eig(dw).min())
     };
     Ok(Lqr {
+        a: lin.a.clone(),
+        b: lin.b.clone(),
         p,
         k,
         a_k,
@@ -463,18 +473,6 @@ pub fn sample_nonlinearity(
     Ok((points.into_iter().map(|(_, l, y)| (l, y)).collect(), failed))
 }
 
-/// A, B of the one-step map at a setpoint, with a plant of its own.
-pub fn linearize_at(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
-    setpoint: &[f64],
-    step: f64,
-) -> Result<(DMatrix<f64>, DMatrix<f64>), String> {
-    let mut plant = Plant::new(model, set, ev, 3).map_err(|e| e.0)?;
-    linearize(model, &mut plant, setpoint, step, &PlantOptions::default())
-}
-
 /// The LQR data at a setpoint: the plant's one-step map linearized there, Q
 /// and R from the objective's Hessian, weighted by (1 + rho).
 pub fn lqr_at(
@@ -486,7 +484,8 @@ pub fn lqr_at(
     step: f64,
     rho: (f64, f64),
 ) -> Result<Lqr, String> {
-    let (a, b) = linearize_at(model, set, ev, setpoint, step)?;
+    let mut plant = Plant::new(model, set, ev, 3).map_err(|e| e.0)?;
+    let (a, b) = linearize(model, &mut plant, setpoint, step, &PlantOptions::default())?;
     let weights = weights(model, set, ev, objective, setpoint)?;
     lqr(&Linearization { a, b, weights }, rho.0, rho.1)
 }
@@ -571,6 +570,8 @@ pub fn region(
         points,
         p: lq.p.clone(),
         k: lq.k.clone(),
+        a: lq.a.clone(),
+        b: lq.b.clone(),
     })
 }
 
