@@ -8,4 +8,5 @@ pub mod lang;
 pub mod model;
 pub mod report;
 pub mod solve;
+pub mod text;
 pub mod transcribe;

@@ -308,7 +308,7 @@ fn a_solve_that_breaks_down_returns_its_last_acceptable_iterate() {
     // Without an acceptable iterate it is a failure, not a success.
     let strict = solve::Options {
         acceptable_tol: 0.0,
-        ..opts
+        ..opts.clone()
     };
     let mut p = BreaksDown {
         healthy: 6,

@@ -15,69 +15,14 @@
 // The algorithm works on parallel arrays (w, bounds, multipliers) by index, as the
 // paper writes it.
 #![allow(clippy::needless_range_loop)]
-use super::linsys::{Inertia, Ldlt, Pattern};
+use super::linsys::{Inertia, InertiaChecks, Ldlt, Pattern};
 use super::problem::Problem;
 
+mod options;
 mod restoration;
+pub use options::{OptionNote, Options, ScalingMethod};
 use serde::Serialize;
 use std::time::Instant;
-
-/// Settings, with IPOPT's defaults.
-#[derive(Debug, Clone)]
-pub struct Options {
-    /// Tolerance of the scaled optimality error (IPOPT `tol`).
-    pub tol: f64,
-    pub acceptable_tol: f64,
-    /// Consecutive acceptable iterations that end the solve as `Acceptable`.
-    pub acceptable_iter: usize,
-    /// An acceptable iterate also violates no constraint by more than this,
-    /// unscaled (IPOPT `acceptable_constr_viol_tol`).
-    pub acceptable_constr_viol_tol: f64,
-    pub max_iter: usize,
-    pub max_seconds: f64,
-    pub mu_init: f64,
-    /// Absolute tolerances on the unscaled problem (IPOPT's defaults).
-    pub constr_viol_tol: f64,
-    pub dual_inf_tol: f64,
-    pub compl_inf_tol: f64,
-    /// Bounds are relaxed by this relative amount (IPOPT `bound_relax_factor`).
-    pub bound_relax: f64,
-    /// Bound push of a warm start (IPOPT `warm_start_bound_push`): how far the
-    /// given point is moved inside its bounds. The barrier starts at `mu_init`;
-    /// set it small (1e-6, say) for a warm start near the solution.
-    pub warm_start_bound_push: f64,
-    /// After a successful solve, compute the sensitivity of the solution to every
-    /// parameter of the problem (one more factorization, one solve per parameter).
-    pub sensitivity: bool,
-    /// Use the feasibility restoration phase when the line search fails (off
-    /// inside the restoration phase itself, which must not recurse).
-    pub restoration: bool,
-    /// Called with each iteration's log line as soon as it is made: a solve
-    /// of the train can take many minutes, and `-v` shows it as it goes.
-    pub on_iteration: Option<fn(&IterLog)>,
-}
-
-impl Default for Options {
-    fn default() -> Options {
-        Options {
-            tol: 1e-8,
-            acceptable_tol: 1e-6,
-            acceptable_iter: 15,
-            acceptable_constr_viol_tol: 1e-2,
-            max_iter: 3000,
-            max_seconds: f64::INFINITY,
-            mu_init: 0.1,
-            constr_viol_tol: 1e-4,
-            dual_inf_tol: 1.0,
-            compl_inf_tol: 1e-4,
-            bound_relax: 1e-8,
-            warm_start_bound_push: 1e-9,
-            sensitivity: false,
-            restoration: true,
-            on_iteration: None,
-        }
-    }
-}
 
 /// How a solve ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -151,6 +96,12 @@ pub struct Solution {
     pub message: String,
     /// First-order sensitivity of the solution, when asked for and successful.
     pub sensitivity: Option<Sensitivity>,
+    /// With `Options::check_inertia`: every factorization's inertia against
+    /// the eigenvalues.
+    pub inertia_checks: Option<InertiaChecks>,
+    /// Columns passed from a front to its parent, summed over the solve's
+    /// factorizations (pivoting at work).
+    pub delayed_pivots: usize,
 }
 
 /// d(solution)/d(parameter) from the KKT system at the solution (thesis eqs.
@@ -176,6 +127,7 @@ const ETA_PHI: f64 = 1e-8;
 const GAMMA_ALPHA: f64 = 0.05;
 const KAPPA_SOC: f64 = 0.99;
 const P_MAX: usize = 4;
+/// s_max of the scaled termination test (section 2.1).
 const S_MAX: f64 = 100.0;
 const KAPPA_1: f64 = 1e-2;
 const KAPPA_2: f64 = 1e-2;
@@ -236,6 +188,7 @@ struct Kkt {
     delta_w_last: f64,
     /// Time spent factoring and solving.
     seconds: f64,
+    delayed_pivots: usize,
 }
 
 impl Kkt {
@@ -243,6 +196,7 @@ impl Kkt {
     fn factor(&mut self) -> Inertia {
         let t = Instant::now();
         let inertia = self.ldlt.factor(&self.values);
+        self.delayed_pivots += self.ldlt.delayed_pivots();
         self.seconds += t.elapsed().as_secs_f64();
         inertia
     }
@@ -606,6 +560,43 @@ impl WarmStart {
     }
 }
 
+/// IPOPT's gradient-based scaling (section 3.8): the objective and each row
+/// whose largest gradient entry at the start exceeds `nlp_scaling_max_gradient`
+/// are scaled down to it, never below `nlp_scaling_min_value`; the objective
+/// also by `obj_scaling_factor`.
+fn gradient_scaling<P: Problem + ?Sized>(
+    p: &P,
+    opts: &Options,
+    grad0: &[f64],
+    jac_struct: &[(usize, usize)],
+    jac0: &[f64],
+) -> (f64, Vec<f64>) {
+    let m = p.m();
+    let factor = |largest: f64| {
+        if opts.scaling == ScalingMethod::GradientBased
+            && largest.is_finite()
+            && largest > opts.scaling_max_gradient
+        {
+            (opts.scaling_max_gradient / largest).max(opts.scaling_min_value)
+        } else {
+            1.0
+        }
+    };
+    // Elastic slacks are left out: their penalty (1e8 in the thesis's CSTR)
+    // would scale the objective the model is about down to below the tolerance.
+    let gmax = (0..p.n())
+        .filter(|&j| !p.exact_bound(j))
+        .fold(0.0f64, |a, j| a.max(grad0[j].abs()));
+    let obj_scale = opts.obj_scaling_factor * factor(gmax);
+    let mut row_max = vec![0.0f64; m];
+    for (k, &(i, _)) in jac_struct.iter().enumerate() {
+        if jac0[k].is_finite() {
+            row_max[i] = row_max[i].max(jac0[k].abs());
+        }
+    }
+    (obj_scale, row_max.into_iter().map(factor).collect())
+}
+
 /// Solve an NLP from its initial point, or from a warm start.
 pub fn solve<P: Problem + ?Sized>(
     p: &mut P,
@@ -636,6 +627,8 @@ pub fn solve<P: Problem + ?Sized>(
         log: Vec::new(),
         message,
         sensitivity: None,
+        inertia_checks: None,
+        delayed_pivots: 0,
     };
     // Empty bounds are an input error, not a numerical one.
     for j in 0..n {
@@ -673,33 +666,7 @@ pub fn solve<P: Problem + ?Sized>(
     p.gradient(&x0, &mut grad0);
     let mut jac0 = vec![0.0; jac_struct.len()];
     p.jacobian(&x0, &mut jac0);
-    // Gradient-based scaling (section 3.8): max gradient entry 100.
-    // Elastic slacks are left out: their penalty (1e8 in the thesis's CSTR)
-    // would scale the objective the model is about down to below the tolerance.
-    let gmax = (0..n)
-        .filter(|&j| !p.exact_bound(j))
-        .fold(0.0f64, |a, j| a.max(grad0[j].abs()));
-    let obj_scale = if gmax.is_finite() && gmax > S_MAX {
-        S_MAX / gmax
-    } else {
-        1.0
-    };
-    let mut row_max = vec![0.0f64; m];
-    for (k, &(i, _)) in jac_struct.iter().enumerate() {
-        if jac0[k].is_finite() {
-            row_max[i] = row_max[i].max(jac0[k].abs());
-        }
-    }
-    let con_scale: Vec<f64> = row_max
-        .iter()
-        .map(|&r| {
-            if r > S_MAX {
-                (S_MAX / r).max(1e-8)
-            } else {
-                1.0
-            }
-        })
-        .collect();
+    let (obj_scale, con_scale) = gradient_scaling(p, opts, &grad0, &jac_struct, &jac0);
     let mut slack = vec![None; m];
     let mut g_eq = vec![0.0; m];
     let mut sl_bounds = Vec::new();
@@ -744,10 +711,17 @@ pub fn solve<P: Problem + ?Sized>(
     let y0 = entries.len();
     entries.extend((0..m).map(|i| (nw + i, nw + i)));
     let pattern = Pattern::new(nw + m, &entries);
-    let ldlt = match Ldlt::new(nw + m, pattern.col_ptr.clone(), pattern.row_idx.clone()) {
+    let mut ldlt = match Ldlt::with_solver(
+        nw + m,
+        pattern.col_ptr.clone(),
+        pattern.row_idx.clone(),
+        opts.linear_solver,
+    ) {
         Ok(l) => l,
         Err(e) => return fail(Status::SingularKkt, e, x0),
     };
+    ldlt.set_check_inertia(opts.check_inertia);
+    ldlt.set_dump(opts.kkt_dump_dir.clone());
     let nnz = pattern.nnz();
     let kkt = Kkt {
         pattern,
@@ -760,6 +734,7 @@ pub fn solve<P: Problem + ?Sized>(
         diag_y_range: y0..entries.len(),
         delta_w_last: 0.0,
         seconds: 0.0,
+        delayed_pivots: 0,
     };
     let mut ipm = Ipm {
         p,
@@ -1509,6 +1484,11 @@ fn finish<P: Problem + ?Sized>(
         log,
         message,
         sensitivity,
+        inertia_checks: ipm
+            .opts
+            .check_inertia
+            .then(|| ipm.kkt.ldlt.inertia_checks()),
+        delayed_pivots: ipm.kkt.delayed_pivots,
     }
 }
 

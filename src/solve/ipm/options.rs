@@ -1,0 +1,378 @@
+//! The solver's settings, with IPOPT's defaults and by IPOPT's names, so that
+//! an `ipopt.opt` file, `--option tol=1e-10` or a scenario's `solver = { ... }`
+//! block means here what it means to IPOPT.
+
+use super::IterLog;
+use crate::solve::linsys::{FactorLayout, LinearSolver};
+
+/// How the NLP is scaled before it is solved (IPOPT `nlp_scaling_method`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ScalingMethod {
+    /// The problem's own scale factors (`scale` in a model, AMPL's
+    /// `scaling_factor` suffix), then IPOPT's gradient-based scaling of the
+    /// objective and rows on top (IPOPT's default method, extended by the
+    /// user's factors where given).
+    #[default]
+    GradientBased,
+    /// The problem's own scale factors only.
+    UserScaling,
+    /// No scaling at all.
+    None,
+}
+
+/// Settings, with IPOPT's defaults.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// Tolerance of the scaled optimality error (IPOPT `tol`).
+    pub tol: f64,
+    pub acceptable_tol: f64,
+    /// Consecutive acceptable iterations that end the solve as `Acceptable`.
+    pub acceptable_iter: usize,
+    /// An acceptable iterate also violates no constraint by more than this,
+    /// unscaled (IPOPT `acceptable_constr_viol_tol`).
+    pub acceptable_constr_viol_tol: f64,
+    pub max_iter: usize,
+    pub max_seconds: f64,
+    pub mu_init: f64,
+    /// Absolute tolerances on the unscaled problem (IPOPT's defaults).
+    pub constr_viol_tol: f64,
+    pub dual_inf_tol: f64,
+    pub compl_inf_tol: f64,
+    /// Bounds are relaxed by this relative amount (IPOPT `bound_relax_factor`).
+    pub bound_relax: f64,
+    /// Bound push of a warm start (IPOPT `warm_start_bound_push`): how far the
+    /// given point is moved inside its bounds. The barrier starts at `mu_init`;
+    /// set it small (1e-6, say) for a warm start near the solution.
+    pub warm_start_bound_push: f64,
+    pub scaling: ScalingMethod,
+    /// Gradient-based scaling scales a row or the objective whose largest
+    /// gradient entry at the start exceeds this down to it
+    /// (`nlp_scaling_max_gradient`).
+    pub scaling_max_gradient: f64,
+    /// No gradient-based factor is smaller than this (`nlp_scaling_min_value`).
+    pub scaling_min_value: f64,
+    /// A factor on the objective before any other scaling (`obj_scaling_factor`;
+    /// negative maximizes).
+    pub obj_scaling_factor: f64,
+    /// After a successful solve, compute the sensitivity of the solution to every
+    /// parameter of the problem (one more factorization, one solve per parameter).
+    pub sensitivity: bool,
+    /// Use the feasibility restoration phase when the line search fails (off
+    /// inside the restoration phase itself, which must not recurse).
+    pub restoration: bool,
+    /// Called with each iteration's log line as soon as it is made: a solve
+    /// of the train can take many minutes, and `-v` shows it as it goes.
+    pub on_iteration: Option<fn(&IterLog)>,
+    /// IPOPT's `print_level`: the library prints nothing; a front end shows
+    /// the iteration log from 5 on.
+    pub print_level: u8,
+    /// The factorization of the KKT systems.
+    pub linear_solver: LinearSolver,
+    /// Compare every factorization's inertia with a dense eigendecomposition
+    /// (KKT matrices up to 3000 rows; O(n³) each): the counts come back in
+    /// [`super::Solution::inertia_checks`].
+    pub check_inertia: bool,
+    /// Write every KKT matrix factored into this folder as Matrix Market
+    /// (`kkt_dump_dir`: for making test matrices of real solves).
+    pub kkt_dump_dir: Option<std::path::PathBuf>,
+}
+
+impl Default for Options {
+    fn default() -> Options {
+        Options {
+            tol: 1e-8,
+            acceptable_tol: 1e-6,
+            acceptable_iter: 15,
+            acceptable_constr_viol_tol: 1e-2,
+            max_iter: 3000,
+            max_seconds: f64::INFINITY,
+            mu_init: 0.1,
+            constr_viol_tol: 1e-4,
+            dual_inf_tol: 1.0,
+            compl_inf_tol: 1e-4,
+            bound_relax: 1e-8,
+            warm_start_bound_push: 1e-9,
+            scaling: ScalingMethod::default(),
+            scaling_max_gradient: 100.0,
+            scaling_min_value: 1e-8,
+            obj_scaling_factor: 1.0,
+            sensitivity: false,
+            restoration: true,
+            on_iteration: None,
+            print_level: 0,
+            linear_solver: LinearSolver::default(),
+            check_inertia: false,
+            kkt_dump_dir: None,
+        }
+    }
+}
+
+/// What setting an option has to say besides doing it (an IPOPT value that
+/// nmpcc maps onto its own).
+pub type OptionNote = Option<String>;
+
+/// The options `set` knows, for "did you mean" and for the documentation.
+pub const NAMES: &[(&str, &str)] = &[
+    ("tol", "scaled optimality tolerance"),
+    (
+        "acceptable_tol",
+        "scaled tolerance of an acceptable iterate",
+    ),
+    (
+        "acceptable_iter",
+        "acceptable iterations in a row that end the solve",
+    ),
+    (
+        "acceptable_constr_viol_tol",
+        "unscaled violation an acceptable iterate may have",
+    ),
+    ("max_iter", "iteration limit"),
+    ("max_wall_time", "time limit, seconds"),
+    ("max_cpu_time", "time limit, seconds (wall time here)"),
+    ("mu_init", "initial barrier parameter"),
+    (
+        "constr_viol_tol",
+        "unscaled constraint violation at an optimum",
+    ),
+    ("dual_inf_tol", "unscaled dual infeasibility at an optimum"),
+    ("compl_inf_tol", "unscaled complementarity at an optimum"),
+    ("bound_relax_factor", "relative relaxation of the bounds"),
+    (
+        "warm_start_bound_push",
+        "how far a warm start is pushed inside its bounds",
+    ),
+    ("nlp_scaling_method", "gradient-based, user-scaling or none"),
+    (
+        "nlp_scaling_max_gradient",
+        "largest gradient entry after scaling",
+    ),
+    (
+        "nlp_scaling_min_value",
+        "smallest gradient-based scale factor",
+    ),
+    ("obj_scaling_factor", "factor on the objective"),
+    ("print_level", "0 quiet, 5 the iteration log"),
+    (
+        "linear_solver",
+        "multifrontal (threshold pivoting) or unpivoted",
+    ),
+    ("mu_strategy", "monotone (the only one)"),
+    (
+        "check_inertia",
+        "yes: compare every inertia with the eigenvalues",
+    ),
+    (
+        "kkt_dump_dir",
+        "write every KKT matrix into this folder (Matrix Market)",
+    ),
+];
+
+fn number(name: &str, value: &str) -> Result<f64, String> {
+    value
+        .trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|v| !v.is_nan())
+        .ok_or_else(|| format!("option {name}: `{value}` is not a number"))
+}
+
+fn positive(name: &str, value: &str) -> Result<f64, String> {
+    let v = number(name, value)?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("option {name}: must be positive, not {value}"))
+    }
+}
+
+fn nonnegative(name: &str, value: &str) -> Result<f64, String> {
+    let v = number(name, value)?;
+    if v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("option {name}: must not be negative, not {value}"))
+    }
+}
+
+fn count(name: &str, value: &str) -> Result<usize, String> {
+    let v = number(name, value)?;
+    if v >= 0.0 && v.fract() == 0.0 && v <= u32::MAX as f64 {
+        Ok(v as usize)
+    } else {
+        Err(format!("option {name}: `{value}` is not a whole number"))
+    }
+}
+
+fn yes_no(name: &str, value: &str) -> Result<bool, String> {
+    match value.trim() {
+        "yes" | "true" | "1" => Ok(true),
+        "no" | "false" | "0" => Ok(false),
+        _ => Err(format!("option {name}: `{value}` is not yes or no")),
+    }
+}
+
+impl Options {
+    /// Set an option by its IPOPT name. An unknown name or a bad value is an
+    /// error that says what would do; a value nmpcc maps onto one of its own
+    /// comes back as a note.
+    pub fn set(&mut self, name: &str, value: &str) -> Result<OptionNote, String> {
+        let name = name.trim();
+        match name {
+            "tol" => self.tol = positive(name, value)?,
+            "acceptable_tol" => self.acceptable_tol = positive(name, value)?,
+            "acceptable_iter" => self.acceptable_iter = count(name, value)?,
+            "acceptable_constr_viol_tol" => {
+                self.acceptable_constr_viol_tol = positive(name, value)?
+            }
+            "max_iter" => self.max_iter = count(name, value)?,
+            "max_wall_time" | "max_cpu_time" => self.max_seconds = positive(name, value)?,
+            "mu_init" => self.mu_init = positive(name, value)?,
+            "constr_viol_tol" => self.constr_viol_tol = positive(name, value)?,
+            "dual_inf_tol" => self.dual_inf_tol = positive(name, value)?,
+            "compl_inf_tol" => self.compl_inf_tol = positive(name, value)?,
+            "bound_relax_factor" => self.bound_relax = nonnegative(name, value)?,
+            "warm_start_bound_push" => self.warm_start_bound_push = positive(name, value)?,
+            "nlp_scaling_method" => {
+                self.scaling = match value.trim() {
+                    "gradient-based" => ScalingMethod::GradientBased,
+                    "user-scaling" => ScalingMethod::UserScaling,
+                    "none" => ScalingMethod::None,
+                    other => {
+                        return Err(format!(
+                            "option nlp_scaling_method: `{other}` is not one of \
+                             gradient-based, user-scaling, none"
+                        ))
+                    }
+                }
+            }
+            "nlp_scaling_max_gradient" => self.scaling_max_gradient = positive(name, value)?,
+            "nlp_scaling_min_value" => self.scaling_min_value = nonnegative(name, value)?,
+            "obj_scaling_factor" => {
+                let v = number(name, value)?;
+                if v == 0.0 || !v.is_finite() {
+                    return Err(format!("option {name}: must be finite and nonzero"));
+                }
+                self.obj_scaling_factor = v;
+            }
+            "print_level" => {
+                let v = count(name, value)?;
+                self.print_level = v.min(12) as u8;
+            }
+            "check_inertia" => self.check_inertia = yes_no(name, value)?,
+            "kkt_dump_dir" => self.kkt_dump_dir = Some(value.trim().into()),
+            "mu_strategy" => {
+                if value.trim() != "monotone" {
+                    return Err(format!(
+                        "option mu_strategy: only `monotone` is implemented, not `{}`",
+                        value.trim()
+                    ));
+                }
+            }
+            "linear_solver" => return self.set_linear_solver(value.trim()),
+            _ => {
+                let hint = crate::text::closest(name, NAMES.iter().map(|(n, _)| *n))
+                    .map(|c| format!("; did you mean `{c}`?"))
+                    .unwrap_or_default();
+                return Err(format!(
+                    "unknown option `{name}`{hint} (nmpcc knows: {})",
+                    NAMES.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
+                ));
+            }
+        }
+        Ok(None)
+    }
+
+    fn set_linear_solver(&mut self, value: &str) -> Result<OptionNote, String> {
+        self.linear_solver = match value {
+            "multifrontal" => LinearSolver::Multifrontal,
+            "unpivoted" => LinearSolver::Unpivoted(FactorLayout::Auto),
+            "unpivoted-simplicial" => LinearSolver::Unpivoted(FactorLayout::Simplicial),
+            "unpivoted-supernodal" => LinearSolver::Unpivoted(FactorLayout::Supernodal),
+            "ma27" | "ma57" | "ma77" | "ma86" | "ma97" | "mumps" | "pardiso" | "spral" => {
+                self.linear_solver = LinearSolver::Multifrontal;
+                return Ok(Some(format!(
+                    "linear_solver {value}: nmpcc uses its own multifrontal LDLT with \
+                     threshold pivoting (as MA57 and MUMPS factor)"
+                )));
+            }
+            other => {
+                return Err(format!(
+                    "option linear_solver: `{other}` is not one of multifrontal, unpivoted, \
+                     unpivoted-simplicial, unpivoted-supernodal"
+                ))
+            }
+        };
+        Ok(None)
+    }
+
+    /// Set every `name value` line of an IPOPT options file (`ipopt.opt`:
+    /// one option a line, `#` comments). Errors name the line.
+    pub fn read_file(&mut self, path: &str, text: &str) -> Result<Vec<String>, String> {
+        let mut notes = Vec::new();
+        for (k, line) in text.lines().enumerate() {
+            let line = line.split('#').next().unwrap_or("").trim();
+            if line.is_empty() {
+                continue;
+            }
+            let mut parts = line.split_whitespace();
+            let (Some(name), Some(value), None) = (parts.next(), parts.next(), parts.next()) else {
+                return Err(format!(
+                    "{path}:{}: expected `name value`, as IPOPT's options files have it",
+                    k + 1
+                ));
+            };
+            match self.set(name, value) {
+                Ok(Some(note)) => notes.push(format!("{path}:{}: {note}", k + 1)),
+                Ok(None) => {}
+                Err(e) => return Err(format!("{path}:{}: {e}", k + 1)),
+            }
+        }
+        Ok(notes)
+    }
+
+    /// Set a `name=value` pair, as `--option` gives it.
+    pub fn set_pair(&mut self, pair: &str) -> Result<OptionNote, String> {
+        let Some((name, value)) = pair.split_once('=') else {
+            return Err(format!(
+                "--option {pair}: expected NAME=VALUE, e.g. --option tol=1e-10"
+            ));
+        };
+        self.set(name, value)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn options_are_set_by_ipopt_names_and_bad_ones_say_what_would_do() {
+        let mut o = Options::default();
+        assert_eq!(o.set("tol", "1e-10"), Ok(None));
+        assert_eq!(o.tol, 1e-10);
+        o.set_pair("bound_relax_factor=0").unwrap();
+        assert_eq!(o.bound_relax, 0.0);
+        o.set("max_iter", "200").unwrap();
+        assert_eq!(o.max_iter, 200);
+        assert!(o.set("linear_solver", "ma57").unwrap().is_some());
+        assert_eq!(o.linear_solver, LinearSolver::Multifrontal);
+        let e = o.set("tol_", "1").unwrap_err();
+        assert!(e.contains("did you mean `tol`"), "{e}");
+        let e = o.set("max_iter", "2.5").unwrap_err();
+        assert!(e.contains("whole number"), "{e}");
+        let e = o.set("tol", "-1").unwrap_err();
+        assert!(e.contains("positive"), "{e}");
+        let e = o.set("mu_strategy", "adaptive").unwrap_err();
+        assert!(e.contains("monotone"), "{e}");
+        let notes = o
+            .read_file(
+                "ipopt.opt",
+                "# a comment\ntol 1e-9\n\nlinear_solver mumps\n",
+            )
+            .unwrap();
+        assert_eq!(o.tol, 1e-9);
+        assert_eq!(notes.len(), 1);
+        let e = o.read_file("ipopt.opt", "tol\n").unwrap_err();
+        assert!(e.starts_with("ipopt.opt:1:"), "{e}");
+    }
+}

@@ -1,0 +1,202 @@
+//! The fill-reducing order of the multifrontal factorization: AMD on a
+//! compressed graph in which each column that cannot be a pivot on its own is
+//! paired with a neighbour (Duff & Pralet 2005; MUMPS orders symmetric
+//! indefinite matrices so).
+//!
+//! A KKT matrix's constraint rows have zero (or tiny, regularized) diagonals.
+//! Plain AMD sees them as cheap to eliminate and orders many of them before
+//! any of their variables; each then fails the pivot test in its front and is
+//! delayed to the parent, which grows. Paired with the variable of its largest
+//! entry, and that variable ordered first, a constraint row meets it in one
+//! front: either the variable is a 1×1 pivot and leaves the row a Schur
+//! complement of −a²/h, or the two form a 2×2 pivot.
+
+use super::front::THRESHOLD;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::sparse::linalg::amd;
+use faer::sparse::SymbolicSparseColMatRef;
+
+const NONE: usize = usize::MAX;
+/// A partner's entry is at least this fraction of the column's largest.
+const PARTNER_FRACTION: f64 = 0.1;
+
+/// `fwd[new] = old` and `inv[old] = new` for the upper-triangle pattern with
+/// these (equilibrated) values.
+pub fn paired_amd(
+    pattern: SymbolicSparseColMatRef<'_, usize>,
+    values: &[f64],
+) -> Result<(Vec<usize>, Vec<usize>), String> {
+    let n = pattern.nrows();
+    let adjacency = Adjacency::new(pattern, values);
+    let mate = match_weak_columns(&adjacency, THRESHOLD);
+    // Supervertices: a pair is led by its stronger column (ordered first).
+    let mut rep = vec![NONE; n];
+    let mut members: Vec<[usize; 2]> = Vec::new();
+    for j in 0..n {
+        if rep[j] != NONE {
+            continue;
+        }
+        let k = mate[j];
+        rep[j] = members.len();
+        if k == NONE {
+            members.push([j, NONE]);
+        } else {
+            rep[k] = members.len();
+            let lead_first = adjacency.diag_ratio(j) >= adjacency.diag_ratio(k);
+            members.push(if lead_first { [j, k] } else { [k, j] });
+        }
+    }
+    let ns = members.len();
+    // The compressed graph's symmetric pattern, sorted rows, no diagonal.
+    let mut col_ptr = Vec::with_capacity(ns + 1);
+    let mut row_idx = Vec::new();
+    let mut mark = vec![NONE; ns];
+    col_ptr.push(0);
+    for (s, pair) in members.iter().enumerate() {
+        let start = row_idx.len();
+        for &j in pair.iter().filter(|&&j| j != NONE) {
+            for &(k, _) in adjacency.of(j) {
+                let t = rep[k];
+                if t != s && mark[t] != s {
+                    mark[t] = s;
+                    row_idx.push(t);
+                }
+            }
+        }
+        row_idx[start..].sort_unstable();
+        col_ptr.push(row_idx.len());
+    }
+    let nnz = row_idx.len();
+    let compressed = SymbolicSparseColMatRef::new_checked(ns, ns, &col_ptr, None, &row_idx);
+    let mut sperm = vec![0usize; ns];
+    let mut sinv = vec![0usize; ns];
+    let mut mem = MemBuffer::try_new(amd::order_scratch::<usize>(ns, nnz))
+        .map_err(|_| "out of memory for the ordering".to_string())?;
+    amd::order(
+        &mut sperm,
+        &mut sinv,
+        compressed,
+        amd::Control::default(),
+        MemStack::new(&mut mem),
+    )
+    .map_err(|e| format!("the ordering failed: {e:?}"))?;
+    let mut fwd = Vec::with_capacity(n);
+    for &s in &sperm {
+        fwd.extend(members[s].iter().copied().filter(|&j| j != NONE));
+    }
+    let mut inv = vec![0usize; n];
+    for (new, &old) in fwd.iter().enumerate() {
+        inv[old] = new;
+    }
+    Ok((fwd, inv))
+}
+
+/// Every column's off-diagonal entries (row, |value|), both triangles, and
+/// its diagonal.
+struct Adjacency {
+    ptr: Vec<usize>,
+    entries: Vec<(usize, f64)>,
+    diag: Vec<f64>,
+    col_max: Vec<f64>,
+}
+
+impl Adjacency {
+    fn new(pattern: SymbolicSparseColMatRef<'_, usize>, values: &[f64]) -> Adjacency {
+        let n = pattern.nrows();
+        let (cp, ri) = (pattern.col_ptr(), pattern.row_idx());
+        let mut count = vec![0usize; n];
+        let mut diag = vec![0.0; n];
+        for c in 0..n {
+            for p in cp[c]..cp[c + 1] {
+                let r = ri[p];
+                if r == c {
+                    diag[c] = values[p].abs();
+                } else {
+                    count[r] += 1;
+                    count[c] += 1;
+                }
+            }
+        }
+        let mut ptr = vec![0usize; n + 1];
+        for j in 0..n {
+            ptr[j + 1] = ptr[j] + count[j];
+        }
+        let mut fill = ptr[..n].to_vec();
+        let mut entries = vec![(0usize, 0.0f64); ptr[n]];
+        let mut col_max = vec![0.0f64; n];
+        for c in 0..n {
+            for p in cp[c]..cp[c + 1] {
+                let r = ri[p];
+                if r != c {
+                    let a = values[p].abs();
+                    entries[fill[r]] = (c, a);
+                    fill[r] += 1;
+                    entries[fill[c]] = (r, a);
+                    fill[c] += 1;
+                    col_max[r] = col_max[r].max(a);
+                    col_max[c] = col_max[c].max(a);
+                }
+            }
+        }
+        Adjacency {
+            ptr,
+            entries,
+            diag,
+            col_max,
+        }
+    }
+
+    fn of(&self, j: usize) -> &[(usize, f64)] {
+        &self.entries[self.ptr[j]..self.ptr[j + 1]]
+    }
+
+    /// |a_jj| against the column's largest other entry (infinite for a column
+    /// with no other entry).
+    fn diag_ratio(&self, j: usize) -> f64 {
+        if self.col_max[j] > 0.0 {
+            self.diag[j] / self.col_max[j]
+        } else {
+            f64::INFINITY
+        }
+    }
+}
+
+/// Pair each column whose diagonal fails the pivot threshold with the
+/// unpaired neighbour of its largest entry (greedy, in column order).
+fn match_weak_columns(adj: &Adjacency, threshold: f64) -> Vec<usize> {
+    let n = adj.diag.len();
+    let mut mate = vec![NONE; n];
+    for j in 0..n {
+        if mate[j] != NONE || adj.diag_ratio(j) >= threshold {
+            continue;
+        }
+        // Among the unpaired neighbours whose entry is within a factor of
+        // the largest (a stable 2×2 or Schur complement), the one of least
+        // degree: pairing merges the two columns' neighbourhoods, and a
+        // high-degree partner (a control in many rows) costs fill.
+        let largest = adj
+            .of(j)
+            .iter()
+            .filter(|&&(k, _)| mate[k] == NONE)
+            .fold(0.0f64, |m, &(_, a)| m.max(a));
+        let mut best = NONE;
+        let mut best_degree = usize::MAX;
+        for &(k, a) in adj.of(j) {
+            let degree = adj.ptr[k + 1] - adj.ptr[k];
+            if k != j
+                && mate[k] == NONE
+                && a >= PARTNER_FRACTION * largest
+                && a > 0.0
+                && degree < best_degree
+            {
+                best = k;
+                best_degree = degree;
+            }
+        }
+        if best != NONE {
+            mate[j] = best;
+            mate[best] = j;
+        }
+    }
+    mate
+}
