@@ -55,6 +55,38 @@ impl QihArgs {
     }
 }
 
+/// IPOPT's options by IPOPT's names, for every command that solves NLPs.
+#[derive(clap::Args, Clone, Default)]
+struct SolverArgs {
+    /// Set a solver option by its IPOPT name (repeatable): `--option tol=1e-10`,
+    /// `--option bound_relax_factor=0`, `--option acceptable_tol=1e-6`
+    #[arg(long = "option", value_name = "NAME=VALUE")]
+    options: Vec<String>,
+    /// Read solver options from a file: one `name value` a line, `#` comments,
+    /// as IPOPT's ipopt.opt (applied before any --option)
+    #[arg(long, value_name = "FILE")]
+    options_file: Option<String>,
+}
+
+impl SolverArgs {
+    /// The options file, then each --option, over `opts`; notes go to stderr.
+    fn apply(&self, opts: &mut nmpcc::solve::Options) -> Result<(), String> {
+        let mut notes = Vec::new();
+        if let Some(path) = &self.options_file {
+            let text =
+                std::fs::read_to_string(path).map_err(|e| format!("cannot read `{path}`: {e}"))?;
+            notes.extend(opts.read_file(path, &text)?);
+        }
+        for pair in &self.options {
+            notes.extend(opts.set_pair(pair)?);
+        }
+        for note in notes {
+            eprintln!("note: {note}");
+        }
+        Ok(())
+    }
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Parse and check model files; one summary line per model
@@ -140,6 +172,8 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         write_point: Option<String>,
         #[command(flatten)]
+        solver: SolverArgs,
+        #[command(flatten)]
         qih: QihArgs,
         #[command(flatten)]
         nlp: NlpArgs,
@@ -190,6 +224,8 @@ enum Command {
         /// No progress bar
         #[arg(short, long)]
         quiet: bool,
+        #[command(flatten)]
+        solver: SolverArgs,
         #[command(flatten)]
         nlp: NlpArgs,
         #[command(flatten)]
@@ -559,6 +595,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             max_seconds,
             start,
             write_point,
+            solver,
             qih,
             nlp: nlp_args,
             model,
@@ -574,7 +611,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 jit: !no_jit,
             };
             with_scenario_nlp(m, &build, |nlp| {
-                let mut sopts = solver_options(tol, max_iter, max_seconds, verbose);
+                let mut sopts = solver_options(tol, max_iter, max_seconds, verbose, &solver)?;
                 let warm = match &start {
                     Some(path) => {
                         sopts.mu_init = 1e-6;
@@ -663,6 +700,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             max_seconds,
             start,
             write_point,
+            solver,
             qih: _,
             nlp: _,
             model,
@@ -686,7 +724,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             }
             let (set, ev) = kernels(m, !no_jit)?;
             let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev);
-            let sopts = solver_options(tol, max_iter, max_seconds, verbose);
+            let sopts = solver_options(tol, max_iter, max_seconds, verbose, &solver)?;
             let sol = nmpcc::solve::solve(&mut nlp, &sopts, None);
             if !sol.status.is_success() {
                 eprintln!(
@@ -724,6 +762,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             qih,
             solver_log,
             quiet,
+            solver,
             nlp,
             model,
         } => {
@@ -736,13 +775,14 @@ fn run(cli: Cli) -> Result<bool, String> {
             }
             let scenario = scenario
                 .ok_or("simulate needs --scenario NAME (or --open-loop --controls FILE.csv)")?;
-            let settings = nmpcc::control::closed_loop::LoopSettings {
+            let mut settings = nmpcc::control::closed_loop::LoopSettings {
                 steps,
                 seed,
                 inject_failures: inject_failure,
                 check_plan: !no_plan_check,
                 ..Default::default()
             };
+            solver.apply(&mut settings.solver)?;
             let out = LoopArgs {
                 csv,
                 json,
@@ -801,7 +841,13 @@ fn run(cli: Cli) -> Result<bool, String> {
                     .map_err(|e| format!("cannot write `{path}`: {e}"))?;
             }
             let defaults = nmpcc::solve::Options::default();
-            let sopts = solver_options(defaults.tol, defaults.max_iter, None, verbose);
+            let sopts = solver_options(
+                defaults.tol,
+                defaults.max_iter,
+                None,
+                verbose,
+                &SolverArgs::default(),
+            )?;
             let sol = nmpcc::solve::solve(&mut nlp, &sopts, None);
             let values = nlp.values(&sol.x);
             if json {
@@ -1221,20 +1267,24 @@ fn solver_options(
     max_iter: usize,
     max_seconds: Option<f64>,
     verbose: bool,
-) -> nmpcc::solve::Options {
+    args: &SolverArgs,
+) -> Result<nmpcc::solve::Options, String> {
     fn show(line: &nmpcc::solve::IterLog) {
         eprintln!("{}", report::iter_line(line));
     }
-    if verbose {
-        eprintln!("{}", report::ITER_HEADER);
-    }
-    nmpcc::solve::Options {
+    let mut opts = nmpcc::solve::Options {
         tol,
         max_iter,
         max_seconds: max_seconds.unwrap_or(f64::INFINITY),
-        on_iteration: verbose.then_some(show as fn(&nmpcc::solve::IterLog)),
+        print_level: if verbose { 5 } else { 0 },
         ..Default::default()
+    };
+    args.apply(&mut opts)?;
+    if opts.print_level >= 5 {
+        eprintln!("{}", report::ITER_HEADER);
+        opts.on_iteration = Some(show as fn(&nmpcc::solve::IterLog));
     }
+    Ok(opts)
 }
 
 /// Build a scenario's first NLP (the controller's model, terminal region
