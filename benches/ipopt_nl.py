@@ -26,6 +26,23 @@ import sys
 import time
 
 
+def without_comments(path):
+    """CasADi's reader refuses the `#` comments of text .nl files (Pyomo writes
+    them with symbolic_solver_labels): a copy without them, if there are any."""
+    with open(path, "rb") as f:
+        data = f.read()
+    if not data.startswith(b"g") or b"#" not in data:
+        return path
+    import os
+    import tempfile
+
+    lines = [line.split(b"#", 1)[0].rstrip() for line in data.split(b"\n")]
+    fd, tmp = tempfile.mkstemp(suffix=".nl")
+    with os.fdopen(fd, "wb") as f:
+        f.write(b"\n".join(lines))
+    return tmp
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("nl")
@@ -40,7 +57,7 @@ def main():
     import casadi as ca
 
     builder = ca.NlpBuilder()
-    builder.import_nl(a.nl)
+    builder.import_nl(without_comments(a.nl))
     x = ca.vertcat(*builder.x)
     problem = {"x": x, "f": builder.f, "g": ca.vertcat(*builder.g)}
     options = {

@@ -6,6 +6,7 @@ pub mod expr;
 pub mod jit;
 pub mod lang;
 pub mod model;
+pub mod nl;
 pub mod report;
 pub mod solve;
 pub mod transcribe;

@@ -10,6 +10,9 @@ use nmpcc::transcribe::{ControllerCode, ModelCode};
 use std::io::{IsTerminal, Write};
 use std::process::ExitCode;
 
+#[path = "cli/ampl.rs"]
+mod ampl;
+
 #[derive(Parser)]
 #[command(name = "nmpcc", version, about = "Nonlinear model predictive control compiler", long_about = None)]
 struct Cli {
@@ -304,6 +307,19 @@ fn restore_default_sigpipe() {
 
 fn main() -> ExitCode {
     restore_default_sigpipe();
+    let args: Vec<String> = std::env::args().collect();
+    // AMPL's and Pyomo's ways of calling a solver, which clap would refuse:
+    // `nmpcc -v` for the version, `nmpcc STUB -AMPL [key=value ...]` to solve.
+    if args.len() == 2 && args[1] == "-v" {
+        println!(
+            "nmpcc {} (AMPL solver interface: nmpcc STUB -AMPL)",
+            env!("CARGO_PKG_VERSION")
+        );
+        return ExitCode::SUCCESS;
+    }
+    if args.iter().skip(1).any(|a| a == "-AMPL") {
+        return on_worker(move || ampl::run(&args[1..]));
+    }
     // Usage errors exit with 1, as every other bad input does (clap's own
     // convention is 2); --help and --version still exit with 0.
     let cli = match Cli::try_parse() {
@@ -317,10 +333,15 @@ fn main() -> ExitCode {
             };
         }
     };
+    on_worker(move || run(cli))
+}
+
+/// Run a command on a thread with a large stack; its result to an exit code.
+fn on_worker(f: impl FnOnce() -> Result<bool, String> + Send + 'static) -> ExitCode {
     let worker = std::thread::Builder::new()
         .name("nmpcc".into())
         .stack_size(STACK_BYTES)
-        .spawn(move || run(cli));
+        .spawn(f);
     let result = match worker {
         Ok(handle) => handle
             .join()
@@ -563,6 +584,11 @@ fn run(cli: Cli) -> Result<bool, String> {
             nlp: nlp_args,
             model,
         } => {
+            if is_nl_file(&file) {
+                return Err(format!(
+                    "`{file}` is an .nl file: it has no scenarios; solve it without --scenario"
+                ));
+            }
             let compiled = compile_and_report(&file, &model)?;
             let Some(m) = &compiled.model else {
                 return Ok(false);
@@ -673,6 +699,17 @@ fn run(cli: Cli) -> Result<bool, String> {
                         .into(),
                 );
             }
+            let sopts = solver_options(tol, max_iter, max_seconds, verbose);
+            if is_nl_file(&file) {
+                if !model.params.is_empty() {
+                    return Err("--param applies to .nmpc models, not to .nl files".into());
+                }
+                let p = nmpcc::nl::read(&file)?;
+                for w in &p.warnings {
+                    eprintln!("warning: {file}: {w}");
+                }
+                return solve_static(&p.model, &p.sources, !no_jit, &sopts, json);
+            }
             let compiled = compile_and_report(&file, &model)?;
             let Some(m) = &compiled.model else {
                 return Ok(false);
@@ -684,30 +721,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                     if names.is_empty() { "none".to_string() } else { names.join(", ") }
                 ));
             }
-            let (set, ev) = kernels(m, !no_jit)?;
-            let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev);
-            let sopts = solver_options(tol, max_iter, max_seconds, verbose);
-            let sol = nmpcc::solve::solve(&mut nlp, &sopts, None);
-            if !sol.status.is_success() {
-                eprintln!(
-                    "error: the solver stopped: {:?} ({})",
-                    sol.status, sol.message
-                );
-                eprint!(
-                    "{}",
-                    report::solve_failure(m, &compiled.sources, &set, &ev, &sol)
-                );
-            }
-            if json {
-                println!(
-                    "{}",
-                    serde_json::to_string_pretty(&report::solve_json(m, &sol))
-                        .map_err(|e| e.to_string())?
-                );
-            } else {
-                print!("{}", report::solve_summary(m, &sol));
-            }
-            Ok(sol.status.is_success())
+            solve_static(m, &compiled.sources, !no_jit, &sopts, json)
         }
         Command::Simulate {
             file,
@@ -1216,6 +1230,46 @@ fn read_start(path: &str, n: usize, m: usize) -> Result<nmpcc::solve::WarmStart,
 
 /// Solver settings from the CLI's flags; with `verbose` the iteration log
 /// goes to stderr line by line as the solve runs.
+/// Whether `solve` reads a file as AMPL's `.nl` (by its name or its first
+/// bytes) rather than as a model.
+fn is_nl_file(path: &str) -> bool {
+    let mut head = [0u8; 2];
+    let n = std::fs::File::open(path)
+        .and_then(|mut f| std::io::Read::read(&mut f, &mut head))
+        .unwrap_or(0);
+    nmpcc::nl::is_nl(path, &head[..n])
+}
+
+/// Solve a static NLP (a `.nmpc` model's or an `.nl` file's) and print the
+/// result: the summary or JSON, and on failure the report of why.
+fn solve_static(
+    m: &nmpcc::model::Model,
+    sources: &nmpcc::lang::source::Sources,
+    jit: bool,
+    sopts: &nmpcc::solve::Options,
+    json: bool,
+) -> Result<bool, String> {
+    let (set, ev) = kernels(m, jit)?;
+    let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev);
+    let sol = nmpcc::solve::solve(&mut nlp, sopts, None);
+    if !sol.status.is_success() {
+        eprintln!(
+            "error: the solver stopped: {:?} ({})",
+            sol.status, sol.message
+        );
+        eprint!("{}", report::solve_failure(m, sources, &set, &ev, &sol));
+    }
+    if json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&report::solve_json(m, &sol)).map_err(|e| e.to_string())?
+        );
+    } else {
+        print!("{}", report::solve_summary(m, &sol));
+    }
+    Ok(sol.status.is_success())
+}
+
 fn solver_options(
     tol: f64,
     max_iter: usize,

@@ -184,6 +184,16 @@ impl KernelSet {
 
 /// Lower a flat expression into the graph (iteratively: expressions may be deep).
 pub fn lower(g: &mut Graph, layout: &Layout, e: &Expr) -> NodeId {
+    lower_shared(g, layout, e, &mut HashMap::new())
+}
+
+/// The nodes of shared expressions ([`Expr::Shared`]) already lowered, by
+/// address: one map for a whole model, so that a defined variable used in a
+/// thousand constraints is lowered once. Valid while the model lives.
+pub type SharedNodes = HashMap<*const Expr, NodeId>;
+
+/// [`lower`], reusing and extending `shared`.
+pub fn lower_shared(g: &mut Graph, layout: &Layout, e: &Expr, shared: &mut SharedNodes) -> NodeId {
     enum Work<'e> {
         Visit(&'e Expr),
         Build(&'e Expr),
@@ -193,8 +203,15 @@ pub fn lower(g: &mut Graph, layout: &Layout, e: &Expr) -> NodeId {
     while let Some(w) = work.pop() {
         match w {
             Work::Visit(e) => {
+                if let Expr::Shared(a) = e {
+                    if let Some(&id) = shared.get(&std::sync::Arc::as_ptr(a)) {
+                        values.push(id);
+                        continue;
+                    }
+                }
                 work.push(Work::Build(e));
                 match e {
+                    Expr::Shared(a) => work.push(Work::Visit(a)),
                     Expr::Neg(a) | Expr::Call(_, a) => work.push(Work::Visit(a)),
                     Expr::Binary(_, a, b) => {
                         work.push(Work::Visit(b));
@@ -214,6 +231,11 @@ pub fn lower(g: &mut Graph, layout: &Layout, e: &Expr) -> NodeId {
                     },
                     Expr::Param(p) => g.input(layout.param(p.index())),
                     Expr::Setpoint(v) => g.input(layout.setpoint(*v)),
+                    Expr::Shared(a) => {
+                        let id = *values.last().expect("operand");
+                        shared.insert(std::sync::Arc::as_ptr(a), id);
+                        continue;
+                    }
                     Expr::Neg(_) => {
                         let a = values.pop().expect("operand");
                         g.neg(a)
@@ -248,10 +270,12 @@ type Spec = (String, KernelKind, Vec<String>, Vec<Span>, Vec<NodeId>);
 pub fn build(model: &Model) -> KernelSet {
     let layout = Layout::new(model);
     let mut g = Graph::new();
+    let mut shared = SharedNodes::new();
+    let mut lower = |g: &mut Graph, e: &Expr| lower_shared(g, &layout, e, &mut shared);
     let mut specs: Vec<Spec> = Vec::new();
     if model.is_static_nlp() {
         if let Some(o) = &model.objective {
-            let mut v = lower(&mut g, &layout, &o.expr);
+            let mut v = lower(&mut g, &o.expr);
             if o.sense == crate::model::Sense::Maximize {
                 v = g.neg(v);
             }
@@ -266,8 +290,8 @@ pub fn build(model: &Model) -> KernelSet {
     } else if !model.equations.is_empty() {
         let mut values = Vec::with_capacity(model.equations.len());
         for eq in &model.equations {
-            let l = lower(&mut g, &layout, &eq.lhs);
-            let r = lower(&mut g, &layout, &eq.rhs);
+            let l = lower(&mut g, &eq.lhs);
+            let r = lower(&mut g, &eq.rhs);
             values.push(g.sub(l, r));
         }
         specs.push((
@@ -279,7 +303,7 @@ pub fn build(model: &Model) -> KernelSet {
         ));
     }
     for c in &model.costs {
-        let v = lower(&mut g, &layout, &c.expr);
+        let v = lower(&mut g, &c.expr);
         specs.push((
             format!("cost {}", c.name),
             KernelKind::Cost,
@@ -292,7 +316,7 @@ pub fn build(model: &Model) -> KernelSet {
         let values = model
             .constraints
             .iter()
-            .map(|c| lower(&mut g, &layout, &c.expr))
+            .map(|c| lower(&mut g, &c.expr))
             .collect();
         specs.push((
             "constraints".into(),

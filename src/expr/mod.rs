@@ -603,6 +603,28 @@ impl Differentiator {
                         let den = g.add(one, sq);
                         g.div(one, den)
                     }
+                    // 1/sqrt(1 - a^2), -1/sqrt(1 - a^2), 1/sqrt(a^2 + 1),
+                    // 1/sqrt(a^2 - 1), 1/(1 - a^2)
+                    Func::Asin | Func::Acos | Func::Asinh | Func::Acosh | Func::Atanh => {
+                        let one = g.constant(1.0);
+                        let sq = g.mul(a, a);
+                        let base = match f {
+                            Func::Asin | Func::Acos | Func::Atanh => g.sub(one, sq),
+                            Func::Asinh => g.add(sq, one),
+                            _ => g.sub(sq, one),
+                        };
+                        let den = if f == Func::Atanh {
+                            base
+                        } else {
+                            g.call(Func::Sqrt, base)
+                        };
+                        let d = g.div(one, den);
+                        if f == Func::Acos {
+                            g.neg(d)
+                        } else {
+                            d
+                        }
+                    }
                 };
                 g.mul(inner, da)
             }

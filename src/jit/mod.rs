@@ -37,8 +37,27 @@ extern "C" {
     fn pow(x: f64, y: f64) -> f64;
 }
 
+// The inverse functions the `.nl` reader brought in call Rust's own
+// implementations, as the interpreter (`Func::eval`) does, so that native code
+// and interpreter agree to the bit.
+extern "C" fn nmpcc_asin(x: f64) -> f64 {
+    crate::model::Func::Asin.eval(x)
+}
+extern "C" fn nmpcc_acos(x: f64) -> f64 {
+    crate::model::Func::Acos.eval(x)
+}
+extern "C" fn nmpcc_asinh(x: f64) -> f64 {
+    crate::model::Func::Asinh.eval(x)
+}
+extern "C" fn nmpcc_acosh(x: f64) -> f64 {
+    crate::model::Func::Acosh.eval(x)
+}
+extern "C" fn nmpcc_atanh(x: f64) -> f64 {
+    crate::model::Func::Atanh.eval(x)
+}
+
 /// The C library functions the code calls, by symbol.
-fn libm_symbols() -> [(&'static str, *const u8, usize); 11] {
+fn libm_symbols() -> [(&'static str, *const u8, usize); 16] {
     [
         ("exp", exp as *const u8, 1),
         ("log", log as *const u8, 1),
@@ -51,6 +70,11 @@ fn libm_symbols() -> [(&'static str, *const u8, usize); 11] {
         ("cosh", cosh as *const u8, 1),
         ("atan", atan as *const u8, 1),
         ("pow", pow as *const u8, 2),
+        ("asin", nmpcc_asin as *const u8, 1),
+        ("acos", nmpcc_acos as *const u8, 1),
+        ("asinh", nmpcc_asinh as *const u8, 1),
+        ("acosh", nmpcc_acosh as *const u8, 1),
+        ("atanh", nmpcc_atanh as *const u8, 1),
     ]
 }
 

@@ -1283,6 +1283,7 @@ impl<'a> Resolver<'a> {
             FExpr::Neg(a) => -self.const_value(a)?,
             FExpr::Binary(op, a, b) => op.eval(self.const_value(a)?, self.const_value(b)?),
             FExpr::Call(f, a) => f.eval(self.const_value(a)?),
+            FExpr::Shared(a) => self.const_value(a)?,
         })
     }
 

@@ -43,6 +43,9 @@ pub struct SourceFile {
     pub path: String,
     pub text: String,
     line_starts: Vec<usize>,
+    /// A binary file (a binary `.nl`): no text is kept, and locations are
+    /// byte offsets.
+    pub binary: bool,
 }
 
 impl SourceFile {
@@ -53,6 +56,7 @@ impl SourceFile {
             path,
             text,
             line_starts,
+            binary: false,
         }
     }
 
@@ -85,6 +89,14 @@ impl Sources {
         FileId(self.files.len() as u32 - 1)
     }
 
+    /// A binary file: spans into it are byte offsets, shown as such.
+    pub fn add_binary(&mut self, path: impl Into<String>) -> FileId {
+        let mut f = SourceFile::new(path.into(), String::new());
+        f.binary = true;
+        self.files.push(f);
+        FileId(self.files.len() as u32 - 1)
+    }
+
     pub fn file(&self, id: FileId) -> &SourceFile {
         &self.files[id.0 as usize]
     }
@@ -99,6 +111,9 @@ impl Sources {
     /// `path:line:col` of the start of a span.
     pub fn location(&self, span: Span) -> String {
         let f = self.file(span.file);
+        if f.binary {
+            return format!("{}: byte {}", f.path, span.lo);
+        }
         let (line, col) = f.line_col(span.lo as usize);
         format!("{}:{}:{}", f.path, line, col)
     }

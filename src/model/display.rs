@@ -22,6 +22,7 @@ pub fn fmt_num(x: f64) -> String {
 
 fn prec(e: &Expr) -> u8 {
     match e {
+        Expr::Shared(a) => prec(a),
         Expr::Binary(BinOp::Add | BinOp::Sub, ..) => 1,
         Expr::Binary(BinOp::Mul | BinOp::Div, ..) => 2,
         Expr::Neg(_) => 3,
@@ -32,6 +33,9 @@ fn prec(e: &Expr) -> u8 {
 }
 
 fn is_negative(e: &Expr) -> bool {
+    if let Expr::Shared(a) = e {
+        return is_negative(a);
+    }
     matches!(e, Expr::Neg(_)) || matches!(e, Expr::Const(c) if *c < 0.0)
 }
 
@@ -52,6 +56,7 @@ impl Model {
                 out.push('-');
                 self.write_child(out, a, prec(a) < 3);
             }
+            Expr::Shared(a) => self.write_expr(out, a),
             Expr::Call(f, a) => {
                 out.push_str(f.name());
                 out.push('(');

@@ -76,10 +76,15 @@ pub enum Func {
     Sinh,
     Cosh,
     Atan,
+    Asin,
+    Acos,
+    Asinh,
+    Acosh,
+    Atanh,
 }
 
 impl Func {
-    pub const ALL: [Func; 11] = [
+    pub const ALL: [Func; 16] = [
         Func::Exp,
         Func::Log,
         Func::Log10,
@@ -91,6 +96,11 @@ impl Func {
         Func::Sinh,
         Func::Cosh,
         Func::Atan,
+        Func::Asin,
+        Func::Acos,
+        Func::Asinh,
+        Func::Acosh,
+        Func::Atanh,
     ];
 
     pub fn name(self) -> &'static str {
@@ -106,6 +116,11 @@ impl Func {
             Func::Sinh => "sinh",
             Func::Cosh => "cosh",
             Func::Atan => "atan",
+            Func::Asin => "asin",
+            Func::Acos => "acos",
+            Func::Asinh => "asinh",
+            Func::Acosh => "acosh",
+            Func::Atanh => "atanh",
         }
     }
 
@@ -126,6 +141,11 @@ impl Func {
             Func::Sinh => x.sinh(),
             Func::Cosh => x.cosh(),
             Func::Atan => x.atan(),
+            Func::Asin => x.asin(),
+            Func::Acos => x.acos(),
+            Func::Asinh => x.asinh(),
+            Func::Acosh => x.acosh(),
+            Func::Atanh => x.atanh(),
         }
     }
 }
@@ -164,6 +184,11 @@ pub enum Expr {
     Neg(Box<Expr>),
     Binary(BinOp, Box<Expr>, Box<Expr>),
     Call(Func, Box<Expr>),
+    /// An expression used in several places, stored once: the `.nl` reader's
+    /// defined variables (AMPL's common expressions), which may nest, so
+    /// inlining them as copies could grow a model exponentially. Lowering
+    /// into the DAG visits each shared expression once.
+    Shared(std::sync::Arc<Expr>),
 }
 
 impl Expr {
@@ -172,6 +197,7 @@ impl Expr {
         f(self);
         match self {
             Expr::Neg(a) | Expr::Call(_, a) => a.visit(f),
+            Expr::Shared(a) => a.visit(f),
             Expr::Binary(_, a, b) => {
                 a.visit(f);
                 b.visit(f);

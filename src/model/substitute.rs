@@ -188,6 +188,7 @@ fn inline(e: &Expr, defs: &HashMap<VarId, Expr>) -> Expr {
         Expr::Var(v) => defs.get(v).cloned().unwrap_or_else(|| e.clone()),
         Expr::Neg(a) => Expr::Neg(Box::new(inline(a, defs))),
         Expr::Call(f, a) => Expr::Call(*f, Box::new(inline(a, defs))),
+        Expr::Shared(a) => inline(a, defs),
         Expr::Binary(op, a, b) => {
             Expr::Binary(*op, Box::new(inline(a, defs)), Box::new(inline(b, defs)))
         }

@@ -255,10 +255,19 @@ pub fn iter_line(l: &crate::solve::IterLog) -> String {
 }
 
 /// A summary of a static solve for people.
+/// The objective as the model states it: the solver minimizes the negated
+/// objective of a `maximize` model.
+pub fn model_objective(model: &Model, sol: &crate::solve::Solution) -> f64 {
+    match &model.objective {
+        Some(o) if o.sense == crate::model::Sense::Maximize => -sol.objective,
+        _ => sol.objective,
+    }
+}
+
 pub fn solve_summary(model: &Model, sol: &crate::solve::Solution) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "status: {:?} ({})", sol.status, sol.message);
-    let _ = writeln!(out, "objective: {:.10e}", sol.objective);
+    let _ = writeln!(out, "objective: {:.10e}", model_objective(model, sol));
     let _ = writeln!(
         out,
         "iterations: {}, solve time: {:.4} s",
@@ -291,7 +300,7 @@ pub fn solve_json(model: &Model, sol: &crate::solve::Solution) -> serde_json::Va
     serde_json::json!({
         "status": sol.status,
         "message": sol.message,
-        "objective": sol.objective,
+        "objective": model_objective(model, sol),
         "iterations": sol.iterations,
         "solve_seconds": sol.seconds,
         "constraint_violation": sol.constraint_violation,

@@ -27,6 +27,11 @@ fn opcode(f: Func) -> u32 {
         Func::Sinh => 40,
         Func::Cosh => 45,
         Func::Atan => 49,
+        Func::Asin => 51,
+        Func::Acos => 53,
+        Func::Asinh => 50,
+        Func::Acosh => 52,
+        Func::Atanh => 47,
     }
 }
 
