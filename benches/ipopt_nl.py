@@ -28,15 +28,27 @@ import time
 
 def without_comments(path):
     """CasADi's reader refuses the `#` comments of text .nl files (Pyomo writes
-    them with symbolic_solver_labels): a copy without them, if there are any."""
+    them with symbolic_solver_labels) and suffix (S) segments: a copy without
+    them, if there are any."""
     with open(path, "rb") as f:
         data = f.read()
-    if not data.startswith(b"g") or b"#" not in data:
+    if not data.startswith(b"g") or (b"#" not in data and b"\nS" not in data):
         return path
     import os
     import tempfile
 
-    lines = [line.split(b"#", 1)[0].rstrip() for line in data.split(b"\n")]
+    lines = []
+    skip = 0
+    for line in data.split(b"\n"):
+        line = line.split(b"#", 1)[0].rstrip()
+        if skip:
+            skip -= 1
+        elif line.startswith(b"S"):
+            # Suffixes (nmpcc's own nmpcc_exact, Pyomo's scaling_factor):
+            # CasADi refuses them; IPOPT would not use nmpcc_exact anyway.
+            skip = int(line.split()[1])
+        else:
+            lines.append(line)
     fd, tmp = tempfile.mkstemp(suffix=".nl")
     with os.fdopen(fd, "wb") as f:
         f.write(b"\n".join(lines))

@@ -131,6 +131,12 @@ enum Command {
         /// Wall-time limit of the solve, seconds
         #[arg(long)]
         max_seconds: Option<f64>,
+        /// Relax every bound by this relative amount (IPOPT's
+        /// bound_relax_factor; 0 solves the NLP exactly as written, which
+        /// makes an `.nl` export and its model solve alike: the collocated
+        /// NLP never relaxes its elastic slacks)
+        #[arg(long, value_name = "F")]
+        bound_relax_factor: Option<f64>,
         /// Start a scenario's NLP from this point: JSON with `x` (one value
         /// per NLP variable) and optionally `lambda`, `z_lower`, `z_upper`, as
         /// `benches/ipopt_nl.py --solution` writes them; the barrier starts at
@@ -578,6 +584,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             tol,
             max_iter,
             max_seconds,
+            bound_relax_factor,
             start,
             write_point,
             qih,
@@ -601,6 +608,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             };
             with_scenario_nlp(m, &build, |nlp| {
                 let mut sopts = solver_options(tol, max_iter, max_seconds, verbose);
+                sopts.bound_relax = bound_relax(bound_relax_factor)?;
                 let warm = match &start {
                     Some(path) => {
                         sopts.mu_init = 1e-6;
@@ -687,6 +695,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             tol,
             max_iter,
             max_seconds,
+            bound_relax_factor,
             start,
             write_point,
             qih: _,
@@ -699,7 +708,8 @@ fn run(cli: Cli) -> Result<bool, String> {
                         .into(),
                 );
             }
-            let sopts = solver_options(tol, max_iter, max_seconds, verbose);
+            let mut sopts = solver_options(tol, max_iter, max_seconds, verbose);
+            sopts.bound_relax = bound_relax(bound_relax_factor)?;
             if is_nl_file(&file) {
                 if !model.params.is_empty() {
                     return Err("--param applies to .nmpc models, not to .nl files".into());
@@ -708,7 +718,8 @@ fn run(cli: Cli) -> Result<bool, String> {
                 for w in &p.warnings {
                     eprintln!("warning: {file}: {w}");
                 }
-                return solve_static(&p.model, &p.sources, !no_jit, &sopts, json);
+                let exact = (p.exact_vars.clone(), p.exact_rows.clone());
+                return solve_static(&p.model, &p.sources, !no_jit, &sopts, json, exact);
             }
             let compiled = compile_and_report(&file, &model)?;
             let Some(m) = &compiled.model else {
@@ -721,7 +732,14 @@ fn run(cli: Cli) -> Result<bool, String> {
                     if names.is_empty() { "none".to_string() } else { names.join(", ") }
                 ));
             }
-            solve_static(m, &compiled.sources, !no_jit, &sopts, json)
+            solve_static(
+                m,
+                &compiled.sources,
+                !no_jit,
+                &sopts,
+                json,
+                Default::default(),
+            )
         }
         Command::Simulate {
             file,
@@ -1230,6 +1248,17 @@ fn read_start(path: &str, n: usize, m: usize) -> Result<nmpcc::solve::WarmStart,
 
 /// Solver settings from the CLI's flags; with `verbose` the iteration log
 /// goes to stderr line by line as the solve runs.
+/// `--bound-relax-factor`, checked (default: the solver's, IPOPT's 1e-8).
+fn bound_relax(given: Option<f64>) -> Result<f64, String> {
+    match given {
+        None => Ok(nmpcc::solve::Options::default().bound_relax),
+        Some(f) if f >= 0.0 && f.is_finite() => Ok(f),
+        Some(f) => Err(format!(
+            "--bound-relax-factor must be a number >= 0, not {f}"
+        )),
+    }
+}
+
 /// Whether `solve` reads a file as AMPL's `.nl` (by its name or its first
 /// bytes) rather than as a model.
 fn is_nl_file(path: &str) -> bool {
@@ -1248,9 +1277,10 @@ fn solve_static(
     jit: bool,
     sopts: &nmpcc::solve::Options,
     json: bool,
+    exact: (Vec<bool>, Vec<bool>),
 ) -> Result<bool, String> {
     let (set, ev) = kernels(m, jit)?;
-    let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev);
+    let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev).with_exact(exact.0, exact.1);
     let sol = nmpcc::solve::solve(&mut nlp, sopts, None);
     if !sol.status.is_success() {
         eprintln!(

@@ -66,7 +66,8 @@ pub fn run(args: &[String]) -> Result<bool, String> {
     }
     let set = nmpcc::expr::kernel::build(m);
     let ev = Evaluator::new(&set, true, &JitOptions::default()).map_err(|e| e.to_string())?;
-    let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev);
+    let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev)
+        .with_exact(problem.exact_vars.clone(), problem.exact_rows.clone());
     let mut sopts = opts.solve.clone();
     if opts.print_level >= 5 {
         println!("{}", report::ITER_HEADER);

@@ -74,6 +74,11 @@ pub struct NlProblem {
     /// Initial constraint multipliers (`d` segment), in AMPL's sign convention.
     pub duals: Option<Vec<f64>>,
     pub scaling: Option<Scaling>,
+    /// Variables and constraints whose bounds must not be relaxed: the
+    /// `nmpcc_exact` suffix nmpcc's own `.nl` writer puts on elastic slacks
+    /// and the rows they absorb (see [`crate::solve::Problem::exact_bound`]).
+    pub exact_vars: Vec<bool>,
+    pub exact_rows: Vec<bool>,
     /// Things the solve ignores, for the user to know.
     pub warnings: Vec<String>,
 }
@@ -285,6 +290,8 @@ struct Reader {
     x0: Vec<Option<f64>>,
     duals: Option<Vec<f64>>,
     scaling: Option<Scaling>,
+    exact_vars: Vec<bool>,
+    exact_rows: Vec<bool>,
     seen_b: bool,
     seen_r: bool,
     seen_j: Vec<bool>,
@@ -352,6 +359,8 @@ impl Reader {
             x0: vec![None; n],
             duals: None,
             scaling: None,
+            exact_vars: vec![false; n],
+            exact_rows: vec![false; m],
             seen_b: false,
             seen_r: false,
             seen_j: vec![false; m],

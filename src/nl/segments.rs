@@ -244,6 +244,13 @@ impl Reader {
                 inp.int()? as f64
             };
             inp.end_line()?;
+            if name == "nmpcc_exact" && v != 0.0 {
+                match kind & 3 {
+                    0 => self.exact_vars[i] = true,
+                    1 => self.exact_rows[i] = true,
+                    _ => {}
+                }
+            }
             if let (true, Some(s)) = (keep, self.scaling.as_mut()) {
                 match kind & 3 {
                     0 => s.vars[i] = v,
@@ -386,6 +393,8 @@ impl Reader {
             header: self.h,
             duals: self.duals,
             scaling: self.scaling,
+            exact_vars: self.exact_vars,
+            exact_rows: self.exact_rows,
             warnings,
         })
     }

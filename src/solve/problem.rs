@@ -94,6 +94,10 @@ pub struct StaticNlp<'a> {
     hess_pattern: Vec<(usize, usize)>,
     hess_obj_pos: Vec<usize>,
     hess_con_pos: Vec<usize>,
+    /// [`Problem::exact_bound`] and [`Problem::exact_row`] by index (empty:
+    /// none), from an `.nl` file's `nmpcc_exact` suffix.
+    exact_vars: Vec<bool>,
+    exact_rows: Vec<bool>,
 }
 
 impl<'a> StaticNlp<'a> {
@@ -146,7 +150,17 @@ impl<'a> StaticNlp<'a> {
             hess_pattern: entries,
             hess_obj_pos,
             hess_con_pos,
+            exact_vars: Vec::new(),
+            exact_rows: Vec::new(),
         }
+    }
+
+    /// Variables and rows whose bounds are not to be relaxed (as the
+    /// collocated NLP that wrote an `.nl` file marked its elastic slacks).
+    pub fn with_exact(mut self, vars: Vec<bool>, rows: Vec<bool>) -> StaticNlp<'a> {
+        self.exact_vars = vars;
+        self.exact_rows = rows;
+        self
     }
 
     fn load(&mut self, x: &[f64]) {
@@ -333,5 +347,13 @@ impl Problem for StaticNlp<'_> {
 
     fn constraint_name(&self, i: usize) -> String {
         self.model.constraints[i].name.clone()
+    }
+
+    fn exact_bound(&self, j: usize) -> bool {
+        self.exact_vars.get(j).copied().unwrap_or(false)
+    }
+
+    fn exact_row(&self, i: usize) -> bool {
+        self.exact_rows.get(i).copied().unwrap_or(false)
     }
 }

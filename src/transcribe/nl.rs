@@ -187,6 +187,12 @@ pub struct NlProblem<'a> {
     pub objective: Vec<Term<'a>>,
     pub jacobian: Vec<(usize, usize)>,
     pub gradient: BTreeSet<usize>,
+    /// Variables and rows whose bounds the solver must not relax (elastic
+    /// slacks and the rows they absorb, `Problem::exact_bound`/`exact_row`),
+    /// written as the integer suffix `nmpcc_exact` so that nmpcc reading the
+    /// file back solves exactly the NLP it wrote; other solvers ignore it.
+    pub exact_vars: Vec<usize>,
+    pub exact_rows: Vec<usize>,
 }
 
 fn write_node(g: &Graph, inputs: &[InputValue], id: NodeId, out: &mut String) {
@@ -295,6 +301,14 @@ impl NlProblem<'_> {
         );
         let _ = writeln!(out, " 0 0\t# max name lengths: constraints, variables");
         let _ = writeln!(out, " 0 0 0 0 0\t# common exprs: b,c,o,c1,o1");
+        for (kind, items) in [(0, &self.exact_vars), (1, &self.exact_rows)] {
+            if !items.is_empty() {
+                let _ = writeln!(out, "S{kind} {} nmpcc_exact", items.len());
+                for i in items {
+                    let _ = writeln!(out, "{i} 1");
+                }
+            }
+        }
         for (i, terms) in self.rows.iter().enumerate() {
             let _ = writeln!(out, "C{i}");
             write_terms(g, terms, &mut out);
@@ -436,6 +450,8 @@ impl CollocatedNlp<'_> {
             objective,
             jacobian: self.jac_struct.clone(),
             gradient,
+            exact_vars: (self.first_slack..self.n).collect(),
+            exact_rows: (0..self.m).filter(|&i| self.elastic_rows[i]).collect(),
         }
         .write()
     }

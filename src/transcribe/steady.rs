@@ -339,6 +339,8 @@ impl SteadyNlp<'_> {
             objective,
             jacobian: self.jacobian_structure(),
             gradient,
+            exact_vars: Vec::new(),
+            exact_rows: Vec::new(),
         }
         .write()
     }

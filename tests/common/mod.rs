@@ -56,3 +56,5 @@ pub fn kernels(
         .expect("native code");
     (set, ev)
 }
+#[allow(dead_code)]
+pub mod nlbin;
