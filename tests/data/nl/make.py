@@ -17,6 +17,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def hs071():
+    """HS071 with an Expression and a range constraint (tests/pyomo.rs solves
+    it through nmpcc too)."""
     m = pyo.ConcreteModel()
     m.x = pyo.Var(range(1, 5), bounds=(1, 5), initialize={1: 1, 2: 5, 3: 5, 4: 1})
     m.obj = pyo.Objective(expr=m.x[1] * m.x[4] * (m.x[1] + m.x[2] + m.x[3]) + m.x[3])
@@ -25,7 +27,7 @@ def hs071():
     m.e = pyo.Expression(expr=pyo.exp(m.x[1]) + m.x[2])
     m.c3 = pyo.Constraint(expr=m.e + 2 * m.x[3] <= 1000)
     m.c4 = pyo.Constraint(expr=pyo.inequality(-10, m.x[1] - m.x[2], 10))
-    m.write(os.path.join(HERE, "hs071.nl"), io_options={"symbolic_solver_labels": True})
+    return m
 
 
 def funcs():
@@ -51,9 +53,9 @@ def funcs():
     m.c2 = pyo.Constraint(expr=pyo.tanh(x[2]) + pyo.sinh(x[3]) + pyo.cosh(x[4]) >= 1.2)
     m.c3 = pyo.Constraint(expr=pyo.atan(x[5]) + pyo.atanh(x[0] - 0.2) / x[1] == 0.6)
     m.c4 = pyo.Constraint(expr=pyo.inequality(0.1, x[0] * x[1] - x[2] ** 1.5, 2))
-    m.write(os.path.join(HERE, "funcs.nl"))
+    return m
 
 
 if __name__ == "__main__":
-    hs071()
-    funcs()
+    hs071().write(os.path.join(HERE, "hs071.nl"), io_options={"symbolic_solver_labels": True})
+    funcs().write(os.path.join(HERE, "funcs.nl"))
