@@ -92,6 +92,11 @@ fn fd(f: &mut dyn FnMut(&[f64]) -> Vec<f64>, x: &[f64], s: usize) -> Vec<(f64, f
 fn check_model(rel: &str) {
     let c = common::compile_repo_file(rel, &Options::default());
     let model = c.model.unwrap_or_else(|| panic!("{rel} does not compile"));
+    check(&model, rel);
+}
+
+fn check(model: &Model, rel: &str) {
+    let model = model.clone();
     let set = build(&model);
     let ev = Evaluator::new(&set, true, &JitOptions::default()).expect("JIT");
     let mut rng = StdRng::seed_from_u64(7);
@@ -246,6 +251,16 @@ fn check_model(rel: &str) {
 fn derivatives_of_the_thesis_models() {
     for rel in common::files_in("models", "nmpc") {
         check_model(&rel);
+    }
+}
+
+/// The `.nl` reader's files: Pyomo's HS071 (a defined variable) and every
+/// smooth function the reader knows (asin, acos, asinh, acosh, atanh, abs).
+#[test]
+fn derivatives_of_the_nl_test_files() {
+    for rel in common::files_in("tests/data/nl", "nl") {
+        let p = nmpcc::nl::read(&rel).unwrap_or_else(|e| panic!("{e}"));
+        check(&p.model, &rel);
     }
 }
 

@@ -694,6 +694,43 @@ mod tests {
     }
 
     #[test]
+    fn inverse_functions_have_the_derivatives_of_finite_differences() {
+        // Points inside each domain: asin, acos, atanh on (-1, 1), acosh > 1.
+        let cases = [
+            (Func::Asin, [-0.7, 0.1, 0.6]),
+            (Func::Acos, [-0.7, 0.1, 0.6]),
+            (Func::Atanh, [-0.7, 0.1, 0.6]),
+            (Func::Asinh, [-3.0, 0.2, 4.0]),
+            (Func::Acosh, [1.2, 2.0, 7.5]),
+        ];
+        for (f, points) in cases {
+            let mut g = Graph::new();
+            let x = g.input(0);
+            let y = g.call(f, x);
+            let mut d = Differentiator::new(Deps::new(&[0], 1));
+            let dy = d.diff(&mut g, y, 0);
+            let d2y = d.diff(&mut g, dy, 0);
+            let prog = tape::Program::new(&g, &[y, dy, d2y]);
+            for p in points {
+                let mut out = [0.0; 3];
+                prog.eval(&[p], &[], &mut out);
+                let h = 1e-5;
+                let fd1 = (f.eval(p + h) - f.eval(p - h)) / (2.0 * h);
+                let fd2 = (f.eval(p + h) - 2.0 * f.eval(p) + f.eval(p - h)) / (h * h);
+                assert_eq!(out[0], f.eval(p), "{f:?}");
+                assert!(
+                    (out[1] - fd1).abs() < 1e-8 * fd1.abs().max(1.0),
+                    "{f:?}'({p})"
+                );
+                assert!(
+                    (out[2] - fd2).abs() < 1e-4 * fd2.abs().max(1.0),
+                    "{f:?}''({p})"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn powi_matches_powf_on_integers() {
         for n in -8..=8 {
             let x: f64 = 1.37;
