@@ -8,7 +8,7 @@ use crate::solve::{Options, Solution, Status};
 use std::fmt::Write;
 
 /// The options nmpcc takes from AMPL, with what each sets.
-pub const OPTIONS: [(&str, &str); 11] = [
+pub const OPTIONS: [(&str, &str); 12] = [
     (
         "tol",
         "convergence tolerance of the scaled error (IPOPT tol)",
@@ -32,6 +32,10 @@ pub const OPTIONS: [(&str, &str); 11] = [
         "wantsol",
         "accepted and ignored (nmpcc always writes the .sol file)",
     ),
+    (
+        "jit",
+        "1 native code (default), 0 the interpreter (no compile time)",
+    ),
 ];
 
 /// Solver options as AMPL gives them, and how much to print.
@@ -39,6 +43,9 @@ pub const OPTIONS: [(&str, &str); 11] = [
 pub struct AmplOptions {
     pub solve: Options,
     pub print_level: i64,
+    /// Native code for the functions (else the interpreter: for large
+    /// problems, compiling can take longer than the solve).
+    pub jit: bool,
     /// Unknown keys, for a warning each.
     pub warnings: Vec<String>,
 }
@@ -50,6 +57,7 @@ pub fn parse_options<'a>(words: impl IntoIterator<Item = &'a str>) -> Result<Amp
     let mut o = AmplOptions {
         solve: Options::default(),
         print_level: 1,
+        jit: true,
         warnings: Vec::new(),
     };
     for w in words {
@@ -99,6 +107,7 @@ pub fn parse_options<'a>(words: impl IntoIterator<Item = &'a str>) -> Result<Amp
             "acceptable_tol" => o.solve.acceptable_tol = positive()?,
             "acceptable_iter" => o.solve.acceptable_iter = count()?,
             "mu_init" => o.solve.mu_init = positive()?,
+            "jit" => o.jit = count()? != 0,
             "bound_relax_factor" => {
                 if num < 0.0 {
                     return Err(format!("option {key}={value}: expected a number >= 0"));
