@@ -464,6 +464,10 @@ fn run(cli: Cli) -> Result<bool, String> {
             let opts = parse_overrides(&model)?;
             let mut ok = true;
             for path in &files {
+                if is_nl_file(path) {
+                    ok &= check_nl(path, json)?;
+                    continue;
+                }
                 let compiled = match compile(path, &opts) {
                     Ok(c) => c,
                     Err(msg) => {
@@ -1248,6 +1252,42 @@ fn read_start(path: &str, n: usize, m: usize) -> Result<nmpcc::solve::WarmStart,
 
 /// Solver settings from the CLI's flags; with `verbose` the iteration log
 /// goes to stderr line by line as the solve runs.
+/// `nmpcc check FILE.nl`: read the file, print its sizes (or the error).
+fn check_nl(path: &str, json: bool) -> Result<bool, String> {
+    match nmpcc::nl::read(path) {
+        Ok(p) => {
+            let s = p.model.summary();
+            if json {
+                let mut v = serde_json::to_value(&s).map_err(|e| e.to_string())?;
+                v["file"] = serde_json::json!(path);
+                v["ok"] = serde_json::json!(true);
+                v["warnings"] = serde_json::json!(p.warnings);
+                println!("{v}");
+            } else {
+                for w in &p.warnings {
+                    eprintln!("warning: {path}: {w}");
+                }
+                println!(
+                    "ok {path}: .nl problem: {} variables, {} constraints",
+                    s.variables, s.constraints
+                );
+            }
+            Ok(true)
+        }
+        Err(msg) => {
+            if json {
+                println!(
+                    "{}",
+                    serde_json::json!({"file": path, "ok": false, "error": msg})
+                );
+            } else {
+                eprintln!("error: {msg}");
+            }
+            Ok(false)
+        }
+    }
+}
+
 /// `--bound-relax-factor`, checked (default: the solver's, IPOPT's 1e-8).
 fn bound_relax(given: Option<f64>) -> Result<f64, String> {
     match given {

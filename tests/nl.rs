@@ -224,6 +224,12 @@ fn solve_an_nl_file_prints_json_with_its_names() {
     assert!((v["objective"].as_f64().unwrap_or(0.0) - 17.0140173).abs() < 1e-6);
     assert!(v["variables"]["x[4]"].is_number(), "{out}");
     assert!(v["multipliers"]["c2"].is_number(), "{out}");
+    let (code, out, err) = nmpcc(&["check", &data("hs071.nl"), &data("funcs.nl")]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("hs071.nl: .nl problem: 4 variables, 4 constraints"),
+        "{out}"
+    );
     let (code, _, err) = nmpcc(&["solve", &data("hs071.nl"), "--scenario", "x"]);
     assert_eq!(code, 1);
     assert!(err.contains("no scenarios"), "{err}");
@@ -237,6 +243,9 @@ fn a_malformed_nl_file_exits_1_with_its_location() {
     std::fs::write(&path, "g3 1 1 0\n 2 1 1\n").expect("write");
     let p = path.to_string_lossy().into_owned();
     let (code, _, err) = nmpcc(&["solve", &p]);
+    assert_eq!(code, 1);
+    assert!(err.contains("bad.nl:3:"), "{err}");
+    let (code, _, err) = nmpcc(&["check", &p]);
     assert_eq!(code, 1);
     assert!(err.contains("bad.nl:3:"), "{err}");
     let (code, _, err) = nmpcc(&[&p, "-AMPL"]);
