@@ -3,6 +3,7 @@
 //! panic or hang the reader, every failure must name the file and a line or
 //! byte offset, and every file it accepts must build its derivative kernels
 //! without a panic. In-process, through the library, to stay fast.
+//! `NMPCC_MUTATION_CASES` and `NMPCC_MUTATION_SEED` hunt further.
 
 mod common;
 
@@ -116,9 +117,30 @@ fn located(msg: &str) -> bool {
 
 #[test]
 fn mutated_nl_files_never_panic_or_hang_and_errors_are_located() {
+    let mut texts: Vec<String> = ["hs071", "funcs"]
+        .iter()
+        .map(|name| std::fs::read_to_string(format!("tests/data/nl/{name}.nl")).expect("file"))
+        .collect();
+    // nmpcc's own export of a collocated NLP: long sums, suffixes, 83 variables.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_nmpcc"))
+        .args([
+            "compile",
+            "models/hicks_reactor.nmpc",
+            "--scenario",
+            "qih",
+            "--emit",
+            "nl",
+        ])
+        .output()
+        .expect("nmpcc runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    texts.push(String::from_utf8_lossy(&out.stdout).into_owned());
     let mut originals: Vec<Vec<u8>> = Vec::new();
-    for name in ["hs071", "funcs"] {
-        let text = std::fs::read_to_string(format!("tests/data/nl/{name}.nl")).expect("file");
+    for text in texts {
         originals.push(common::nlbin::to_binary(&text, false));
         originals.push(text.into_bytes());
     }
@@ -129,7 +151,11 @@ fn mutated_nl_files_never_panic_or_hang_and_errors_are_located() {
     let worker = std::thread::Builder::new()
         .stack_size(64 << 20)
         .spawn(move || {
-            let mut rng = StdRng::seed_from_u64(20261218);
+            let seed = std::env::var("NMPCC_MUTATION_SEED")
+                .ok()
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(20261218);
+            let mut rng = StdRng::seed_from_u64(seed);
             let mut failures = 0usize;
             for case in 0..total {
                 let original = &originals[case % originals.len()];
