@@ -100,8 +100,29 @@ fn every_smooth_function_and_maximize_match_ipopt() {
 }
 
 #[test]
+fn suffixes_initial_duals_and_integers_are_kept_or_named() {
+    let text = std::fs::read_to_string(data("suffixes.nl")).expect("file");
+    for bytes in [text.clone().into_bytes(), to_binary(&text, false)] {
+        let p = nmpcc::nl::read_bytes("suffixes.nl", &bytes, None, None).expect("readable");
+        let s = p.scaling.as_ref().expect("scaling_factor kept");
+        assert_eq!(s.vars, [2.0, 1.0]);
+        assert_eq!(s.cons, [0.5]);
+        assert_eq!(s.objective, Some(10.0));
+        assert_eq!(p.duals.as_deref(), Some(&[0.25][..]));
+        assert!(
+            p.warnings
+                .iter()
+                .any(|w| w.contains("1 variables are integer")),
+            "{:?}",
+            p.warnings
+        );
+        assert_eq!(solve(&p.model).status, Status::Optimal);
+    }
+}
+
+#[test]
 fn binary_files_read_as_their_text_and_solve_the_same() {
-    for name in ["hs071", "funcs"] {
+    for name in ["hs071", "funcs", "suffixes"] {
         let text = std::fs::read_to_string(data(&format!("{name}.nl"))).expect("file");
         let t = nmpcc::nl::read_bytes(name, text.as_bytes(), None, None).expect("text");
         let a = solve(&t.model);

@@ -7,7 +7,8 @@ hs071: Hock-Schittkowski 71 (objective 17.0140173) with a named Expression
 (a defined variable, V segment) and a range constraint, written with
 symbolic_solver_labels (comments, .row and .col files). funcs: a maximization
 over every smooth function the reader knows, without labels (names x[j],
-c[i]). Output is deterministic for one Pyomo version (6.11 here).
+c[i]). suffixes: scaling factors, an integer variable, initial duals.
+Output is deterministic for one Pyomo version (6.11 here).
 """
 import os
 
@@ -56,6 +57,24 @@ def funcs():
     return m
 
 
+def suffixes():
+    """Scaling factors (an S segment), an integer variable and initial duals
+    (a d segment), which the reader keeps or warns about."""
+    m = pyo.ConcreteModel()
+    m.x = pyo.Var(initialize=1.5, bounds=(0, 10))
+    m.n = pyo.Var(within=pyo.Integers, initialize=2, bounds=(0, 5))
+    m.obj = pyo.Objective(expr=(m.x - 2) ** 2 + (m.n - 3.2) ** 2)
+    m.c = pyo.Constraint(expr=m.x * m.n >= 4)
+    m.scaling_factor = pyo.Suffix(direction=pyo.Suffix.EXPORT)
+    m.scaling_factor[m.x] = 2.0
+    m.scaling_factor[m.c] = 0.5
+    m.scaling_factor[m.obj] = 10.0
+    m.dual = pyo.Suffix(direction=pyo.Suffix.IMPORT_EXPORT)
+    m.dual[m.c] = 0.25
+    return m
+
+
 if __name__ == "__main__":
     hs071().write(os.path.join(HERE, "hs071.nl"), io_options={"symbolic_solver_labels": True})
     funcs().write(os.path.join(HERE, "funcs.nl"))
+    suffixes().write(os.path.join(HERE, "suffixes.nl"))
