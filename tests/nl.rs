@@ -138,6 +138,30 @@ fn binary_files_read_as_their_text_and_solve_the_same() {
     }
 }
 
+#[test]
+fn asl_power_and_logistic_codes_evaluate_as_their_definitions() {
+    // f(x) = (x - 1)^2 [o82] + logistic(x) [o79] + 2^x [o83] + x^3 [o81]
+    let text =
+        "g3 1 1 0\n 1 0 1 0 0\n 0 1\n 0 0\n 0 1 0\n 0 0 0 1\n 0 0 0 0 0\n 0 1\n 0 0\n 0 0 0 0 0\n\
+                O0 0\no54\n4\no82\no0\nv0\nn-1\no79\nv0\no83\nn2\nv0\no81\nv0\nn3\n\
+                x1\n0 0.5\nb\n3\nG0 1\n0 0\n";
+    let p = nmpcc::nl::read_bytes("pow.nl", text.as_bytes(), None, None).expect("readable");
+    let set = nmpcc::expr::kernel::build(&p.model);
+    let ev = Evaluator::new(&set, true, &JitOptions::default()).expect("native code");
+    let mut nlp = nmpcc::solve::StaticNlp::new(&p.model, &set, &ev);
+    let x: f64 = 0.5;
+    let want = (x - 1.0).powi(2) + 1.0 / (1.0 + (-x).exp()) + 2f64.powf(x) + x.powi(3);
+    let got = nmpcc::solve::Problem::objective(&mut nlp, &[x]);
+    assert!((got - want).abs() < 1e-14, "{got} vs {want}");
+    let mut g = [0.0];
+    nmpcc::solve::Problem::gradient(&mut nlp, &[x], &mut g);
+    let s = 1.0 / (1.0 + (-x).exp());
+    let dwant = 2.0 * (x - 1.0) + s * (1.0 - s) + 2f64.powf(x) * 2f64.ln() + 3.0 * x * x;
+    assert!((g[0] - dwant).abs() < 1e-12, "{} vs {dwant}", g[0]);
+    let e = error_of(text.replace("o81\n", "o80\n").as_bytes());
+    assert!(e.contains("o80 (signpow) is not supported"), "{e}");
+}
+
 /// The message of reading `text` as `bad.nl`.
 fn error_of(text: &[u8]) -> String {
     match nmpcc::nl::read_bytes("bad.nl", text, None, None) {

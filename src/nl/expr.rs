@@ -39,6 +39,10 @@ enum Op {
     Abs,
     Call(Func),
     Sum,
+    /// `x^2` (ASL's `OP2POW`).
+    Square,
+    /// `1/(1 + exp(-x))` (ASL's `OP_logistic`).
+    Logistic,
 }
 
 struct Frame {
@@ -78,6 +82,7 @@ fn unsupported(code: usize) -> Option<&'static str> {
         73 => "iff",
         74 => "alldiff",
         75 => "somesame",
+        80 | 84..=86 => "signpow",
         _ => return None,
     })
 }
@@ -108,6 +113,11 @@ fn opcode(code: usize) -> Option<Op> {
         52 => Op::Call(Func::Acosh),
         53 => Op::Call(Func::Acos),
         54 => Op::Sum,
+        // ASL's own codes for powers with a constant exponent or base, which
+        // its readers make of o5 (writers normally turn them back into o5).
+        81 | 83 => Op::Bin(BinOp::Pow),
+        82 => Op::Square,
+        79 => Op::Logistic,
         _ => return None,
     })
 }
@@ -149,6 +159,18 @@ fn build(op: Op, mut args: Vec<(Expr, u32)>) -> (Expr, u32) {
     match op {
         Op::Neg => (Expr::Neg(Box::new(a)), depth),
         Op::Call(f) => (Expr::Call(f, Box::new(a)), depth),
+        Op::Square => (
+            Expr::Binary(BinOp::Pow, Box::new(a), Box::new(Expr::Const(2.0))),
+            depth,
+        ),
+        Op::Logistic => {
+            let e = Expr::Call(Func::Exp, Box::new(Expr::Neg(Box::new(a))));
+            let den = Expr::Binary(BinOp::Add, Box::new(Expr::Const(1.0)), Box::new(e));
+            (
+                Expr::Binary(BinOp::Div, Box::new(Expr::Const(1.0)), Box::new(den)),
+                depth + 3,
+            )
+        }
         // |a| = sqrt(a^2), which the derivative graph turns into its `abs`
         // node (derivative sign(a), 0 at 0).
         _ => (
