@@ -341,6 +341,17 @@ fn the_ampl_protocol_writes_a_sol_file_with_duals_in_amples_sign() {
     assert!((nums[1] + 0.16146856).abs() < 1e-6, "{sol}");
     assert!((nums[5] - 4.74299964).abs() < 1e-6, "{sol}");
     assert_eq!(lines[o + 17], "objno 0 0");
+    // An infeasible problem still gets its .sol file (and exit code 0).
+    let infeasible =
+        "g3 1 1 0\n 1 1 1 0 0\n 1 1\n 0 0\n 1 1 1\n 0 0 0 1\n 0 0 0 0 0\n 1 1\n 0 0\n 0 0 0 0 0\n\
+                      C0\no5\nv0\nn2\nO0 0\nv0\nr\n2 4\nb\n0 0 1\nJ0 1\n0 0\nG0 1\n0 0\n";
+    std::fs::write(dir.join("inf.nl"), infeasible).expect("write");
+    let stub = dir.join("inf.nl").to_string_lossy().into_owned();
+    let (code, out, err) = nmpcc(&[&stub, "-AMPL"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("infeasible"), "{out}");
+    let sol = std::fs::read_to_string(dir.join("inf.sol")).expect("inf.sol written");
+    assert!(sol.trim_end().ends_with("objno 0 200"), "{sol}");
     let (code, out, _) = nmpcc(&["-v"]);
     assert_eq!(code, 0);
     assert!(
