@@ -10,6 +10,9 @@ use nmpcc::transcribe::{ControllerCode, ModelCode};
 use std::io::{IsTerminal, Write};
 use std::process::ExitCode;
 
+#[path = "cli/ampl.rs"]
+mod ampl;
+
 #[derive(Parser)]
 #[command(name = "nmpcc", version, about = "Nonlinear model predictive control compiler", long_about = None)]
 struct Cli {
@@ -160,6 +163,12 @@ enum Command {
         /// Wall-time limit of the solve, seconds
         #[arg(long)]
         max_seconds: Option<f64>,
+        /// Relax every bound by this relative amount (IPOPT's
+        /// bound_relax_factor; 0 solves the NLP exactly as written, which
+        /// makes an `.nl` export and its model solve alike: the collocated
+        /// NLP never relaxes its elastic slacks)
+        #[arg(long, value_name = "F")]
+        bound_relax_factor: Option<f64>,
         /// Start a scenario's NLP from this point: JSON with `x` (one value
         /// per NLP variable) and optionally `lambda`, `z_lower`, `z_upper`, as
         /// `benches/ipopt_nl.py --solution` writes them; the barrier starts at
@@ -340,6 +349,19 @@ fn restore_default_sigpipe() {
 
 fn main() -> ExitCode {
     restore_default_sigpipe();
+    let args: Vec<String> = std::env::args().collect();
+    // AMPL's and Pyomo's ways of calling a solver, which clap would refuse:
+    // `nmpcc -v` for the version, `nmpcc STUB -AMPL [key=value ...]` to solve.
+    if args.len() == 2 && args[1] == "-v" {
+        println!(
+            "nmpcc {} (AMPL solver interface: nmpcc STUB -AMPL)",
+            env!("CARGO_PKG_VERSION")
+        );
+        return ExitCode::SUCCESS;
+    }
+    if args.iter().skip(1).any(|a| a == "-AMPL") {
+        return on_worker(move || ampl::run(&args[1..]));
+    }
     // Usage errors exit with 1, as every other bad input does (clap's own
     // convention is 2); --help and --version still exit with 0.
     let cli = match Cli::try_parse() {
@@ -353,10 +375,15 @@ fn main() -> ExitCode {
             };
         }
     };
+    on_worker(move || run(cli))
+}
+
+/// Run a command on a thread with a large stack; its result to an exit code.
+fn on_worker(f: impl FnOnce() -> Result<bool, String> + Send + 'static) -> ExitCode {
     let worker = std::thread::Builder::new()
         .name("nmpcc".into())
         .stack_size(STACK_BYTES)
-        .spawn(move || run(cli));
+        .spawn(f);
     let result = match worker {
         Ok(handle) => handle
             .join()
@@ -473,6 +500,10 @@ fn run(cli: Cli) -> Result<bool, String> {
             let opts = parse_overrides(&model)?;
             let mut ok = true;
             for path in &files {
+                if is_nl_file(path) {
+                    ok &= check_nl(path, json)?;
+                    continue;
+                }
                 let compiled = match compile(path, &opts) {
                     Ok(c) => c,
                     Err(msg) => {
@@ -593,6 +624,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             tol,
             max_iter,
             max_seconds,
+            bound_relax_factor,
             start,
             write_point,
             solver,
@@ -600,6 +632,11 @@ fn run(cli: Cli) -> Result<bool, String> {
             nlp: nlp_args,
             model,
         } => {
+            if is_nl_file(&file) {
+                return Err(format!(
+                    "`{file}` is an .nl file: it has no scenarios; solve it without --scenario"
+                ));
+            }
             let compiled = compile_and_report(&file, &model)?;
             let Some(m) = &compiled.model else {
                 return Ok(false);
@@ -611,7 +648,13 @@ fn run(cli: Cli) -> Result<bool, String> {
                 jit: !no_jit,
             };
             with_scenario_nlp(m, &build, |nlp| {
-                let mut sopts = solver_options(tol, max_iter, max_seconds, verbose, &solver)?;
+                let limits = SolveLimits {
+                    tol,
+                    max_iter,
+                    max_seconds,
+                    bound_relax_factor,
+                };
+                let mut sopts = solver_options(&limits, verbose, &solver)?;
                 let warm = match &start {
                     Some(path) => {
                         sopts.mu_init = 1e-6;
@@ -698,6 +741,7 @@ fn run(cli: Cli) -> Result<bool, String> {
             tol,
             max_iter,
             max_seconds,
+            bound_relax_factor,
             start,
             write_point,
             solver,
@@ -711,6 +755,24 @@ fn run(cli: Cli) -> Result<bool, String> {
                         .into(),
                 );
             }
+            let limits = SolveLimits {
+                tol,
+                max_iter,
+                max_seconds,
+                bound_relax_factor,
+            };
+            let sopts = solver_options(&limits, verbose, &solver)?;
+            if is_nl_file(&file) {
+                if !model.params.is_empty() {
+                    return Err("--param applies to .nmpc models, not to .nl files".into());
+                }
+                let p = nmpcc::nl::read(&file)?;
+                for w in &p.warnings {
+                    eprintln!("warning: {file}: {w}");
+                }
+                let exact = (p.exact_vars.clone(), p.exact_rows.clone());
+                return solve_static(&p.model, &p.sources, !no_jit, &sopts, json, exact);
+            }
             let compiled = compile_and_report(&file, &model)?;
             let Some(m) = &compiled.model else {
                 return Ok(false);
@@ -722,30 +784,14 @@ fn run(cli: Cli) -> Result<bool, String> {
                     if names.is_empty() { "none".to_string() } else { names.join(", ") }
                 ));
             }
-            let (set, ev) = kernels(m, !no_jit)?;
-            let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev);
-            let sopts = solver_options(tol, max_iter, max_seconds, verbose, &solver)?;
-            let sol = nmpcc::solve::solve(&mut nlp, &sopts, None);
-            if !sol.status.is_success() {
-                eprintln!(
-                    "error: the solver stopped: {:?} ({})",
-                    sol.status, sol.message
-                );
-                eprint!(
-                    "{}",
-                    report::solve_failure(m, &compiled.sources, &set, &ev, &sol)
-                );
-            }
-            if json {
-                println!(
-                    "{}",
-                    serde_json::to_string_pretty(&report::solve_json(m, &sol))
-                        .map_err(|e| e.to_string())?
-                );
-            } else {
-                print!("{}", report::solve_summary(m, &sol));
-            }
-            Ok(sol.status.is_success())
+            solve_static(
+                m,
+                &compiled.sources,
+                !no_jit,
+                &sopts,
+                json,
+                Default::default(),
+            )
         }
         Command::Simulate {
             file,
@@ -840,14 +886,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 std::fs::write(path, nlp.to_nl())
                     .map_err(|e| format!("cannot write `{path}`: {e}"))?;
             }
-            let defaults = nmpcc::solve::Options::default();
-            let sopts = solver_options(
-                defaults.tol,
-                defaults.max_iter,
-                None,
-                verbose,
-                &SolverArgs::default(),
-            )?;
+            let sopts = solver_options(&SolveLimits::default(), verbose, &SolverArgs::default())?;
             let sol = nmpcc::solve::solve(&mut nlp, &sopts, None);
             let values = nlp.values(&sol.x);
             if json {
@@ -1262,10 +1301,117 @@ fn read_start(path: &str, n: usize, m: usize) -> Result<nmpcc::solve::WarmStart,
 
 /// Solver settings from the CLI's flags; with `verbose` the iteration log
 /// goes to stderr line by line as the solve runs.
-fn solver_options(
+/// `nmpcc check FILE.nl`: read the file, print its sizes (or the error).
+fn check_nl(path: &str, json: bool) -> Result<bool, String> {
+    match nmpcc::nl::read(path) {
+        Ok(p) => {
+            let s = p.model.summary();
+            if json {
+                let mut v = serde_json::to_value(&s).map_err(|e| e.to_string())?;
+                v["file"] = serde_json::json!(path);
+                v["ok"] = serde_json::json!(true);
+                v["warnings"] = serde_json::json!(p.warnings);
+                println!("{v}");
+            } else {
+                for w in &p.warnings {
+                    eprintln!("warning: {path}: {w}");
+                }
+                println!(
+                    "ok {path}: .nl problem: {} variables, {} constraints",
+                    s.variables, s.constraints
+                );
+            }
+            Ok(true)
+        }
+        Err(msg) => {
+            if json {
+                println!(
+                    "{}",
+                    serde_json::json!({"file": path, "ok": false, "error": msg})
+                );
+            } else {
+                eprintln!("error: {msg}");
+            }
+            Ok(false)
+        }
+    }
+}
+
+/// `--bound-relax-factor`, checked (default: the solver's, IPOPT's 1e-8).
+fn bound_relax(given: Option<f64>) -> Result<f64, String> {
+    match given {
+        None => Ok(nmpcc::solve::Options::default().bound_relax),
+        Some(f) if f >= 0.0 && f.is_finite() => Ok(f),
+        Some(f) => Err(format!(
+            "--bound-relax-factor must be a number >= 0, not {f}"
+        )),
+    }
+}
+
+/// Whether `solve` reads a file as AMPL's `.nl` (by its name or its first
+/// bytes) rather than as a model.
+fn is_nl_file(path: &str) -> bool {
+    let mut head = [0u8; 2];
+    let n = std::fs::File::open(path)
+        .and_then(|mut f| std::io::Read::read(&mut f, &mut head))
+        .unwrap_or(0);
+    nmpcc::nl::is_nl(path, &head[..n])
+}
+
+/// Solve a static NLP (a `.nmpc` model's or an `.nl` file's) and print the
+/// result: the summary or JSON, and on failure the report of why.
+fn solve_static(
+    m: &nmpcc::model::Model,
+    sources: &nmpcc::lang::source::Sources,
+    jit: bool,
+    sopts: &nmpcc::solve::Options,
+    json: bool,
+    exact: (Vec<bool>, Vec<bool>),
+) -> Result<bool, String> {
+    let (set, ev) = kernels(m, jit)?;
+    let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev).with_exact(exact.0, exact.1);
+    let sol = nmpcc::solve::solve(&mut nlp, sopts, None);
+    if !sol.status.is_success() {
+        eprintln!(
+            "error: the solver stopped: {:?} ({})",
+            sol.status, sol.message
+        );
+        eprint!("{}", report::solve_failure(m, sources, &set, &ev, &sol));
+    }
+    if json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&report::solve_json(m, &sol)).map_err(|e| e.to_string())?
+        );
+    } else {
+        print!("{}", report::solve_summary(m, &sol));
+    }
+    Ok(sol.status.is_success())
+}
+
+/// `solve`'s own flags for what IPOPT has options for.
+struct SolveLimits {
     tol: f64,
     max_iter: usize,
     max_seconds: Option<f64>,
+    bound_relax_factor: Option<f64>,
+}
+
+impl Default for SolveLimits {
+    fn default() -> SolveLimits {
+        let d = nmpcc::solve::Options::default();
+        SolveLimits {
+            tol: d.tol,
+            max_iter: d.max_iter,
+            max_seconds: None,
+            bound_relax_factor: None,
+        }
+    }
+}
+
+/// The flags, then the options file and each --option over them.
+fn solver_options(
+    limits: &SolveLimits,
     verbose: bool,
     args: &SolverArgs,
 ) -> Result<nmpcc::solve::Options, String> {
@@ -1273,9 +1419,10 @@ fn solver_options(
         eprintln!("{}", report::iter_line(line));
     }
     let mut opts = nmpcc::solve::Options {
-        tol,
-        max_iter,
-        max_seconds: max_seconds.unwrap_or(f64::INFINITY),
+        tol: limits.tol,
+        max_iter: limits.max_iter,
+        max_seconds: limits.max_seconds.unwrap_or(f64::INFINITY),
+        bound_relax: bound_relax(limits.bound_relax_factor)?,
         print_level: if verbose { 5 } else { 0 },
         ..Default::default()
     };

@@ -603,6 +603,28 @@ impl Differentiator {
                         let den = g.add(one, sq);
                         g.div(one, den)
                     }
+                    // 1/sqrt(1 - a^2), -1/sqrt(1 - a^2), 1/sqrt(a^2 + 1),
+                    // 1/sqrt(a^2 - 1), 1/(1 - a^2)
+                    Func::Asin | Func::Acos | Func::Asinh | Func::Acosh | Func::Atanh => {
+                        let one = g.constant(1.0);
+                        let sq = g.mul(a, a);
+                        let base = match f {
+                            Func::Asin | Func::Acos | Func::Atanh => g.sub(one, sq),
+                            Func::Asinh => g.add(sq, one),
+                            _ => g.sub(sq, one),
+                        };
+                        let den = if f == Func::Atanh {
+                            base
+                        } else {
+                            g.call(Func::Sqrt, base)
+                        };
+                        let d = g.div(one, den);
+                        if f == Func::Acos {
+                            g.neg(d)
+                        } else {
+                            d
+                        }
+                    }
                 };
                 g.mul(inner, da)
             }
@@ -669,6 +691,43 @@ mod tests {
         let mut out = [f64::NAN];
         prog.eval(&[0.0], &[], &mut out);
         assert_eq!(out[0], 0.0);
+    }
+
+    #[test]
+    fn inverse_functions_have_the_derivatives_of_finite_differences() {
+        // Points inside each domain: asin, acos, atanh on (-1, 1), acosh > 1.
+        let cases = [
+            (Func::Asin, [-0.7, 0.1, 0.6]),
+            (Func::Acos, [-0.7, 0.1, 0.6]),
+            (Func::Atanh, [-0.7, 0.1, 0.6]),
+            (Func::Asinh, [-3.0, 0.2, 4.0]),
+            (Func::Acosh, [1.2, 2.0, 7.5]),
+        ];
+        for (f, points) in cases {
+            let mut g = Graph::new();
+            let x = g.input(0);
+            let y = g.call(f, x);
+            let mut d = Differentiator::new(Deps::new(&[0], 1));
+            let dy = d.diff(&mut g, y, 0);
+            let d2y = d.diff(&mut g, dy, 0);
+            let prog = tape::Program::new(&g, &[y, dy, d2y]);
+            for p in points {
+                let mut out = [0.0; 3];
+                prog.eval(&[p], &[], &mut out);
+                let h = 1e-5;
+                let fd1 = (f.eval(p + h) - f.eval(p - h)) / (2.0 * h);
+                let fd2 = (f.eval(p + h) - 2.0 * f.eval(p) + f.eval(p - h)) / (h * h);
+                assert_eq!(out[0], f.eval(p), "{f:?}");
+                assert!(
+                    (out[1] - fd1).abs() < 1e-8 * fd1.abs().max(1.0),
+                    "{f:?}'({p})"
+                );
+                assert!(
+                    (out[2] - fd2).abs() < 1e-4 * fd2.abs().max(1.0),
+                    "{f:?}''({p})"
+                );
+            }
+        }
     }
 
     #[test]

@@ -20,7 +20,7 @@ use super::problem::Problem;
 
 mod options;
 mod restoration;
-pub use options::{OptionNote, Options, ScalingMethod};
+pub use options::{OptionNote, Options, ScalingMethod, NAMES as OPTION_NAMES};
 use serde::Serialize;
 use std::time::Instant;
 

@@ -5,5 +5,5 @@ pub mod ipm;
 pub mod linsys;
 pub mod problem;
 
-pub use ipm::{solve, IterLog, Options, Sensitivity, Solution, Status, WarmStart};
+pub use ipm::{solve, IterLog, Options, Sensitivity, Solution, Status, WarmStart, OPTION_NAMES};
 pub use problem::{ParamDerivatives, Problem, StaticNlp};
