@@ -12,7 +12,17 @@ fn every_model_and_library_file_checks_cleanly() {
     assert!(files.len() >= 7 + 25);
     for rel in files {
         let c = common::compile_repo_file(&rel, &Options::default());
-        assert!(c.diags.is_empty(), "{rel}:\n{}", common::rendered(&c));
+        // Hock and Schittkowski publish some starting points outside the
+        // bounds (HS013's x = (-2, -2) with x >= 0): the problems keep them,
+        // and `check` says so.
+        let published_start = |d: &nmpcc::lang::diag::Diagnostic| {
+            rel.starts_with("models/nlp/") && !d.is_error() && d.message.contains("outside its bounds")
+        };
+        assert!(
+            c.diags.iter().all(published_start),
+            "{rel}:\n{}",
+            common::rendered(&c)
+        );
         assert!(c.model.is_some(), "{rel} produced no model");
     }
 }

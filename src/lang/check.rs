@@ -6,7 +6,8 @@
 //! - Structural DAE index at most 1: the equations can be matched one-to-one to the
 //!   unknowns `der(x)` and `z` they contain (Jacobian w.r.t. `(xdot, z)` structurally
 //!   nonsingular).
-//! - Controls without bounds are allowed but warned about.
+//! - Controls without bounds are allowed but warned about, and so is an `init`
+//!   outside its variable's bounds.
 
 use crate::lang::diag::Diagnostic;
 use crate::model::{Expr, Model, VarId, VarKind};
@@ -19,6 +20,7 @@ pub fn check(model: &Model) -> Vec<Diagnostic> {
             VarKind::State | VarKind::Algebraic | VarKind::Control
         )
     });
+    check_inits(model, &mut diags);
     if model.is_static_nlp() {
         check_static(model, &mut diags);
         if dynamic {
@@ -60,6 +62,43 @@ pub fn check(model: &Model) -> Vec<Diagnostic> {
         }
     }
     diags
+}
+
+/// An `init` outside its variable's bounds: the solver starts from the
+/// projection, the plant (for a control) runs with it, so the value written
+/// is not the one used.
+fn check_inits(model: &Model, diags: &mut Vec<Diagnostic>) {
+    for v in &model.vars {
+        let Some(init) = v.init else { continue };
+        if init >= v.lo && init <= v.hi {
+            continue;
+        }
+        let what = match v.kind {
+            VarKind::Control => "the plant is run with the nearest bound until the first plan",
+            VarKind::Disturbance => "a disturbance outside its bounds makes the problem infeasible",
+            VarKind::State if v.soft.is_some() => {
+                "it is the initial state of scenarios without `initial`: the first plans pay the soft bounds' penalty"
+            }
+            VarKind::State => {
+                "it is the initial state of scenarios without `initial`: the first NLPs may be infeasible"
+            }
+            _ => "the solver starts from a point pushed inside the bounds instead",
+        };
+        diags.push(
+            Diagnostic::warning(
+                v.span,
+                format!(
+                    "`{}` starts at {init}, outside its bounds [{}, {}]",
+                    v.name, v.lo, v.hi
+                ),
+            )
+            .with_label("init outside the bounds")
+            .with_hint(format!(
+                "{what}; give an `init` within [{}, {}]",
+                v.lo, v.hi
+            )),
+        );
+    }
 }
 
 fn check_static(model: &Model, diags: &mut Vec<Diagnostic>) {

@@ -114,6 +114,8 @@ pub struct Sensitivity {
 
 // Constants of the paper.
 const KAPPA_EPS: f64 = 10.0;
+/// IPOPT's `barrier_tol_factor` (κ_ε in the paper), in the barrier's floor.
+const BARRIER_TOL_FACTOR: f64 = 10.0;
 const KAPPA_MU: f64 = 0.2;
 const THETA_MU: f64 = 1.5;
 const TAU_MIN: f64 = 0.99;
@@ -138,15 +140,6 @@ const DELTA_W_MAX: f64 = 1e40;
 const KAPPA_W_MINUS: f64 = 1.0 / 3.0;
 const KAPPA_W_PLUS: f64 = 8.0;
 const KAPPA_W_PLUS_BAR: f64 = 100.0;
-/// A constraint regularization every Newton step gets (times μ^κc): it makes
-/// the KKT matrix quasi-definite, which an LDLᵀ without pivoting factors
-/// stably. Without it a rank-deficient Jacobian (the two-column train's steady
-/// state has three zero eigenvalues in its first KKT matrix) can factor with the
-/// "right" inertia and give a garbage step. Small enough that the HS set and the
-/// train reach the same optima as IPOPT. Measured fragile: with 3e-9 the ABCD
-/// CSTR and with 1e-11 the train end in a failed restoration phase, so the
-/// restoration phase, not this value, is what needs to become robust.
-const QUASI_DEFINITE_DC: f64 = 1e-9;
 /// A Newton step whose refined KKT residual stays above this (relative) is
 /// treated as coming from a singular matrix, as IPOPT's
 /// `residual_ratio_singular`: the matrix is perturbed more and the step
@@ -154,6 +147,9 @@ const QUASI_DEFINITE_DC: f64 = 1e-9;
 /// the right inertia and still give a step of no use (the train's N = 25
 /// restoration phase: residuals 1e-4 to 4e-2).
 const RESIDUAL_RATIO_SINGULAR: f64 = 1e-5;
+/// A solve whose residual ratio stays above this after refinement asks for
+/// a more accurate factorization (IPOPT's `residual_ratio_max`).
+const RESIDUAL_RATIO_MAX: f64 = 1e-10;
 /// How many times a step is recomputed with more perturbation.
 const MAX_ACCURACY_RETRIES: usize = 4;
 const DELTA_C_BAR: f64 = 1e-8;
@@ -162,6 +158,14 @@ const MAX_RESTORATION_ITER: usize = 200;
 /// IPOPT's `filter_reset_trigger` and `max_filter_resets`.
 const FILTER_RESET_TRIGGER: usize = 5;
 const MAX_FILTER_RESETS: usize = 5;
+
+/// lhs <= rhs up to the round-off of `base` (IPOPT's `Compare_le`): once the
+/// barrier function's changes are below its own precision, a decrease test
+/// that insists on them backtracks to steps of 1e-10 and never ends (CUTE's
+/// PALMER1 ran its 3,000 iterations so).
+fn le(lhs: f64, rhs: f64, base: f64) -> bool {
+    lhs - rhs <= 10.0 * f64::EPSILON * base.abs()
+}
 
 fn norm_inf(v: &[f64]) -> f64 {
     v.iter().fold(0.0f64, |m, x| m.max(x.abs()))
@@ -472,6 +476,24 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
     }
 
     /// Slacks to the bounds, zero where there is no bound.
+    /// IPOPT's slack move: where round-off has left a slack at (or within
+    /// ε min(1, μ) of) zero, the bound is moved away by ε^¾ of its magnitude,
+    /// so that z/s stays finite. A step to the fraction of the boundary can
+    /// round onto the bound itself: HS116's inequality slacks at 1e3 with a
+    /// gap of 1e-13 did, and z/s became infinite.
+    fn move_bounds(&mut self, w: &[f64], mu: f64) {
+        let s_min = f64::EPSILON * mu.min(1.0);
+        let slack_move = f64::EPSILON.powf(0.75);
+        for j in 0..self.nw {
+            if self.has_l[j] && w[j] - self.wl[j] < s_min {
+                self.wl[j] -= slack_move * 1f64.max(self.wl[j].abs());
+            }
+            if self.has_u[j] && self.wu[j] - w[j] < s_min {
+                self.wu[j] += slack_move * 1f64.max(self.wu[j].abs());
+            }
+        }
+    }
+
     fn slacks(&self, w: &[f64]) -> (Vec<f64>, Vec<f64>) {
         let sl = (0..self.nw)
             .map(|j| {
@@ -678,10 +700,14 @@ pub fn solve<P: Problem + ?Sized>(
             slack[i] = Some(sl_bounds.len());
             gl[i] = lo;
             gu[i] = hi;
+            // Relaxed as the row is written, then scaled (as IPOPT does): a
+            // relaxation of the scaled bound would be 1/s times larger in the
+            // row's own units (1e-2 on HS106's rows scaled by 1e-6).
             sl_bounds.push(if p.exact_row(i) {
                 (lo, hi)
             } else {
-                (relax(lo, -1.0), relax(hi, 1.0))
+                let s = con_scale[i];
+                (relax(lo / s, -1.0) * s, relax(hi / s, 1.0) * s)
             });
         }
     }
@@ -721,6 +747,7 @@ pub fn solve<P: Problem + ?Sized>(
         Err(e) => return fail(Status::SingularKkt, e, x0),
     };
     ldlt.set_check_inertia(opts.check_inertia);
+    ldlt.set_pivot_threshold(opts.pivot_threshold, opts.pivot_threshold_max);
     ldlt.set_dump(opts.kkt_dump_dir.clone());
     let nnz = pattern.nnz();
     let kkt = Kkt {
@@ -1026,20 +1053,25 @@ fn run<P: Problem + ?Sized>(
         if !ipm.time_left() {
             end_here!(Status::MaxTime, iter, "time limit reached");
         }
-        // Barrier update (section 3.1, monotone Fiacco-McCormick).
+        // Barrier update (section 3.1, monotone Fiacco-McCormick), down to
+        // IPOPT's floor: low enough for the scaled tolerance and for the
+        // unscaled complementarity (z/obj_scale times s: HS099's objective
+        // scaled by 4e-7 needs mu near 4e-12, where tol/10 stops at 1e-9).
+        let mu_floor =
+            ipm.opts.tol.min(ipm.opts.compl_inf_tol * ipm.obj_scale) / (BARRIER_TOL_FACTOR + 1.0);
         loop {
             let e_mu = (inf_du / s_d).max(inf_pr).max(compl(mu) / s_c);
-            if e_mu > KAPPA_EPS * mu || mu <= ipm.opts.tol / 10.0 {
+            if e_mu > KAPPA_EPS * mu || mu <= mu_floor {
                 break;
             }
-            mu = (ipm.opts.tol / 10.0).max((KAPPA_MU * mu).min(mu.powf(THETA_MU)));
+            mu = mu_floor.max((KAPPA_MU * mu).min(mu.powf(THETA_MU)));
             tau = TAU_MIN.max(1.0 - mu);
             filter.clear();
         }
         // The Newton step.
         ipm.hess(&w, 1.0, &y);
         let sigma = ipm.sigma(&sl, &su, &zl, &zu);
-        let min_dc = QUASI_DEFINITE_DC * mu.powf(KAPPA_C);
+        let min_dc = ipm.opts.always_delta_c * mu.powf(KAPPA_C);
         let Some((mut delta_w, _)) = ipm.factor(&sigma, mu, min_dc) else {
             end_here!(
                 Status::SingularKkt,
@@ -1068,6 +1100,16 @@ fn run<P: Problem + ?Sized>(
         }
         let original = rhs.clone();
         let mut res = ipm.solve_kkt(&mut rhs);
+        // An inaccurate solve first asks for a more stable factorization (a
+        // larger pivot threshold), as IPOPT asks MUMPS; only if that does
+        // not help is the matrix treated as singular below.
+        while res > RESIDUAL_RATIO_MAX && ipm.kkt.ldlt.increase_quality() {
+            if ipm.kkt.factor() != ipm.wanted_inertia() {
+                break;
+            }
+            rhs.copy_from_slice(&original);
+            res = ipm.solve_kkt(&mut rhs);
+        }
         let mut retries = 0;
         while (res > RESIDUAL_RATIO_SINGULAR || res.is_nan()) && retries < MAX_ACCURACY_RETRIES {
             let from = if delta_w == 0.0 {
@@ -1144,10 +1186,10 @@ fn run<P: Problem + ?Sized>(
                 let switching =
                     gphi_d < 0.0 && alpha * (-gphi_d).powf(S_PHI) > DELTA * theta.powf(S_THETA);
                 let (ok, f_type) = if theta <= theta_min && switching {
-                    (pht <= phi + ETA_PHI * alpha * gphi_d, true)
+                    (le(pht, phi + ETA_PHI * alpha * gphi_d, phi), true)
                 } else {
                     (
-                        tht <= (1.0 - GAMMA_THETA) * theta || pht <= phi - GAMMA_PHI * theta,
+                        tht <= (1.0 - GAMMA_THETA) * theta || le(pht, phi - GAMMA_PHI * theta, phi),
                         false,
                     )
                 };
@@ -1191,11 +1233,11 @@ fn run<P: Problem + ?Sized>(
                         let ths = norm_1(&cs);
                         let phs = ipm.phi(fs, &ws, mu);
                         let (ok, f_type) = if theta <= theta_min && switching {
-                            (phs <= phi + ETA_PHI * alpha * gphi_d, true)
+                            (le(phs, phi + ETA_PHI * alpha * gphi_d, phi), true)
                         } else {
                             (
                                 ths <= (1.0 - GAMMA_THETA) * theta
-                                    || phs <= phi - GAMMA_PHI * theta,
+                                    || le(phs, phi - GAMMA_PHI * theta, phi),
                                 false,
                             )
                         };
@@ -1255,6 +1297,7 @@ fn run<P: Problem + ?Sized>(
                     filter.push(((1.0 - GAMMA_THETA) * theta, phi - GAMMA_PHI * theta));
                 }
                 w = wt;
+                ipm.move_bounds(&w, mu);
                 f = ft;
                 c = ctv;
                 for i in 0..m {
@@ -1418,6 +1461,51 @@ struct Trial {
     dy: Vec<f64>,
 }
 
+/// The point a solve returns, its objective and its violation (bounds and
+/// constraints, unscaled). The iterates live in bounds relaxed by
+/// `bound_relax_factor`; projected into the bounds as given (IPOPT's
+/// `honor_original_bounds`), a variable at a bound of 1e4 moves by up to 1e-4
+/// and the constraints it enters move with it (HS106: a violation of 1e-2
+/// where the iterate had 1e-9). The projection is returned only where it is
+/// no more violated than the iterate itself, which otherwise is: its bounds
+/// are violated by at most the relaxation.
+fn returned_point<P: Problem + ?Sized>(ipm: &mut Ipm<'_, P>, w: &[f64]) -> (Vec<f64>, f64, f64) {
+    let (xl, xu, gl, gu) = ipm.p.bounds();
+    let iterate = ipm.x(w).to_vec();
+    let projected: Vec<f64> = iterate
+        .iter()
+        .enumerate()
+        .map(|(j, v)| v.max(xl[j]).min(xu[j]))
+        .collect();
+    let mut violation = |x: &[f64]| {
+        let mut g = vec![0.0; ipm.m];
+        ipm.p.constraints(x, &mut g);
+        (0..ipm.m)
+            .map(|i| (gl[i] - g[i]).max(g[i] - gu[i]).max(0.0))
+            .chain((0..x.len()).map(|j| (xl[j] - x[j]).max(x[j] - xu[j]).max(0.0)))
+            .fold(0.0f64, |a, v| {
+                if v.is_nan() || a.is_nan() {
+                    f64::NAN
+                } else {
+                    a.max(v)
+                }
+            })
+    };
+    let v_projected = violation(&projected);
+    let (x, viol) = if projected == iterate || v_projected <= ipm.opts.constr_viol_tol.min(1e-8) {
+        (projected, v_projected)
+    } else {
+        let v_iterate = violation(&iterate);
+        if v_projected <= v_iterate {
+            (projected, v_projected)
+        } else {
+            (iterate, v_iterate)
+        }
+    };
+    let objective = ipm.p.objective(&x);
+    (x, objective, viol)
+}
+
 #[allow(clippy::too_many_arguments)]
 fn finish<P: Problem + ?Sized>(
     ipm: &mut Ipm<'_, P>,
@@ -1431,28 +1519,7 @@ fn finish<P: Problem + ?Sized>(
     message: String,
 ) -> Solution {
     let n = ipm.n;
-    // As IPOPT's honor_original_bounds: the point is projected into the bounds
-    // as given (the iterates live in bounds relaxed by 1e-8).
-    let (xl, xu, gl, gu) = ipm.p.bounds();
-    let x: Vec<f64> = ipm
-        .x(w)
-        .iter()
-        .enumerate()
-        .map(|(j, v)| v.max(xl[j]).min(xu[j]))
-        .collect();
-    let objective = ipm.p.objective(&x);
-    let mut g = vec![0.0; ipm.m];
-    ipm.p.constraints(&x, &mut g);
-    let viol = (0..ipm.m)
-        .map(|i| (gl[i] - g[i]).max(g[i] - gu[i]).max(0.0))
-        .chain((0..n).map(|j| (xl[j] - x[j]).max(x[j] - xu[j]).max(0.0)))
-        .fold(0.0f64, |a, v| {
-            if v.is_nan() || a.is_nan() {
-                f64::NAN
-            } else {
-                a.max(v)
-            }
-        });
+    let (x, objective, viol) = returned_point(ipm, w);
     let lambda: Vec<f64> = (0..ipm.m)
         .map(|i| y.get(i).copied().unwrap_or(0.0) * ipm.con_scale[i] / ipm.obj_scale)
         .collect();

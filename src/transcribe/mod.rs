@@ -108,10 +108,10 @@ pub struct OcpSpec {
     pub setpoint: Vec<f64>,
     /// The initial state, per model state in order.
     pub x0: Vec<f64>,
-    /// The controls of the initial point, per model control in order: what
-    /// the plant runs with before the controller has a plan (its fallback
-    /// when the first NLP fails; at a steady initial point this holds the
-    /// plant where it is).
+    /// The controls of the initial point, per model control in order and
+    /// projected onto their bounds: what the plant runs with before the
+    /// controller has a plan (its fallback when the first NLP fails; at a
+    /// steady initial point this holds the plant where it is).
     pub u0: Vec<f64>,
     /// Value of every model variable used as a fixed input (disturbances).
     pub fixed: Vec<f64>,

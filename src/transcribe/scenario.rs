@@ -130,9 +130,11 @@ pub fn ocp_spec(
         }
     }
     let states: Vec<VarId> = model.vars_of(VarKind::State).map(|(v, _)| v).collect();
+    // Projected onto the control bounds: the plant must never be run with a
+    // control it cannot have (an `init` outside the bounds, or none: 0).
     let u0 = model
         .vars_of(VarKind::Control)
-        .map(|(v, _)| initial[v.index()])
+        .map(|(v, var)| initial[v.index()].max(var.lo).min(var.hi))
         .collect();
     Ok(OcpSpec {
         horizon,

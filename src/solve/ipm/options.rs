@@ -68,6 +68,17 @@ pub struct Options {
     pub print_level: u8,
     /// The factorization of the KKT systems.
     pub linear_solver: LinearSolver,
+    /// The pivot threshold u the factorization starts with (IPOPT's
+    /// `mumps_pivtol`); raised, up to 0.1, when a solve is inaccurate.
+    pub pivot_threshold: f64,
+    /// How far it may be raised (IPOPT's `mumps_pivtolmax`).
+    pub pivot_threshold_max: f64,
+    /// A constraint regularization δc = this · μ^¼ on every Newton step, not
+    /// only where the KKT matrix is singular (IPOPT: 0). It made the KKT
+    /// matrix quasi-definite for the factorization without pivoting, which a
+    /// rank-deficient Jacobian otherwise factored with a wrong "right"
+    /// inertia; with pivoting it is not needed.
+    pub always_delta_c: f64,
     /// Compare every factorization's inertia with a dense eigendecomposition
     /// (KKT matrices up to 3000 rows; O(n³) each): the counts come back in
     /// [`super::Solution::inertia_checks`].
@@ -101,6 +112,9 @@ impl Default for Options {
             on_iteration: None,
             print_level: 0,
             linear_solver: LinearSolver::default(),
+            always_delta_c: 0.0,
+            pivot_threshold: crate::solve::linsys::DEFAULT_THRESHOLD,
+            pivot_threshold_max: crate::solve::linsys::front_max_threshold(),
             check_inertia: false,
             kkt_dump_dir: None,
         }
@@ -259,6 +273,27 @@ impl Options {
                 self.print_level = v.min(12) as u8;
             }
             "check_inertia" => self.check_inertia = yes_no(name, value)?,
+            "always_delta_c" => self.always_delta_c = nonnegative(name, value)?,
+            "pivtol" | "mumps_pivtol" | "ma57_pivtol" | "ma27_pivtol" => {
+                let v = nonnegative(name, value)?;
+                if v > crate::solve::linsys::front_max_threshold() {
+                    return Err(format!(
+                        "option {name}: at most {}",
+                        crate::solve::linsys::front_max_threshold()
+                    ));
+                }
+                self.pivot_threshold = v;
+            }
+            "pivtolmax" | "mumps_pivtolmax" | "ma57_pivtolmax" | "ma27_pivtolmax" => {
+                let v = nonnegative(name, value)?;
+                if v > crate::solve::linsys::front_max_threshold() {
+                    return Err(format!(
+                        "option {name}: at most {}",
+                        crate::solve::linsys::front_max_threshold()
+                    ));
+                }
+                self.pivot_threshold_max = v;
+            }
             "kkt_dump_dir" => self.kkt_dump_dir = Some(value.trim().into()),
             "mu_strategy" => {
                 if value.trim() != "monotone" {

@@ -31,10 +31,9 @@ const PANEL: usize = 16;
 /// Trailing updates of at most this many multiply-adds (rows² × pivots) run
 /// as plain loops.
 const SMALL_UPDATE: usize = 4096;
-/// Duff–Reid threshold u: a pivot's entries of L are bounded by 1/u. IPOPT's
-/// MA27/MA57 and MUMPS interfaces use 1e-8 to 1e-2; 1e-2 is MA57's default and
-/// keeps the growth small enough that iterative refinement is rarely needed.
-pub const THRESHOLD: f64 = 1e-2;
+/// The largest Duff–Reid threshold u the solver may ask for (IPOPT's
+/// `mumps_pivtolmax`): a pivot's entries of L are bounded by 1/u.
+pub const MAX_THRESHOLD: f64 = 0.1;
 /// Entries at most this large (of a matrix whose rows are equilibrated to norm
 /// one) are round-off: a column of nothing larger is a zero pivot.
 pub const ZERO_PIVOT: f64 = 1e-13;
@@ -74,6 +73,8 @@ struct Panel<'a> {
     cur: usize,
     /// Columns of W in use (pivots of this panel, 2×2 counting two).
     w_cols: usize,
+    /// The pivot threshold u.
+    threshold: f64,
 }
 
 impl Panel<'_> {
@@ -176,11 +177,13 @@ fn max_abs_except(v: &[f64], from: usize, skip: [usize; 2]) -> f64 {
 /// Eliminate up to k pivots of the front `a` (m × m, lower, column-major) from
 /// its first k columns; returns how many were eliminated and appends D's blocks
 /// to `blocks`. `order` (length m, the caller's row labels) is permuted along.
+#[allow(clippy::too_many_arguments)]
 pub fn factor(
     a: &mut [f64],
     m: usize,
     k: usize,
     must_finish: bool,
+    threshold: f64,
     order: &mut [usize],
     blocks: &mut Vec<Block>,
     ws: &mut Workspace,
@@ -196,13 +199,18 @@ pub fn factor(
         p0: 0,
         cur: 0,
         w_cols: 0,
+        threshold,
+    };
+    let mut scan = Scan {
+        from: 0,
+        progress: false,
     };
     while panel.cur < k {
         panel.p0 = panel.cur;
         panel.w_cols = 0;
         let mut stalled = false;
         while panel.w_cols < PANEL && panel.cur < k {
-            let Some(choice) = choose(&panel, k, must_finish, w, v1, v2) else {
+            let Some(choice) = choose(&panel, &mut scan, k, must_finish, w, v1, v2) else {
                 stalled = true;
                 break;
             };
@@ -216,32 +224,73 @@ pub fn factor(
     panel.cur
 }
 
+/// Where the search for the next pivot goes on. Candidates are tested in
+/// passes over the fully summed columns: one that fails stays where it is
+/// and the pass moves on; a new pass over the ones that failed starts only if
+/// the last one eliminated something (a pivot changes the columns it is
+/// joined to). Restarting every search at the first column instead retests
+/// the same failing columns for every pivot: quadratic in the front's fully
+/// summed columns (a 5,000-variable pyomo.dae model spent minutes so).
+struct Scan {
+    from: usize,
+    /// A pivot was taken in this pass.
+    progress: bool,
+}
+
 /// Find a stable pivot among the fully summed columns cur..k: each candidate
 /// j in turn, as a 1×1 pivot, a 2×2 with the row r of its largest fully
-/// summed entry, or r alone. None if every candidate fails (not at a root).
+/// summed entry, or r alone. None if every candidate of a pass fails after a
+/// pass that took none (not at a root, which takes Bunch–Kaufman's choice).
 fn choose(
     panel: &Panel,
+    scan: &mut Scan,
     k: usize,
     must_finish: bool,
     w: &[f64],
     v1: &mut [f64],
     v2: &mut [f64],
 ) -> Option<Choice> {
+    loop {
+        let start = scan.from.max(panel.cur);
+        if let Some((choice, next)) = first_acceptable(panel, start, k, must_finish, w, v1, v2) {
+            scan.from = next;
+            scan.progress = true;
+            return Some(choice);
+        }
+        if !scan.progress {
+            return None;
+        }
+        scan.from = panel.cur;
+        scan.progress = false;
+    }
+}
+
+/// The first acceptable pivot with a candidate in start..k, and where the
+/// pass goes on after it.
+fn first_acceptable(
+    panel: &Panel,
+    start: usize,
+    k: usize,
+    must_finish: bool,
+    w: &[f64],
+    v1: &mut [f64],
+    v2: &mut [f64],
+) -> Option<(Choice, usize)> {
     let cur = panel.cur;
     // At a root, Bunch–Kaufman's constant: its choice is stable without a test.
     let alpha = (1.0 + 17f64.sqrt()) / 8.0;
-    for j in cur..k {
+    for j in start..k {
         panel.updated_column(j, w, v1);
         let ajj = v1[j];
         let gamma_j = max_abs_except(v1, cur, [j, j]);
         if gamma_j.max(ajj.abs()) <= ZERO_PIVOT {
             // Nothing but round-off in the column: it stays so in every later
             // front (its entries are final), a zero eigenvalue.
-            return Some(Choice::One(j));
+            return Some((Choice::One(j), j + 1));
         }
-        let u = if must_finish { alpha } else { THRESHOLD };
+        let u = if must_finish { alpha } else { panel.threshold };
         if ajj.abs() > ZERO_PIVOT && ajj.abs() >= u * gamma_j {
-            return Some(Choice::One(j));
+            return Some((Choice::One(j), j + 1));
         }
         // r: the largest entry of column j among the fully summed rows.
         let mut r = usize::MAX;
@@ -256,7 +305,7 @@ fn choose(
             if must_finish {
                 // Only non-fully-summed rows: cannot happen at a root, where
                 // every row is fully summed; take the pivot as it is.
-                return Some(Choice::One(j));
+                return Some((Choice::One(j), j + 1));
             }
             continue;
         }
@@ -277,21 +326,21 @@ fn choose(
         if must_finish {
             // Bunch–Kaufman's cases 2 to 4.
             if ajj.abs() * gamma_r >= alpha * arj * arj && ajj.abs() > ZERO_PIVOT {
-                return Some(Choice::One(j));
+                return Some((Choice::One(j), j + 1));
             }
             if arr.abs() >= alpha * gamma_r && arr.abs() > ZERO_PIVOT {
-                return Some(Choice::OneSecond(r));
+                return Some((Choice::OneSecond(r), j.max(r) + 1));
             }
             if two_ok {
-                return Some(Choice::Two(j, r));
+                return Some((Choice::Two(j, r), j.max(r) + 1));
             }
-            return Some(Choice::One(j));
+            return Some((Choice::One(j), j + 1));
         }
         if two_ok {
-            return Some(Choice::Two(j, r));
+            return Some((Choice::Two(j, r), j.max(r) + 1));
         }
-        if arr.abs() > ZERO_PIVOT && arr.abs() >= THRESHOLD * gamma_r {
-            return Some(Choice::OneSecond(r));
+        if arr.abs() > ZERO_PIVOT && arr.abs() >= u * gamma_r {
+            return Some((Choice::OneSecond(r), j.max(r) + 1));
         }
     }
     None
@@ -540,6 +589,7 @@ mod tests {
                 m,
                 m,
                 true,
+                1e-2,
                 &mut order,
                 &mut blocks,
                 &mut Workspace::default(),
@@ -574,6 +624,7 @@ mod tests {
             m,
             1,
             false,
+            1e-2,
             &mut order,
             &mut blocks,
             &mut Workspace::default(),

@@ -85,7 +85,19 @@ pub struct Ldlt {
     /// test matrices are taken from real solves this way).
     dump: Option<std::path::PathBuf>,
     dumped: usize,
+    /// The pivot threshold u of the multifrontal factorization, and how far
+    /// `increase_quality` may raise it.
+    threshold: f64,
+    max_threshold: f64,
 }
+
+/// The largest pivot threshold (IPOPT's `mumps_pivtolmax`).
+pub fn front_max_threshold() -> f64 {
+    front::MAX_THRESHOLD
+}
+
+/// The pivot threshold a solve starts with.
+pub const DEFAULT_THRESHOLD: f64 = 1e-6;
 
 /// IPOPT's `min_refinement_steps` and `residual_ratio_max`.
 const MIN_REFINEMENT_STEPS: usize = 1;
@@ -131,6 +143,8 @@ impl Ldlt {
             checks: InertiaChecks::default(),
             dump: None,
             dumped: 0,
+            threshold: DEFAULT_THRESHOLD,
+            max_threshold: front::MAX_THRESHOLD,
         })
     }
 
@@ -167,6 +181,33 @@ impl Ldlt {
         if let Err(e) = std::fs::write(&path, text) {
             eprintln!("cannot write {}: {e}", path.display());
         }
+    }
+
+    /// The pivot threshold u (IPOPT's `mumps_pivtol`): small pivots for
+    /// sparsity, large for stability.
+    pub fn set_pivot_threshold(&mut self, u: f64, max: f64) {
+        self.max_threshold = max.clamp(0.0, front::MAX_THRESHOLD);
+        self.threshold = u.clamp(0.0, self.max_threshold);
+    }
+
+    /// Ask for a more accurate factorization (IPOPT's `IncreaseQuality`): a
+    /// larger pivot threshold, u ← min(u_max, u^¾) as IPOPT's MUMPS interface
+    /// raises it. False when it is at its largest already (or the solver does
+    /// not pivot); the caller refactors after true.
+    pub fn increase_quality(&mut self) -> bool {
+        let max = self.max_threshold;
+        if !matches!(self.backend, Backend::Multifrontal(_)) || self.threshold >= max {
+            return false;
+        }
+        let raised = self.threshold.max(1e-16).powf(0.75);
+        // Within a tenth of the top it is the top: a sequence that only
+        // approached it would never end.
+        self.threshold = if raised >= 0.9 * max { max } else { raised };
+        true
+    }
+
+    pub fn pivot_threshold(&self) -> f64 {
+        self.threshold
     }
 
     pub fn inertia_checks(&self) -> InertiaChecks {
@@ -243,7 +284,7 @@ impl Ldlt {
         }
         self.equilibrate();
         let result = match &mut self.backend {
-            Backend::Multifrontal(f) => f.factor(&self.scaled).ok(),
+            Backend::Multifrontal(f) => f.factor(&self.scaled, self.threshold).ok(),
             Backend::Unpivoted(f) => {
                 f.factor(SparseColMatRef::new(self.pattern.as_ref(), &self.scaled))
             }
@@ -596,6 +637,52 @@ mod tests {
         residual(a, x, b) / (anorm * xnorm)
     }
 
+    /// Without refinement the factorization must be backward stable (a
+    /// residual of round-off relative to |A| |x|, at most `backward_bound`);
+    /// with the three steps of refinement the solver does, the residual
+    /// relative to b must reach 1e-12, or the floor of computing it at all
+    /// (ε |A| |x| / |b|, above 1e-12 on the worst-conditioned trials); and x
+    /// must be a dense LU's.
+    fn check_solves(
+        l: &mut Ldlt,
+        dense: &nalgebra::DMatrix<f64>,
+        b: &[f64],
+        backward_bound: f64,
+        what: &str,
+    ) {
+        let mut x = b.to_vec();
+        l.solve(&mut x, 0);
+        let backward = backward_error(dense, &x, b);
+        assert!(
+            backward <= backward_bound,
+            "{what}: backward error {backward}"
+        );
+        let anorm = dense.abs().column_sum().max();
+        let xnorm = x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        let bnorm = b.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        let mut x = b.to_vec();
+        l.solve(&mut x, 3);
+        let res = residual(dense, &x, b) / bnorm;
+        let floor = 8.0 * f64::EPSILON * anorm * xnorm / bnorm;
+        assert!(
+            res <= 1e-12f64.max(floor),
+            "{what}: residual {res}, floor {floor}"
+        );
+        let reference = dense
+            .clone()
+            .lu()
+            .solve(&nalgebra::DVector::from_vec(b.to_vec()))
+            .unwrap();
+        for i in 0..b.len() {
+            assert!(
+                (x[i] - reference[i]).abs() <= 1e-9 * (1.0 + reference[i].abs()),
+                "{what}: x[{i}] = {} vs {}",
+                x[i],
+                reference[i]
+            );
+        }
+    }
+
     fn b_of(n: usize, trial: usize) -> Vec<f64> {
         (0..n).map(|i| ((i * 13 + trial) as f64).cos()).collect()
     }
@@ -636,43 +723,18 @@ mod tests {
             let mut xu = b_of(n, trial);
             unpivoted.solve(&mut xu, 0);
             unpivoted_worst = unpivoted_worst.max(backward_error(&dense, &xu, &b_of(n, trial)));
-            let mut l = Ldlt::new(n, p.col_ptr.clone(), p.row_idx.clone()).unwrap();
-            assert_eq!(l.factor(&vals), want, "trial {trial}");
-            let b = b_of(n, trial);
-            let mut x = b.clone();
-            // Without refinement the factorization must be backward stable:
-            // a residual of round-off relative to |A| |x|.
-            l.solve(&mut x, 0);
-            let backward = backward_error(&dense, &x, &b);
-            assert!(
-                backward <= 1e-14,
-                "trial {trial}: backward error {backward}"
-            );
-            let anorm = dense.abs().column_sum().max();
-            let xnorm = x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-            let bnorm = b.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-            // With the refinement the solver does (three steps), the residual
-            // relative to b, down to the floor of computing it at all (ε |A| |x|
-            // / |b|, above 1e-12 on the worst-conditioned trials).
-            let mut x = b.clone();
-            l.solve(&mut x, 3);
-            let res = residual(&dense, &x, &b) / bnorm;
-            let floor = 8.0 * f64::EPSILON * anorm * xnorm / bnorm;
-            assert!(
-                res <= 1e-12f64.max(floor),
-                "trial {trial}: residual {res}, floor {floor}"
-            );
-            let reference = dense
-                .clone()
-                .lu()
-                .solve(&nalgebra::DVector::from_vec(b.clone()))
-                .unwrap();
-            for i in 0..n {
-                assert!(
-                    (x[i] - reference[i]).abs() <= 1e-9 * (1.0 + reference[i].abs()),
-                    "trial {trial}: x[{i}] = {} vs {}",
-                    x[i],
-                    reference[i]
+            // At the threshold the solver starts with, and at the stabler
+            // one it raises to when a solve is inaccurate.
+            for (u, bound) in [(DEFAULT_THRESHOLD, 1e-12), (1e-2, 1e-14)] {
+                let mut l = Ldlt::new(n, p.col_ptr.clone(), p.row_idx.clone()).unwrap();
+                l.set_pivot_threshold(u, front::MAX_THRESHOLD);
+                assert_eq!(l.factor(&vals), want, "trial {trial}, u {u}");
+                check_solves(
+                    &mut l,
+                    &dense,
+                    &b_of(n, trial),
+                    bound,
+                    &format!("trial {trial}, u {u}"),
                 );
             }
         }
@@ -683,6 +745,21 @@ mod tests {
             unpivoted_worst > 1e-10,
             "the unpivoted LDLT was accurate on all: {unpivoted_worst:e}"
         );
+    }
+
+    #[test]
+    fn raising_the_pivot_threshold_ends_at_its_largest() {
+        let p = Pattern::new(2, &[(0, 0), (0, 1), (1, 1)]);
+        for max in [1e-2, 0.1, 1e-6] {
+            let mut l = Ldlt::new(2, p.col_ptr.clone(), p.row_idx.clone()).unwrap();
+            l.set_pivot_threshold(1e-8, max);
+            let mut raises = 0;
+            while l.increase_quality() {
+                raises += 1;
+                assert!(raises < 20, "max {max}: raised {raises} times");
+            }
+            assert_eq!(l.pivot_threshold(), max);
+        }
     }
 
     #[test]
@@ -791,7 +868,7 @@ mod real_matrices {
             // fast path: its L grows far past the 1/u that threshold pivoting
             // allows (to 1e11 and more on these).
             if let Backend::Unpivoted(u) = &l_unpivoted(&p, &v).backend {
-                assert!(u.max_l() > 1.0 / front::THRESHOLD, "{}", f.display());
+                assert!(u.max_l() > 1.0 / DEFAULT_THRESHOLD, "{}", f.display());
             }
             // And the solve is accurate to round-off.
             let b: Vec<f64> = (0..p.n).map(|i| (i as f64 * 0.37).sin()).collect();

@@ -42,6 +42,10 @@ const UNSET: usize = usize::MAX;
 /// them: below this a task costs more than it saves.
 const PARALLEL_GRAIN: f64 = 2e6;
 
+/// Columns whose diagonal is below this fraction of their largest entry are
+/// paired before the ordering (at least the pivot threshold in force).
+const PAIRING_THRESHOLD: f64 = 1e-2;
+
 /// A supernode of the assembly tree: its columns and rows in the permuted order.
 struct Node {
     begin: usize,
@@ -148,9 +152,10 @@ impl Tree {
     fn analyze(
         pattern: SymbolicSparseColMatRef<'_, usize>,
         values: &[f64],
+        threshold: f64,
     ) -> Result<Tree, String> {
         let n = pattern.nrows();
-        let (fwd, inv) = ordering::paired_amd(pattern, values)?;
+        let (fwd, inv) = ordering::paired_amd(pattern, values, threshold)?;
         let params = CholeskySymbolicParams {
             supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
             ..Default::default()
@@ -277,9 +282,14 @@ impl Multifrontal {
 
     /// Factor the matrix with these values (in the pattern's order) and return
     /// its inertia.
-    pub fn factor(&mut self, values: &[f64]) -> Result<Inertia, String> {
+    /// `threshold` is the pivot threshold u (at most [`front::MAX_THRESHOLD`]).
+    pub fn factor(&mut self, values: &[f64], threshold: f64) -> Result<Inertia, String> {
         if self.tree.is_none() {
-            let tree = Tree::analyze(self.pattern.as_ref(), values)?;
+            let tree = Tree::analyze(
+                self.pattern.as_ref(),
+                values,
+                threshold.max(PAIRING_THRESHOLD),
+            )?;
             self.states = (0..tree.nodes.len())
                 .map(|_| Mutex::new(NodeState::default()))
                 .collect();
@@ -295,6 +305,7 @@ impl Multifrontal {
         let job = Factorization {
             tree,
             values,
+            threshold,
             states: &self.states,
             scratch: &self.scratch,
         };
@@ -309,6 +320,25 @@ impl Multifrontal {
             roots.par_iter().try_for_each(|&r| job.subtree(r))?;
         } else {
             roots.iter().try_for_each(|&r| job.subtree(r))?;
+        }
+        if std::env::var_os("NMPCC_MF_STATS").is_some() {
+            let mut ms: Vec<(usize, usize, usize)> = self
+                .states
+                .iter()
+                .map(|st| {
+                    let st = lock(st);
+                    (st.factor.rows.len(), st.factor.npiv, st.factor.delayed)
+                })
+                .collect();
+            ms.sort();
+            let delayed: usize = ms.iter().map(|x| x.2).sum();
+            eprintln!(
+                "mf n {} nodes {} delayed {} largest {:?}",
+                self.n,
+                ms.len(),
+                delayed,
+                &ms[ms.len().saturating_sub(3)..]
+            );
         }
         let mut inertia = Inertia::default();
         self.delayed = 0;
@@ -372,6 +402,7 @@ impl Multifrontal {
 struct Factorization<'a> {
     tree: &'a Tree,
     values: &'a [f64],
+    threshold: f64,
     states: &'a [Mutex<NodeState>],
     scratch: &'a [Mutex<Scratch>],
 }
@@ -403,6 +434,7 @@ impl Factorization<'_> {
             &mut state,
             self.states,
             self.values,
+            self.threshold,
             &mut scratch,
         )
     }
@@ -415,6 +447,7 @@ fn factor_node(
     state: &mut NodeState,
     states: &[Mutex<NodeState>],
     values: &[f64],
+    threshold: f64,
     sc: &mut Scratch,
 ) -> Result<(), String> {
     let NodeState { factor, contrib } = state;
@@ -434,6 +467,7 @@ fn factor_node(
         m,
         k,
         node.is_root,
+        threshold,
         &mut sc.order,
         &mut factor.blocks,
         &mut sc.ws,

@@ -11,7 +11,6 @@
 //! front: either the variable is a 1×1 pivot and leaves the row a Schur
 //! complement of −a²/h, or the two form a 2×2 pivot.
 
-use super::front::THRESHOLD;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::sparse::linalg::amd;
 use faer::sparse::SymbolicSparseColMatRef;
@@ -25,10 +24,11 @@ const PARTNER_FRACTION: f64 = 0.1;
 pub fn paired_amd(
     pattern: SymbolicSparseColMatRef<'_, usize>,
     values: &[f64],
+    threshold: f64,
 ) -> Result<(Vec<usize>, Vec<usize>), String> {
     let n = pattern.nrows();
     let adjacency = Adjacency::new(pattern, values);
-    let mate = match_weak_columns(&adjacency, THRESHOLD);
+    let mate = match_weak_columns(&adjacency, threshold);
     // Supervertices: a pair is led by its stronger column (ordered first).
     let mut rep = vec![NONE; n];
     let mut members: Vec<[usize; 2]> = Vec::new();
