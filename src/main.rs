@@ -519,6 +519,14 @@ fn run(cli: Cli) -> Result<bool, String> {
                         continue;
                     }
                 };
+                let mut compiled = compiled;
+                if let Some(m) = &compiled.model {
+                    let extra = solver_setting_diagnostics(m);
+                    if !extra.is_empty() {
+                        compiled.diags.extend(extra);
+                        compiled.model = None;
+                    }
+                }
                 print_diags(&compiled);
                 let errors = compiled.diags.iter().filter(|d| d.is_error()).count();
                 let warnings = compiled.diags.len() - errors;
@@ -647,6 +655,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 nlp: nlp_args,
                 jit: !no_jit,
             };
+            let sc = find_scenario(m, &scenario)?;
             with_scenario_nlp(m, &build, |nlp| {
                 let limits = SolveLimits {
                     tol,
@@ -654,7 +663,11 @@ fn run(cli: Cli) -> Result<bool, String> {
                     max_seconds,
                     bound_relax_factor,
                 };
-                let mut sopts = solver_options(&limits, verbose, &solver)?;
+                // The flags, the scenario's `solver`, then --options-file and --option.
+                let mut sopts = base_solver_options(&limits, verbose)?;
+                scenario_solver(&compiled, sc, &mut sopts)?;
+                solver.apply(&mut sopts)?;
+                let mut sopts = with_iteration_log(sopts);
                 let warm = match &start {
                     Some(path) => {
                         sopts.mu_init = 1e-6;
@@ -688,17 +701,8 @@ fn run(cli: Cli) -> Result<bool, String> {
                     .map_err(|e| format!("cannot write `{path}`: {e}"))?;
                 }
                 if json {
-                    let mut v = serde_json::json!({
-                        "status": sol.status,
-                        "message": sol.message,
-                        "objective": sol.objective,
-                        "iterations": sol.iterations,
-                        "solve_seconds": sol.seconds,
-                        "eval_seconds": sol.eval_seconds,
-                        "linear_solver_seconds": sol.linear_solver_seconds,
-                        "constraint_violation": sol.constraint_violation,
-                        "nlp": nlp.sizes(),
-                    });
+                    let mut v = report::solver_json(&sol, sol.objective);
+                    v["nlp"] = serde_json::json!(nlp.sizes());
                     v["trajectory"] = report::trajectory_json(
                         &nlp.state_names(),
                         &nlp.control_names(),
@@ -828,7 +832,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 check_plan: !no_plan_check,
                 ..Default::default()
             };
-            solver.apply(&mut settings.solver)?;
+            let _ = &mut settings;
             let out = LoopArgs {
                 csv,
                 json,
@@ -836,7 +840,9 @@ fn run(cli: Cli) -> Result<bool, String> {
                 qih,
                 solver_log,
             };
-            simulate_closed_loop(&file, &scenario, &settings, &out, quiet, nlp, &model)
+            simulate_closed_loop(
+                &file, &scenario, &settings, &solver, &out, quiet, nlp, &model,
+            )
         }
         Command::Steady {
             file,
@@ -1389,6 +1395,41 @@ fn solve_static(
     Ok(sol.status.is_success())
 }
 
+/// A scenario's `solver = {...}` over `opts`; notes go to stderr, an option
+/// the solver does not take is an error naming its line.
+fn scenario_solver(
+    compiled: &Compiled,
+    sc: &nmpcc::model::Scenario,
+    opts: &mut nmpcc::solve::Options,
+) -> Result<(), String> {
+    match nmpcc::control::apply_solver_settings(sc, opts) {
+        Ok(notes) => {
+            for (span, note) in notes {
+                eprintln!("note: {}: {note}", compiled.sources.location(span));
+            }
+            Ok(())
+        }
+        Err((span, e)) => Err(format!("{}: {e}", compiled.sources.location(span))),
+    }
+}
+
+/// Every scenario's `solver` settings checked against the solver's options,
+/// as diagnostics for `check`.
+fn solver_setting_diagnostics(m: &nmpcc::model::Model) -> Vec<diag::Diagnostic> {
+    m.scenarios
+        .iter()
+        .filter_map(|sc| {
+            let mut opts = nmpcc::solve::Options::default();
+            nmpcc::control::apply_solver_settings(sc, &mut opts).err()
+        })
+        .map(|(span, e)| {
+            diag::Diagnostic::error(span, e)
+                .with_label("solver option")
+                .with_hint("solver options go by IPOPT's names: docs/language.md, `solver`")
+        })
+        .collect()
+}
+
 /// `solve`'s own flags for what IPOPT has options for.
 struct SolveLimits {
     tol: f64,
@@ -1415,23 +1456,37 @@ fn solver_options(
     verbose: bool,
     args: &SolverArgs,
 ) -> Result<nmpcc::solve::Options, String> {
-    fn show(line: &nmpcc::solve::IterLog) {
-        eprintln!("{}", report::iter_line(line));
-    }
-    let mut opts = nmpcc::solve::Options {
+    let mut opts = base_solver_options(limits, verbose)?;
+    args.apply(&mut opts)?;
+    Ok(with_iteration_log(opts))
+}
+
+/// `solve`'s flags as options (nothing printed yet).
+fn base_solver_options(
+    limits: &SolveLimits,
+    verbose: bool,
+) -> Result<nmpcc::solve::Options, String> {
+    Ok(nmpcc::solve::Options {
         tol: limits.tol,
         max_iter: limits.max_iter,
         max_seconds: limits.max_seconds.unwrap_or(f64::INFINITY),
         bound_relax: bound_relax(limits.bound_relax_factor)?,
         print_level: if verbose { 5 } else { 0 },
         ..Default::default()
-    };
-    args.apply(&mut opts)?;
+    })
+}
+
+/// The iteration log on stderr from print_level 5 on (`-v`), once every
+/// setting that may ask for it is in.
+fn with_iteration_log(mut opts: nmpcc::solve::Options) -> nmpcc::solve::Options {
+    fn show(line: &nmpcc::solve::IterLog) {
+        eprintln!("{}", report::iter_line(line));
+    }
     if opts.print_level >= 5 {
         eprintln!("{}", report::ITER_HEADER);
         opts.on_iteration = Some(show as fn(&nmpcc::solve::IterLog));
     }
-    Ok(opts)
+    opts
 }
 
 /// Build a scenario's first NLP (the controller's model, terminal region
@@ -1465,10 +1520,12 @@ fn parse_bound(text: &str) -> Result<(f64, f64), String> {
 }
 
 /// `simulate --scenario S`: the closed loop, with a progress bar and its outputs.
+#[allow(clippy::too_many_arguments)]
 fn simulate_closed_loop(
     file: &str,
     scenario: &str,
     settings: &nmpcc::control::closed_loop::LoopSettings,
+    solver: &SolverArgs,
     out: &LoopArgs,
     quiet: bool,
     nlp: NlpArgs,
@@ -1481,6 +1538,9 @@ fn simulate_closed_loop(
     let (sc, set, ev, spec) = scenario_spec(m, scenario, true)?;
     let seed = settings.seed.or(sc.seed).unwrap_or(0);
     let mut settings = settings.clone();
+    // The closed loop's defaults, then the scenario's, then the command line's.
+    scenario_solver(&compiled, sc, &mut settings.solver)?;
+    solver.apply(&mut settings.solver)?;
     settings.terminal = terminal_region(m, &set, &ev, &spec, &out.qih.region(Some(seed), quiet)?)?;
     let total = settings.steps.or(sc.steps).unwrap_or(0) as u64;
     let bar = progress_bar(

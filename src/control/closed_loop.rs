@@ -151,6 +151,10 @@ pub struct Summary {
     /// simulation check.
     pub rejected_plans: usize,
     pub final_distance: f64,
+    /// How the step NLPs ended, by status (`optimal`, `acceptable`, ...): a
+    /// loop of NLPs that only ever end `acceptable` has no failures and is
+    /// not converging either.
+    pub statuses: std::collections::BTreeMap<String, usize>,
 }
 
 #[derive(Debug, Clone)]
@@ -556,6 +560,13 @@ impl LoopRun {
             failures: self.records.iter().filter(|r| r.fallback).count(),
             rejected_plans: self.records.iter().filter(|r| r.rejected.is_some()).count(),
             final_distance: self.records.last().map(|r| r.distance).unwrap_or(0.0),
+            statuses: self
+                .records
+                .iter()
+                .fold(Default::default(), |mut counts, r| {
+                    *counts.entry(r.status.name().to_string()).or_insert(0) += 1;
+                    counts
+                }),
         }
     }
 }

@@ -1,5 +1,5 @@
-//! The controller side: the plant simulator now; steady states, LQR and terminal
-//! regions, formulations and the closed loop are the next issues.
+//! The controller side: the plant simulator, LQR and terminal regions, the
+//! closed loop, and a scenario's solver settings.
 
 pub mod closed_loop;
 pub mod plant;
@@ -13,4 +13,22 @@ pub(crate) fn standard_normal(rng: &mut rand_chacha::ChaCha8Rng) -> f64 {
     let u1: f64 = 1.0 - rng.gen::<f64>();
     let u2: f64 = rng.gen::<f64>();
     (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+}
+
+/// A scenario's `solver = {...}` settings over `opts`, in order. The first
+/// that the solver does not take is an error with its place in the model; a
+/// value the solver maps onto one of its own comes back as a note.
+pub fn apply_solver_settings(
+    sc: &crate::model::Scenario,
+    opts: &mut crate::solve::Options,
+) -> Result<Vec<(crate::lang::source::Span, String)>, (crate::lang::source::Span, String)> {
+    let mut notes = Vec::new();
+    for s in &sc.solver {
+        match opts.set(&s.name, &s.value) {
+            Ok(Some(note)) => notes.push((s.span, note)),
+            Ok(None) => {}
+            Err(e) => return Err((s.span, e)),
+        }
+    }
+    Ok(notes)
 }

@@ -10,7 +10,7 @@ use crate::lang::diag::{closest, Diagnostic};
 use crate::lang::resolve::{Reported, ScenarioCx};
 use crate::model::{
     Adaptive, ControlHold, CostSampling, Distribution, Guess, Noise, Scenario, Scheduled,
-    SetpointSpec, SigmaRule, Stabilizing, Terminal, VarId,
+    SetpointSpec, SigmaRule, SolverSetting, Stabilizing, Terminal, VarId,
 };
 use std::collections::HashMap;
 
@@ -37,6 +37,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("stage_cost", "`quadrature` or `element_start` (as the thesis's AMPL models)"),
     ("controls", "`element` (one value per element, held; the default) or `points` (one value per collocation point)"),
     ("guess", "cold initial guess: `constant` (states at the initial state; the default) or `linear` (states linear in time to the setpoint, thesis 3.5.2)"),
+    ("solver", "solver options by IPOPT's names for this scenario's NLPs: `{tol = 1e-10, acceptable_tol = 1e-6, max_iter = 200}` (`--option` on the command line overrides them)"),
 ];
 
 const SCHEDULED: &[&str] = &["setpoint", "reset", "disturbance"];
@@ -70,6 +71,7 @@ pub(crate) fn scenario<'a>(
         stage_cost: None,
         controls: None,
         guess: None,
+        solver: Vec::new(),
     };
     let mut seen: HashMap<&str, &'a Setting> = HashMap::new();
     let mut failed = false;
@@ -251,6 +253,7 @@ fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) 
                 &[("constant", Guess::Constant), ("linear", Guess::Linear)],
             )?)
         }
+        "solver" => out.solver = solver_settings(cx, s)?,
         "controls" => {
             out.controls = Some(word(
                 cx,
@@ -264,6 +267,39 @@ fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) 
         _ => unreachable!("KEYS lists {key}"),
     }
     Ok(())
+}
+
+/// `solver = {name = value, ...}`: names and values as written (a word or a
+/// number); the solver checks them, since only it knows its options.
+fn solver_settings<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting) -> R<Vec<SolverSetting>> {
+    let want = "a map of solver options `{tol = 1e-10, max_iter = 200}`";
+    let SValue::Map(entries, _) = &s.value else {
+        return Err(shape(cx, s.value.span(), "solver", want));
+    };
+    let mut out = Vec::new();
+    for (k, v) in entries {
+        let Some(name) = bare(k) else {
+            return Err(shape(cx, k.span, "solver", "option names such as `tol`"));
+        };
+        let SValue::Expr(e) = v else {
+            return Err(shape(
+                cx,
+                v.span(),
+                "solver",
+                "a number or a word as each option's value",
+            ));
+        };
+        let value = match bare(e) {
+            Some(word) => word.to_string(),
+            None => format!("{:?}", cx.number(e)?),
+        };
+        out.push(SolverSetting {
+            name: name.to_string(),
+            value,
+            span: k.span.to(e.span),
+        });
+    }
+    Ok(out)
 }
 
 fn twice_at(cx: &mut ScenarioCx<'_, '_>, s: &Setting, at: usize) -> Reported {

@@ -165,4 +165,15 @@ pub struct Scenario {
     pub stage_cost: Option<CostSampling>,
     pub controls: Option<ControlHold>,
     pub guess: Option<Guess>,
+    /// Solver options by IPOPT's names (`solver = {tol = 1e-10}`), checked
+    /// by the solver when the scenario's NLPs are set up.
+    pub solver: Vec<SolverSetting>,
+}
+
+/// One `name = value` of a scenario's `solver` block, where it was written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SolverSetting {
+    pub name: String,
+    pub value: String,
+    pub span: Span,
 }

@@ -285,6 +285,27 @@ pub fn solve_summary(model: &Model, sol: &crate::solve::Solution) -> String {
 }
 
 /// `nmpcc solve --json`.
+/// What every `solve --json` reports of the solver, static or collocated:
+/// status, counts, times, and the factorization's figures.
+pub fn solver_json(sol: &crate::solve::Solution, objective: f64) -> serde_json::Value {
+    let mut v = serde_json::json!({
+        "status": sol.status,
+        "message": sol.message,
+        "objective": objective,
+        "iterations": sol.iterations,
+        "solve_seconds": sol.seconds,
+        "eval_seconds": sol.eval_seconds,
+        "linear_solver_seconds": sol.linear_solver_seconds,
+        "constraint_violation": sol.constraint_violation,
+        "dual_infeasibility": sol.dual_infeasibility,
+        "delayed_pivots": sol.delayed_pivots,
+    });
+    if let Some(checks) = &sol.inertia_checks {
+        v["inertia_checks"] = serde_json::json!(checks);
+    }
+    v
+}
+
 pub fn solve_json(model: &Model, sol: &crate::solve::Solution) -> serde_json::Value {
     let vars: serde_json::Map<String, serde_json::Value> = model
         .vars_of(crate::model::VarKind::Decision)
@@ -297,17 +318,10 @@ pub fn solve_json(model: &Model, sol: &crate::solve::Solution) -> serde_json::Va
         .zip(&sol.lambda)
         .map(|(c, l)| (c.name.clone(), serde_json::json!(l)))
         .collect();
-    serde_json::json!({
-        "status": sol.status,
-        "message": sol.message,
-        "objective": model_objective(model, sol),
-        "iterations": sol.iterations,
-        "solve_seconds": sol.seconds,
-        "constraint_violation": sol.constraint_violation,
-        "dual_infeasibility": sol.dual_infeasibility,
-        "variables": vars,
-        "multipliers": multipliers,
-    })
+    let mut v = solver_json(sol, model_objective(model, sol));
+    v["variables"] = serde_json::json!(vars);
+    v["multipliers"] = serde_json::json!(multipliers);
+    v
 }
 
 /// Why a static solve failed, in the model's own names and source lines: the

@@ -52,6 +52,22 @@ pub enum Status {
 }
 
 impl Status {
+    /// The status as JSON and the CSV write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Optimal => "optimal",
+            Status::Acceptable => "acceptable",
+            Status::LocallyInfeasible => "locally_infeasible",
+            Status::MaxIterations => "max_iterations",
+            Status::MaxTime => "max_time",
+            Status::RestorationFailed => "restoration_failed",
+            Status::LineSearchFailed => "line_search_failed",
+            Status::EvaluationError => "evaluation_error",
+            Status::SingularKkt => "singular_kkt",
+            Status::Stopped => "stopped",
+        }
+    }
+
     pub fn is_success(self) -> bool {
         matches!(self, Status::Optimal | Status::Acceptable)
     }

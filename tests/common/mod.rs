@@ -58,3 +58,41 @@ pub fn kernels(
 }
 #[allow(dead_code)]
 pub mod nlbin;
+
+/// Run the `nmpcc` binary from the repository root: exit code, stdout, stderr.
+pub fn nmpcc(args: &[&str]) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_nmpcc"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("run nmpcc");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// `nmpcc ARGS --json`'s JSON, the run required to succeed.
+pub fn nmpcc_json(args: &[&str]) -> serde_json::Value {
+    let mut all = args.to_vec();
+    all.push("--json");
+    let (code, out, err) = nmpcc(&all);
+    assert_eq!(code, 0, "nmpcc {args:?}: {err}");
+    serde_json::from_str(&out).unwrap_or_else(|e| panic!("nmpcc {args:?}: {e}: {out}"))
+}
+
+/// IPOPT (benches/ipopt_nl.py, CasADi) on an .nl file with exact bounds: its
+/// JSON line.
+pub fn ipopt_nl(nl: &std::path::Path) -> serde_json::Value {
+    let out = std::process::Command::new("python3")
+        .arg("benches/ipopt_nl.py")
+        .arg(nl)
+        .args(["--bound-relax-factor", "0"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("python3 (pip install casadi)");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    serde_json::from_str(stdout.lines().last().unwrap_or_default())
+        .unwrap_or_else(|_| panic!("ipopt_nl.py: {stdout}"))
+}

@@ -1,0 +1,98 @@
+//! Models written by other people (models/external, tests/external): the
+//! solver must do on them what IPOPT does.
+
+mod common;
+
+use common::{ipopt_nl, nmpcc, nmpcc_json};
+
+/// The two CSTRs nobody in this project wrote, each scenario's first NLP.
+const CSTRS: [(&str, &str); 2] = [
+    ("models/external/dompc_cstr.nmpc", "nominal"),
+    ("models/external/vdv_cstr_kj.nmpc", "tracking"),
+];
+
+#[test]
+fn the_external_cstrs_solve_to_ipopts_optimum_in_ipopts_iterations() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_external_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (file, scenario) in CSTRS {
+        let ours = nmpcc_json(&["solve", file, "--scenario", scenario]);
+        assert_eq!(ours["status"], "optimal", "{file}: {ours}");
+        let nl = dir.join(format!("{scenario}.nl"));
+        let (code, _, err) = nmpcc(&[
+            "compile",
+            file,
+            "--scenario",
+            scenario,
+            "--emit",
+            "nl",
+            "-o",
+            nl.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let ipopt = ipopt_nl(&nl);
+        assert_eq!(ipopt["status"], "Solve_Succeeded", "{file}: {ipopt}");
+        let (f, g) = (
+            ours["objective"].as_f64().unwrap(),
+            ipopt["objective"].as_f64().unwrap(),
+        );
+        assert!(
+            (f - g).abs() <= 1e-8 * g.abs().max(1.0),
+            "{file}: {f} against IPOPT's {g}"
+        );
+        let (k, l) = (
+            ours["iterations"].as_u64().unwrap(),
+            ipopt["iterations"].as_u64().unwrap(),
+        );
+        assert!(
+            k <= l + l / 10,
+            "{file}: {k} iterations against IPOPT's {l}"
+        );
+    }
+}
+
+#[test]
+fn the_external_cstrs_closed_loops_end_every_nlp_optimal() {
+    for (file, scenario) in CSTRS {
+        let (code, out, err) = nmpcc(&["simulate", file, "--scenario", scenario, "--quiet"]);
+        assert_eq!(code, 0, "{file}: {err}");
+        let summary: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let steps = summary["steps"].as_u64().unwrap();
+        assert!(steps >= 20, "{file}: {steps} steps");
+        assert_eq!(summary["failures"], 0, "{file}: {summary}");
+        assert_eq!(
+            summary["statuses"]["optimal"].as_u64(),
+            Some(steps),
+            "{file}: {summary}"
+        );
+        // IPOPT re-solves such warm steps in tens of iterations, not hundreds.
+        assert!(
+            summary["iterations"]["mean"].as_f64().unwrap() < 30.0,
+            "{file}: {summary}"
+        );
+    }
+}
+
+/// The check of every factorization's inertia against the eigenvalues
+/// (`check_inertia`), on the two CSTRs whose KKT matrices defeated the
+/// unpivoted factorization, and on the Hock–Schittkowski set.
+#[test]
+fn the_inertia_agrees_with_the_eigenvalues_on_every_factorization() {
+    let mut runs: Vec<Vec<&str>> = CSTRS
+        .iter()
+        .map(|(file, scenario)| vec!["solve", *file, "--scenario", *scenario])
+        .collect();
+    let hs = common::files_in("models/nlp", "nmpc");
+    runs.extend(hs.iter().map(|f| vec!["solve", f.as_str()]));
+    let mut checked = 0;
+    for mut args in runs {
+        args.extend(["--option", "check_inertia=yes"]);
+        let (_, out, err) = nmpcc(&[args.as_slice(), &["--json"]].concat());
+        let v: serde_json::Value =
+            serde_json::from_str(&out).unwrap_or_else(|_| panic!("{args:?}: {err}"));
+        let checks = &v["inertia_checks"];
+        assert_eq!(checks["disagreed"], 0, "{args:?}: {checks}");
+        checked += checks["checked"].as_u64().unwrap();
+    }
+    assert!(checked > 500, "only {checked} factorizations checked");
+}
