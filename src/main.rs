@@ -726,6 +726,20 @@ fn run(cli: Cli) -> Result<bool, String> {
                         s.variables, s.equality_constraints, s.inequality_constraints
                     );
                 }
+                if sol.status == nmpcc::solve::Status::EvaluationError {
+                    let problems = nlp.non_finite(&sol.x, 1000);
+                    let code = nlp.code();
+                    eprint!(
+                        "{}",
+                        report::non_finite(
+                            code.model,
+                            &compiled.sources,
+                            code.set,
+                            code.ev,
+                            &problems
+                        )
+                    );
+                }
                 if !sol.status.is_success() {
                     eprintln!(
                         "error: the solver stopped: {:?} ({})",

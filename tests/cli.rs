@@ -617,3 +617,24 @@ fn solve_starts_from_ipopts_solution_and_stays_there() {
     assert!(warm["iterations"].as_u64().unwrap() <= 20, "{warm}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A function that is NaN at the start of a collocated NLP is reported in the
+/// model's terms: its line, where in the horizon, the operation and the values.
+#[test]
+fn a_non_finite_function_names_its_model_line_point_operation_and_values() {
+    let (code, _, err) = nmpcc(&[
+        "solve",
+        "tests/data/log_of_negative.nmpc",
+        "--scenario",
+        "s",
+    ]);
+    assert_eq!(code, 1, "{err}");
+    for want in [
+        "tests/data/log_of_negative.nmpc:5:1: `der(cA)` is NaN at element 1, collocation point 1 (t = 0.0333333)",
+        "the first non-finite operation: log(cA) with operand(s) -5e-1",
+        "cA = -0.5, q = 0.5",
+        "and at 9 more point(s), from t = 0.1 to t = 0.5",
+    ] {
+        assert!(err.contains(want), "missing `{want}` in:\n{err}");
+    }
+}

@@ -324,6 +324,156 @@ pub fn solve_json(model: &Model, sol: &crate::solve::Solution) -> serde_json::Va
     v
 }
 
+/// The first operation of kernel `k` whose result is NaN or infinite while its
+/// operands are finite, at these inputs: `log(cA) with operand(s) -1.2e-3`.
+fn first_non_finite_operation(
+    model: &Model,
+    set: &KernelSet,
+    ev: &Evaluator,
+    k: usize,
+    inputs: &[f64],
+) -> Option<String> {
+    let prog = &ev.programs[k][Part::Values as usize];
+    let mut values = Vec::new();
+    prog.eval_with(
+        inputs,
+        &[],
+        &mut vec![0.0; set.kernels[k].rows.len()],
+        &mut values,
+    );
+    let (i, ins) = prog.instrs.iter().enumerate().find(|(i, ins)| {
+        let (a, b) = ins.args();
+        !values[*i].is_finite()
+            && a.is_none_or(|a| values[a as usize].is_finite())
+            && b.is_none_or(|b| values[b as usize].is_finite())
+    })?;
+    let name = |s: u32| set.layout.name(model, s);
+    let text = crate::expr::print::print(
+        &set.graph,
+        &[("operation".to_string(), prog.nodes[i])],
+        &name,
+    );
+    let (a, b) = ins.args();
+    let args: Vec<String> = [a, b]
+        .into_iter()
+        .flatten()
+        .map(|a| format!("{:e}", values[a as usize]))
+        .collect();
+    Some(format!(
+        "{} with operand(s) {}",
+        text.lines()
+            .last()
+            .unwrap_or("")
+            .trim_start_matches("operation = "),
+        args.join(", ")
+    ))
+}
+
+/// Where a collocated NLP's functions are not finite, in the model's terms:
+/// the model line of each row, the element, collocation point and time, the
+/// first operation that went non-finite, and the values of the variables the
+/// row uses there.
+pub fn non_finite(
+    model: &Model,
+    sources: &crate::lang::source::Sources,
+    set: &KernelSet,
+    ev: &Evaluator,
+    problems: &[crate::transcribe::NonFinite],
+) -> String {
+    let mut out = String::new();
+    // One report per model row: its first point in full, the others counted.
+    let mut rows: Vec<(usize, usize)> = problems.iter().map(|p| (p.kernel, p.row)).collect();
+    rows.dedup();
+    rows.sort_unstable();
+    rows.dedup();
+    for (kernel_index, row) in rows {
+        let at: Vec<&crate::transcribe::NonFinite> = problems
+            .iter()
+            .filter(|p| p.kernel == kernel_index && p.row == row)
+            .collect();
+        let p = at[0];
+        let kernel = &set.kernels[kernel_index];
+        let _ = writeln!(
+            out,
+            "{}: `{}` is {} at {}",
+            sources.location(kernel.row_spans[row]),
+            kernel.rows[row],
+            p.value,
+            place(&p.at)
+        );
+        if let Some(op) = first_non_finite_operation(model, set, ev, kernel_index, &p.inputs) {
+            let _ = writeln!(out, "  the first non-finite operation: {op}");
+        }
+        let mut used: Vec<u32> = kernel
+            .jac
+            .entries
+            .iter()
+            .filter(|&&(r, _)| r as usize == row)
+            .map(|&(_, c)| kernel.columns[c as usize])
+            .collect();
+        used.dedup();
+        let values: Vec<String> = used
+            .iter()
+            .map(|&s| {
+                format!(
+                    "{} = {}",
+                    set.layout.name(model, s),
+                    significant(p.inputs[s as usize])
+                )
+            })
+            .collect();
+        if !values.is_empty() {
+            let _ = writeln!(out, "  where {}", values.join(", "));
+        }
+        if at.len() > 1 {
+            let _ = writeln!(
+                out,
+                "  and at {} more point(s), from t = {} to t = {}",
+                at.len() - 1,
+                significant(at[1].at.time),
+                significant(at[at.len() - 1].at.time)
+            );
+        }
+    }
+    out
+}
+
+/// "element 2, collocation point 1 (t = 0.1333)".
+fn place(at: &crate::transcribe::PointWhere) -> String {
+    match at.point {
+        Some(k) => format!(
+            "element {}, collocation point {} (t = {})",
+            at.element + 1,
+            k + 1,
+            significant(at.time)
+        ),
+        None => format!(
+            "the start of element {} (t = {})",
+            at.element + 1,
+            significant(at.time)
+        ),
+    }
+}
+
+/// A number to 6 significant digits, without trailing zeros.
+fn significant(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let digits = 5 - x.abs().log10().floor() as i32;
+    if (0..=15).contains(&digits) {
+        let s = format!("{:.*}", digits as usize, x);
+        let s = if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        };
+        s
+    } else {
+        format!("{x:.5e}")
+    }
+}
+
 /// Why a static solve failed, in the model's own names and source lines: the
 /// constraints with the largest violation, the variables at their bounds, and
 /// for NaN or infinity the row and the operation that produced it.
@@ -350,15 +500,6 @@ pub fn solve_failure(
         // NaN or infinity: the rows, and the first operation that made one.
         let bad: Vec<usize> = (0..vals.len()).filter(|&i| !vals[i].is_finite()).collect();
         if !bad.is_empty() {
-            let prog = &ev.programs[k][Part::Values as usize];
-            let mut values = Vec::new();
-            prog.eval_with(&inputs, &[], &mut vec![0.0; kernel.rows.len()], &mut values);
-            let first = prog.instrs.iter().enumerate().find(|(i, ins)| {
-                let (a, b) = ins.args();
-                !values[*i].is_finite()
-                    && a.is_none_or(|a| values[a as usize].is_finite())
-                    && b.is_none_or(|b| values[b as usize].is_finite())
-            });
             for &i in bad.iter().take(5) {
                 let _ = writeln!(
                     out,
@@ -368,29 +509,8 @@ pub fn solve_failure(
                     vals[i]
                 );
             }
-            if let Some((i, ins)) = first {
-                let name = |s: u32| set.layout.name(model, s);
-                let node = prog.nodes[i];
-                let text = crate::expr::print::print(
-                    &set.graph,
-                    &[("operation".to_string(), node)],
-                    &name,
-                );
-                let (a, b) = ins.args();
-                let args: Vec<String> = [a, b]
-                    .into_iter()
-                    .flatten()
-                    .map(|a| format!("{:e}", values[a as usize]))
-                    .collect();
-                let _ = writeln!(
-                    out,
-                    "  the first non-finite operation: {} with operand(s) {}",
-                    text.lines()
-                        .last()
-                        .unwrap_or("")
-                        .trim_start_matches("operation = "),
-                    args.join(", ")
-                );
+            if let Some(op) = first_non_finite_operation(model, set, ev, k, &inputs) {
+                let _ = writeln!(out, "  the first non-finite operation: {op}");
             }
         }
         if kernel.kind != KernelKind::Constraints {

@@ -227,6 +227,28 @@ struct Block {
     weight: f64,
 }
 
+/// Where a kernel point sits in the horizon.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointWhere {
+    pub element: usize,
+    /// The collocation point (0-based), None for an element's start.
+    pub point: Option<usize>,
+    /// Time from the horizon's start, in the scenario's time unit.
+    pub time: f64,
+}
+
+/// A kernel row that is NaN or infinite at a point of the horizon, with the
+/// kernel's inputs there (for [`crate::report::non_finite`]).
+#[derive(Debug, Clone)]
+pub struct NonFinite {
+    pub kernel: usize,
+    /// The row in the kernel (its span is the model line).
+    pub row: usize,
+    pub value: f64,
+    pub at: PointWhere,
+    pub inputs: Vec<f64>,
+}
+
 /// Sizes of the collocated NLP, as `compile --emit nlp --json` prints them.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct NlpSizes {
@@ -252,6 +274,8 @@ pub struct CollocatedNlp<'a> {
     n: usize,
     m: usize,
     points: Vec<ColMap>,
+    /// The element, collocation point and time of each point.
+    point_where: Vec<PointWhere>,
     blocks: Vec<Block>,
     /// NLP rows from a kernel block: (block, kernel row, nlp row).
     xl: Vec<f64>,
@@ -382,6 +406,7 @@ impl<'a> CollocatedNlp<'a> {
         let ncols = kernel0.columns.len();
         debug_assert_eq!(ncols, 2 * nx + nz + nu);
         let mut points: Vec<ColMap> = Vec::new();
+        let mut point_where: Vec<PointWhere> = Vec::new();
         let mut colloc_point = vec![vec![0usize; kk]; ne];
         for (e, row) in colloc_point.iter_mut().enumerate() {
             for (k, slot) in row.iter_mut().enumerate() {
@@ -398,6 +423,11 @@ impl<'a> CollocatedNlp<'a> {
                 }
                 *slot = points.len();
                 points.push(cm);
+                point_where.push(PointWhere {
+                    element: e,
+                    point: Some(k),
+                    time: (e as f64 + radau.tau[k]) * h,
+                });
             }
         }
         let mut start_point = vec![0usize; ne];
@@ -412,6 +442,11 @@ impl<'a> CollocatedNlp<'a> {
             }
             *slot = points.len();
             points.push(cm);
+            point_where.push(PointWhere {
+                element: e,
+                point: None,
+                time: e as f64 * h,
+            });
         }
         let end_point = {
             let mut cm: ColMap = vec![Vec::new(); ncols];
@@ -425,6 +460,11 @@ impl<'a> CollocatedNlp<'a> {
                 cm[2 * nx + nz + c] = vec![(uv(ne - 1, kk - 1, c), 1.0)];
             }
             points.push(cm);
+            point_where.push(PointWhere {
+                element: ne - 1,
+                point: Some(kk - 1),
+                time: ne as f64 * h,
+            });
             points.len() - 1
         };
 
@@ -868,6 +908,7 @@ impl<'a> CollocatedNlp<'a> {
             n,
             m,
             points,
+            point_where,
             blocks,
             xl,
             xu,
@@ -1045,6 +1086,42 @@ impl<'a> CollocatedNlp<'a> {
         (1..=self.layout.ku)
             .flat_map(|k| names.iter().map(move |n| format!("{n}@p{k}")))
             .collect()
+    }
+
+    /// The model, kernels and evaluator the NLP is built on (for reports in
+    /// the model's terms).
+    pub fn code(&self) -> ModelCode<'_> {
+        ModelCode {
+            model: self.model,
+            set: self.set,
+            ev: self.ev,
+        }
+    }
+
+    /// The kernel rows that are NaN or infinite at `x`, at most `limit`, in
+    /// horizon order: what a failed evaluation points at in the model.
+    pub fn non_finite(&mut self, x: &[f64], limit: usize) -> Vec<NonFinite> {
+        self.fixed_inputs();
+        let mut out = Vec::new();
+        for b in 0..self.blocks.len() {
+            if out.len() >= limit {
+                break;
+            }
+            self.run_block(b, Part::Values, x, &[]);
+            let blk = &self.blocks[b];
+            for (row, &value) in self.buf.iter().enumerate() {
+                if !value.is_finite() && out.len() < limit {
+                    out.push(NonFinite {
+                        kernel: blk.kernel,
+                        row,
+                        value,
+                        at: self.point_where[blk.point],
+                        inputs: self.inputs.clone(),
+                    });
+                }
+            }
+        }
+        out
     }
 
     /// Fill the kernel inputs for a point from NLP variables.
