@@ -789,6 +789,10 @@ fn run(cli: Cli) -> Result<bool, String> {
                     eprintln!("warning: {file}: {w}");
                 }
                 let exact = (p.exact_vars.clone(), p.exact_rows.clone());
+                let mut sopts = sopts;
+                if let Some(f) = p.scaling.as_ref().and_then(|s| s.objective) {
+                    sopts.obj_scaling_factor *= f;
+                }
                 return solve_static(&p.model, &p.sources, !no_jit, &sopts, json, exact);
             }
             let compiled = compile_and_report(&file, &model)?;

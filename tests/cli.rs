@@ -638,3 +638,42 @@ fn a_non_finite_function_names_its_model_line_point_operation_and_values() {
         assert!(err.contains(want), "missing `{want}` in:\n{err}");
     }
 }
+
+#[test]
+fn a_scenarios_solver_options_apply_and_the_command_line_overrides_them() {
+    let json = |out: &str| -> serde_json::Value { serde_json::from_str(out).expect("json") };
+    let file = "tests/data/solver_settings.nmpc";
+    // solver = {max_iter = 2, tol = 1e-10}
+    let (code, out, _) = nmpcc(&["solve", file, "--scenario", "tight", "--json"]);
+    assert_eq!(code, 1);
+    let v = json(&out);
+    assert_eq!(v["status"], "max_iterations");
+    assert_eq!(v["iterations"], 2);
+    // --option replaces the scenario's value; its tol = 1e-10 stays.
+    let (code, out, err) = nmpcc(&[
+        "solve",
+        file,
+        "--scenario",
+        "tight",
+        "--option",
+        "max_iter=50",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v = json(&out);
+    assert_eq!(v["status"], "optimal");
+    assert!(v["dual_infeasibility"].as_f64().unwrap_or(1.0) <= 1e-10);
+    // `extends` replaces the whole solver map; quoted values take IPOPT's
+    // words with hyphens.
+    let (code, out, err) = nmpcc(&["solve", file, "--scenario", "loose", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(json(&out)["status"], "optimal");
+    // A misspelled option is a located error of check, with the near name.
+    let (code, _, err) = nmpcc(&["check", "tests/data/scenario_unknown_solver_option.nmpc"]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("scenario_unknown_solver_option.nmpc:10:25"),
+        "{err}"
+    );
+    assert!(err.contains("did you mean `max_iter`"), "{err}");
+}

@@ -96,3 +96,43 @@ fn the_inertia_agrees_with_the_eigenvalues_on_every_factorization() {
     }
     assert!(checked > 500, "only {checked} factorizations checked");
 }
+
+/// IPOPT's gradient-based scaling of the objective, as its log shows it
+/// (the scaled against the unscaled objective), on corpus problems whose
+/// gradients exceed nlp_scaling_max_gradient; nmpcc's factor is the same.
+#[test]
+fn the_objective_scaling_is_ipopts() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_scaling_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for name in ["hs099", "cute_avion2", "williams_otto", "cute_palmer1"] {
+        let nl = format!("tests/external/nl/{name}.nl");
+        let ours = nmpcc_json(&["solve", &nl]);
+        let factor = ours["objective_scaling"].as_f64().unwrap();
+        let log = dir.join(format!("{name}.log"));
+        let out = std::process::Command::new("python3")
+            .args(["benches/ipopt_nl.py", &nl, "--log", log.to_str().unwrap()])
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .expect("python3 (pip install casadi)");
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = std::fs::read_to_string(&log).unwrap();
+        let line = text
+            .lines()
+            .find(|l| l.starts_with("Objective...."))
+            .unwrap_or_else(|| panic!("{name}: no objective line in IPOPT's log"));
+        let nums: Vec<f64> = line
+            .split_whitespace()
+            .filter_map(|w| w.parse().ok())
+            .collect();
+        let ipopt = nums[0] / nums[1];
+        assert!(
+            (factor - ipopt).abs() <= 1e-6 * ipopt.abs(),
+            "{name}: nmpcc scales the objective by {factor}, IPOPT by {ipopt}"
+        );
+        assert!(factor < 1.0, "{name}: a problem that needs no scaling");
+    }
+}

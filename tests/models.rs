@@ -16,7 +16,9 @@ fn every_model_and_library_file_checks_cleanly() {
         // bounds (HS013's x = (-2, -2) with x >= 0): the problems keep them,
         // and `check` says so.
         let published_start = |d: &nmpcc::lang::diag::Diagnostic| {
-            rel.starts_with("models/nlp/") && !d.is_error() && d.message.contains("outside its bounds")
+            rel.starts_with("models/nlp/")
+                && !d.is_error()
+                && d.message.contains("outside its bounds")
         };
         assert!(
             c.diags.iter().all(published_start),

@@ -360,3 +360,63 @@ fn the_ampl_protocol_writes_a_sol_file_with_duals_in_amples_sign() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A model's `scale` factors travel in its `.nl` export as AMPL's
+/// `scaling_factor` suffix, and reading the file back solves the same NLP
+/// the same way.
+#[test]
+fn scale_factors_round_trip_through_the_nl_suffix() {
+    let dir = std::env::temp_dir().join(format!("nmpcc-nl-scale-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let text = std::fs::read_to_string("models/external/vdv_cstr_kj.nmpc").expect("model");
+    let scaled = text
+        .replace(
+            "control QK in [-8500, 0] init -1113.5 unit \"kJ/h\"",
+            "control QK in [-8500, 0] init -1113.5 unit \"kJ/h\" scale 1e-3",
+        )
+        .replace(
+            "der(TK) = (QK + kw*AR*(T - TK))/(mK*CpK)",
+            "der(TK) = (QK + kw*AR*(T - TK))/(mK*CpK) scale 0.5",
+        );
+    assert_ne!(scaled, text);
+    let model = dir.join("vdv_scaled.nmpc");
+    std::fs::write(&model, scaled).expect("write");
+    let model = model.to_string_lossy().into_owned();
+    let nl = dir.join("vdv_scaled.nl").to_string_lossy().into_owned();
+    let (code, _, err) = nmpcc(&[
+        "compile",
+        &model,
+        "--scenario",
+        "tracking",
+        "--emit",
+        "nl",
+        "-o",
+        &nl,
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let p = nmpcc::nl::read(&nl).expect("readable");
+    let s = p.scaling.as_ref().expect("scaling_factor written");
+    // N = 20 controls, one per interval; the TK equation at 3 points of 20
+    // elements.
+    assert_eq!(s.vars.iter().filter(|&&d| d == 1e-3).count(), 20);
+    assert_eq!(s.cons.iter().filter(|&&d| d == 0.5).count(), 60);
+    assert!(s
+        .vars
+        .iter()
+        .chain(&s.cons)
+        .all(|&d| d == 1.0 || d == 1e-3 || d == 0.5));
+    let json = |out: &str| -> serde_json::Value { serde_json::from_str(out).expect("json") };
+    let (code, direct, err) = nmpcc(&["solve", &model, "--scenario", "tracking", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let (code, read, err) = nmpcc(&["solve", &nl, "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let (a, b) = (json(&direct), json(&read));
+    assert_eq!(a["status"], "optimal");
+    assert_eq!(a["iterations"], b["iterations"]);
+    let (fa, fb) = (
+        a["objective"].as_f64().unwrap_or(f64::NAN),
+        b["objective"].as_f64().unwrap_or(0.0),
+    );
+    assert!((fa - fb).abs() <= 1e-9 * fa.abs().max(1.0), "{fa} vs {fb}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

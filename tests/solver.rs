@@ -337,3 +337,55 @@ fn a_solve_that_breaks_down_returns_its_last_acceptable_iterate() {
         );
     }
 }
+
+fn solve_text(name: &str, text: &str, opts: &solve::Options) -> Solution {
+    let model = common::compile_at(name, text.to_string(), &Options::default())
+        .model
+        .expect("compiles");
+    let set = build(&model);
+    let ev = Evaluator::new(&set, true, &JitOptions::default()).expect("jit");
+    let mut nlp = StaticNlp::new(&model, &set, &ev);
+    solve::solve(&mut nlp, opts, None)
+}
+
+/// HS071 with x in thousands and the constraints a million and 1e12 times
+/// too large, each `scale`d back: the solver sees exactly HS071, so it takes
+/// HS071's iterations and returns HS071's point in the model's own units.
+#[test]
+fn scale_factors_make_a_badly_scaled_model_the_well_scaled_one() {
+    let plain = "model hs071
+set I = 1..4
+var x[i in I] in [1, 5] init [1, 5, 5, 1]
+minimize f = x[1]*x[4]*(x[1] + x[2] + x[3]) + x[3]
+subject to prod: x[1]*x[2]*x[3]*x[4] >= 25
+subject to norm: sum{i in I} x[i]^2 = 40
+";
+    let big = "model hs071_in_thousands
+set I = 1..4
+var x[i in I] in [1000, 5000] init [1000, 5000, 5000, 1000] scale 1e-3
+minimize f = x[1]*x[4]*(x[1] + x[2] + x[3])/1e9 + x[3]/1e3
+subject to prod: x[1]*x[2]*x[3]*x[4] >= 25e12 scale 1e-12
+subject to norm: sum{i in I} x[i]^2 = 40e6 scale 1e-6
+";
+    let opts = solve::Options::default();
+    let a = solve_text("plain.nmpc", plain, &opts);
+    let b = solve_text("big.nmpc", big, &opts);
+    assert_eq!(a.status, Status::Optimal);
+    assert_eq!(b.status, Status::Optimal, "{}", b.message);
+    assert_eq!(a.iterations, b.iterations);
+    assert!((a.objective - b.objective).abs() <= 1e-12 * a.objective);
+    for (xa, xb) in a.x.iter().zip(&b.x) {
+        assert!((1e3 * xa - xb).abs() <= 1e-9 * xb, "{xa} vs {xb}");
+    }
+    // Multipliers in the problem's units: a row a million times larger has a
+    // multiplier a million times smaller.
+    let ratio = a.lambda[1] / b.lambda[1];
+    assert!((ratio / 1e6 - 1.0).abs() <= 1e-8, "{ratio}");
+    // Without the factors the solver works on the problem as written.
+    let none = solve::Options {
+        scaling: solve::ScalingMethod::None,
+        ..opts.clone()
+    };
+    let c = solve_text("big.nmpc", big, &none);
+    assert_ne!(c.iterations, b.iterations, "the factors changed nothing");
+}

@@ -69,6 +69,9 @@ pub fn run(args: &[String]) -> Result<bool, String> {
     let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev)
         .with_exact(problem.exact_vars.clone(), problem.exact_rows.clone());
     let mut sopts = opts.solve.clone();
+    if let Some(f) = problem.scaling.as_ref().and_then(|s| s.objective) {
+        sopts.obj_scaling_factor *= f;
+    }
     if opts.solve.print_level >= 5 {
         println!("{}", report::ITER_HEADER);
         sopts.on_iteration = Some(show as fn(&nmpcc::solve::IterLog));

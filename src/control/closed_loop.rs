@@ -63,14 +63,14 @@ impl Default for LoopSettings {
             steps: None,
             solver: solve::Options {
                 max_iter: 500,
-                // A controller needs a good control now, not the eighth digit:
-                // the train's warm-started N = 10 NLPs stall at unscaled dual
-                // infeasibilities of 2e-4 to 2e-2 (against penalty gradients
-                // of 1e4, relative 2e-8 to 2e-6) with violations below 1e-7,
-                // and were reported failed. A point within 1e-2 and feasible
-                // to 1e-6 for `acceptable_iter` iterations, or where the line
-                // search ends, is taken.
-                acceptable_tol: 1e-2,
+                // IPOPT's acceptable_tol (1e-6). With the unpivoted
+                // factorization the train's warm-started N = 10 NLPs stalled
+                // at dual infeasibilities of 2e-4 to 2e-2 and needed 1e-2
+                // here; with pivoting every NLP of terminal_n10 and
+                // terminal_n15 ends optimal at either value
+                // (docs/performance.md). The violation an acceptable plan may
+                // have is tighter than IPOPT's 1e-2: the plan's states must
+                // satisfy the model to be worth applying.
                 acceptable_constr_viol_tol: 1e-6,
                 // IPOPT's default: the shifted plan's variables and
                 // multipliers at least 1e-3 inside their bounds. At 1e-9,

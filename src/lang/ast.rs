@@ -216,6 +216,8 @@ pub struct VarDecl {
     pub init: Option<Value>,
     pub soft: Option<Soft>,
     pub unit: Option<String>,
+    /// `scale FACTOR`: the solver works with the variable times it.
+    pub scale: Option<Expr>,
     pub span: Span,
 }
 
@@ -263,6 +265,7 @@ pub struct EquationDecl {
     pub label: Option<Ident>,
     pub lhs: Expr,
     pub rhs: Expr,
+    pub scale: Option<Expr>,
     pub domain: Option<Domain>,
     pub span: Span,
 }
@@ -305,6 +308,7 @@ pub struct ConstraintDecl {
     pub parts: Vec<Expr>,
     pub ops: Vec<(RelOp, Span)>,
     pub soft: Option<Soft>,
+    pub scale: Option<Expr>,
     pub domain: Option<Domain>,
     pub span: Span,
 }
@@ -361,13 +365,15 @@ pub enum SValue {
     Expr(Expr),
     Map(Vec<(Expr, SValue)>, Span),
     List(Vec<SValue>, Span),
+    /// A quoted text (solver options' word values such as "gradient-based").
+    Text(String, Span),
 }
 
 impl SValue {
     pub fn span(&self) -> Span {
         match self {
             SValue::Expr(e) => e.span,
-            SValue::Map(_, s) | SValue::List(_, s) => *s,
+            SValue::Map(_, s) | SValue::List(_, s) | SValue::Text(_, s) => *s,
         }
     }
 }

@@ -342,6 +342,7 @@ fn describe_rule(rule: Rule) -> Option<&'static str> {
         Rule::init_attr => "`init`",
         Rule::soft_attr => "`soft`",
         Rule::unit_attr => "`unit`",
+        Rule::scale_attr => "`scale`",
         Rule::var_kind => "a declaration",
         Rule::index => "an index `[...]`",
         Rule::setting => "a scenario setting `key = value`",
@@ -412,6 +413,7 @@ fn is_keyword(rule: Rule) -> bool {
             | Rule::kw_scenario
             | Rule::kw_set
             | Rule::kw_setpoint
+            | Rule::kw_scale
             | Rule::kw_soft
             | Rule::kw_subject
             | Rule::kw_sum
@@ -543,11 +545,13 @@ impl Builder<'_> {
             Rule::equation => {
                 let mut label = None;
                 let mut exprs = Vec::new();
+                let mut scale = None;
                 let mut domain = None;
                 for p in kids(pair) {
                     match p.as_rule() {
                         Rule::label => label = Some(self.label(p)),
                         Rule::expr => exprs.push(self.expr(p)),
+                        Rule::scale_attr => scale = Some(self.scale(p)),
                         Rule::for_clause => domain = Some(self.for_clause(p)),
                         _ => {}
                     }
@@ -558,6 +562,7 @@ impl Builder<'_> {
                     label,
                     lhs,
                     rhs,
+                    scale,
                     domain,
                     span,
                 })
@@ -586,6 +591,7 @@ impl Builder<'_> {
                 let mut parts = Vec::new();
                 let mut ops = Vec::new();
                 let mut soft = None;
+                let mut scale = None;
                 let mut domain = None;
                 for p in kids(pair) {
                     match p.as_rule() {
@@ -593,6 +599,7 @@ impl Builder<'_> {
                         Rule::expr => parts.push(self.expr(p)),
                         Rule::rel_op => ops.push((rel_op(p.as_str()), self.span(&p))),
                         Rule::soft_attr => soft = Some(self.soft(p)),
+                        Rule::scale_attr => scale = Some(self.scale(p)),
                         Rule::for_clause => domain = Some(self.for_clause(p)),
                         _ => {}
                     }
@@ -602,6 +609,7 @@ impl Builder<'_> {
                     parts,
                     ops,
                     soft,
+                    scale,
                     domain,
                     span,
                 })
@@ -675,6 +683,7 @@ impl Builder<'_> {
         let mut init = None;
         let mut soft = None;
         let mut unit = None;
+        let mut scale = None;
         for p in kids(pair) {
             match p.as_rule() {
                 Rule::var_kind => {
@@ -706,6 +715,7 @@ impl Builder<'_> {
                 Rule::unit_attr => {
                     unit = kids(p).into_iter().next().map(|s| self.string(s));
                 }
+                Rule::scale_attr => scale = Some(self.scale(p)),
                 _ => {}
             }
         }
@@ -717,8 +727,17 @@ impl Builder<'_> {
             init,
             soft,
             unit,
+            scale,
             span,
         }
+    }
+
+    fn scale(&self, pair: Pair<'_, Rule>) -> Expr {
+        let inner = kids(pair)
+            .into_iter()
+            .next()
+            .expect("grammar: scale factor");
+        self.expr(inner)
     }
 
     fn soft(&self, pair: Pair<'_, Rule>) -> Soft {
@@ -771,6 +790,7 @@ impl Builder<'_> {
                 kids(inner).into_iter().map(|p| self.svalue(p)).collect(),
                 span,
             ),
+            Rule::string => SValue::Text(self.string(inner), span),
             _ => SValue::Expr(self.expr(inner)),
         }
     }

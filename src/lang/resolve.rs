@@ -982,6 +982,28 @@ impl<'a> Resolver<'a> {
         Ok(Some(Some(pen)))
     }
 
+    /// A `scale FACTOR`: a positive, finite number.
+    fn scale_factor(
+        &mut self,
+        scope: usize,
+        env: &Env,
+        e: Option<&'a ast::Expr>,
+    ) -> R<Option<f64>> {
+        let Some(e) = e else { return Ok(None) };
+        let s = self.eval_num(scope, env, e)?;
+        if !(s > 0.0 && s.is_finite()) {
+            return Err(self.err(
+                Diagnostic::error(
+                    e.span,
+                    format!("a scale factor must be positive and finite, this is {s}"),
+                )
+                .with_label("bad scale")
+                .with_hint("`scale 1e-3` makes the solver see the quantity in thousands"),
+            ));
+        }
+        Ok(Some(s))
+    }
+
     fn eval_num(&mut self, scope: usize, env: &Env, e: &'a ast::Expr) -> R<f64> {
         match self.eval_const(scope, env, e)? {
             CVal::Num(v) => Ok(v),
@@ -1779,6 +1801,7 @@ impl<'a> Resolver<'a> {
                 None => (f64::NEG_INFINITY, f64::INFINITY),
             };
             let soft = self.soft_penalty(scope, &env, v.soft.as_ref())?;
+            let scale = self.scale_factor(scope, &env, v.scale.as_ref())?;
             // The dynamic NLP softens the bounds of states and algebraics at
             // element ends (thesis 3.2); the steady-state problem holds them.
             // A control's or a `var`'s bounds are always hard, so a `soft` on
@@ -1836,6 +1859,7 @@ impl<'a> Resolver<'a> {
                 init,
                 soft,
                 unit: v.unit.clone(),
+                scale,
                 span: v.span,
             });
             elems.insert(key, id);
@@ -1998,10 +2022,12 @@ impl<'a> Resolver<'a> {
                 None => self.equation_name(&prefix, &lhs, eq.span, &key),
             };
             let name = self.unique_name(name);
+            let scale = self.scale_factor(scope, &env, eq.scale.as_ref())?;
             self.model.equations.push(model::Equation {
                 name,
                 lhs,
                 rhs,
+                scale,
                 span: eq.span,
             });
         }
@@ -2092,12 +2118,14 @@ impl<'a> Resolver<'a> {
                 parts.push(self.lower(scope, &env, p, false)?);
             }
             let (expr, lo, hi) = self.normalize_constraint(c, parts)?;
+            let scale = self.scale_factor(scope, &env, c.scale.as_ref())?;
             self.model.constraints.push(model::Constraint {
                 name: format!("{base}{}", fmt_index(&key)),
                 expr,
                 lo,
                 hi,
                 soft,
+                scale,
                 span: c.span,
             });
         }

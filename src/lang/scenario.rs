@@ -281,22 +281,25 @@ fn solver_settings<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting) -> R<Vec<Sol
         let Some(name) = bare(k) else {
             return Err(shape(cx, k.span, "solver", "option names such as `tol`"));
         };
-        let SValue::Expr(e) = v else {
-            return Err(shape(
-                cx,
-                v.span(),
-                "solver",
-                "a number or a word as each option's value",
-            ));
-        };
-        let value = match bare(e) {
-            Some(word) => word.to_string(),
-            None => format!("{:?}", cx.number(e)?),
+        let value = match v {
+            SValue::Text(text, _) => text.clone(),
+            SValue::Expr(e) => match bare(e) {
+                Some(word) => word.to_string(),
+                None => format!("{:?}", cx.number(e)?),
+            },
+            _ => {
+                return Err(shape(
+                    cx,
+                    v.span(),
+                    "solver",
+                    "a number, a word or a quoted text as each option's value",
+                ))
+            }
         };
         out.push(SolverSetting {
             name: name.to_string(),
             value,
-            span: k.span.to(e.span),
+            span: k.span.to(v.span()),
         });
     }
     Ok(out)
@@ -334,7 +337,7 @@ fn expr<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting) -> R<&'a ast::Expr> {
             cx,
             other.span(),
             &s.key.name,
-            "a single value, not a map or list",
+            "a single value, not a map, list or quoted text",
         )),
     }
 }
@@ -935,7 +938,7 @@ pub(crate) fn point_spec<'a>(
             }
             Ok(SetpointSpec::Steady { cost, fixed })
         }
-        SValue::List(_, span) => Err(shape(
+        SValue::List(_, span) | SValue::Text(_, span) => Err(shape(
             cx,
             *span,
             key,

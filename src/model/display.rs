@@ -316,7 +316,15 @@ fn fmt_var(v: &Var) -> String {
     if let Some(u) = &v.unit {
         let _ = write!(s, " unit \"{u}\"");
     }
+    if let Some(f) = v.scale {
+        let _ = write!(s, " scale {}", fmt_num(f));
+    }
     s
+}
+
+/// ` scale F`, or nothing.
+fn fmt_scale(scale: Option<f64>) -> String {
+    scale.map_or(String::new(), |f| format!(" scale {}", fmt_num(f)))
 }
 
 impl fmt::Display for Model {
@@ -370,10 +378,11 @@ impl fmt::Display for Model {
             for eq in &self.equations {
                 let lhs = self.expr_to_string(&eq.lhs);
                 let rhs = self.expr_to_string(&eq.rhs);
+                let scale = fmt_scale(eq.scale);
                 if eq.name == lhs {
-                    let _ = writeln!(out, "  {lhs} = {rhs}");
+                    let _ = writeln!(out, "  {lhs} = {rhs}{scale}");
                 } else {
-                    let _ = writeln!(out, "  {}: {lhs} = {rhs}", eq.name);
+                    let _ = writeln!(out, "  {}: {lhs} = {rhs}{scale}", eq.name);
                 }
             }
         }
@@ -414,7 +423,7 @@ impl fmt::Display for Model {
                     Some(None) => " soft".into(),
                     None => String::new(),
                 };
-                let _ = writeln!(out, "  {}: {body}{soft}", c.name);
+                let _ = writeln!(out, "  {}: {body}{soft}{}", c.name, fmt_scale(c.scale));
             }
         }
         if let Some(sp) = &self.setpoint {

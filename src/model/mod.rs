@@ -53,6 +53,9 @@ pub struct Var {
     /// `Some(penalty)` for soft bounds; `Some(None)` means the scenario's penalty.
     pub soft: Option<Option<f64>>,
     pub unit: Option<String>,
+    /// The solver works with the variable times this (`scale`; AMPL's
+    /// `scaling_factor`).
+    pub scale: Option<f64>,
     pub span: Span,
 }
 
@@ -219,6 +222,8 @@ pub struct Equation {
     pub name: String,
     pub lhs: Expr,
     pub rhs: Expr,
+    /// The solver works with the residual lhs − rhs times this.
+    pub scale: Option<f64>,
     pub span: Span,
 }
 
@@ -240,6 +245,8 @@ pub struct Constraint {
     pub hi: f64,
     /// As for [`Var::soft`].
     pub soft: Option<Option<f64>>,
+    /// The solver works with the constraint's expression times this.
+    pub scale: Option<f64>,
     pub span: Span,
 }
 

@@ -55,8 +55,8 @@ pub struct Header {
 }
 
 /// The `scaling_factor` suffix (IPOPT reads it as user scaling), 1 where
-/// absent. Kept for a later user-scaling option; the solver does not use it
-/// yet.
+/// absent. Its variable and constraint factors are also the model's `scale`;
+/// the objective's goes to the solver's `obj_scaling_factor`.
 #[derive(Debug, Clone, Default)]
 pub struct Scaling {
     pub vars: Vec<f64>,

@@ -314,6 +314,7 @@ impl Reader {
                 init: self.x0[j],
                 soft: None,
                 unit: None,
+                scale: None,
                 span: span(self.var_at[j], self.header_end),
             });
         }
@@ -337,6 +338,7 @@ impl Reader {
                 lo,
                 hi,
                 soft: None,
+                scale: None,
                 span: span(self.con_at[i], self.header_end),
             });
         }
@@ -374,6 +376,32 @@ impl Reader {
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_else(|| path.to_string());
+        // The scaling_factor suffix is the model's `scale` (a factor of 1
+        // where the suffix gives none). A non-positive or non-finite factor
+        // is dropped with a warning: IPOPT rejects such a file.
+        if let Some(sc) = &self.scaling {
+            let mut dropped = 0;
+            let mut factor = |v: Option<&f64>| match v.copied() {
+                Some(f) if f > 0.0 && f.is_finite() => (f != 1.0).then_some(f),
+                Some(_) => {
+                    dropped += 1;
+                    None
+                }
+                None => None,
+            };
+            for (j, v) in vars.iter_mut().enumerate() {
+                v.scale = factor(sc.vars.get(j));
+            }
+            for (i, c) in constraints.iter_mut().enumerate() {
+                c.scale = factor(sc.cons.get(i));
+            }
+            if dropped > 0 {
+                warnings.push(format!(
+                    "{dropped} scaling_factor values are not positive and finite; \
+                     those variables and constraints are not scaled"
+                ));
+            }
+        }
         let model = Model {
             name: stem,
             description: self.h.title.clone(),

@@ -118,6 +118,9 @@ pub struct Solution {
     /// Columns passed from a front to its parent, summed over the solve's
     /// factorizations (pivoting at work).
     pub delayed_pivots: usize,
+    /// The factor the objective was scaled by (gradient-based scaling times
+    /// `obj_scaling_factor`), as IPOPT's scaled/unscaled objective shows it.
+    pub objective_scaling: f64,
 }
 
 /// d(solution)/d(parameter) from the KKT system at the solution (thesis eqs.
@@ -635,8 +638,44 @@ fn gradient_scaling<P: Problem + ?Sized>(
     (obj_scale, row_max.into_iter().map(factor).collect())
 }
 
-/// Solve an NLP from its initial point, or from a warm start.
+/// Solve an NLP from its initial point, or from a warm start: through the
+/// problem's own scale factors where it has them (unless `nlp_scaling_method`
+/// is `none`), then IPOPT's gradient-based scaling on top.
 pub fn solve<P: Problem + ?Sized>(
+    p: &mut P,
+    opts: &Options,
+    start: Option<&WarmStart>,
+) -> Solution {
+    let factors = match opts.scaling {
+        ScalingMethod::None => None,
+        _ => p.user_scaling(),
+    };
+    let Some((dx, dg)) = factors else {
+        return solve_unscaled(p, opts, start);
+    };
+    let bad =
+        |d: &[f64], len: usize| d.len() != len || d.iter().any(|v| !(v.is_finite() && *v > 0.0));
+    if bad(&dx, p.n()) || bad(&dg, p.m()) {
+        let mut sol = solve_unscaled(
+            p,
+            &Options {
+                max_iter: 0,
+                ..opts.clone()
+            },
+            start,
+        );
+        sol.status = Status::EvaluationError;
+        sol.message = "the problem's scale factors are not all positive and finite".into();
+        return sol;
+    }
+    let mut scaled = super::scaled::UserScaled::new(p, dx, dg);
+    let start = start.map(|ws| scaled.scale_start(ws));
+    let sol = solve_unscaled(&mut scaled, opts, start.as_ref());
+    scaled.unscale_solution(sol)
+}
+
+/// The interior-point method on the problem as it is.
+fn solve_unscaled<P: Problem + ?Sized>(
     p: &mut P,
     opts: &Options,
     start: Option<&WarmStart>,
@@ -667,6 +706,7 @@ pub fn solve<P: Problem + ?Sized>(
         sensitivity: None,
         inertia_checks: None,
         delayed_pivots: 0,
+        objective_scaling: 1.0,
     };
     // Empty bounds are an input error, not a numerical one.
     for j in 0..n {
@@ -1572,6 +1612,7 @@ fn finish<P: Problem + ?Sized>(
             .check_inertia
             .then(|| ipm.kkt.ldlt.inertia_checks()),
         delayed_pivots: ipm.kkt.delayed_pivots,
+        objective_scaling: ipm.obj_scale,
     }
 }
 

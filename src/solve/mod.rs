@@ -4,6 +4,9 @@
 pub mod ipm;
 pub mod linsys;
 pub mod problem;
+mod scaled;
 
-pub use ipm::{solve, IterLog, Options, Sensitivity, Solution, Status, WarmStart, OPTION_NAMES};
+pub use ipm::{
+    solve, IterLog, Options, ScalingMethod, Sensitivity, Solution, Status, WarmStart, OPTION_NAMES,
+};
 pub use problem::{ParamDerivatives, Problem, StaticNlp};

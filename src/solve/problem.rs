@@ -70,6 +70,12 @@ pub trait Problem {
     fn exact_row(&self, _i: usize) -> bool {
         false
     }
+    /// The problem's own scale factors `(x, g)`, as AMPL's `scaling_factor`
+    /// suffix means them: the solver works with `x_j * x[j]` and
+    /// `g_i(x) * g[i]`. None: no factors given (all 1).
+    fn user_scaling(&self) -> Option<(Vec<f64>, Vec<f64>)> {
+        None
+    }
     /// Called with every accepted iterate; `true` ends the solve there with
     /// status `Stopped` (the restoration phase stops this way once the regular
     /// phase's filter accepts its point).
@@ -339,6 +345,26 @@ impl Problem for StaticNlp<'_> {
 
     fn param_name(&self, k: usize) -> String {
         self.model.params[k].name.clone()
+    }
+
+    fn user_scaling(&self) -> Option<(Vec<f64>, Vec<f64>)> {
+        let vars: Vec<_> = self
+            .model
+            .vars_of(VarKind::Decision)
+            .map(|(_, v)| v)
+            .collect();
+        let given = vars.iter().any(|v| v.scale.is_some())
+            || self.model.constraints.iter().any(|c| c.scale.is_some());
+        given.then(|| {
+            (
+                vars.iter().map(|v| v.scale.unwrap_or(1.0)).collect(),
+                self.model
+                    .constraints
+                    .iter()
+                    .map(|c| c.scale.unwrap_or(1.0))
+                    .collect(),
+            )
+        })
     }
 
     fn variable_name(&self, j: usize) -> String {

@@ -300,6 +300,8 @@ pub struct CollocatedNlp<'a> {
     scratch: Vec<f64>,
     var_names: Vec<String>,
     row_names: Vec<String>,
+    /// The model's `scale` of each variable and row, if any differs from 1.
+    scaling: Option<(Vec<f64>, Vec<f64>)>,
     /// Endpoint rows: (nlp row, state index), whose bounds follow the setpoint.
     endpoint_rows: Vec<(usize, usize)>,
     /// Variables from here on are elastic slacks (penalized, bounds kept exact).
@@ -472,9 +474,13 @@ impl<'a> CollocatedNlp<'a> {
         let mut xl = vec![f64::NEG_INFINITY; n];
         let mut xu = vec![f64::INFINITY; n];
         let mut var_names = vec![String::new(); n];
+        // The model's `scale` of each NLP variable and row (1 where none).
+        let mut var_scale = vec![1.0; n];
+        let scale_of = |v: VarId| model.var(v).scale.unwrap_or(1.0);
         let name = |v: VarId| model.var(v).name.clone();
         for s in 0..nx {
             var_names[x0_at(s)] = format!("{}@0", name(states[s]));
+            var_scale[x0_at(s)] = scale_of(states[s]);
         }
         for e in 0..ne {
             for k in 0..kk {
@@ -486,6 +492,7 @@ impl<'a> CollocatedNlp<'a> {
                         xu[j] = v.hi;
                     }
                     var_names[j] = format!("{}@{}", v.name, e as f64 + radau.tau[k]);
+                    var_scale[j] = scale_of(states[s]);
                 }
                 for a in 0..nz {
                     let v = model.var(algebraics[a]);
@@ -495,6 +502,7 @@ impl<'a> CollocatedNlp<'a> {
                         xu[j] = v.hi;
                     }
                     var_names[j] = format!("{}@{}", v.name, e as f64 + radau.tau[k]);
+                    var_scale[j] = scale_of(algebraics[a]);
                 }
             }
             for piece in 0..layout.ku {
@@ -503,6 +511,7 @@ impl<'a> CollocatedNlp<'a> {
                     let j = uv(e, piece, c);
                     xl[j] = v.lo;
                     xu[j] = v.hi;
+                    var_scale[j] = scale_of(controls[c]);
                     var_names[j] = if layout.ku == 1 {
                         format!("{}@{e}", v.name)
                     } else {
@@ -547,6 +556,7 @@ impl<'a> CollocatedNlp<'a> {
         let mut gl = Vec::new();
         let mut gu = Vec::new();
         let mut row_names = Vec::new();
+        let mut row_scale = Vec::new();
         let mut linear: Vec<LinearRow> = Vec::new();
         let mut blocks: Vec<Block> = Vec::new();
         let mut linear_obj: Vec<(usize, f64)> = Vec::new();
@@ -555,6 +565,7 @@ impl<'a> CollocatedNlp<'a> {
             gl.push(spec.x0[s]);
             gu.push(spec.x0[s]);
             row_names.push(format!("initial {}", name(states[s])));
+            row_scale.push(scale_of(states[s]));
             row_elem.push(None);
         }
         let constraints = set
@@ -571,10 +582,10 @@ impl<'a> CollocatedNlp<'a> {
                     weight: 0.0,
                 });
                 for (i, r) in kernel0.rows.iter().enumerate() {
-                    let _ = i;
                     gl.push(0.0);
                     gu.push(0.0);
                     row_names.push(format!("{r}@{}", e as f64 + radau.tau[k]));
+                    row_scale.push(model.equations.get(i).and_then(|q| q.scale).unwrap_or(1.0));
                     row_elem.push(Some(e));
                 }
                 if let Some(ck) = constraints {
@@ -609,6 +620,7 @@ impl<'a> CollocatedNlp<'a> {
                                     xu.push(f64::INFINITY);
                                     x_init.push(0.0);
                                     var_names.push(format!("slack lo {}@{e}", c.name));
+                                    var_scale.push(c.scale.unwrap_or(1.0));
                                     var_elem.push(Some(e));
                                     n += 1;
                                 }
@@ -619,6 +631,7 @@ impl<'a> CollocatedNlp<'a> {
                                     xu.push(f64::INFINITY);
                                     x_init.push(0.0);
                                     var_names.push(format!("slack hi {}@{e}", c.name));
+                                    var_scale.push(c.scale.unwrap_or(1.0));
                                     var_elem.push(Some(e));
                                     n += 1;
                                 }
@@ -626,6 +639,7 @@ impl<'a> CollocatedNlp<'a> {
                             }
                         }
                         row_names.push(format!("{}@{}", c.name, e as f64 + radau.tau[k]));
+                        row_scale.push(c.scale.unwrap_or(1.0));
                         row_elem.push(Some(e));
                     }
                 }
@@ -680,12 +694,14 @@ impl<'a> CollocatedNlp<'a> {
                     }
                     let side = if is_lo { "lower" } else { "upper" };
                     row_names.push(format!("soft {side} {}@{}", v.name, e + 1));
+                    row_scale.push(v.scale.unwrap_or(1.0));
                     row_elem.push(Some(e));
                     linear_obj.push((n, rho));
                     xl.push(0.0);
                     xu.push(f64::INFINITY);
                     x_init.push(0.0);
                     var_names.push(format!("slack {side} {}@{}", v.name, e + 1));
+                    var_scale.push(v.scale.unwrap_or(1.0));
                     var_elem.push(Some(e));
                     n += 1;
                 }
@@ -706,6 +722,7 @@ impl<'a> CollocatedNlp<'a> {
                         xu.push(f64::INFINITY);
                         x_init.push(0.0);
                         var_names.push(format!("slack endpoint {side} {}", name(sv)));
+                        var_scale.push(scale_of(sv));
                         var_elem.push(None);
                         n += 1;
                     }
@@ -714,6 +731,7 @@ impl<'a> CollocatedNlp<'a> {
                 gl.push(target);
                 gu.push(target);
                 row_names.push(format!("endpoint {}", name(sv)));
+                row_scale.push(scale_of(sv));
                 row_elem.push(None);
             }
         }
@@ -730,16 +748,20 @@ impl<'a> CollocatedNlp<'a> {
             xu.push(f64::INFINITY);
             x_init.push(0.0);
             var_names.push("slack terminal region".into());
+            var_scale.push(1.0);
             var_elem.push(None);
             n += 1;
             gl.push(f64::NEG_INFINITY);
             gu.push(ts.radius * ts.radius);
             row_names.push("terminal region".into());
+            row_scale.push(1.0);
             row_elem.push(None);
             terminal_row = Some(row);
         }
         let m = gl.len();
         debug_assert_eq!((var_elem.len(), row_elem.len()), (n, m));
+        debug_assert_eq!((var_scale.len(), row_scale.len()), (n, m));
+        debug_assert_eq!(kernel0.rows.len(), model.equations.len());
         let shift_var = shift_map(&var_elem, ne);
         let shift_row = shift_map(&row_elem, ne);
         let mut elastic_rows = vec![false; m];
@@ -927,6 +949,8 @@ impl<'a> CollocatedNlp<'a> {
             buf: Vec::new(),
             scratch: Vec::new(),
             var_names,
+            scaling: (var_scale.iter().chain(&row_scale).any(|&f| f != 1.0))
+                .then(|| (var_scale.clone(), row_scale.clone())),
             row_names,
             endpoint_rows,
             first_slack,
@@ -1321,6 +1345,10 @@ impl Problem for CollocatedNlp<'_> {
 
     fn variable_name(&self, j: usize) -> String {
         self.var_names[j].clone()
+    }
+
+    fn user_scaling(&self) -> Option<(Vec<f64>, Vec<f64>)> {
+        self.scaling.clone()
     }
 
     fn exact_bound(&self, j: usize) -> bool {

@@ -193,6 +193,10 @@ pub struct NlProblem<'a> {
     /// file back solves exactly the NLP it wrote; other solvers ignore it.
     pub exact_vars: Vec<usize>,
     pub exact_rows: Vec<usize>,
+    /// The problem's own scale factors (`Problem::user_scaling`), written as
+    /// AMPL's real suffix `scaling_factor`, which IPOPT applies with
+    /// `nlp_scaling_method user-scaling` and nmpcc always.
+    pub scaling: Option<(Vec<f64>, Vec<f64>)>,
 }
 
 fn write_node(g: &Graph, inputs: &[InputValue], id: NodeId, out: &mut String) {
@@ -306,6 +310,23 @@ impl NlProblem<'_> {
                 let _ = writeln!(out, "S{kind} {} nmpcc_exact", items.len());
                 for i in items {
                     let _ = writeln!(out, "{i} 1");
+                }
+            }
+        }
+        if let Some((dx, dg)) = &self.scaling {
+            // Kinds 4 and 5: real-valued suffixes of variables and rows.
+            for (kind, factors) in [(4, dx), (5, dg)] {
+                let given: Vec<(usize, f64)> = factors
+                    .iter()
+                    .copied()
+                    .enumerate()
+                    .filter(|&(_, f)| f != 1.0)
+                    .collect();
+                if !given.is_empty() {
+                    let _ = writeln!(out, "S{kind} {} scaling_factor", given.len());
+                    for (i, f) in given {
+                        let _ = writeln!(out, "{i} {f:e}");
+                    }
                 }
             }
         }
@@ -452,6 +473,7 @@ impl CollocatedNlp<'_> {
             gradient,
             exact_vars: (self.first_slack..self.n).collect(),
             exact_rows: (0..self.m).filter(|&i| self.elastic_rows[i]).collect(),
+            scaling: self.user_scaling(),
         }
         .write()
     }

@@ -341,6 +341,7 @@ impl SteadyNlp<'_> {
             gradient,
             exact_vars: Vec::new(),
             exact_rows: Vec::new(),
+            scaling: None,
         }
         .write()
     }

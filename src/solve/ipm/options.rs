@@ -172,6 +172,15 @@ pub const NAMES: &[(&str, &str)] = &[
     ),
     ("mu_strategy", "monotone (the only one)"),
     (
+        "pivtol",
+        "threshold of the pivot test, raised when the inertia needs it",
+    ),
+    ("pivtolmax", "the largest threshold pivtol may be raised to"),
+    (
+        "always_delta_c",
+        "regularization of the constraint block in every factorization",
+    ),
+    (
         "check_inertia",
         "yes: compare every inertia with the eigenvalues",
     ),
