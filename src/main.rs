@@ -143,7 +143,7 @@ enum Command {
         /// Solve this scenario's first NLP (from its initial state)
         #[arg(long)]
         scenario: Option<String>,
-        /// Write the predicted trajectory (element ends, controls) as CSV
+        /// Write the solution as CSV: a scenario's predicted trajectory (element ends, controls), or a static NLP's variables (name, value, bound multipliers)
         #[arg(long, value_name = "FILE")]
         csv: Option<String>,
         /// Print the result as JSON: status, objective, iterations, solve_seconds, variables
@@ -190,13 +190,15 @@ enum Command {
         model: ModelArgs,
     },
     /// Run a scenario's closed loop: NMPC against the plant simulator. With
-    /// --open-loop, apply the controls of a CSV file (`time,CONTROL...`, each row
-    /// holding until the next) to the plant alone
+    /// --open-loop --controls FILE.csv, apply the controls of the CSV file
+    /// (`time,CONTROL...`, each row holding until the next) to the plant alone
     Simulate {
         file: String,
         /// The scenario to run (with --open-loop: only its initial state is used)
         #[arg(long)]
         scenario: Option<String>,
+        /// Simulate the plant alone under the controls of --controls FILE.csv
+        /// (no controller)
         #[arg(long)]
         open_loop: bool,
         /// Controls: a header `time,NAME,...` and one row per interval (--open-loop)
@@ -206,7 +208,7 @@ enum Command {
         /// solve and plan-check times, iterations, status; open loop: the states)
         #[arg(long, value_name = "FILE")]
         csv: Option<String>,
-        /// Write the summary as JSON (closed loop)
+        /// Write the run as JSON (closed loop): the summary, the state and control names, and every step's record (x, u, setpoints, costs, iterations, status)
         #[arg(long, value_name = "FILE")]
         json: Option<String>,
         /// Write a figure: states, controls, distance to setpoint, solve times (SVG)
@@ -247,7 +249,8 @@ enum Command {
         file: String,
         #[arg(long)]
         scenario: String,
-        /// Print JSON: M, q, c_f, c_u, radius, sigma_max_AK, lambda_max_W, lambda_min_W
+        /// Print JSON: M, q, c_f, c_u, radius, sigma_max_AK (the largest singular
+        /// value of A - BK), spectral_radius_AK, lambda_max_W, lambda_min_W, K, P
         #[arg(long)]
         json: bool,
         /// Write the log-log scatter with the fitted bound (SVG)
@@ -275,6 +278,18 @@ enum Command {
         linearization: Option<String>,
         #[arg(short, long)]
         quiet: bool,
+        #[command(flatten)]
+        model: ModelArgs,
+    },
+    /// The LQR of a scenario at its first setpoint, without sampling: A, B,
+    /// K, P, A - BK, its spectral radius and largest singular value
+    Lqr {
+        file: String,
+        #[arg(long)]
+        scenario: String,
+        /// Print JSON (the matrices as lists of rows)
+        #[arg(long)]
+        json: bool,
         #[command(flatten)]
         model: ModelArgs,
     },
@@ -545,12 +560,20 @@ fn run(cli: Cli) -> Result<bool, String> {
                             println!("{v}");
                         } else {
                             let what = if m.is_static_nlp() {
-                                format!("{} variables, {} constraints", s.variables, s.constraints)
-                            } else {
                                 format!(
-                                    "{} states, {} algebraics, {} controls, {} disturbances, {} equations",
-                                    s.states, s.algebraics, s.controls, s.disturbances, s.equations
+                                    "{}, {}",
+                                    report::count(s.variables, "variable", "variables"),
+                                    report::count(s.constraints, "constraint", "constraints")
                                 )
+                            } else {
+                                [
+                                    report::count(s.states, "state", "states"),
+                                    report::count(s.algebraics, "algebraic", "algebraics"),
+                                    report::count(s.controls, "control", "controls"),
+                                    report::count(s.disturbances, "disturbance", "disturbances"),
+                                    report::count(s.equations, "equation", "equations"),
+                                ]
+                                .join(", ")
                             };
                             let warn = if warnings > 0 {
                                 format!(", {warnings} warning(s)")
@@ -558,10 +581,10 @@ fn run(cli: Cli) -> Result<bool, String> {
                                 String::new()
                             };
                             println!(
-                                "ok {path}: model {}: {what}; {} parameters, {} scenarios{warn}",
+                                "ok {path}: model {}: {what}; {}, {}{warn}",
                                 s.model,
-                                s.parameters,
-                                s.scenarios.len()
+                                report::count(s.parameters, "parameter", "parameters"),
+                                report::count(s.scenarios.len(), "scenario", "scenarios")
                             );
                         }
                     }
@@ -714,8 +737,8 @@ fn run(cli: Cli) -> Result<bool, String> {
                         serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
                     );
                 } else {
-                    println!("status: {:?} ({})", sol.status, sol.message);
-                    println!("objective: {:.10e}", sol.objective);
+                    println!("status: {}", report::status_text(&sol));
+                    println!("objective: {}", report::number(sol.objective));
                     println!(
                     "iterations: {}, solve time: {:.4} s ({:.4} s in functions and derivatives, {:.4} s in the linear solver)",
                     sol.iterations, sol.seconds, sol.eval_seconds, sol.linear_solver_seconds
@@ -741,10 +764,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                     );
                 }
                 if !sol.status.is_success() {
-                    eprintln!(
-                        "error: the solver stopped: {:?} ({})",
-                        sol.status, sol.message
-                    );
+                    eprintln!("error: the solver stopped: {}", report::status_text(&sol));
                 }
                 Ok(sol.status.is_success())
             })
@@ -752,7 +772,7 @@ fn run(cli: Cli) -> Result<bool, String> {
         Command::Solve {
             file,
             scenario: None,
-            csv: _,
+            csv,
             json,
             verbose,
             no_jit,
@@ -793,7 +813,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 if let Some(f) = p.scaling.as_ref().and_then(|s| s.objective) {
                     sopts.obj_scaling_factor *= f;
                 }
-                return solve_static(&p.model, &p.sources, !no_jit, &sopts, json, exact);
+                return solve_static(&p.model, &p.sources, !no_jit, &sopts, (json, csv), exact);
             }
             let compiled = compile_and_report(&file, &model)?;
             let Some(m) = &compiled.model else {
@@ -811,7 +831,7 @@ fn run(cli: Cli) -> Result<bool, String> {
                 &compiled.sources,
                 !no_jit,
                 &sopts,
-                json,
+                (json, csv),
                 Default::default(),
             )
         }
@@ -836,6 +856,19 @@ fn run(cli: Cli) -> Result<bool, String> {
         } => {
             if open_loop {
                 let path = controls.ok_or("--open-loop needs --controls FILE.csv")?;
+                let closed_loop_only = [
+                    ("--json", json.is_some()),
+                    ("--plot", plot.is_some()),
+                    ("--steps", steps.is_some()),
+                    ("--seed", seed.is_some()),
+                    ("--inject-failure", !inject_failure.is_empty()),
+                    ("--solver-log", solver_log.is_some()),
+                ];
+                if let Some((flag, _)) = closed_loop_only.iter().find(|(_, given)| *given) {
+                    return Err(format!(
+                        "{flag} applies to closed-loop runs; --open-loop writes its states with --csv FILE"
+                    ));
+                }
                 return simulate_open_loop(&file, &path, scenario.as_deref(), csv, &model);
             }
             if controls.is_some() {
@@ -925,19 +958,39 @@ fn run(cli: Cli) -> Result<bool, String> {
                     serde_json::json!({"status": sol.status, "objective": sol.objective, "iterations": sol.iterations, "values": vals})
                 );
             } else {
-                println!("status: {:?} ({})", sol.status, sol.message);
-                println!("objective: {:.10e}", sol.objective);
+                println!("status: {}", report::status_text(&sol));
+                println!("objective: {}", report::number(sol.objective));
                 for (v, x) in m.vars.iter().zip(&values) {
-                    println!("  {} = {x:.10e}", v.name);
+                    println!("  {} = {}", v.name, report::number(*x));
                 }
             }
             if !sol.status.is_success() {
-                eprintln!(
-                    "error: the solver stopped: {:?} ({})",
-                    sol.status, sol.message
-                );
+                eprintln!("error: the solver stopped: {}", report::status_text(&sol));
             }
             Ok(sol.status.is_success())
+        }
+        Command::Lqr {
+            file,
+            scenario,
+            json,
+            model,
+        } => {
+            let compiled = compile_and_report(&file, &model)?;
+            let Some(m) = &compiled.model else {
+                return Ok(false);
+            };
+            let (_, set, ev, spec) = scenario_spec(m, &scenario, true)?;
+            let lq = nmpcc::control::terminal::lqr_for_scenario(m, &set, &ev, &spec)?;
+            if json {
+                let v = report::terminal::lqr_json(m, &spec.setpoint, spec.step, &lq);
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
+                );
+            } else {
+                print!("{}", report::terminal::lqr_text(m, &lq));
+            }
+            Ok(true)
         }
         Command::Terminal {
             file,
@@ -1012,6 +1065,8 @@ fn run(cli: Cli) -> Result<bool, String> {
             let later = nmpcc::control::terminal::along_schedule(m, &set, &ev, sc, &spec, &region)?;
             if json {
                 let mut v = serde_json::to_value(&region).map_err(|e| e.to_string())?;
+                v["K"] = report::terminal::rows(&region.k).into();
+                v["P"] = report::terminal::rows(&region.p).into();
                 if !later.is_empty() {
                     let mut rows = vec![serde_json::json!({"at": 0, "region": &region})];
                     rows.extend(
@@ -1171,8 +1226,7 @@ fn simulate_open_loop(
     let (set, ev) = kernels(m, true)?;
     let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read `{path}`: {e}"))?;
     let table = report::read_controls_csv(&text).map_err(|e| format!("{path}: {e}"))?;
-    let mut plant =
-        nmpcc::control::plant::Plant::new(m, &set, &ev, 3).map_err(|e| e.to_string())?;
+    let mut plant = nmpcc::control::plant::Plant::new(m, &set, &ev).map_err(|e| e.to_string())?;
     let mut ids = Vec::new();
     for name in &table.names {
         let v = m
@@ -1389,17 +1443,18 @@ fn solve_static(
     sources: &nmpcc::lang::source::Sources,
     jit: bool,
     sopts: &nmpcc::solve::Options,
-    json: bool,
+    (json, csv): (bool, Option<String>),
     exact: (Vec<bool>, Vec<bool>),
 ) -> Result<bool, String> {
     let (set, ev) = kernels(m, jit)?;
     let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev).with_exact(exact.0, exact.1);
     let sol = nmpcc::solve::solve(&mut nlp, sopts, None);
+    if let Some(path) = &csv {
+        std::fs::write(path, report::static_solution_csv(&nlp, &sol))
+            .map_err(|e| format!("cannot write `{path}`: {e}"))?;
+    }
     if !sol.status.is_success() {
-        eprintln!(
-            "error: the solver stopped: {:?} ({})",
-            sol.status, sol.message
-        );
+        eprintln!("error: the solver stopped: {}", report::status_text(&sol));
         eprint!("{}", report::solve_failure(m, sources, &set, &ev, &sol));
     }
     if json {
@@ -1630,7 +1685,7 @@ fn simulate_closed_loop(
     };
     let summary_json = serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?;
     if let Some(p) = &out.json {
-        write(p, summary_json.clone())?;
+        write(p, report::closed_loop::run_json(&run)?)?;
     }
     if let Some(p) = &out.plot {
         report::closed_loop::plot(&run, p).map_err(|e| format!("cannot plot to `{p}`: {e}"))?;
@@ -1640,6 +1695,24 @@ fn simulate_closed_loop(
         eprintln!(
             "warning: {} of {} NLPs failed; the controller applied its shifted previous plan there (the initial controls while it had none)",
             summary.failures, summary.steps
+        );
+    }
+    let not_optimal: usize = summary
+        .statuses
+        .iter()
+        .filter(|(status, _)| status.as_str() != "optimal")
+        .map(|(_, n)| *n)
+        .sum();
+    if not_optimal > summary.failures {
+        eprintln!(
+            "note: {not_optimal} of {} NLPs did not end optimal (statuses: {}); an `acceptable` plan met only acceptable_tol",
+            summary.steps,
+            summary
+                .statuses
+                .iter()
+                .map(|(s, n)| format!("{s} {n}"))
+                .collect::<Vec<_>>()
+                .join(", ")
         );
     }
     Ok(true)

@@ -162,7 +162,10 @@ fn solve_logs_iterations_with_verbose() {
 fn a_failed_solve_names_the_constraints_and_lines() {
     let (code, _, err) = nmpcc(&["solve", "models/nlp/infeasible_circle.nmpc"]);
     assert_eq!(code, 1);
-    assert!(err.contains("LocallyInfeasible"), "{err}");
+    assert!(
+        err.contains("the solver stopped: locally_infeasible"),
+        "{err}"
+    );
     assert!(
         err.contains("models/nlp/infeasible_circle.nmpc:8:1: far"),
         "{err}"
@@ -676,4 +679,201 @@ fn a_scenarios_solver_options_apply_and_the_command_line_overrides_them() {
         "{err}"
     );
     assert!(err.contains("did you mean `max_iter`"), "{err}");
+}
+
+#[test]
+fn solve_csv_writes_a_static_nlps_variables() {
+    let dir = std::env::temp_dir().join(format!("nmpcc-static-csv-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let csv = dir.join("hs071.csv");
+    let (code, _, err) = nmpcc(&[
+        "solve",
+        "models/nlp/hs071.nmpc",
+        "--csv",
+        csv.to_str().unwrap_or_default(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&csv).expect("csv written");
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("variable,value,z_lower,z_upper"));
+    let x: Vec<f64> = lines
+        .map(|l| {
+            l.split(',')
+                .nth(1)
+                .and_then(|v| v.parse().ok())
+                .expect("value")
+        })
+        .collect();
+    // HS071's published solution.
+    let want = [1.0, 4.742_999_64, 3.821_149_98, 1.379_408_29];
+    assert_eq!(x.len(), 4);
+    for (a, b) in x.iter().zip(want) {
+        assert!((a - b).abs() < 1e-6, "{x:?}");
+    }
+    assert!(text.contains("x[1],"), "{text}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn lqr_prints_a_b_k_p_and_a_minus_bk_consistently() {
+    let (code, out, err) = nmpcc(&[
+        "lqr",
+        "models/hicks_reactor.nmpc",
+        "--scenario",
+        "qih",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("json");
+    let m = |key: &str| -> Vec<Vec<f64>> {
+        v[key]
+            .as_array()
+            .unwrap_or_else(|| panic!("{key}"))
+            .iter()
+            .map(|r| {
+                r.as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|x| x.as_f64().unwrap())
+                    .collect()
+            })
+            .collect()
+    };
+    let (a, b, k, p, ak) = (m("A"), m("B"), m("K"), m("P"), m("A_K"));
+    assert_eq!((a.len(), b[0].len(), k.len(), k[0].len()), (2, 2, 2, 2));
+    for i in 0..2 {
+        for j in 0..2 {
+            let bk: f64 = (0..2).map(|c| b[i][c] * k[c][j]).sum();
+            let diff = ak[i][j] - (a[i][j] - bk);
+            assert!(
+                diff.abs() < 1e-12,
+                "A_K != A - BK at ({i}, {j}): {diff:e}; {a:?} {b:?} {k:?} {ak:?}"
+            );
+            assert!(
+                (p[i][j] - p[j][i]).abs() <= 1e-9 * p[i][j].abs(),
+                "P not symmetric"
+            );
+        }
+    }
+    // The spectral radius of the 2x2 A_K from its characteristic polynomial.
+    let (tr, det) = (
+        ak[0][0] + ak[1][1],
+        ak[0][0] * ak[1][1] - ak[0][1] * ak[1][0],
+    );
+    let disc = tr * tr / 4.0 - det;
+    let rho = if disc >= 0.0 {
+        (tr / 2.0).abs() + disc.sqrt()
+    } else {
+        det.sqrt()
+    };
+    let got = v["spectral_radius_AK"].as_f64().unwrap_or(f64::NAN);
+    assert!((got - rho).abs() < 1e-9, "{got} vs {rho}");
+    assert!(v["sigma_max_AK"].as_f64().unwrap_or(0.0) >= got - 1e-12);
+    // The same numbers as the terminal region's, which also reports K and P.
+    let (code, out, err) = nmpcc(&[
+        "terminal",
+        "models/hicks_reactor.nmpc",
+        "--scenario",
+        "qih",
+        "--bound",
+        "1,2",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let t: serde_json::Value = serde_json::from_str(&out).expect("json");
+    assert_eq!(t["spectral_radius_AK"], v["spectral_radius_AK"]);
+    assert_eq!(t["K"], v["K"]);
+    assert_eq!(t["P"], v["P"]);
+    // Text: every matrix named.
+    let (code, out, _) = nmpcc(&["lqr", "models/hicks_reactor.nmpc", "--scenario", "qih"]);
+    assert_eq!(code, 0);
+    for title in [
+        "A = dx+/dx",
+        "B = dx+/du",
+        "K (",
+        "P (",
+        "A_K = A - BK",
+        "spectral radius of A_K",
+    ] {
+        assert!(out.contains(title), "{title} missing:\n{out}");
+    }
+}
+
+#[test]
+fn open_loop_refuses_closed_loop_flags() {
+    let (code, _, err) = nmpcc(&[
+        "simulate",
+        "models/scalar_lqr.nmpc",
+        "--open-loop",
+        "--controls",
+        "tests/data/scalar_controls.csv",
+        "--plot",
+        "x.svg",
+    ]);
+    assert_eq!(code, 1);
+    assert!(err.contains("--plot applies to closed-loop runs"), "{err}");
+}
+
+#[test]
+fn text_output_counts_in_words_and_prints_plain_numbers() {
+    let (code, out, err) = nmpcc(&["check", "models/scalar_lqr.nmpc"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("1 state, 0 algebraics, 1 control, 1 disturbance, 1 equation"),
+        "{out}"
+    );
+    let (code, out, err) = nmpcc(&["solve", "models/nlp/hs071.nmpc"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with("status: optimal\n"), "{out}");
+    assert!(out.contains("objective: 17.014017"), "{out}");
+    assert!(
+        out.contains("x[1] = 1\n") || out.contains("x[1] = 0.99999999"),
+        "{out}"
+    );
+}
+
+#[test]
+fn a_given_radius_needs_no_c_f_and_the_sigma_error_points_at_lqr() {
+    let (code, out, err) = nmpcc(&[
+        "terminal",
+        "tests/data/nonnormal.nmpc",
+        "--scenario",
+        "given",
+        "--bound",
+        "1,2",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("json");
+    assert_eq!(v["radius"], 0.05);
+    assert!(v["c_f"].is_null(), "{v}");
+    assert!(v["sigma_max_AK"].as_f64().unwrap_or(0.0) > 1.0);
+    assert!(v["spectral_radius_AK"].as_f64().unwrap_or(1.0) < 1.0);
+    let (code, _, err) = nmpcc(&[
+        "terminal",
+        "tests/data/nonnormal.nmpc",
+        "--scenario",
+        "fitted",
+        "--bound",
+        "1,2",
+    ]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("sigma = spectral_radius") && err.contains("nmpcc lqr"),
+        "{err}"
+    );
+}
+
+#[test]
+fn maximize_reports_the_objective_in_the_models_sense() {
+    let (code, out, err) = nmpcc(&["solve", "tests/data/maximize.nmpc"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("objective: 3\n"), "{out}");
+    let (code, out, err) = nmpcc(&["solve", "tests/data/maximize.nmpc", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("json");
+    assert!(
+        (v["objective"].as_f64().unwrap_or(0.0) - 3.0).abs() < 1e-9,
+        "{v}"
+    );
 }

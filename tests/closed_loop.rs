@@ -241,3 +241,60 @@ fn a_closed_loop_with_control_values_at_points_reaches_its_endpoint() {
     assert_eq!(r.plan[0].len(), 3);
     assert_eq!(r.u, r.plan[0][..1]);
 }
+
+/// `tracking_cost` is the stage cost x'Qx + u'Ru at each recorded (x, u),
+/// computed here by hand from the record; the terminal cost in the objective
+/// is not part of it.
+#[test]
+fn the_tracking_cost_is_the_stage_cost_without_terminal_costs() {
+    let text = "model tc
+state x1 in [-10, 10] init 1
+state x2 in [-10, 10] init 0
+control u in [-5, 5] init 0
+der(x1) = x2
+der(x2) = -x1 + u - 0.1*x2^3
+cost tracking = 3*(x1 - ss(x1))^2 + 0.5*(x2 - ss(x2))^2 + 0.2*(u - ss(u))^2
+terminal cost psi = 7*(x1 - ss(x1))^2 + 7*(x2 - ss(x2))^2
+setpoint = {x1 = 0, x2 = 0, u = 0}
+scenario both { horizon = 10; step = 0.2; objective = tracking + psi; terminal = none; steps = 4 }
+";
+    let dir = std::env::temp_dir().join(format!("nmpcc-tc-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let file = dir.join("tc.nmpc");
+    std::fs::write(&file, text).expect("write");
+    let json = dir.join("run.json");
+    let (code, _, err) = common::nmpcc(&[
+        "simulate",
+        file.to_str().unwrap_or_default(),
+        "--scenario",
+        "both",
+        "--quiet",
+        "--json",
+        json.to_str().unwrap_or_default(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("json");
+    let records = v["records"].as_array().expect("records");
+    assert_eq!(records.len(), 4);
+    let mut sum = 0.0;
+    for r in records {
+        let x: Vec<f64> = r["x"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        let u = r["u"][0].as_f64().unwrap();
+        let want = 3.0 * x[0] * x[0] + 0.5 * x[1] * x[1] + 0.2 * u * u;
+        let got = r["tracking_cost"].as_f64().unwrap();
+        assert!(
+            (got - want).abs() <= 1e-12 * want.max(1.0),
+            "{got} vs {want}"
+        );
+        sum += got;
+    }
+    let total = v["tracking_cost_sum"].as_f64().unwrap();
+    assert!((total - sum).abs() <= 1e-12 * sum, "{total} vs {sum}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

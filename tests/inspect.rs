@@ -37,8 +37,10 @@ fn select_picks_one_row_with_its_own_second_derivatives() {
     let set = build(&m);
     let text = report::derivatives(&m, &set, Some("der(x3)"));
     assert!(text.contains("# kernel dae: 1 of 4 rows"), "{text}");
-    assert!(text.contains("d2[der(x3)]/d[x3]d[x3]"), "{text}");
-    assert!(!text.contains("der(x1) ="), "{text}");
+    assert!(text.contains("d2[F[der(x3)]]/d[x3]d[x3]"), "{text}");
+    // The residual is named apart from its variable.
+    assert!(text.contains("F[der(x3)] = der(x3) - "), "{text}");
+    assert!(!text.contains("F[der(x1)] ="), "{text}");
     assert!(report::selects_something(&set, "tracking"));
     assert!(!report::selects_something(&set, "nothing_here"));
 }

@@ -127,3 +127,38 @@ fn every_example_in_the_language_reference_parses() {
     }
     assert!(blocks >= 10, "{blocks} examples");
 }
+
+/// Tables of a two-index parameter: nested rows, tuple keys, keyed rows
+/// of positional columns, and the flat row-major list all give the same
+/// values.
+#[test]
+fn two_index_tables_nest_key_by_tuples_or_list_row_major() {
+    let text = "model t2d
+set I = 1..2
+set J = {A, B, C}
+param a[I, J] = [[1, 2, 3], [4, 5, 6]]
+param b[I, J] = [(1, A): 1, (1, B): 2, (1, C): 3, (2, A): 4, (2, B): 5, (2, C): 6]
+param c[I, J] = [1: [A: 1, B: 2, C: 3], 2: [4, 5, 6]]
+param d[I, J] = [1, 2, 3, 4, 5, 6]
+var x in [0, 1] init 0.5
+minimize f = x + sum{i in I, j in J} (a[i, j] + b[i, j] + c[i, j] + d[i, j])
+";
+    let c = common::compile_at("t2d.nmpc", text.into(), &Options::default());
+    let Some(m) = c.model.as_ref() else {
+        panic!("{}", common::rendered(&c));
+    };
+    for p in ["a", "b", "c", "d"] {
+        let values: Vec<f64> = ["1,A", "1,B", "1,C", "2,A", "2,B", "2,C"]
+            .iter()
+            .map(|k| {
+                let name = format!("{p}[{k}]");
+                m.params
+                    .iter()
+                    .find(|q| q.name == name)
+                    .unwrap_or_else(|| panic!("{name}"))
+                    .value
+            })
+            .collect();
+        assert_eq!(values, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0], "{p}");
+    }
+}

@@ -46,7 +46,7 @@ fn replay_deviation(
 fn the_scalar_system_matches_its_exact_discrete_map() {
     let m = model("models/scalar_lqr.nmpc");
     let (set, ev) = common::kernels(&m);
-    let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
+    let mut plant = Plant::new(&m, &set, &ev).unwrap();
     let u = m.var_by_name("u").unwrap();
     for (x0, uv) in [(10.0, 0.0), (10.0, 2.0), (-3.0, 5.0)] {
         plant.set_input(u, uv);
@@ -67,12 +67,13 @@ fn fixed_step_radau_has_order_2k_minus_1() {
     let m = model("models/scalar_lqr.nmpc");
     let (set, ev) = common::kernels(&m);
     for k in 1..=3 {
-        let mut plant = Plant::new(&m, &set, &ev, k).unwrap();
+        let mut plant = Plant::new(&m, &set, &ev).unwrap();
         // x' = ln(0.75) x from 10 over 4: exact 10 * 0.75^4.
         let exact = 10.0 * 0.75f64.powi(4);
         let err = |h: f64, plant: &mut Plant| {
             let opts = PlantOptions {
                 fixed_step: Some(h),
+                collocation: k,
                 ..Default::default()
             };
             (plant.integrate(&[10.0], &[], 4.0, &opts).unwrap().x[0] - exact).abs()
@@ -91,7 +92,7 @@ fn fixed_step_radau_has_order_2k_minus_1() {
 fn algebraic_variables_come_out_consistent() {
     let m = model("models/cstr_abcd.nmpc");
     let (set, ev) = common::kernels(&m);
-    let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
+    let mut plant = Plant::new(&m, &set, &ev).unwrap();
     let x0: Vec<f64> = m
         .vars_of(nmpcc::model::VarKind::State)
         .map(|(_, v)| v.init.unwrap())
@@ -119,7 +120,7 @@ fn the_open_loop_prediction_replays_on_the_plant() {
     let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
     assert!(sol.status.is_success(), "{:?}: {}", sol.status, sol.message);
     let (states, controls) = nlp.trajectory(&sol.x);
-    let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
+    let mut plant = Plant::new(&m, &set, &ev).unwrap();
     let q = m.var_by_name("q").unwrap();
     let worst = replay_deviation(&mut plant, &states, &controls, 1.0, false, |p, u| {
         p.set_input(q, u[0])
@@ -154,7 +155,7 @@ fn the_quad_tank_open_loop_prediction_replays_on_the_plant() {
     let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
     assert!(sol.status.is_success(), "{:?}: {}", sol.status, sol.message);
     let (states, controls) = nlp.trajectory(&sol.x);
-    let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
+    let mut plant = Plant::new(&m, &set, &ev).unwrap();
     let inputs: Vec<_> = m
         .vars_of(nmpcc::model::VarKind::Control)
         .map(|(v, _)| v)
@@ -187,7 +188,7 @@ fn control_values_at_points_replay_on_the_plant_as_their_polynomial() {
     assert!(sol.status.is_success(), "{:?}: {}", sol.status, sol.message);
     let (states, controls) = nlp.trajectory(&sol.x);
     assert!(controls.iter().all(|u| u.len() == 5));
-    let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
+    let mut plant = Plant::new(&m, &set, &ev).unwrap();
     let tau = nlp.radau().tau.clone();
     let worst = replay_deviation(&mut plant, &states, &controls, 1.0, false, |p, u| {
         p.set_control_profile(Some(ControlProfile {

@@ -53,7 +53,7 @@ fn the_plant_linearization_is_the_exact_discrete_map_and_matches_differences() {
         .model
         .unwrap();
     let (set, ev) = common::kernels(&m);
-    let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
+    let mut plant = Plant::new(&m, &set, &ev).unwrap();
     let (_, a, b) = plant
         .linearize(&[3.0], &[], 1.0, &PlantOptions::default())
         .unwrap();
@@ -66,7 +66,7 @@ fn the_plant_linearization_is_the_exact_discrete_map_and_matches_differences() {
         .model
         .unwrap();
     let (set, ev) = common::kernels(&m);
-    let mut plant = Plant::new(&m, &set, &ev, 3).unwrap();
+    let mut plant = Plant::new(&m, &set, &ev).unwrap();
     let controls: Vec<VarId> = m.vars_of(VarKind::Control).map(|(v, _)| v).collect();
     let u = [3.1, 2.7];
     for (c, v) in controls.iter().enumerate() {
@@ -230,4 +230,43 @@ fn the_sigma_rule_and_the_setpoint_schedule_reach_c_f() {
             r.q
         )
     );
+}
+
+const WITH_TERMINAL_COST: &str = "model tc
+state x1 in [-10, 10] init 1
+state x2 in [-10, 10] init 0
+control u in [-5, 5] init 0
+der(x1) = x2
+der(x2) = -x1 + u - 0.1*x2^3
+cost tracking = 3*(x1 - ss(x1))^2 + 0.5*(x2 - ss(x2))^2 + 0.2*(u - ss(u))^2
+terminal cost psi = 7*(x1 - ss(x1))^2 + 7*(x2 - ss(x2))^2
+setpoint = {x1 = 0, x2 = 0, u = 0}
+scenario both { horizon = 10; step = 0.2; objective = tracking + psi; terminal = none; steps = 4 }
+scenario stage { horizon = 10; step = 0.2; objective = tracking; terminal = none; steps = 4 }
+";
+
+/// The LQR weights are L's Hessian: a terminal cost in the objective is not
+/// part of the stage cost (with it, Q was Q + Psi).
+#[test]
+fn the_lqr_weights_leave_terminal_costs_out() {
+    let model = common::compile_at("tc.nmpc", WITH_TERMINAL_COST.into(), &Options::default())
+        .model
+        .expect("compiles");
+    let (set, ev) = common::kernels(&model);
+    for name in ["both", "stage"] {
+        let sc = model
+            .scenarios
+            .iter()
+            .find(|s| s.name == name)
+            .expect("scenario");
+        let spec = ocp_spec(&model, &set, &ev, sc).expect("spec");
+        let w =
+            terminal::weights(&model, &set, &ev, &spec.objective, &spec.setpoint).expect("weights");
+        assert_eq!(
+            w.q,
+            DMatrix::from_row_slice(2, 2, &[3.0, 0.0, 0.0, 0.5]),
+            "{name}"
+        );
+        assert_eq!(w.r, DMatrix::from_row_slice(1, 1, &[0.2]), "{name}");
+    }
 }

@@ -26,7 +26,7 @@ use crate::expr::kernel::KernelSet;
 use crate::jit::kernels::{Evaluator, Part};
 use crate::model::{Distribution, Model, Scenario, VarId, VarKind};
 use crate::solve::{self, Status, WarmStart};
-use crate::transcribe::scenario::{base_values, cost_kernel, ocp_spec, point_values};
+use crate::transcribe::scenario::{base_values, cost_kernel, ocp_spec, point_values, stage_costs};
 use crate::transcribe::{CollocatedNlp, ModelCode};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -101,8 +101,8 @@ pub struct StepRecord {
     pub u: Vec<f64>,
     pub setpoint_x: Vec<f64>,
     pub setpoint_u: Vec<f64>,
-    /// The scenario's objective stage cost at (x, u): x'Qx + u'Ru in deviation
-    /// variables for a tracking cost.
+    /// The scenario's objective without its terminal costs, at (x, u): x'Qx +
+    /// u'Ru in deviation variables for a tracking cost.
     pub tracking_cost: f64,
     /// L_ec(x, u) - L_ec(setpoint), where the model has a cost `economic`.
     pub economic_cost: Option<f64>,
@@ -332,11 +332,11 @@ pub fn run(
     };
     spec.terminal = first_region.as_ref().map(TerminalRegion::spec);
     let step_len = spec.step;
-    let objective = spec.objective.clone();
+    let stage_objective = stage_costs(model, set, &spec.objective);
     let mut setpoint = spec.setpoint.clone();
     let mut nlp = CollocatedNlp::new(controller.model, controller.set, controller.ev, spec)
         .map_err(|e| e.0)?;
-    let mut plant = Plant::new(model, set, ev, settings.plant.collocation).map_err(|e| e.0)?;
+    let mut plant = Plant::new(model, set, ev).map_err(|e| e.0)?;
     let states: Vec<VarId> = model.vars_of(VarKind::State).map(|(v, _)| v).collect();
     let controls: Vec<VarId> = model.vars_of(VarKind::Control).map(|(v, _)| v).collect();
     let algebraics: Vec<VarId> = model.vars_of(VarKind::Algebraic).map(|(v, _)| v).collect();
@@ -458,7 +458,7 @@ pub fn run(
         for (c, v) in controls.iter().enumerate() {
             values[v.index()] = u[c];
         }
-        let tracking_cost: f64 = objective
+        let tracking_cost: f64 = stage_objective
             .iter()
             .map(|&(w, kern)| w * costs.eval(kern, &values, &setpoint))
             .sum();

@@ -165,7 +165,6 @@ impl<'a> Plant<'a> {
         model: &'a Model,
         set: &'a KernelSet,
         ev: &'a Evaluator,
-        collocation: usize,
     ) -> Result<Plant<'a>, PlantError> {
         let dae = set
             .kernels
@@ -197,7 +196,8 @@ impl<'a> Plant<'a> {
             set,
             ev,
             dae,
-            radau: Radau::new(collocation.clamp(1, 5)),
+            // Rebuilt by each integration for its options' `collocation`.
+            radau: Radau::new(PlantOptions::default().collocation),
             names: set.kernels[dae].rows.clone(),
             states,
             algebraics,
@@ -424,6 +424,10 @@ impl<'a> Plant<'a> {
         opts: &PlantOptions,
         sens: bool,
     ) -> Result<(PlantStep, Option<Sensitivity>), PlantError> {
+        let points = opts.collocation.clamp(1, 5);
+        if self.radau.k != points {
+            self.radau = Radau::new(points);
+        }
         let (nx, nz, k) = (self.states.len(), self.algebraics.len(), self.radau.k);
         let nu = self.controls.len();
         let order = (2 * k - 1) as f64;

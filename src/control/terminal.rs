@@ -16,7 +16,7 @@ use crate::expr::kernel::{KernelSet, Slot};
 use crate::jit::kernels::{Evaluator, Part};
 use crate::jit::JitOptions;
 use crate::model::{Model, Scenario, Scheduled, SetpointSpec, SigmaRule, Terminal, VarId, VarKind};
-use crate::transcribe::scenario::{base_values, point_values};
+use crate::transcribe::scenario::{base_values, point_values, stage_costs};
 use crate::transcribe::{OcpSpec, TerminalSpec};
 use nalgebra::{DMatrix, DVector};
 use rand::{Rng, SeedableRng};
@@ -197,7 +197,8 @@ pub struct Linearization {
 }
 
 /// Q and R from the Hessian of the objective's stage costs at the setpoint
-/// (L = dx'Q dx + du'R du, so the Hessian is 2Q, 2R).
+/// (L = dx'Q dx + du'R du, so the Hessian is 2Q, 2R); terminal costs are not
+/// part of L and are left out.
 pub fn weights(
     model: &Model,
     set: &KernelSet,
@@ -217,7 +218,7 @@ pub fn weights(
         inputs[set.layout.setpoint(v) as usize] = value;
     }
     let mut scratch = Vec::new();
-    for &(w, kern) in objective {
+    for (w, kern) in stage_costs(model, set, objective) {
         let kernel = &set.kernels[kern];
         let mut h = vec![0.0; kernel.hess.nnz()];
         ev.eval(kern, Part::Hess, &inputs, &[w], &mut h, &mut scratch);
@@ -407,7 +408,7 @@ pub fn sample_nonlinearity(
     type Found = (Vec<(usize, f64, f64)>, usize);
     let work = |first: usize, stride: usize| -> Result<Found, String> {
         let ev = Evaluator::new(set, true, &JitOptions::default()).map_err(|e| e.to_string())?;
-        let mut plant = Plant::new(model, set, &ev, 3).map_err(|e| e.0)?;
+        let mut plant = Plant::new(model, set, &ev).map_err(|e| e.0)?;
         set_inputs(model, &mut plant, setpoint);
         let opts = PlantOptions::default();
         let (mut points, mut failed) = (Vec::new(), 0usize);
@@ -484,10 +485,31 @@ pub fn lqr_at(
     step: f64,
     rho: (f64, f64),
 ) -> Result<Lqr, String> {
-    let mut plant = Plant::new(model, set, ev, 3).map_err(|e| e.0)?;
+    let mut plant = Plant::new(model, set, ev).map_err(|e| e.0)?;
     let (a, b) = linearize(model, &mut plant, setpoint, step, &PlantOptions::default())?;
     let weights = weights(model, set, ev, objective, setpoint)?;
     lqr(&Linearization { a, b, weights }, rho.0, rho.1)
+}
+
+/// The LQR of a scenario at its first setpoint, without sampling: the
+/// scenario's rho_x, rho_u where it has QIH terminal conditions, none
+/// otherwise (`nmpcc lqr`).
+pub fn lqr_for_scenario(
+    model: &Model,
+    set: &KernelSet,
+    ev: &Evaluator,
+    spec: &OcpSpec,
+) -> Result<Lqr, String> {
+    let rho = qih_settings(spec).map_or((0.0, 0.0), |q| q.rho);
+    lqr_at(
+        model,
+        set,
+        ev,
+        &spec.objective,
+        &spec.setpoint,
+        spec.step,
+        rho,
+    )
 }
 
 /// The whole construction at one setpoint.
@@ -539,19 +561,25 @@ pub fn region(
         SigmaRule::SingularValue => lq.sigma_max_ak,
         SigmaRule::SpectralRadius => lq.spectral_radius_ak,
     };
-    if sigma >= 1.0 {
+    // A given radius needs no c_f: with sigma >= 1 eq. 4.16 has none to give
+    // (reported as null), and the region is the one given.
+    if sigma >= 1.0 && given_radius.is_none() {
         let hint = match sigma_rule {
             SigmaRule::SingularValue if lq.spectral_radius_ak < 1.0 => {
-                "; `qih(..., sigma = spectral_radius)` uses the spectral radius instead, as the thesis's tables do (a heuristic: the region is then not proven invariant), or give `radius`"
+                "; `qih(..., sigma = spectral_radius)` uses the spectral radius instead, as the thesis's tables do (a heuristic: the region is then not proven invariant), or give `radius`. The largest singular value depends on the states' units where the spectral radius does not: on a model whose states differ by orders of magnitude, see `nmpcc lqr` for A - BK"
             }
-            _ => "; give `radius` in the scenario",
+            _ => "; give `radius` in the scenario (`nmpcc lqr` shows A - BK)",
         };
         return Err(format!(
             "sigma_max(A - BK) = {:.6} >= 1 (spectral radius {:.6}, lambda_max_W = {:.6}, lambda_min_W = {:.6}): the bound (4.12) on P does not hold, so eq. 4.16 gives no region{hint}",
             lq.sigma_max_ak, lq.spectral_radius_ak, lq.lambda_max_w, lq.lambda_min_w
         ));
     }
-    let c_f = c_f(sigma, lq.lambda_max_w, lq.lambda_min_w, m, q);
+    let c_f = if sigma < 1.0 {
+        c_f(sigma, lq.lambda_max_w, lq.lambda_min_w, m, q)
+    } else {
+        f64::NAN
+    };
     let (c_u, c_u_control) = c_u(model, &lq.k, setpoint);
     Ok(TerminalRegion {
         m,

@@ -163,8 +163,27 @@ impl Value {
 
 #[derive(Debug, Clone)]
 pub struct TableEntry {
-    pub key: Option<SetElemLit>,
-    pub value: Expr,
+    /// The indices this entry fixes (none: the next index, in order; one or
+    /// more: `A:` or `(1, 2):`).
+    pub key: Vec<SetElemLit>,
+    pub value: TableValue,
+}
+
+/// A table entry's value: a number, or a nested table for the remaining
+/// indices (`[[1, 2], [3, 4]]`, `[A: [1, 2], B: [3, 4]]`).
+#[derive(Debug, Clone)]
+pub enum TableValue {
+    Expr(Expr),
+    Table(Vec<TableEntry>, Span),
+}
+
+impl TableValue {
+    pub fn span(&self) -> Span {
+        match self {
+            TableValue::Expr(e) => e.span,
+            TableValue::Table(_, s) => *s,
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]

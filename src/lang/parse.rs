@@ -350,7 +350,7 @@ fn describe_rule(rule: Rule) -> Option<&'static str> {
         Rule::smap_entry => "an entry `name = value`",
         Rule::inst_arg => "an argument `name = value`",
         Rule::call_arg => "an argument",
-        Rule::table_entry | Rule::table_key => "a table entry",
+        Rule::table_entry | Rule::table_key | Rule::key_tuple | Rule::key_atom => "a table entry",
         Rule::model_decl
         | Rule::use_decl
         | Rule::set_decl
@@ -811,28 +811,41 @@ impl Builder<'_> {
         let inner = kids(pair).into_iter().next().expect("grammar: value");
         let span = self.span(&inner);
         match inner.as_rule() {
-            Rule::table => Value::Table(
-                kids(inner)
-                    .into_iter()
-                    .map(|entry| {
-                        let mut key = None;
-                        let mut value = None;
-                        for p in kids(entry) {
-                            match p.as_rule() {
-                                Rule::table_key => key = Some(self.set_elem(p)),
-                                _ => value = Some(self.expr(p)),
-                            }
-                        }
-                        TableEntry {
-                            key,
-                            value: value.expect("grammar: table value"),
-                        }
-                    })
-                    .collect(),
-                span,
-            ),
+            Rule::table => Value::Table(self.table_entries(inner), span),
             _ => Value::Expr(self.expr(inner)),
         }
+    }
+
+    fn table_entries(&self, table: Pair<'_, Rule>) -> Vec<TableEntry> {
+        kids(table)
+            .into_iter()
+            .map(|entry| {
+                let mut key = Vec::new();
+                let mut value = None;
+                for p in kids(entry) {
+                    match p.as_rule() {
+                        Rule::table_key => {
+                            let first = kids(p.clone()).into_iter().next();
+                            match first {
+                                Some(t) if t.as_rule() == Rule::key_tuple => {
+                                    key = kids(t).into_iter().map(|a| self.set_elem(a)).collect();
+                                }
+                                _ => key = vec![self.set_elem(p)],
+                            }
+                        }
+                        Rule::table => {
+                            let span = self.span(&p);
+                            value = Some(TableValue::Table(self.table_entries(p), span));
+                        }
+                        _ => value = Some(TableValue::Expr(self.expr(p))),
+                    }
+                }
+                TableEntry {
+                    key,
+                    value: value.expect("grammar: table value"),
+                }
+            })
+            .collect()
     }
 
     fn set_elem(&self, pair: Pair<'_, Rule>) -> SetElemLit {

@@ -263,6 +263,27 @@ struct Resolver<'a> {
     points: HashMap<String, &'a PointDecl>,
 }
 
+/// A key as a table writes it: `A`, `(1, 2)`.
+fn fmt_key(key: &[Elem]) -> String {
+    match key {
+        [one] => one.to_string(),
+        _ => format!(
+            "({})",
+            key.iter()
+                .map(|e| e.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    }
+}
+
+/// What a table is checked against: the keys of its declaration's domain.
+struct TableShape<'k, 'n> {
+    keys: &'k [&'k [Elem]],
+    dims: usize,
+    name: &'n Ident,
+}
+
 fn fmt_index(idx: &[Elem]) -> String {
     if idx.is_empty() {
         String::new()
@@ -1636,83 +1657,27 @@ impl<'a> Resolver<'a> {
                 Ok(out)
             }
             Value::Table(entries, span) => {
-                let keyed = entries.iter().filter(|e| e.key.is_some()).count();
-                if keyed != 0 && keyed != entries.len() {
-                    return Err(self.err(
-                        Diagnostic::error(
-                            *span,
-                            "a table is either all `key: value` or all values in order",
-                        )
-                        .with_label("mixed table"),
-                    ));
-                }
-                if keyed == 0 {
-                    if entries.len() != rows.len() {
-                        return Err(self.err(
-                            Diagnostic::error(
-                                *span,
-                                format!(
-                                    "`{}` has {} element(s), the table gives {}",
-                                    name.name,
-                                    rows.len(),
-                                    entries.len()
-                                ),
-                            )
-                            .with_label("wrong number of values")
-                            .with_hint(
-                                "give one value per element, in the order of the index sets",
-                            ),
-                        ));
-                    }
-                    let mut out = Vec::with_capacity(rows.len());
-                    for (entry, (_, env)) in entries.iter().zip(rows) {
-                        out.push(self.eval_num(scope, env, &entry.value)?);
-                    }
-                    return Ok(out);
-                }
-                if rows.first().is_some_and(|(k, _)| k.len() != 1) {
-                    return Err(self.err(
-                        Diagnostic::error(
-                            *span,
-                            "a table with keys is for declarations with one index",
-                        )
-                        .with_hint("use an expression of the indices, or values in order"),
-                    ));
-                }
-                let mut by_key: HashMap<Elem, &'a ast::Expr> = HashMap::new();
-                for entry in entries {
-                    let Some(k) = &entry.key else { continue };
-                    let el = match k {
-                        SetElemLit::Int(i, _) => Elem::Int(*i),
-                        SetElemLit::Sym(s) => Elem::Sym(Rc::from(s.name.as_str())),
-                    };
-                    if !rows.iter().any(|(key, _)| key[0] == el) {
-                        return Err(self.err(
-                            Diagnostic::error(
-                                k.span(),
-                                format!("`{el}` is not an index of `{}`", name.name),
-                            )
-                            .with_label("not in the domain"),
-                        ));
-                    }
-                    if by_key.insert(el.clone(), &entry.value).is_some() {
-                        return Err(self.err(
-                            Diagnostic::error(k.span(), format!("`{el}` is given twice"))
-                                .with_label("duplicate key"),
-                        ));
-                    }
-                }
+                let keys: Vec<&[Elem]> = rows.iter().map(|(k, _)| k.as_slice()).collect();
+                let dims = keys.first().map_or(1, |k| k.len());
+                let mut by_key: HashMap<Vec<Elem>, &'a ast::Expr> = HashMap::new();
+                let shape = TableShape {
+                    keys: &keys,
+                    dims,
+                    name,
+                };
+                self.table_level(entries, *span, &[], &shape, &mut by_key)?;
                 let mut out = Vec::with_capacity(rows.len());
                 for (key, env) in rows {
-                    match by_key.get(&key[0]) {
+                    match by_key.get(key) {
                         Some(e) => out.push(self.eval_num(scope, env, e)?),
                         None => {
                             return Err(self.err(
                                 Diagnostic::error(
                                     *span,
                                     format!(
-                                        "the table gives no value for `{}[{}]`",
-                                        name.name, key[0]
+                                        "the table gives no value for `{}{}`",
+                                        name.name,
+                                        fmt_index(key)
                                     ),
                                 )
                                 .with_label("incomplete table"),
@@ -1722,6 +1687,163 @@ impl<'a> Resolver<'a> {
                 }
                 Ok(out)
             }
+        }
+    }
+
+    /// The entries of one level of a table, under the indices `prefix` fixed
+    /// by the levels above: all in order (one per element of the next index)
+    /// or all keyed; numbers where every index is fixed, nested tables where
+    /// not.
+    fn table_level(
+        &mut self,
+        entries: &'a [ast::TableEntry],
+        span: Span,
+        prefix: &[Elem],
+        shape: &TableShape<'_, '_>,
+        out: &mut HashMap<Vec<Elem>, &'a ast::Expr>,
+    ) -> R<()> {
+        let keyed = entries.iter().filter(|e| !e.key.is_empty()).count();
+        if keyed != 0 && keyed != entries.len() {
+            return Err(self.err(
+                Diagnostic::error(
+                    span,
+                    "a table is either all `key: value` or all values in order",
+                )
+                .with_label("mixed table"),
+            ));
+        }
+        let depth = prefix.len();
+        // A flat list of every value of a several-index declaration, in the
+        // order of its domain (row-major).
+        let flat = depth == 0
+            && shape.dims > 1
+            && entries.len() == shape.keys.len()
+            && entries
+                .iter()
+                .all(|e| matches!(e.value, ast::TableValue::Expr(_)));
+        if keyed == 0 && flat {
+            for (entry, key) in entries.iter().zip(shape.keys) {
+                self.table_value(&entry.value, key.to_vec(), shape, out)?;
+            }
+            return Ok(());
+        }
+        if keyed == 0 {
+            // The next index's elements under this prefix, in domain order.
+            let mut next: Vec<&Elem> = Vec::new();
+            for k in shape.keys.iter().filter(|k| k.starts_with(prefix)) {
+                if !next.contains(&&k[depth]) {
+                    next.push(&k[depth]);
+                }
+            }
+            if entries.len() != next.len() {
+                let what = if depth == 0 && shape.dims == 1 {
+                    format!("`{}` has {} element(s)", shape.name.name, next.len())
+                } else if depth == 0 {
+                    format!(
+                        "`{}`'s first index has {} element(s)",
+                        shape.name.name,
+                        next.len()
+                    )
+                } else {
+                    format!(
+                        "`{}{}` has {} element(s) in index {}",
+                        shape.name.name,
+                        fmt_index(prefix),
+                        next.len(),
+                        depth + 1
+                    )
+                };
+                return Err(self.err(
+                    Diagnostic::error(span, format!("{what}, the table gives {}", entries.len()))
+                        .with_label("wrong number of values")
+                        .with_hint("give one value per element, in the order of the index sets"),
+                ));
+            }
+            let next: Vec<Elem> = next.into_iter().cloned().collect();
+            for (entry, el) in entries.iter().zip(next) {
+                let mut key = prefix.to_vec();
+                key.push(el);
+                self.table_value(&entry.value, key, shape, out)?;
+            }
+            return Ok(());
+        }
+        for entry in entries {
+            let mut key = prefix.to_vec();
+            for k in &entry.key {
+                key.push(match k {
+                    SetElemLit::Int(i, _) => Elem::Int(*i),
+                    SetElemLit::Sym(s) => Elem::Sym(Rc::from(s.name.as_str())),
+                });
+            }
+            let key_span = entry.key[0]
+                .span()
+                .to(entry.key[entry.key.len() - 1].span());
+            if key.len() > shape.dims || !shape.keys.iter().any(|k| k.starts_with(&key)) {
+                return Err(self.err(
+                    Diagnostic::error(
+                        key_span,
+                        format!(
+                            "`{}` is not an index of `{}`",
+                            fmt_key(&key[depth..]),
+                            shape.name.name
+                        ),
+                    )
+                    .with_label("not in the domain"),
+                ));
+            }
+            self.table_value(&entry.value, key, shape, out)?;
+        }
+        Ok(())
+    }
+
+    fn table_value(
+        &mut self,
+        value: &'a ast::TableValue,
+        key: Vec<Elem>,
+        shape: &TableShape<'_, '_>,
+        out: &mut HashMap<Vec<Elem>, &'a ast::Expr>,
+    ) -> R<()> {
+        match value {
+            ast::TableValue::Expr(e) if key.len() == shape.dims => {
+                if out.contains_key(&key) {
+                    return Err(self.err(
+                        Diagnostic::error(
+                            e.span,
+                            format!("`{}{}` is given twice", shape.name.name, fmt_index(&key)),
+                        )
+                        .with_label("duplicate entry"),
+                    ));
+                }
+                out.insert(key, e);
+                Ok(())
+            }
+            ast::TableValue::Expr(e) => Err(self.err(
+                Diagnostic::error(
+                    e.span,
+                    format!(
+                        "a number for `{}{}`, which has {} more index(es)",
+                        shape.name.name,
+                        fmt_index(&key),
+                        shape.dims - key.len()
+                    ),
+                )
+                .with_label("needs a nested table")
+                .with_hint("nest the rows, `[[1, 2], [3, 4]]`, or key every value, `[(1, 1): 1, (1, 2): 2]`"),
+            )),
+            ast::TableValue::Table(entries, span) if key.len() < shape.dims => {
+                self.table_level(entries, *span, &key, shape, out)
+            }
+            ast::TableValue::Table(_, span) => Err(self.err(
+                Diagnostic::error(
+                    *span,
+                    format!(
+                        "a nested table for `{}{}`, whose indices are all given",
+                        shape.name.name,
+                        fmt_index(&key)
+                    ),
+                )
+                .with_label("one level too deep"),
+            )),
         }
     }
 

@@ -241,7 +241,7 @@ impl Model {
                 .iter()
                 .map(|(v, d)| format!("{} = {}", self.vars[v.index()].name, fmt_dist(d)))
                 .collect();
-            parts.push(format!("disturbance = {{{}}}", items.join(", ")));
+            parts.push(format!("disturbance_noise = {{{}}}", items.join(", ")));
         }
         for d in &s.disturbance_steps {
             let mut v = String::new();
@@ -337,10 +337,18 @@ impl fmt::Display for Model {
         }
         out.push('\n');
         let sm = self.summary();
+        let n = |k: usize, one: &str| format!("{k} {one}{}", if k == 1 { "" } else { "s" });
         let _ = writeln!(
             out,
-            "# {} states, {} algebraics, {} controls, {} disturbances, {} variables; {} parameters; {} equations; {} constraints",
-            sm.states, sm.algebraics, sm.controls, sm.disturbances, sm.variables, sm.parameters, sm.equations, sm.constraints
+            "# {}, {}, {}, {}, {}; {}; {}; {}",
+            n(sm.states, "state"),
+            n(sm.algebraics, "algebraic"),
+            n(sm.controls, "control"),
+            n(sm.disturbances, "disturbance"),
+            n(sm.variables, "variable"),
+            n(sm.parameters, "parameter"),
+            n(sm.equations, "equation"),
+            n(sm.constraints, "constraint")
         );
         if !self.params.is_empty() {
             out.push_str("\nparameters\n");

@@ -1,10 +1,29 @@
-//! Closed-loop results as people read them: a CSV row per step, a JSON summary,
+//! Closed-loop results as people read them: a CSV row per step, JSON (the
+//! summary, and the whole run for a file),
 //! and an SVG figure (states, controls, distance to the setpoint, solve times).
 
 use super::csv_field;
 use crate::control::closed_loop::{LoopRun, StepRecord};
 use plotters::prelude::*;
 use std::fmt::Write;
+
+/// What `simulate --json FILE` writes: the summary's fields (as printed on
+/// standard output), the names of the states and controls, and every step's
+/// record (the trajectory, costs, times and statuses; `x` and `u` in the
+/// order of the names).
+pub fn run_json(run: &LoopRun) -> Result<String, String> {
+    let mut v = serde_json::to_value(run.summary()).map_err(|e| e.to_string())?;
+    if let serde_json::Value::Object(map) = &mut v {
+        map.insert("step_length".into(), run.step.into());
+        map.insert("state_names".into(), run.state_names.clone().into());
+        map.insert("control_names".into(), run.control_names.clone().into());
+        map.insert(
+            "records".into(),
+            serde_json::to_value(&run.records).map_err(|e| e.to_string())?,
+        );
+    }
+    serde_json::to_string_pretty(&v).map_err(|e| e.to_string())
+}
 
 /// The CSV's header line (one row per sampling step follows), apart from the
 /// rows so that a long run can be written as it goes.

@@ -64,14 +64,21 @@ pub fn derivatives(model: &Model, set: &KernelSet, select: Option<&str>) -> Stri
         let all = rows.len() == k.rows.len();
         let col = |c: u32| name(k.columns[c as usize]);
         let pcol = |c: u32| name(k.param_columns[c as usize]);
+        // A residual is named apart from the variable its equation is named
+        // after: F[der(cA)] = der(cA) - (...), g[band] for a constraint.
+        let row = |i: usize| match k.kind {
+            crate::expr::kernel::KernelKind::Dae => format!("F[{}]", k.rows[i]),
+            crate::expr::kernel::KernelKind::Constraints => format!("g[{}]", k.rows[i]),
+            _ => k.rows[i].clone(),
+        };
         let mut items: Vec<(String, crate::expr::NodeId)> = Vec::new();
         for &i in &rows {
-            items.push((k.rows[i].clone(), k.values[i]));
+            items.push((row(i), k.values[i]));
         }
         for (p, &(i, c)) in k.jac.entries.iter().enumerate() {
             if rows.contains(&(i as usize)) {
                 items.push((
-                    format!("d[{}]/d[{}]", k.rows[i as usize], col(c)),
+                    format!("d[{}]/d[{}]", row(i as usize), col(c)),
                     k.jac.nodes[p],
                 ));
             }
@@ -79,7 +86,7 @@ pub fn derivatives(model: &Model, set: &KernelSet, select: Option<&str>) -> Stri
         for (p, &(i, c)) in k.jac_p.entries.iter().enumerate() {
             if rows.contains(&(i as usize)) {
                 items.push((
-                    format!("d[{}]/d[{}]", k.rows[i as usize], pcol(c)),
+                    format!("d[{}]/d[{}]", row(i as usize), pcol(c)),
                     k.jac_p.nodes[p],
                 ));
             }
@@ -92,7 +99,7 @@ pub fn derivatives(model: &Model, set: &KernelSet, select: Option<&str>) -> Stri
             for &(i, r, c, node) in &k.hess_terms {
                 if rows.contains(&(i as usize)) {
                     items.push((
-                        format!("d2[{}]/d[{}]d[{}]", k.rows[i as usize], col(r), col(c)),
+                        format!("d2[{}]/d[{}]d[{}]", row(i as usize), col(r), col(c)),
                         node,
                     ));
                 }
@@ -107,6 +114,15 @@ pub fn derivatives(model: &Model, set: &KernelSet, select: Option<&str>) -> Stri
             k.columns.len(),
             k.param_columns.len()
         );
+        match k.kind {
+            crate::expr::kernel::KernelKind::Dae => {
+                let _ = writeln!(out, "# F[eq] is equation eq's residual, lhs - rhs");
+            }
+            crate::expr::kernel::KernelKind::Constraints => {
+                let _ = writeln!(out, "# g[c] is constraint c's body");
+            }
+            _ => {}
+        }
         if all && !k.hess.entries.is_empty() {
             let _ = writeln!(
                 out,
@@ -264,10 +280,52 @@ pub fn model_objective(model: &Model, sol: &crate::solve::Solution) -> f64 {
     }
 }
 
+/// A solver's status as people read it: `optimal`, or `max_iterations
+/// (iteration limit reached)` where the message says more than the name.
+pub fn status_text(sol: &crate::solve::Solution) -> String {
+    let name = sol.status.name();
+    if sol.message.is_empty() || sol.message == name {
+        name.to_string()
+    } else {
+        format!("{name} ({})", sol.message)
+    }
+}
+
+/// A result's number with 10 significant digits, positional where that is
+/// short (349.61903252, 0.0012), in exponent form where not (1.5e-07).
+pub fn number(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let exp = x.abs().log10().floor() as i32;
+    if (-4..10).contains(&exp) {
+        let decimals = (9 - exp).max(0) as usize;
+        let text = format!("{x:.decimals$}");
+        if text.contains('.') {
+            text.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            text
+        }
+    } else {
+        let text = format!("{x:.9e}");
+        match text.split_once('e') {
+            Some((m, e)) if m.contains('.') => {
+                format!("{}e{e}", m.trim_end_matches('0').trim_end_matches('.'))
+            }
+            _ => text,
+        }
+    }
+}
+
+/// `1 state`, `2 states`.
+pub fn count(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
+}
+
 pub fn solve_summary(model: &Model, sol: &crate::solve::Solution) -> String {
     let mut out = String::new();
-    let _ = writeln!(out, "status: {:?} ({})", sol.status, sol.message);
-    let _ = writeln!(out, "objective: {:.10e}", model_objective(model, sol));
+    let _ = writeln!(out, "status: {}", status_text(sol));
+    let _ = writeln!(out, "objective: {}", number(model_objective(model, sol)));
     let _ = writeln!(
         out,
         "iterations: {}, solve time: {:.4} s",
@@ -279,7 +337,7 @@ pub fn solve_summary(model: &Model, sol: &crate::solve::Solution) -> String {
         sol.constraint_violation, sol.dual_infeasibility
     );
     for ((_, v), x) in model.vars_of(crate::model::VarKind::Decision).zip(&sol.x) {
-        let _ = writeln!(out, "  {} = {x:.10e}", v.name);
+        let _ = writeln!(out, "  {} = {}", v.name, number(*x));
     }
     out
 }
@@ -604,6 +662,22 @@ pub fn csv_split(line: &str) -> Vec<String> {
     fields
 }
 
+/// A static NLP's solution, one variable a row: its name, value and bound
+/// multipliers.
+pub fn static_solution_csv(p: &dyn crate::solve::Problem, sol: &crate::solve::Solution) -> String {
+    let mut out = String::from("variable,value,z_lower,z_upper\n");
+    for (j, x) in sol.x.iter().enumerate() {
+        let z = |v: &[f64]| v.get(j).copied().unwrap_or(0.0);
+        out.push_str(&format!(
+            "{},{x:e},{:e},{:e}\n",
+            csv_field(&p.variable_name(j)),
+            z(&sol.z_lower),
+            z(&sol.z_upper)
+        ));
+    }
+    out
+}
+
 pub fn trajectory_csv(
     state_names: &[String],
     control_names: &[String],
@@ -714,5 +788,23 @@ mod csv_tests {
         assert_eq!(line, "time,\"col1.x[4,B]\",\"say \"\"hi\"\"\",q");
         assert_eq!(csv_split(&line), names);
         assert_eq!(csv_split(" 1, 2 ,3"), ["1", "2", "3"]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::number;
+
+    #[test]
+    fn numbers_have_ten_significant_digits_and_no_exponent_where_short() {
+        assert_eq!(number(349.619032524), "349.6190325");
+        assert_eq!(number(-1.04356076481), "-1.043560765");
+        assert_eq!(number(0.0), "0");
+        assert_eq!(number(1.0), "1");
+        assert_eq!(number(0.00123), "0.00123");
+        assert_eq!(number(1.5e-7), "1.5e-7");
+        assert_eq!(number(2.5e12), "2.5e12");
+        assert_eq!(number(123456789.0), "123456789");
+        assert_eq!(number(f64::NAN), "NaN");
     }
 }

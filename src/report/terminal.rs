@@ -79,6 +79,86 @@ pub fn bound_plot(region: &TerminalRegion, title: &str, path: &str) -> Result<()
 /// The one-step map's Jacobians at a setpoint as JSON, rows as lists, with
 /// the names that index them: for users who analyse the linear model
 /// elsewhere (controllability, observers, their own LQR).
+/// `nmpcc lqr --json`: the linearization (as [`linearization_json`]), the
+/// weights' eigenvalue bounds, K, P, A_K = A − BK and its spectral radius and
+/// largest singular value.
+pub fn lqr_json(
+    model: &Model,
+    setpoint: &[f64],
+    step: f64,
+    lq: &crate::control::terminal::Lqr,
+) -> serde_json::Value {
+    let mut v = linearization_json(model, setpoint, step, &lq.a, &lq.b);
+    v["K"] = rows(&lq.k).into();
+    v["P"] = rows(&lq.p).into();
+    v["A_K"] = rows(&lq.a_k).into();
+    v["spectral_radius_AK"] = lq.spectral_radius_ak.into();
+    v["sigma_max_AK"] = lq.sigma_max_ak.into();
+    v["lambda_max_W"] = lq.lambda_max_w.into();
+    v["lambda_min_W"] = lq.lambda_min_w.into();
+    v
+}
+
+/// `nmpcc lqr` as text: each matrix with its rows and columns named.
+pub fn lqr_text(model: &Model, lq: &crate::control::terminal::Lqr) -> String {
+    let states: Vec<String> = model
+        .vars_of(VarKind::State)
+        .map(|(_, v)| v.name.clone())
+        .collect();
+    let controls: Vec<String> = model
+        .vars_of(VarKind::Control)
+        .map(|(_, v)| v.name.clone())
+        .collect();
+    let mut out = String::new();
+    for (title, m, row_names, col_names) in [
+        ("A = dx+/dx", &lq.a, &states, &states),
+        ("B = dx+/du", &lq.b, &states, &controls),
+        ("K (u = u_ss - K (x - x_ss))", &lq.k, &controls, &states),
+        (
+            "P (terminal cost (x - x_ss)'P(x - x_ss))",
+            &lq.p,
+            &states,
+            &states,
+        ),
+        ("A_K = A - BK", &lq.a_k, &states, &states),
+    ] {
+        out.push_str(&matrix_text(title, m, row_names, col_names));
+    }
+    out.push_str(&format!(
+        "spectral radius of A_K: {}\nlargest singular value of A_K (sigma of eq. 4.16): {}\nlambda_max(W): {}, lambda_min(W): {}\n",
+        super::number(lq.spectral_radius_ak),
+        super::number(lq.sigma_max_ak),
+        super::number(lq.lambda_max_w),
+        super::number(lq.lambda_min_w)
+    ));
+    out
+}
+
+fn matrix_text(title: &str, m: &DMatrix<f64>, rows: &[String], cols: &[String]) -> String {
+    let width = rows.iter().map(|r| r.len()).max().unwrap_or(0);
+    let mut out = format!("{title}:\n{:width$}", "");
+    for c in cols {
+        out.push_str(&format!(" {c:>16}"));
+    }
+    out.push('\n');
+    for (i, r) in rows.iter().enumerate() {
+        out.push_str(&format!("{r:width$}"));
+        for j in 0..m.ncols() {
+            out.push_str(&format!(" {:>16}", format!("{:.9e}", m[(i, j)])));
+        }
+        out.push('\n');
+    }
+    out.push('\n');
+    out
+}
+
+/// A matrix as JSON's list of rows.
+pub fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows())
+        .map(|i| m.row(i).iter().copied().collect())
+        .collect()
+}
+
 pub fn linearization_json(
     model: &Model,
     setpoint: &[f64],
@@ -91,11 +171,6 @@ pub fn linearization_json(
             .vars_of(kind)
             .map(|(v, var)| (var.name.clone(), setpoint[v.index()]))
             .unzip()
-    };
-    let rows = |m: &DMatrix<f64>| -> Vec<Vec<f64>> {
-        (0..m.nrows())
-            .map(|i| m.row(i).iter().copied().collect())
-            .collect()
     };
     let (states, x_ss) = of_kind(VarKind::State);
     let (controls, u_ss) = of_kind(VarKind::Control);

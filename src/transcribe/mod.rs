@@ -774,11 +774,7 @@ impl<'a> CollocatedNlp<'a> {
         // Objective blocks.
         for &(w, k) in &spec.objective {
             let cost = &set.kernels[k];
-            let terminal = model
-                .costs
-                .iter()
-                .any(|c| format!("cost {}", c.name) == cost.name && c.terminal);
-            if terminal {
+            if scenario::is_terminal_cost(model, set, k) {
                 blocks.push(Block {
                     point: end_point,
                     kernel: k,

@@ -17,6 +17,31 @@ pub fn cost_kernel(model: &Model, set: &KernelSet, cost: CostId) -> Option<usize
     set.kernels.iter().position(|k| k.name == name)
 }
 
+/// Whether kernel `k` is a `terminal cost` (weighed at the horizon's end, not
+/// along it).
+pub fn is_terminal_cost(model: &Model, set: &KernelSet, k: usize) -> bool {
+    let name = &set.kernels[k].name;
+    model
+        .costs
+        .iter()
+        .any(|c| c.terminal && name.strip_prefix("cost ") == Some(c.name.as_str()))
+}
+
+/// The objective's stage costs: its terms without the terminal costs. What
+/// the closed loop's `tracking_cost` sums and what the LQR weights of a
+/// terminal region come from (a terminal cost is not part of L(x, u)).
+pub fn stage_costs(
+    model: &Model,
+    set: &KernelSet,
+    objective: &[(f64, usize)],
+) -> Vec<(f64, usize)> {
+    objective
+        .iter()
+        .copied()
+        .filter(|&(_, k)| !is_terminal_cost(model, set, k))
+        .collect()
+}
+
 /// Every variable at its initial value (0 without one), disturbances as the
 /// scenario sets them at step 0.
 pub fn base_values(model: &Model, scenario: &Scenario) -> Vec<f64> {
