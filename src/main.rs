@@ -542,6 +542,9 @@ fn run(cli: Cli) -> Result<bool, String> {
                         compiled.model = None;
                     }
                 }
+                if let Some(m) = &compiled.model {
+                    compiled.diags.extend(setpoint_diagnostics(m)?);
+                }
                 print_diags(&compiled);
                 let errors = compiled.diags.iter().filter(|d| d.is_error()).count();
                 let warnings = compiled.diags.len() - errors;
@@ -939,6 +942,9 @@ fn run(cli: Cli) -> Result<bool, String> {
             let mut nlp =
                 nmpcc::transcribe::steady::SteadyNlp::new(m, &set, &ev, cost, &fixed, &guess)
                     .ok_or("the model has no DAE equations")?;
+            if cost.is_none() {
+                steady_degrees_of_freedom(m, &set, &nlp, &fixed)?;
+            }
             if let Some(path) = &nl {
                 std::fs::write(path, nlp.to_nl())
                     .map_err(|e| format!("cannot write `{path}`: {e}"))?;
@@ -966,6 +972,12 @@ fn run(cli: Cli) -> Result<bool, String> {
             }
             if !sol.status.is_success() {
                 eprintln!("error: the solver stopped: {}", report::status_text(&sol));
+                eprint!("{}", report::blocking_rows(&mut nlp, &sol.x, 8));
+                if m.vars.iter().any(|v| v.soft.is_some())
+                    || m.constraints.iter().any(|c| c.soft.is_some())
+                {
+                    eprintln!("note: the steady-state problem holds soft bounds and constraints as hard ones");
+                }
             }
             Ok(sol.status.is_success())
         }
@@ -1484,6 +1496,65 @@ fn scenario_solver(
         }
         Err((span, e)) => Err(format!("{}: {e}", compiled.sources.location(span))),
     }
+}
+
+/// An equilibrium without an objective must leave no degrees of freedom:
+/// otherwise the solver returns an arbitrary one of many. Refuses, naming
+/// the controls left free.
+fn steady_degrees_of_freedom(
+    m: &nmpcc::model::Model,
+    set: &nmpcc::expr::kernel::KernelSet,
+    nlp: &nmpcc::transcribe::steady::SteadyNlp<'_>,
+    fixed: &[(nmpcc::model::VarId, f64)],
+) -> Result<(), String> {
+    use nmpcc::solve::Problem;
+    let equations = set
+        .kernels
+        .iter()
+        .find(|k| k.kind == nmpcc::expr::kernel::KernelKind::Dae)
+        .map_or(0, |k| k.rows.len());
+    let (xl, xu, _, _) = nlp.bounds();
+    let unknowns = (0..nlp.n()).filter(|&j| xl[j] < xu[j]).count();
+    let free = unknowns.saturating_sub(equations);
+    if free == 0 {
+        return Ok(());
+    }
+    let controls: Vec<String> = m
+        .vars_of(nmpcc::model::VarKind::Control)
+        .filter(|(v, _)| !fixed.iter().any(|(f, _)| f == v))
+        .map(|(_, var)| var.name.clone())
+        .collect();
+    let setpoint = match &m.setpoint {
+        Some(nmpcc::model::SetpointSpec::Steady { .. }) => {
+            " (the model's own `setpoint = steady(...)` says how its setpoint is found: `nmpcc compile FILE` prints it)"
+        }
+        _ => "",
+    };
+    Err(format!(
+        "the steady state has {free} degree(s) of freedom left ({unknowns} unknowns, {equations} equations; free controls: {}): fix them with --fix NAME=VALUE, or choose the best with --objective COST{setpoint}",
+        if controls.is_empty() { "none".to_string() } else { controls.join(", ") }
+    ))
+}
+
+/// Given setpoints that are not steady states, as warnings for `check`
+/// (the model's functions interpreted: no native code for a check).
+fn setpoint_diagnostics(m: &nmpcc::model::Model) -> Result<Vec<diag::Diagnostic>, String> {
+    let given = m.setpoint_span.is_some()
+        || m.scenarios.iter().any(|sc| {
+            sc.setpoints
+                .iter()
+                .any(|sp| matches!(sp.value, nmpcc::model::SetpointSpec::Values(_)))
+        });
+    if m.is_static_nlp() || !given {
+        return Ok(Vec::new());
+    }
+    let (set, ev) = kernels(m, false)?;
+    Ok(nmpcc::transcribe::scenario::setpoint_warnings(m, &set, &ev)
+        .into_iter()
+        .map(|(span, message)| {
+            diag::Diagnostic::warning(span, message).with_label("not an equilibrium")
+        })
+        .collect())
 }
 
 /// Every scenario's `solver` settings checked against the solver's options,

@@ -877,3 +877,27 @@ fn maximize_reports_the_objective_in_the_models_sense() {
         "{v}"
     );
 }
+
+#[test]
+fn check_warns_about_a_setpoint_that_is_not_a_steady_state() {
+    let (code, out, err) = nmpcc(&["check", "tests/data/setpoint_not_steady.nmpc"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("1 warning(s)"), "{out}");
+    assert!(err.contains("not a steady state"), "{err}");
+    assert!(err.contains("setpoint_not_steady.nmpc:6:1"), "{err}");
+    // The scenario's own setpoint (x = u = 0.5) is one.
+    assert!(!err.contains(":7:"), "{err}");
+}
+
+#[test]
+fn steady_refuses_free_degrees_of_freedom_and_names_what_blocks_it() {
+    let (code, _, err) = nmpcc(&["steady", "models/cstr_abcd.nmpc"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("3 degree(s) of freedom left"), "{err}");
+    assert!(err.contains("free controls: FA, FB, FW"), "{err}");
+    let (code, out, err) = nmpcc(&["steady", "tests/data/steady_blocked.nmpc", "--fix", "u=0.5"]);
+    assert_eq!(code, 1, "{out}");
+    assert!(err.contains("locally_infeasible"), "{err}");
+    assert!(err.contains("der(x) = "), "{err}");
+    assert!(err.contains("variables at a bound: x = "), "{err}");
+}

@@ -58,7 +58,7 @@ fn tracking_nmpc_reaches_the_setpoint_and_reproduces_table_5_2() {
     // -13.993 (0.18% above); the difference is discussed in docs/results.md.
     let econ = s.economic_cost_sum.expect("the model has an economic cost");
     assert!(
-        (econ - (-14.0177)).abs() < 0.005 * 14.0177,
+        (econ / -14.0177 - 1.0).abs() < 0.0019,
         "economic cost sum {econ}"
     );
     // Each record's cost is the objective's stage cost at (x_k, u_k).

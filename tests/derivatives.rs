@@ -12,7 +12,7 @@ mod common;
 
 use nmpcc::expr::kernel::{build, KernelSet, Slot};
 use nmpcc::jit::kernels::{Evaluator, Part};
-use nmpcc::jit::JitOptions;
+use nmpcc::jit::{JitOptions, RegAlloc};
 use nmpcc::lang::Options;
 use nmpcc::model::{Model, VarKind};
 use rand::rngs::StdRng;
@@ -29,6 +29,13 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 /// the differences themselves.
 fn close_fd(exact: f64, fd: f64, noise: f64, tol: f64) -> bool {
     (exact - fd).abs() <= tol * 1f64.max(exact.abs()).max(fd.abs()) + noise
+}
+
+/// As [`close_fd`], relative to the entry or to the largest entry of its
+/// finite-difference column (`scale`), not to 1: second derivatives of size
+/// 2e-5 are checked to 1e-5 of themselves, not to 1e-5 absolute.
+fn close_fd_in(exact: f64, fd: f64, noise: f64, tol: f64, scale: f64) -> bool {
+    (exact - fd).abs() <= tol * exact.abs().max(fd.abs()).max(scale) + noise
 }
 
 /// A random value inside a variable's bounds (away from them), or around its
@@ -96,9 +103,13 @@ fn check_model(rel: &str) {
 }
 
 fn check(model: &Model, rel: &str) {
+    check_with(model, rel, &JitOptions::default());
+}
+
+fn check_with(model: &Model, rel: &str, jit: &JitOptions) {
     let model = model.clone();
     let set = build(&model);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).expect("JIT");
+    let ev = Evaluator::new(&set, true, jit).expect("JIT");
     let mut rng = StdRng::seed_from_u64(7);
     let mut scratch = Vec::new();
     let mut valid = 0;
@@ -203,6 +214,7 @@ fn check(model: &Model, rel: &str) {
                 let pc = rng.gen_range(0..npc);
                 let slot = kernel.param_columns[pc] as usize;
                 let d = fd(&mut gradient, &x, slot);
+                let scale = d.iter().fold(0.0f64, |m, e| m.max(e.0.abs()));
                 for (r, &(fdv, noise)) in d.iter().enumerate() {
                     let exact = kernel
                         .hess_p
@@ -211,7 +223,7 @@ fn check(model: &Model, rel: &str) {
                         .position(|e| *e == (r as u32, pc as u32))
                         .map_or(0.0, |p| outs[4][p]);
                     assert!(
-                        close_fd(exact, fdv, noise, 1e-5),
+                        close_fd_in(exact, fdv, noise, 1e-5, scale),
                         "{rel} {} point {point}: mixed Hessian ({}, {}): exact {exact}, finite differences {fdv}",
                         kernel.name,
                         set.layout.name(&model, kernel.columns[r]),
@@ -222,6 +234,7 @@ fn check(model: &Model, rel: &str) {
             for &col in &cols {
                 let slot = kernel.columns[col] as usize;
                 let d = fd(&mut gradient, &x, slot);
+                let scale = d.iter().fold(0.0f64, |m, e| m.max(e.0.abs()));
                 for (r, &(fdv, noise)) in d.iter().enumerate() {
                     let (hr, hc) = if r >= col { (r, col) } else { (col, r) };
                     let exact = kernel
@@ -231,7 +244,7 @@ fn check(model: &Model, rel: &str) {
                         .position(|e| *e == (hr as u32, hc as u32))
                         .map_or(0.0, |p| outs[3][p]);
                     assert!(
-                        close_fd(exact, fdv, noise, 1e-5),
+                        close_fd_in(exact, fdv, noise, 1e-5, scale),
                         "{rel} {} point {point}: Hessian ({}, {}): exact {exact}, finite differences {fdv}",
                         kernel.name,
                         set.layout.name(&model, kernel.columns[r]),
@@ -262,6 +275,46 @@ fn derivatives_of_the_nl_test_files() {
         let p = nmpcc::nl::read(&rel).unwrap_or_else(|e| panic!("{e}"));
         check(&p.model, &rel);
     }
+}
+
+/// Every built-in function, `a^b^c` and a negative exponent, through native
+/// code split into functions of 8 instructions and whole, with both register
+/// allocators (IPOPT solves the same model in tests/external.rs).
+#[test]
+fn every_function_in_every_jit_layout() {
+    let rel = "tests/data/every_function.nmpc";
+    let c = common::compile_repo_file(rel, &Options::default());
+    let model = c.model.unwrap_or_else(|| panic!("{rel} does not compile"));
+    for segment in [8, 30000] {
+        for regalloc in [RegAlloc::SinglePass, RegAlloc::Backtracking] {
+            let jit = JitOptions {
+                segment,
+                regalloc,
+                ..JitOptions::default()
+            };
+            check_with(
+                &model,
+                &format!("{rel} (segment {segment}, {regalloc:?})"),
+                &jit,
+            );
+        }
+    }
+}
+
+/// The controller's model of the train (explicit algebraics substituted),
+/// which `simulate` builds its NLPs from.
+#[test]
+fn derivatives_of_the_trains_controller_model() {
+    let rel = "models/distillation_train.nmpc";
+    let c = common::compile_repo_file(rel, &Options::default());
+    let model = c.model.unwrap_or_else(|| panic!("{rel} does not compile"));
+    let controller = nmpcc::transcribe::controller_model(&model, false)
+        .expect("the train has explicit algebraics to substitute");
+    assert!(
+        controller.vars.len() < model.vars.len()
+            || controller.equations.len() < model.equations.len()
+    );
+    check(&controller, "the train's controller model");
 }
 
 #[test]

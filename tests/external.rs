@@ -136,3 +136,38 @@ fn the_objective_scaling_is_ipopts() {
         assert!(factor < 1.0, "{name}: a problem that needs no scaling");
     }
 }
+
+/// Every built-in function in one collocated NLP: IPOPT on nmpcc's `.nl`
+/// export reaches nmpcc's optimum (the functions are written out and
+/// differentiated by two independent implementations).
+#[test]
+fn every_function_solves_to_ipopts_optimum() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_every_function_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let model = "tests/data/every_function.nmpc";
+    let nl = dir.join("every_function.nl");
+    let (code, _, err) = nmpcc(&[
+        "compile",
+        model,
+        "--scenario",
+        "s",
+        "--emit",
+        "nl",
+        "-o",
+        nl.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let ours = nmpcc_json(&["solve", model, "--scenario", "s"]);
+    assert_eq!(ours["status"], "optimal");
+    let theirs = ipopt_nl(&nl);
+    assert_eq!(theirs["status"], "Solve_Succeeded", "{theirs}");
+    let (a, b) = (
+        ours["objective"].as_f64().unwrap(),
+        theirs["objective"].as_f64().unwrap(),
+    );
+    assert!(
+        (a - b).abs() <= 1e-8 * b.abs().max(1.0),
+        "nmpcc {a}, IPOPT {b}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

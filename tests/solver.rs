@@ -28,6 +28,7 @@ fn stated(text: &str, key: &str) -> Option<f64> {
 #[test]
 fn hock_schittkowski_problems_reach_their_optima() {
     let mut published = 0;
+    let mut points = 0;
     let mut report = String::new();
     let files: Vec<String> = common::files_in("models/nlp", "nmpc")
         .into_iter()
@@ -43,7 +44,9 @@ fn hock_schittkowski_problems_reach_their_optima() {
         // objective.
         let tolerance = stated(&text, "# objective tolerance:").unwrap_or(1e-6);
         let sol = solve_file(rel, true, &solve::Options::default());
-        let ok = sol.status.is_success()
+        // Optimal, not merely acceptable, and feasible to 1e-6.
+        let ok = sol.status == Status::Optimal
+            && sol.constraint_violation <= 1e-6
             && (sol.objective - expected).abs() <= tolerance * 1f64.max(expected.abs());
         report.push_str(&format!(
             "{rel}: {:?} {} in {} iterations (expected {expected})\n",
@@ -57,11 +60,29 @@ fn hock_schittkowski_problems_reach_their_optima() {
         if (sol.objective - optimum).abs() <= 1e-6 * 1f64.max(optimum.abs()) {
             published += 1;
         }
+        // Where the book's solution point is unique, the file gives it (to
+        // the digits printed there) and nmpcc must reach it.
+        if let Some(line) = text.lines().find_map(|l| l.strip_prefix("# solution:")) {
+            let want: Vec<f64> = line
+                .split(',')
+                .map(|v| v.trim().parse().expect("a number"))
+                .collect();
+            assert_eq!(want.len(), sol.x.len(), "{rel}");
+            for (j, (x, w)) in sol.x.iter().zip(&want).enumerate() {
+                assert!(
+                    (x - w).abs() <= 1e-6 * w.abs().max(1.0),
+                    "{rel}: x[{}] = {x}, published {w}",
+                    j + 1
+                );
+            }
+            points += 1;
+        }
     }
     assert!(
         published >= 25,
         "only {published} problems reach the published optimum:\n{report}"
     );
+    assert!(points >= 7, "only {points} files give a solution point");
 }
 
 #[test]

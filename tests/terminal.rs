@@ -174,8 +174,10 @@ fn the_hicks_reactor_region_is_reproducible_and_consistent() {
     }
     assert!(one.radius == one.c_f.min(one.c_u));
     assert!(one.sigma_max_ak < 1.0);
-    // Thesis Table 4.3 (rho_x = 50, rho_u = 35): c_f = 0.00204; see docs/results.md.
-    assert!(one.c_f > 1e-3 && one.c_f < 4e-3, "c_f = {}", one.c_f);
+    // Thesis Table 4.3 (rho_x = 50, rho_u = 35): c_f = 0.00204, which the
+    // scenario's 10,000 samples give to three digits (docs/results.md); these
+    // 2,000 give 0.00208, 2% off.
+    assert!((one.c_f / 0.00204 - 1.0).abs() < 0.03, "c_f = {}", one.c_f);
 }
 
 /// `sigma = spectral_radius` puts A_K's spectral radius into eq. 4.16, and the

@@ -838,3 +838,110 @@ scenario s {
     assert!((ends[1] - 1.0).abs() < 1e-6, "x at element ends: {ends:?}");
     assert!((ends[2] - 1.0).abs() < 1e-6, "x at element ends: {ends:?}");
 }
+
+/// The scalar LQR of thesis 3.5.1 collocated, against the same discrete
+/// problem written here from the formulas: Radau IIA with K points is exact
+/// on constants, so on x' = a x + b u with u held over an element it maps
+/// x_k to R(ah) x_k + (R(ah) − 1)(b/a) u_k, R the method's stability
+/// function. With the stage cost at element starts (x_k² + u_k², k < N) and
+/// the endpoint x_N = 0, the NLP is an equality-constrained QP whose KKT
+/// system is solved here directly; nmpcc's optimum must be its solution.
+#[test]
+fn the_scalar_lqr_nlp_is_the_discrete_problem_solved_in_closed_form() {
+    use nalgebra::{DMatrix, DVector};
+    let (ad, bd, h) = (0.75f64, 0.25f64, 1.0f64);
+    let a = ad.ln() / h;
+    let b = bd * a / (ad - 1.0);
+    let z = a * h;
+    // Radau IIA stability functions for K = 1, 2, 3.
+    let r = |k: usize| match k {
+        1 => 1.0 / (1.0 - z),
+        2 => (1.0 + z / 3.0) / (1.0 - 2.0 * z / 3.0 + z * z / 6.0),
+        _ => {
+            (1.0 + 2.0 * z / 5.0 + z * z / 20.0)
+                / (1.0 - 3.0 * z / 5.0 + 3.0 * z * z / 20.0 - z * z * z / 60.0)
+        }
+    };
+    let n = 10;
+    for k in [1usize, 2, 3] {
+        let (rk, sk) = (r(k), (r(k) - 1.0) * b / a);
+        // Unknowns x_1..x_N, u_0..u_{N-1}; multipliers of the N dynamics rows
+        // and of x_N = 0.
+        let (nv, nc) = (2 * n, n + 1);
+        let xi = |i: usize| i - 1; // x_i, i = 1..N
+        let ui = |i: usize| n + i; // u_i, i = 0..N-1
+        let mut kkt = DMatrix::<f64>::zeros(nv + nc, nv + nc);
+        let mut rhs = DVector::<f64>::zeros(nv + nc);
+        let x0 = 10.0;
+        // Objective sum_{i<N} x_i^2 + u_i^2 (x_0's term is a constant).
+        for i in 1..n {
+            kkt[(xi(i), xi(i))] = 2.0;
+        }
+        for i in 0..n {
+            kkt[(ui(i), ui(i))] = 2.0;
+        }
+        let mut set = |row: usize, col: usize, v: f64| {
+            kkt[(nv + row, col)] = v;
+            kkt[(col, nv + row)] = v;
+        };
+        // x_{i+1} - R x_i - S u_i = 0.
+        for i in 0..n {
+            set(i, xi(i + 1), 1.0);
+            if i > 0 {
+                set(i, xi(i), -rk);
+            }
+            set(i, ui(i), -sk);
+        }
+        rhs[nv] = rk * x0;
+        set(n, xi(n), 1.0);
+        let sol = kkt.lu().solve(&rhs).expect("nonsingular KKT system");
+        let mut want = x0 * x0;
+        for i in 1..n {
+            want += sol[xi(i)].powi(2);
+        }
+        for i in 0..n {
+            want += sol[ui(i)].powi(2);
+        }
+
+        let model = common::compile_repo_file("models/scalar_lqr.nmpc", &Options::default())
+            .model
+            .unwrap();
+        let (kset, ev) = common::kernels(&model);
+        let sc = model
+            .scenarios
+            .iter()
+            .find(|s| s.name == "iss_constant")
+            .unwrap();
+        let mut spec = ocp_spec(&model, &kset, &ev, sc).unwrap();
+        spec.collocation = k;
+        spec.sampling = CostSampling::ElementStart;
+        // The nominal problem (the scenario's disturbance starts at w = 1).
+        let w = model.var_by_name("w").unwrap();
+        spec.fixed[w.index()] = 0.0;
+        let mut nlp = CollocatedNlp::new(&model, &kset, &ev, spec).unwrap();
+        let opts = nmpcc::solve::Options {
+            tol: 1e-12,
+            ..Default::default()
+        };
+        let got = nmpcc::solve::solve(&mut nlp, &opts, None);
+        assert_eq!(got.status, Status::Optimal, "K = {k}");
+        assert!(
+            (got.objective - want).abs() <= 1e-6 * want,
+            "K = {k}: nmpcc {}, closed form {want}",
+            got.objective
+        );
+        let (states, controls) = nlp.trajectory(&got.x);
+        for i in 0..n {
+            assert!(
+                (controls[i][0] - sol[ui(i)]).abs() <= 1e-6,
+                "K = {k}: u_{i} = {} vs {}",
+                controls[i][0],
+                sol[ui(i)]
+            );
+        }
+        for i in 1..=n {
+            let exact = if i == n { 0.0 } else { sol[xi(i)] };
+            assert!((states[i].1[0] - exact).abs() <= 1e-6, "K = {k}: x_{i}");
+        }
+    }
+}

@@ -8,6 +8,10 @@
 //!   nonsingular).
 //! - Controls without bounds are allowed but warned about, and so is an `init`
 //!   outside its variable's bounds.
+//! - Scenarios: a terminal cost no objective names, an objective of terminal
+//!   costs only, an initial state or setpoint value outside hard bounds are
+//!   warned about (whether a given setpoint is an equilibrium needs the
+//!   model's functions: `transcribe::scenario::setpoint_warnings`).
 
 use crate::lang::diag::Diagnostic;
 use crate::model::{Expr, Model, VarId, VarKind};
@@ -52,6 +56,7 @@ pub fn check(model: &Model) -> Vec<Diagnostic> {
         );
     }
     check_equations(model, &mut diags);
+    check_scenarios(model, &mut diags);
     for v in model.vars.iter().filter(|v| v.kind == VarKind::Control) {
         if v.lo == f64::NEG_INFINITY && v.hi == f64::INFINITY {
             diags.push(
@@ -62,6 +67,76 @@ pub fn check(model: &Model) -> Vec<Diagnostic> {
         }
     }
     diags
+}
+
+/// A scenario's given point: what it is, where it is written, its values.
+type GivenValues<'m> = (&'static str, crate::lang::source::Span, &'m [(VarId, f64)]);
+
+/// What a scenario says that a run would silently use: a terminal cost no
+/// objective names, an objective with no stage cost, an initial state or a
+/// given setpoint outside hard bounds.
+fn check_scenarios(model: &Model, diags: &mut Vec<Diagnostic>) {
+    if !model.scenarios.is_empty() {
+        for (i, c) in model.costs.iter().enumerate() {
+            let named = model
+                .scenarios
+                .iter()
+                .any(|sc| sc.objective.iter().any(|(_, id)| id.index() == i));
+            if c.terminal && !named {
+                diags.push(
+                    Diagnostic::warning(c.span, format!("terminal cost `{}` is in no scenario's objective", c.name))
+                        .with_label("never weighed")
+                        .with_hint(format!("a cost counts only where an objective names it: `objective = tracking + {}`", c.name)),
+                );
+            }
+        }
+    }
+    for sc in &model.scenarios {
+        if !sc.objective.is_empty()
+            && sc
+                .objective
+                .iter()
+                .all(|(_, id)| model.costs[id.index()].terminal)
+        {
+            diags.push(
+                Diagnostic::warning(sc.span, format!("scenario `{}`'s objective has only terminal costs", sc.name))
+                    .with_label("no stage cost")
+                    .with_hint("only the final state is weighed: the path between, and the controls, are free; add a stage cost"),
+            );
+        }
+        let mut given: Vec<GivenValues> = Vec::new();
+        if let Some(crate::model::SetpointSpec::Values(v)) = &sc.initial {
+            given.push(("initial state", sc.initial_span.unwrap_or(sc.span), v));
+        }
+        for sp in &sc.setpoints {
+            if let crate::model::SetpointSpec::Values(v) = &sp.value {
+                given.push(("setpoint", sp.span, v));
+            }
+        }
+        for (what, span, values) in given {
+            for &(id, x) in values {
+                let v = model.var(id);
+                if v.soft.is_some() || (x >= v.lo && x <= v.hi) {
+                    continue;
+                }
+                diags.push(
+                    Diagnostic::warning(
+                        span,
+                        format!(
+                            "scenario `{}`'s {what} puts `{}` at {x}, outside its hard bounds [{}, {}]",
+                            sc.name, v.name, v.lo, v.hi
+                        ),
+                    )
+                    .with_label("outside the bounds")
+                    .with_hint(if what == "setpoint" {
+                        "the controller cannot reach it and its NLPs may be infeasible: move it inside, or make the bound `soft`"
+                    } else {
+                        "the first NLPs start infeasible and may fail: start inside the bounds, or make the bound `soft`"
+                    }),
+                );
+            }
+        }
+    }
 }
 
 /// An `init` outside its variable's bounds: the solver starts from the

@@ -310,6 +310,7 @@ impl<'a> Resolver<'a> {
                 constraints: Vec::new(),
                 objective: None,
                 setpoint: None,
+                setpoint_span: None,
                 scenarios: Vec::new(),
             },
             work: 0,
@@ -2539,6 +2540,7 @@ impl<'a> Resolver<'a> {
                     if let Ok(v) = crate::lang::scenario::point_spec(&mut cx, &sp.value, "setpoint")
                     {
                         self.model.setpoint = Some(v);
+                        self.model.setpoint_span = Some(sp.span);
                     }
                 }
                 Item::Point(p) => {

@@ -63,6 +63,7 @@ pub(crate) fn scenario<'a>(
         stabilizing: None,
         setpoints: Vec::new(),
         initial: None,
+        initial_span: None,
         resets: Vec::new(),
         noise: None,
         disturbance_noise: Vec::new(),
@@ -159,7 +160,10 @@ fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) 
             });
             out.setpoints.sort_by_key(|p| p.at);
         }
-        "initial" => out.initial = Some(point_spec(cx, &s.value, key)?),
+        "initial" => {
+            out.initial = Some(point_spec(cx, &s.value, key)?);
+            out.initial_span = Some(s.span);
+        }
         "reset" => {
             let Some(at) = &s.at else {
                 return Err(cx.error(

@@ -272,6 +272,8 @@ pub struct Model {
     pub objective: Option<Objective>,
     /// The model's default setpoint; scenarios may override it.
     pub setpoint: Option<SetpointSpec>,
+    /// Where the model's setpoint is written (for messages about it).
+    pub setpoint_span: Option<Span>,
     pub scenarios: Vec<Scenario>,
 }
 

@@ -155,6 +155,8 @@ pub struct Scenario {
     pub stabilizing: Option<Stabilizing>,
     pub setpoints: Vec<Scheduled<SetpointSpec>>,
     pub initial: Option<SetpointSpec>,
+    /// Where `initial` is written (for messages about it).
+    pub initial_span: Option<Span>,
     pub resets: Vec<Scheduled<Vec<(VarId, f64)>>>,
     pub noise: Option<Noise>,
     /// Random additive changes of disturbances at every step.

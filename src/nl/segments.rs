@@ -413,6 +413,7 @@ impl Reader {
             constraints,
             objective,
             setpoint: None,
+            setpoint_span: None,
             scenarios: Vec::new(),
         };
         Ok(NlProblem {

@@ -536,6 +536,57 @@ fn significant(x: f64) -> String {
 /// Why a static solve failed, in the model's own names and source lines: the
 /// constraints with the largest violation, the variables at their bounds, and
 /// for NaN or infinity the row and the operation that produced it.
+/// Where a problem's returned point is blocked: its most violated rows and
+/// the variables sitting on a bound, by the problem's own names (for NLPs
+/// whose rows are not a model's constraints, as the steady-state problem's).
+pub fn blocking_rows(p: &mut dyn crate::solve::Problem, x: &[f64], count: usize) -> String {
+    let (xl, xu, gl, gu) = p.bounds();
+    let mut g = vec![0.0; p.m()];
+    p.constraints(x, &mut g);
+    let mut viol: Vec<(f64, usize)> = g
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| ((gl[i] - v).max(v - gu[i]).max(0.0), i))
+        .filter(|(v, _)| *v > 1e-8)
+        .collect();
+    viol.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let mut out = String::new();
+    if !viol.is_empty() {
+        out.push_str("rows with the largest violation:\n");
+    }
+    for &(v, i) in viol.iter().take(count) {
+        let _ = writeln!(
+            out,
+            "  {} = {} (bounds [{}, {}]), violated by {v:.3e}",
+            p.constraint_name(i),
+            number(g[i]),
+            gl[i],
+            gu[i]
+        );
+    }
+    let at_bound: Vec<String> = (0..x.len())
+        .filter(|&j| {
+            let near = |b: f64| b.is_finite() && (x[j] - b).abs() <= 1e-5 * b.abs().max(1.0);
+            near(xl[j]) || near(xu[j])
+        })
+        .map(|j| format!("{} = {}", p.variable_name(j), number(x[j])))
+        .collect();
+    if !at_bound.is_empty() {
+        let shown = at_bound.len().min(count);
+        let _ = writeln!(
+            out,
+            "variables at a bound: {}{}",
+            at_bound[..shown].join(", "),
+            if at_bound.len() > shown {
+                format!(" and {} more", at_bound.len() - shown)
+            } else {
+                String::new()
+            }
+        );
+    }
+    out
+}
+
 pub fn solve_failure(
     model: &Model,
     sources: &crate::lang::source::Sources,

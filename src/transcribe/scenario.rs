@@ -54,6 +54,54 @@ pub fn base_values(model: &Model, scenario: &Scenario) -> Vec<f64> {
     v
 }
 
+/// Given setpoints (`{x = ..., u = ...}`, the model's and the scenarios')
+/// that are not steady states of the model: the closed loop cannot settle at
+/// them and settles elsewhere. Each is checked by solving the steady-state
+/// equations with its values fixed; where that has no solution, the warning
+/// says how far the closest point is from satisfying them.
+pub fn setpoint_warnings(
+    model: &Model,
+    set: &KernelSet,
+    ev: &Evaluator,
+) -> Vec<(crate::lang::source::Span, String)> {
+    let mut given: Vec<(crate::lang::source::Span, &[(VarId, f64)])> = Vec::new();
+    if let (Some(SetpointSpec::Values(v)), Some(span)) = (&model.setpoint, model.setpoint_span) {
+        given.push((span, v));
+    }
+    for sc in &model.scenarios {
+        for sp in &sc.setpoints {
+            if let SetpointSpec::Values(v) = &sp.value {
+                given.push((sp.span, v));
+            }
+        }
+    }
+    given.sort_by_key(|(span, _)| (span.file.0, span.lo));
+    given.dedup_by_key(|(span, _)| (span.file.0, span.lo));
+    let base: Vec<f64> = model.vars.iter().map(|v| v.init.unwrap_or(0.0)).collect();
+    let opts = solve::Options {
+        max_iter: 200,
+        ..Default::default()
+    };
+    let mut out = Vec::new();
+    for (span, values) in given {
+        let Some(mut nlp) = SteadyNlp::new(model, set, ev, None, values, &base) else {
+            continue;
+        };
+        let sol = solve::solve(&mut nlp, &opts, None);
+        if !sol.status.is_success() {
+            out.push((
+                span,
+                format!(
+                    "this setpoint is not a steady state of the model: with its values fixed the steady-state equations are violated by {:.3e} at best ({}); the closed loop settles elsewhere. Give `steady({{u = ...}})` or `steady(COST)` to compute one",
+                    sol.constraint_violation,
+                    sol.status.name()
+                ),
+            ));
+        }
+    }
+    out
+}
+
 /// The values of every variable at a point spec.
 pub fn point_values(
     model: &Model,
