@@ -171,3 +171,95 @@ fn every_function_solves_to_ipopts_optimum() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// IPOPT's `c` and `d` scaling vectors (its log at print level 8) against
+/// nmpcc's gradient-based row factors, equalities and inequalities each in
+/// row order; a vector IPOPT does not print is all ones. One deliberate
+/// difference: where the Jacobian at the start has non-finite entries
+/// (`idaes_flash` starts at T = 0 K), IPOPT computes no row factors at all,
+/// nmpcc scales each row by its finite entries (17 iterations there against
+/// IPOPT's 53); the test checks that IPOPT says so.
+#[test]
+fn the_row_scaling_is_ipopts() {
+    use nmpcc::jit::kernels::Evaluator;
+    let script = "import sys\n\
+sys.path.insert(0, 'benches')\n\
+from ipopt_nl import without_comments\n\
+import casadi as ca\n\
+b = ca.NlpBuilder(); b.import_nl(without_comments(sys.argv[1]))\n\
+x = ca.vertcat(*b.x)\n\
+s = ca.nlpsol('s', 'ipopt', {'x': x, 'f': b.f, 'g': ca.vertcat(*b.g)}, {'ipopt.print_level': 0, 'print_time': False, 'ipopt.output_file': sys.argv[2], 'ipopt.file_print_level': 8, 'ipopt.max_iter': 0})\n\
+s(x0=b.x_init, lbx=b.x_lb, ubx=b.x_ub, lbg=b.g_lb, ubg=b.g_ub)\n";
+    let dir = std::env::temp_dir().join(format!("nmpcc_rowscaling_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut scaled_rows = 0;
+    for name in [
+        "hs099",
+        "cute_avion2",
+        "williams_otto",
+        "hs116",
+        "idaes_flash",
+    ] {
+        let nl = format!("tests/external/nl/{name}.nl");
+        let log = dir.join(format!("{name}.log"));
+        let out = std::process::Command::new("python3")
+            .args(["-c", script, &nl, log.to_str().unwrap()])
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .expect("python3 (pip install casadi)");
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = std::fs::read_to_string(&log).unwrap();
+        let vector = |label: &str| -> Vec<f64> {
+            text.lines()
+                .filter(|l| l.starts_with(label) && l.contains("]="))
+                .filter_map(|l| l.rsplit('=').next().and_then(|v| v.trim().parse().ok()))
+                .collect()
+        };
+        let (c, d) = (vector("c scaling vector["), vector("d scaling vector["));
+        if name == "idaes_flash" {
+            assert!(
+                text.contains("Error evaluating Jacobian of equality constraints at user provided starting point"),
+                "{name}: IPOPT evaluated its Jacobian after all"
+            );
+            continue;
+        }
+
+        let p = nmpcc::nl::read(&nl).expect("readable");
+        let set = nmpcc::expr::kernel::build(&p.model);
+        let ev = Evaluator::new(&set, true, &Default::default()).expect("native code");
+        let mut nlp = nmpcc::solve::StaticNlp::new(&p.model, &set, &ev);
+        let (_, _, gl, gu) = nmpcc::solve::Problem::bounds(&nlp);
+        let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
+        let (mut eq, mut ineq) = (Vec::new(), Vec::new());
+        for (i, f) in sol.row_scaling.iter().enumerate() {
+            if gl[i] == gu[i] {
+                eq.push(*f)
+            } else {
+                ineq.push(*f)
+            }
+        }
+        for (ours, theirs, what) in [(&eq, &c, "c"), (&ineq, &d, "d")] {
+            let theirs = if theirs.is_empty() {
+                vec![1.0; ours.len()]
+            } else {
+                theirs.clone()
+            };
+            assert_eq!(ours.len(), theirs.len(), "{name}: {what} vector length");
+            for (a, b) in ours.iter().zip(&theirs) {
+                assert!(
+                    (a - b).abs() <= 1e-9 * b,
+                    "{name}: {what} factor {a}, IPOPT {b}"
+                );
+                scaled_rows += usize::from(*b < 1.0);
+            }
+        }
+    }
+    assert!(
+        scaled_rows > 10,
+        "only {scaled_rows} rows are scaled: the test checks little"
+    );
+}

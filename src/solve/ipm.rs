@@ -121,6 +121,10 @@ pub struct Solution {
     /// The factor the objective was scaled by (gradient-based scaling times
     /// `obj_scaling_factor`), as IPOPT's scaled/unscaled objective shows it.
     pub objective_scaling: f64,
+    /// Each constraint row's gradient-based factor (IPOPT's `c` and `d`
+    /// scaling vectors, equalities and inequalities interleaved in row
+    /// order); empty before the solve starts.
+    pub row_scaling: Vec<f64>,
 }
 
 /// d(solution)/d(parameter) from the KKT system at the solution (thesis eqs.
@@ -707,6 +711,7 @@ fn solve_unscaled<P: Problem + ?Sized>(
         inertia_checks: None,
         delayed_pivots: 0,
         objective_scaling: 1.0,
+        row_scaling: Vec::new(),
     };
     // Empty bounds are an input error, not a numerical one.
     for j in 0..n {
@@ -1613,6 +1618,7 @@ fn finish<P: Problem + ?Sized>(
             .then(|| ipm.kkt.ldlt.inertia_checks()),
         delayed_pivots: ipm.kkt.delayed_pivots,
         objective_scaling: ipm.obj_scale,
+        row_scaling: ipm.con_scale.clone(),
     }
 }
 
