@@ -162,3 +162,79 @@ minimize f = x + sum{i in I, j in J} (a[i, j] + b[i, j] + c[i, j] + d[i, j])
         assert_eq!(values, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0], "{p}");
     }
 }
+
+/// `compile --emit dae` prints a model in the language, and it reads back as
+/// the same flat model (printed again, the same text): every library model,
+/// and one with every kind of declaration and scenario setting.
+#[test]
+fn every_printed_model_reads_back_to_the_same_model() {
+    let mut files = common::files_in("models", "nmpc");
+    files.extend(common::files_in("models/nlp", "nmpc"));
+    files.extend(common::files_in("models/external", "nmpc"));
+    files.push("tests/data/solver_settings.nmpc".into());
+    files.push("tests/data/every_function.nmpc".into());
+    let every_setting = "model every_setting
+param k = 2
+param w[i in 1..2] = [1, 2]
+state x in [0, 5] init 1 scale 2 unit \"mol/l\"
+state y[i in 1..2] in [0, 3] soft 10 init 0.5
+algebraic z guess 1
+control u in [0, 3] init 1 scale 0.5
+disturbance d init 1
+der(x) = -k*x + u + d - z
+der(y[i]) = -w[i]*y[i] + x for i in 1..2
+z = x^2 scale 10
+cost tracking = (x - ss(x))^2 + 0.1*(u - ss(u))^2
+terminal cost psi = 5*(x - ss(x))^2
+cost economic = -u*x
+constraint band: 0.1 <= x*u <= 10 soft 3 scale 0.25
+constraint top: y[i] <= 2.5 soft for i in 1..2
+setpoint = steady({u = 1})
+point start = steady({u = 2})
+scenario all \"every setting\" {
+  horizon = 5
+  step = 0.5
+  collocation = 2
+  steps = 4
+  seed = 3
+  objective = tracking + 0.5*psi
+  terminal = soft_endpoint
+  penalty = 100
+  initial = start
+  reset at 2 = {x = 2}
+  noise = normal(0, 0.01)
+  disturbance at 1 = {d = 1.5}
+  disturbance_noise = {d = uniform(-0.1, 0.1)}
+  stage_cost = element_start
+  guess = linear
+  solver = {max_iter = 100, nlp_scaling_method = \"user-scaling\"}
+}
+scenario eco extends all { objective = economic; stabilizing = sc(tracking, delta = 0.9) }
+scenario region extends all { terminal = qih(rho_x = 1, rho_u = 2, samples = 50, radius = 0.1, sigma = spectral_radius); setpoint at 3 = {x = 0.5, u = 1} }
+";
+    let mut texts: Vec<(String, String)> = files
+        .iter()
+        .map(|rel| {
+            let text = std::fs::read_to_string(common::root().join(rel)).unwrap();
+            (rel.clone(), text)
+        })
+        .collect();
+    texts.push(("models/every_setting.nmpc".into(), every_setting.into()));
+    for (rel, text) in texts {
+        let first = common::compile_at(&rel, text, &Options::default());
+        let Some(model) = first.model.as_ref() else {
+            panic!("{rel}:\n{}", common::rendered(&first));
+        };
+        let printed = model.to_string();
+        let again = common::compile_at(&rel, printed.clone(), &Options::default());
+        let Some(reread) = again.model.as_ref() else {
+            panic!(
+                "{rel}: the printed model does not read back:\n{}\n{printed}",
+                common::rendered(&again)
+            );
+        };
+        assert_eq!(reread.to_string(), printed, "{rel}: printed twice differs");
+        assert_eq!(reread.vars.len(), model.vars.len(), "{rel}");
+        assert_eq!(reread.equations.len(), model.equations.len(), "{rel}");
+    }
+}

@@ -446,8 +446,13 @@ impl Builder<'_> {
     }
 
     fn ident(&self, pair: Pair<'_, Rule>) -> Ident {
+        let text = pair.as_str();
+        let name = text
+            .strip_prefix('\'')
+            .and_then(|t| t.strip_suffix('\''))
+            .unwrap_or(text);
         Ident {
-            name: pair.as_str().to_string(),
+            name: name.to_string(),
             span: self.span(&pair),
         }
     }

@@ -1,5 +1,7 @@
-//! The flat model as readable text (`nmpcc compile --emit dae`), in the
-//! language's own syntax so that a user can read it like the source.
+//! The flat model as text in the language itself (`nmpcc compile --emit
+//! dae`): it reads back as the same flat model. Flat names that are not plain
+//! identifiers (`col1.x[3,A]`, `alpha[A]`) are written quoted,
+//! `'col1.x[3,A]'`, which the language reads as one name.
 
 use super::*;
 use std::fmt::{self, Write};
@@ -17,6 +19,70 @@ pub fn fmt_num(x: f64) -> String {
         format!("{x:e}")
     } else {
         format!("{x}")
+    }
+}
+
+/// The grammar's keywords (`grammar/nmpc.pest`), which a name must not be
+/// unquoted.
+const KEYWORDS: &[&str] = &[
+    "disturbance",
+    "constraint",
+    "extends",
+    "point",
+    "algebraic",
+    "function",
+    "instance",
+    "maximize",
+    "minimize",
+    "scenario",
+    "setpoint",
+    "terminal",
+    "control",
+    "subject",
+    "block",
+    "guess",
+    "input",
+    "inter",
+    "model",
+    "param",
+    "state",
+    "union",
+    "scale",
+    "cost",
+    "diff",
+    "else",
+    "init",
+    "soft",
+    "then",
+    "unit",
+    "and",
+    "der",
+    "for",
+    "inf",
+    "not",
+    "set",
+    "sum",
+    "use",
+    "var",
+    "at",
+    "if",
+    "in",
+    "or",
+];
+
+/// A flat name as the language reads it back: as it is where it is a plain
+/// identifier, quoted where not (indices, instance paths, keywords).
+pub fn fmt_name(name: &str) -> String {
+    let plain = name
+        .chars()
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+        && !KEYWORDS.contains(&name);
+    if plain {
+        name.to_string()
+    } else {
+        format!("'{name}'")
     }
 }
 
@@ -44,13 +110,13 @@ impl Model {
     pub fn write_expr(&self, out: &mut String, e: &Expr) {
         match e {
             Expr::Const(c) => out.push_str(&fmt_num(*c)),
-            Expr::Var(v) => out.push_str(&self.vars[v.index()].name),
+            Expr::Var(v) => out.push_str(&fmt_name(&self.vars[v.index()].name)),
             Expr::Der(v) => {
-                let _ = write!(out, "der({})", self.vars[v.index()].name);
+                let _ = write!(out, "der({})", fmt_name(&self.vars[v.index()].name));
             }
-            Expr::Param(p) => out.push_str(&self.params[p.index()].name),
+            Expr::Param(p) => out.push_str(&fmt_name(&self.params[p.index()].name)),
             Expr::Setpoint(v) => {
-                let _ = write!(out, "ss({})", self.vars[v.index()].name);
+                let _ = write!(out, "ss({})", fmt_name(&self.vars[v.index()].name));
             }
             Expr::Neg(a) => {
                 out.push('-');
@@ -102,13 +168,29 @@ impl Model {
         s
     }
 
+    /// Whether an equation has the name the language gives an unlabeled one
+    /// (its variable, or `der(x)` of the first derivative on its left), so
+    /// that it needs no label to read back.
+    fn default_equation_name(&self, eq: &Equation) -> bool {
+        if let Expr::Var(v) = &eq.lhs {
+            return eq.name == self.vars[v.index()].name;
+        }
+        let mut der = None;
+        eq.lhs.visit(&mut |e| {
+            if let (Expr::Der(v), None) = (e, der) {
+                der = Some(*v);
+            }
+        });
+        der.is_some_and(|v| eq.name == format!("der({})", self.vars[v.index()].name))
+    }
+
     fn write_point(&self, out: &mut String, p: &SetpointSpec) {
         match p {
             SetpointSpec::Values(vals) => self.write_values(out, vals),
             SetpointSpec::Steady { cost, fixed } => {
                 out.push_str("steady(");
                 if let Some(c) = cost {
-                    out.push_str(&self.costs[c.index()].name);
+                    out.push_str(&fmt_name(&self.costs[c.index()].name));
                 }
                 if !fixed.is_empty() {
                     if cost.is_some() {
@@ -127,7 +209,12 @@ impl Model {
             if k > 0 {
                 out.push_str(", ");
             }
-            let _ = write!(out, "{} = {}", self.vars[v.index()].name, fmt_num(*x));
+            let _ = write!(
+                out,
+                "{} = {}",
+                fmt_name(&self.vars[v.index()].name),
+                fmt_num(*x)
+            );
         }
         out.push('}');
     }
@@ -155,9 +242,9 @@ impl Model {
                 .objective
                 .iter()
                 .map(|(w, c)| {
-                    let name = &self.costs[c.index()].name;
+                    let name = fmt_name(&self.costs[c.index()].name);
                     if *w == 1.0 {
-                        name.clone()
+                        name
                     } else {
                         format!("{}*{name}", fmt_num(*w))
                     }
@@ -208,7 +295,7 @@ impl Model {
                 "stabilizing",
                 format!(
                     "sc({}, delta = {})",
-                    self.costs[st.cost.index()].name,
+                    fmt_name(&self.costs[st.cost.index()].name),
                     fmt_num(st.delta)
                 ),
             );
@@ -239,7 +326,7 @@ impl Model {
             let items: Vec<String> = s
                 .disturbance_noise
                 .iter()
-                .map(|(v, d)| format!("{} = {}", self.vars[v.index()].name, fmt_dist(d)))
+                .map(|(v, d)| format!("{} = {}", fmt_name(&self.vars[v.index()].name), fmt_dist(d)))
                 .collect();
             parts.push(format!("disturbance_noise = {{{}}}", items.join(", ")));
         }
@@ -281,11 +368,33 @@ impl Model {
                 }
             ));
         }
-        let _ = writeln!(out, "  {} {{", s.name);
-        for p in parts {
-            let _ = writeln!(out, "    {p}");
+        if !s.solver.is_empty() {
+            let items: Vec<String> = s
+                .solver
+                .iter()
+                .map(|o| {
+                    let plain = o.value.parse::<f64>().is_ok()
+                        || o.value
+                            .chars()
+                            .all(|c| c.is_ascii_alphanumeric() || c == '_');
+                    if plain {
+                        format!("{} = {}", o.name, o.value)
+                    } else {
+                        format!("{} = \"{}\"", o.name, o.value)
+                    }
+                })
+                .collect();
+            parts.push(format!("solver = {{{}}}", items.join(", ")));
         }
-        out.push_str("  }\n");
+        let _ = write!(out, "scenario {}", fmt_name(&s.name));
+        if let Some(d) = &s.description {
+            let _ = write!(out, " \"{d}\"");
+        }
+        out.push_str(" {\n");
+        for p in parts {
+            let _ = writeln!(out, "  {p}");
+        }
+        out.push_str("}\n");
     }
 }
 
@@ -299,7 +408,7 @@ fn fmt_dist(d: &Distribution) -> String {
 }
 
 fn fmt_var(v: &Var) -> String {
-    let mut s = v.name.clone();
+    let mut s = fmt_name(&v.name);
     if v.lo != f64::NEG_INFINITY || v.hi != f64::INFINITY {
         let _ = write!(s, " in [{}, {}]", fmt_num(v.lo), fmt_num(v.hi));
     }
@@ -351,9 +460,9 @@ impl fmt::Display for Model {
             n(sm.constraints, "constraint")
         );
         if !self.params.is_empty() {
-            out.push_str("\nparameters\n");
+            out.push('\n');
             for p in &self.params {
-                let _ = writeln!(out, "  {} = {}", p.name, fmt_num(p.value));
+                let _ = writeln!(out, "param {} = {}", fmt_name(&p.name), fmt_num(p.value));
             }
         }
         for kind in [
@@ -368,29 +477,31 @@ impl fmt::Display for Model {
             if vars.is_empty() {
                 continue;
             }
-            let title = match kind {
-                VarKind::State => "states",
-                VarKind::Algebraic => "algebraics",
-                VarKind::Control => "controls",
-                VarKind::Disturbance => "disturbances",
-                VarKind::Decision => "variables",
-                VarKind::Substituted => "substituted algebraics (inlined where used)",
+            let keyword = match kind {
+                VarKind::State => "state",
+                VarKind::Algebraic => "algebraic",
+                VarKind::Control => "control",
+                VarKind::Disturbance => "disturbance",
+                VarKind::Decision => "var",
+                // The controller's model only: its inlined algebraics are
+                // no variables of the language.
+                VarKind::Substituted => "# substituted (inlined where used):",
             };
-            let _ = writeln!(out, "\n{title}");
+            out.push('\n');
             for v in vars {
-                let _ = writeln!(out, "  {}", fmt_var(v));
+                let _ = writeln!(out, "{keyword} {}", fmt_var(v));
             }
         }
         if !self.equations.is_empty() {
-            out.push_str("\nequations\n");
+            out.push('\n');
             for eq in &self.equations {
                 let lhs = self.expr_to_string(&eq.lhs);
                 let rhs = self.expr_to_string(&eq.rhs);
                 let scale = fmt_scale(eq.scale);
-                if eq.name == lhs {
-                    let _ = writeln!(out, "  {lhs} = {rhs}{scale}");
+                if self.default_equation_name(eq) {
+                    let _ = writeln!(out, "{lhs} = {rhs}{scale}");
                 } else {
-                    let _ = writeln!(out, "  {}: {lhs} = {rhs}{scale}", eq.name);
+                    let _ = writeln!(out, "{}: {lhs} = {rhs}{scale}", fmt_name(&eq.name));
                 }
             }
         }
@@ -402,19 +513,24 @@ impl fmt::Display for Model {
             let _ = writeln!(
                 out,
                 "\n{sense} {} = {}",
-                o.name,
+                fmt_name(&o.name),
                 self.expr_to_string(&o.expr)
             );
         }
         if !self.costs.is_empty() {
-            out.push_str("\ncosts\n");
+            out.push('\n');
             for c in &self.costs {
                 let t = if c.terminal { "terminal " } else { "" };
-                let _ = writeln!(out, "  {t}{} = {}", c.name, self.expr_to_string(&c.expr));
+                let _ = writeln!(
+                    out,
+                    "{t}cost {} = {}",
+                    fmt_name(&c.name),
+                    self.expr_to_string(&c.expr)
+                );
             }
         }
         if !self.constraints.is_empty() {
-            out.push_str("\nconstraints\n");
+            out.push('\n');
             for c in &self.constraints {
                 let e = self.expr_to_string(&c.expr);
                 let body = if c.lo == c.hi {
@@ -431,7 +547,12 @@ impl fmt::Display for Model {
                     Some(None) => " soft".into(),
                     None => String::new(),
                 };
-                let _ = writeln!(out, "  {}: {body}{soft}{}", c.name, fmt_scale(c.scale));
+                let _ = writeln!(
+                    out,
+                    "constraint {}: {body}{soft}{}",
+                    fmt_name(&c.name),
+                    fmt_scale(c.scale)
+                );
             }
         }
         if let Some(sp) = &self.setpoint {
@@ -439,11 +560,9 @@ impl fmt::Display for Model {
             self.write_point(&mut out, sp);
             out.push('\n');
         }
-        if !self.scenarios.is_empty() {
-            out.push_str("\nscenarios\n");
-            for s in &self.scenarios {
-                self.write_scenario(&mut out, s);
-            }
+        for s in &self.scenarios {
+            out.push('\n');
+            self.write_scenario(&mut out, s);
         }
         f.write_str(&out)
     }
