@@ -9,5 +9,6 @@ pub mod model;
 pub mod nl;
 pub mod report;
 pub mod solve;
+pub mod source;
 pub mod text;
 pub mod transcribe;

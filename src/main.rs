@@ -1459,7 +1459,7 @@ fn solve_static(
     exact: (Vec<bool>, Vec<bool>),
 ) -> Result<bool, String> {
     let (set, ev) = kernels(m, jit)?;
-    let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev).with_exact(exact.0, exact.1);
+    let mut nlp = nmpcc::transcribe::StaticNlp::new(m, &set, &ev).with_exact(exact.0, exact.1);
     let sol = nmpcc::solve::solve(&mut nlp, sopts, None);
     if let Some(path) = &csv {
         std::fs::write(path, report::static_solution_csv(&nlp, &sol))

@@ -901,3 +901,25 @@ fn steady_refuses_free_degrees_of_freedom_and_names_what_blocks_it() {
     assert!(err.contains("der(x) = "), "{err}");
     assert!(err.contains("variables at a bound: x = "), "{err}");
 }
+
+#[test]
+fn simulate_says_when_nlps_end_acceptable_rather_than_optimal() {
+    let (code, out, err) = nmpcc(&[
+        "simulate",
+        "tests/data/double_integrator.nmpc",
+        "--scenario",
+        "closed_loop",
+        "--quiet",
+        "--option",
+        "tol=1e-15",
+        "--option",
+        "acceptable_tol=1e-1",
+        "--option",
+        "acceptable_iter=1",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("json");
+    assert_eq!(v["failures"], 0);
+    assert_eq!(v["statuses"]["acceptable"], 3);
+    assert!(err.contains("3 of 3 NLPs did not end optimal"), "{err}");
+}

@@ -231,7 +231,7 @@ s(x0=b.x_init, lbx=b.x_lb, ubx=b.x_ub, lbg=b.g_lb, ubg=b.g_ub)\n";
         let p = nmpcc::nl::read(&nl).expect("readable");
         let set = nmpcc::expr::kernel::build(&p.model);
         let ev = Evaluator::new(&set, true, &Default::default()).expect("native code");
-        let mut nlp = nmpcc::solve::StaticNlp::new(&p.model, &set, &ev);
+        let mut nlp = nmpcc::transcribe::StaticNlp::new(&p.model, &set, &ev);
         let (_, _, gl, gu) = nmpcc::solve::Problem::bounds(&nlp);
         let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
         let (mut eq, mut ineq) = (Vec::new(), Vec::new());

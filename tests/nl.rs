@@ -18,7 +18,7 @@ fn data(name: &str) -> String {
 fn solve(m: &nmpcc::model::Model) -> Solution {
     let set = nmpcc::expr::kernel::build(m);
     let ev = Evaluator::new(&set, true, &JitOptions::default()).expect("native code");
-    let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev);
+    let mut nlp = nmpcc::transcribe::StaticNlp::new(m, &set, &ev);
     nmpcc::solve::solve(&mut nlp, &Options::default(), None)
 }
 
@@ -148,7 +148,7 @@ fn asl_power_and_logistic_codes_evaluate_as_their_definitions() {
     let p = nmpcc::nl::read_bytes("pow.nl", text.as_bytes(), None, None).expect("readable");
     let set = nmpcc::expr::kernel::build(&p.model);
     let ev = Evaluator::new(&set, true, &JitOptions::default()).expect("native code");
-    let mut nlp = nmpcc::solve::StaticNlp::new(&p.model, &set, &ev);
+    let mut nlp = nmpcc::transcribe::StaticNlp::new(&p.model, &set, &ev);
     let x: f64 = 0.5;
     let want = (x - 1.0).powi(2) + 1.0 / (1.0 + (-x).exp()) + 2f64.powf(x) + x.powi(3);
     let got = nmpcc::solve::Problem::objective(&mut nlp, &[x]);

@@ -7,7 +7,8 @@ use nmpcc::expr::kernel::build;
 use nmpcc::jit::kernels::Evaluator;
 use nmpcc::jit::JitOptions;
 use nmpcc::lang::Options;
-use nmpcc::solve::{self, Solution, StaticNlp, Status};
+use nmpcc::solve::{self, Solution, Status};
+use nmpcc::transcribe::StaticNlp;
 
 fn solve_file(rel: &str, jit: bool, opts: &solve::Options) -> Solution {
     let model = common::compile_repo_file(rel, &Options::default())

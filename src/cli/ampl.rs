@@ -66,7 +66,7 @@ pub fn run(args: &[String]) -> Result<bool, String> {
     }
     let set = nmpcc::expr::kernel::build(m);
     let ev = Evaluator::new(&set, opts.jit, &JitOptions::default()).map_err(|e| e.to_string())?;
-    let mut nlp = nmpcc::solve::StaticNlp::new(m, &set, &ev)
+    let mut nlp = nmpcc::transcribe::StaticNlp::new(m, &set, &ev)
         .with_exact(problem.exact_vars.clone(), problem.exact_rows.clone());
     let mut sopts = opts.solve.clone();
     if let Some(f) = problem.scaling.as_ref().and_then(|s| s.objective) {

@@ -21,7 +21,7 @@ pub(crate) fn standard_normal(rng: &mut rand_chacha::ChaCha8Rng) -> f64 {
 pub fn apply_solver_settings(
     sc: &crate::model::Scenario,
     opts: &mut crate::solve::Options,
-) -> Result<Vec<(crate::lang::source::Span, String)>, (crate::lang::source::Span, String)> {
+) -> Result<Vec<(crate::source::Span, String)>, (crate::source::Span, String)> {
     let mut notes = Vec::new();
     for s in &sc.solver {
         match opts.set(&s.name, &s.value) {

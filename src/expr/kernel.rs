@@ -14,8 +14,8 @@
 //! zero); entries are sorted by (row, column); Hessian entries have row >= column.
 
 use super::{Deps, Differentiator, Graph, NodeId};
-use crate::lang::source::Span;
 use crate::model::{Expr, Model, VarId, VarKind};
+use crate::source::Span;
 use std::collections::{BTreeMap, HashMap};
 
 /// Where each quantity sits in a kernel's input vector.

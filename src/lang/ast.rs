@@ -4,6 +4,7 @@
 //! later stage can point a user at the line that caused a problem.
 
 use crate::lang::source::Span;
+pub use crate::model::{Sense, VarKind};
 
 #[derive(Debug, Clone)]
 pub struct Ident {
@@ -186,33 +187,6 @@ impl TableValue {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum VarKind {
-    State,
-    Algebraic,
-    Control,
-    Disturbance,
-    /// `var`: a decision variable of a static NLP.
-    Decision,
-    /// An algebraic variable the compiler replaced by its explicit definition
-    /// (`model::substitute`); the parser never makes one.
-    Substituted,
-}
-
-impl VarKind {
-    pub fn keyword(self) -> &'static str {
-        match self {
-            VarKind::State => "state",
-            VarKind::Algebraic => "algebraic",
-            VarKind::Control => "control",
-            VarKind::Disturbance => "disturbance",
-            VarKind::Decision => "var",
-            VarKind::Substituted => "algebraic",
-        }
-    }
-}
-
 #[derive(Debug, Clone)]
 pub struct Bounds {
     pub lo: Expr,
@@ -330,13 +304,6 @@ pub struct ConstraintDecl {
     pub scale: Option<Expr>,
     pub domain: Option<Domain>,
     pub span: Span,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Sense {
-    Minimize,
-    Maximize,
 }
 
 #[derive(Debug, Clone)]

@@ -9,10 +9,43 @@ pub mod display;
 pub mod scenario;
 pub mod substitute;
 
-pub use crate::lang::ast::{Sense, VarKind};
-use crate::lang::source::Span;
+use crate::source::Span;
 pub use scenario::*;
 use serde::Serialize;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum VarKind {
+    State,
+    Algebraic,
+    Control,
+    Disturbance,
+    /// `var`: a decision variable of a static NLP.
+    Decision,
+    /// An algebraic variable the compiler replaced by its explicit definition
+    /// (`model::substitute`); the parser never makes one.
+    Substituted,
+}
+
+impl VarKind {
+    pub fn keyword(self) -> &'static str {
+        match self {
+            VarKind::State => "state",
+            VarKind::Algebraic => "algebraic",
+            VarKind::Control => "control",
+            VarKind::Disturbance => "disturbance",
+            VarKind::Decision => "var",
+            VarKind::Substituted => "algebraic",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Sense {
+    Minimize,
+    Maximize,
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
 pub struct VarId(pub u32);

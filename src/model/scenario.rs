@@ -4,7 +4,7 @@
 //! number is in its documented range (checked by the front end).
 
 use super::{CostId, VarId};
-use crate::lang::source::Span;
+use crate::source::Span;
 
 /// A value that takes effect at a sampling step (`key at K = ...`).
 #[derive(Debug, Clone)]

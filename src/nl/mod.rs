@@ -21,8 +21,8 @@ pub mod input;
 mod segments;
 pub mod sol;
 
-use crate::lang::source::Sources;
 use crate::model::{Expr, Model};
+use crate::source::Sources;
 use expr::Def;
 use input::{Fail, Input, R};
 

@@ -4,9 +4,9 @@
 use super::expr::{self, balanced_sum, Def};
 use super::input::{Fail, Input, R};
 use super::{Names, NlProblem, Reader, Scaling, INFINITE_BOUND};
-use crate::lang::ast::{Sense, VarKind};
-use crate::lang::source::{FileId, Sources, Span};
 use crate::model::{BinOp, Constraint, Expr, Model, Objective, Var, VarId};
+use crate::model::{Sense, VarKind};
+use crate::source::{FileId, Sources, Span};
 
 /// A number from the file as a bound: NaN is refused, huge is none.
 fn bound_value(inp: &Input, v: f64) -> R<f64> {

@@ -3,7 +3,7 @@
 //! writes, which AMPL and Pyomo read back.
 
 use super::Header;
-use crate::lang::ast::Sense;
+use crate::model::Sense;
 use crate::solve::{Options, Solution, Status, OPTION_NAMES};
 use std::fmt::Write;
 

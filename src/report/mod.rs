@@ -434,7 +434,7 @@ fn first_non_finite_operation(
 /// row uses there.
 pub fn non_finite(
     model: &Model,
-    sources: &crate::lang::source::Sources,
+    sources: &crate::source::Sources,
     set: &KernelSet,
     ev: &Evaluator,
     problems: &[crate::transcribe::NonFinite],
@@ -589,7 +589,7 @@ pub fn blocking_rows(p: &mut dyn crate::solve::Problem, x: &[f64], count: usize)
 
 pub fn solve_failure(
     model: &Model,
-    sources: &crate::lang::source::Sources,
+    sources: &crate::source::Sources,
     set: &KernelSet,
     ev: &Evaluator,
     sol: &crate::solve::Solution,

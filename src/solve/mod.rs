@@ -9,4 +9,4 @@ mod scaled;
 pub use ipm::{
     solve, IterLog, Options, ScalingMethod, Sensitivity, Solution, Status, WarmStart, OPTION_NAMES,
 };
-pub use problem::{ParamDerivatives, Problem, StaticNlp};
+pub use problem::{ParamDerivatives, Problem};

@@ -22,6 +22,8 @@
 pub mod nl;
 pub mod radau;
 pub mod scenario;
+pub mod static_nlp;
+pub use static_nlp::StaticNlp;
 pub mod steady;
 
 use crate::expr::kernel::{Kernel, KernelKind, KernelSet};

@@ -63,8 +63,8 @@ pub fn setpoint_warnings(
     model: &Model,
     set: &KernelSet,
     ev: &Evaluator,
-) -> Vec<(crate::lang::source::Span, String)> {
-    let mut given: Vec<(crate::lang::source::Span, &[(VarId, f64)])> = Vec::new();
+) -> Vec<(crate::source::Span, String)> {
+    let mut given: Vec<(crate::source::Span, &[(VarId, f64)])> = Vec::new();
     if let (Some(SetpointSpec::Values(v)), Some(span)) = (&model.setpoint, model.setpoint_span) {
         given.push((span, v));
     }
