@@ -492,7 +492,7 @@ fn find_scenario<'m>(
     m: &'m nmpcc::model::Model,
     name: &str,
 ) -> Result<&'m nmpcc::model::Scenario, String> {
-    m.scenarios.iter().find(|s| s.name == name).ok_or_else(|| {
+    m.scenario_by_name(name).ok_or_else(|| {
         let names: Vec<&str> = m.scenarios.iter().map(|s| s.name.as_str()).collect();
         let hint = diag::closest(name, names.iter().copied())
             .map(|c| format!("; did you mean `{c}`?"))

@@ -110,7 +110,7 @@ fn algebraic_variables_come_out_consistent() {
 fn the_open_loop_prediction_replays_on_the_plant() {
     let m = model("models/cstr_periodic.nmpc");
     let (set, ev) = common::kernels(&m);
-    let sc = m.scenarios.iter().find(|s| s.name == "tracking").unwrap();
+    let sc = m.scenario_by_name("tracking").unwrap();
     let mut spec = ocp_spec(&m, &set, &ev, sc).unwrap();
     // Five Radau points (order 9): the prediction is then accurate enough to be
     // checked to 1e-6. With three points on these 1-minute elements the largest
@@ -142,7 +142,7 @@ fn the_open_loop_prediction_replays_on_the_plant() {
 fn the_quad_tank_open_loop_prediction_replays_on_the_plant() {
     let m = model("models/quad_tank.nmpc");
     let (set, ev) = common::kernels(&m);
-    let sc = m.scenarios.iter().find(|s| s.name == "nmpc").unwrap();
+    let sc = m.scenario_by_name("nmpc").unwrap();
     let mut spec = ocp_spec(&m, &set, &ev, sc).unwrap();
     let region =
         nmpcc::control::terminal::for_scenario(&m, &set, &ev, &spec, 1, Some(500), 1, &|| {})
@@ -178,7 +178,7 @@ fn the_quad_tank_open_loop_prediction_replays_on_the_plant() {
 fn control_values_at_points_replay_on_the_plant_as_their_polynomial() {
     let m = model("models/cstr_periodic.nmpc");
     let (set, ev) = common::kernels(&m);
-    let sc = m.scenarios.iter().find(|s| s.name == "tracking").unwrap();
+    let sc = m.scenario_by_name("tracking").unwrap();
     let mut spec = ocp_spec(&m, &set, &ev, sc).unwrap();
     spec.collocation = 5;
     spec.controls = nmpcc::model::ControlHold::Points;

@@ -155,7 +155,7 @@ fn the_hicks_reactor_region_is_reproducible_and_consistent() {
         .model
         .unwrap();
     let (set, ev) = common::kernels(&m);
-    let sc = m.scenarios.iter().find(|s| s.name == "qih").unwrap();
+    let sc = m.scenario_by_name("qih").unwrap();
     let spec = ocp_spec(&m, &set, &ev, sc).unwrap();
     let region = |threads| {
         terminal::for_scenario(&m, &set, &ev, &spec, 1, Some(2000), threads, &|| {})
@@ -199,7 +199,7 @@ fn the_sigma_rule_and_the_setpoint_schedule_reach_c_f() {
         .model
         .unwrap();
     let (set, ev) = common::kernels(&m);
-    let sc = m.scenarios.iter().find(|s| s.name == "qih").unwrap();
+    let sc = m.scenario_by_name("qih").unwrap();
     let spec = ocp_spec(&m, &set, &ev, sc).unwrap();
     let first = terminal::for_scenario(&m, &set, &ev, &spec, 1, None, 2, &|| {})
         .unwrap()

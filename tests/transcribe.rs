@@ -34,7 +34,7 @@ fn check(rel: &str, scenario: &str, horizon: usize, controls: ControlHold) {
         .model
         .unwrap();
     let (set, ev) = common::kernels(&model);
-    let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
+    let sc = model.scenario_by_name(scenario).unwrap();
     let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
     spec.horizon = horizon;
     spec.controls = controls;
@@ -173,7 +173,7 @@ fn check_directions_of(rel: &str, scenario: &str, horizon: usize, edit: fn(&mut 
         .model
         .unwrap();
     let (set, ev) = common::kernels(&model);
-    let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
+    let sc = model.scenario_by_name(scenario).unwrap();
     let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
     spec.horizon = horizon;
     spec.penalty = 1.0;
@@ -258,7 +258,7 @@ fn open_loop(rel: &str, scenario: &str) -> OpenLoop {
         .model
         .unwrap();
     let (set, ev) = common::kernels(&model);
-    let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
+    let sc = model.scenario_by_name(scenario).unwrap();
     let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
     let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
     let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
@@ -315,7 +315,7 @@ fn scenarios_with_features_not_built_yet_are_refused() {
             .model
             .unwrap();
         let (set, ev) = common::kernels(&model);
-        let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
+        let sc = model.scenario_by_name(scenario).unwrap();
         let err = ocp_spec(&model, &set, &ev, sc).unwrap_err();
         assert!(err.contains("yet"), "{err}");
     }
@@ -490,7 +490,7 @@ fn ipopt_on_the_nl_file_finds_nmpccs_optimum() {
             .model
             .unwrap();
         let (set, ev) = common::kernels(&model);
-        let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
+        let sc = model.scenario_by_name(scenario).unwrap();
         let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
         let region = nmpcc::control::terminal::for_scenario(
             &model,
@@ -658,7 +658,7 @@ fn double_integrator_model() -> Model {
 fn double_integrator(scenario: &str) -> (nmpcc::solve::Solution, Vec<f64>, Vec<String>) {
     let model = double_integrator_model();
     let (set, ev) = common::kernels(&model);
-    let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
+    let sc = model.scenario_by_name(scenario).unwrap();
     let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
     let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
     let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
@@ -694,7 +694,7 @@ fn control_values_at_points_need_their_costs_integrated() {
         .model
         .unwrap();
     let (set, ev) = common::kernels(&model);
-    let sc = model.scenarios.iter().find(|s| s.name == "points").unwrap();
+    let sc = model.scenario_by_name("points").unwrap();
     let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
     let err = CollocatedNlp::new(&model, &set, &ev, spec).err().unwrap();
     assert!(err.0.contains("stage_cost = quadrature"), "{}", err.0);
@@ -707,7 +707,7 @@ fn a_scenario_chooses_the_linear_initial_guess() {
     let model = double_integrator_model();
     let (set, ev) = common::kernels(&model);
     let end_guess = |scenario: &str| {
-        let sc = model.scenarios.iter().find(|s| s.name == scenario).unwrap();
+        let sc = model.scenario_by_name(scenario).unwrap();
         let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
         let nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
         let x = nlp.initial_point();

@@ -338,6 +338,10 @@ impl Model {
             .map(|i| VarId(i as u32))
     }
 
+    pub fn scenario_by_name(&self, name: &str) -> Option<&Scenario> {
+        self.scenarios.iter().find(|s| s.name == name)
+    }
+
     pub fn cost_by_name(&self, name: &str) -> Option<CostId> {
         self.costs
             .iter()

@@ -456,9 +456,6 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
             }
             delta_w *= growth;
             if delta_w > DELTA_W_MAX {
-                if std::env::var("NMPCC_DEBUG_KKT").is_ok() {
-                    eprintln!("inertia: want {want:?}, got {got:?}, delta_c {delta_c}");
-                }
                 return None;
             }
         }

@@ -321,25 +321,6 @@ impl Multifrontal {
         } else {
             roots.iter().try_for_each(|&r| job.subtree(r))?;
         }
-        if std::env::var_os("NMPCC_MF_STATS").is_some() {
-            let mut ms: Vec<(usize, usize, usize)> = self
-                .states
-                .iter()
-                .map(|st| {
-                    let st = lock(st);
-                    (st.factor.rows.len(), st.factor.npiv, st.factor.delayed)
-                })
-                .collect();
-            ms.sort();
-            let delayed: usize = ms.iter().map(|x| x.2).sum();
-            eprintln!(
-                "mf n {} nodes {} delayed {} largest {:?}",
-                self.n,
-                ms.len(),
-                delayed,
-                &ms[ms.len().saturating_sub(3)..]
-            );
-        }
         let mut inertia = Inertia::default();
         self.delayed = 0;
         for state in &mut self.states {
