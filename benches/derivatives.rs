@@ -4,7 +4,7 @@
 //! Run with `cargo bench --bench derivatives` (release build).
 
 use nmpcc::expr::kernel::build;
-use nmpcc::jit::kernels::{Evaluator, Part};
+use nmpcc::jit::evaluator::{Evaluator, Part};
 use nmpcc::jit::{JitOptions, RegAlloc};
 use nmpcc::lang::{compile_text_here, Options};
 use std::time::Instant;

@@ -1,7 +1,7 @@
 //! The `nmpcc` command line. All IO lives here; the library only returns data.
 
 use clap::{Parser, Subcommand, ValueEnum};
-use nmpcc::jit::kernels::Evaluator;
+use nmpcc::jit::evaluator::Evaluator;
 use nmpcc::jit::JitOptions;
 use nmpcc::lang::{self, diag, Compiled, Options};
 use nmpcc::report;

@@ -11,7 +11,7 @@
 mod common;
 
 use nmpcc::expr::kernel::{build, KernelSet, Slot};
-use nmpcc::jit::kernels::{Evaluator, Part};
+use nmpcc::jit::evaluator::{Evaluator, Part};
 use nmpcc::jit::{JitOptions, RegAlloc};
 use nmpcc::lang::Options;
 use nmpcc::model::{Model, VarKind};

@@ -181,7 +181,7 @@ fn every_function_solves_to_ipopts_optimum() {
 /// IPOPT's 53); the test checks that IPOPT says so.
 #[test]
 fn the_row_scaling_is_ipopts() {
-    use nmpcc::jit::kernels::Evaluator;
+    use nmpcc::jit::evaluator::Evaluator;
     let script = "import sys\n\
 sys.path.insert(0, 'benches')\n\
 from ipopt_nl import without_comments\n\

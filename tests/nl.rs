@@ -5,7 +5,7 @@
 mod common;
 
 use common::nlbin::to_binary;
-use nmpcc::jit::kernels::Evaluator;
+use nmpcc::jit::evaluator::Evaluator;
 use nmpcc::jit::JitOptions;
 use nmpcc::model::Expr;
 use nmpcc::solve::{Options, Solution, Status};

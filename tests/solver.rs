@@ -4,7 +4,7 @@
 mod common;
 
 use nmpcc::expr::kernel::build;
-use nmpcc::jit::kernels::Evaluator;
+use nmpcc::jit::evaluator::Evaluator;
 use nmpcc::jit::JitOptions;
 use nmpcc::lang::Options;
 use nmpcc::solve::{self, Solution, Status};

@@ -5,7 +5,7 @@
 //! written, whatever the solve's outcome (the `.sol` file says it); 1 when
 //! the problem could not be read or the options are wrong.
 
-use nmpcc::jit::kernels::Evaluator;
+use nmpcc::jit::evaluator::Evaluator;
 use nmpcc::jit::JitOptions;
 use nmpcc::lang::ast::Sense;
 use nmpcc::nl::sol;

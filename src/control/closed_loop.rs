@@ -23,7 +23,7 @@
 use super::plant::{ControlProfile, Plant, PlantOptions};
 use super::terminal::{self, TerminalRegion};
 use crate::expr::kernel::KernelSet;
-use crate::jit::kernels::{Evaluator, Part};
+use crate::jit::evaluator::{Evaluator, Part};
 use crate::model::{Distribution, Model, Scenario, VarId, VarKind};
 use crate::solve::{self, Status, WarmStart};
 use crate::transcribe::scenario::{base_values, cost_kernel, ocp_spec, point_values, stage_costs};

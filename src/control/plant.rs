@@ -9,7 +9,7 @@
 //! where, never a silent wrong state.
 
 use crate::expr::kernel::{KernelKind, KernelSet, Slot};
-use crate::jit::kernels::{Evaluator, Part};
+use crate::jit::evaluator::{Evaluator, Part};
 use crate::model::{Model, VarId, VarKind};
 use crate::transcribe::radau::Radau;
 use faer::linalg::solvers::Solve;

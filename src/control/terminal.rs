@@ -13,7 +13,7 @@
 
 use super::plant::{Plant, PlantOptions};
 use crate::expr::kernel::{KernelSet, Slot};
-use crate::jit::kernels::{Evaluator, Part};
+use crate::jit::evaluator::{Evaluator, Part};
 use crate::jit::JitOptions;
 use crate::model::{Model, Scenario, Scheduled, SetpointSpec, SigmaRule, Terminal, VarId, VarKind};
 use crate::transcribe::scenario::{base_values, point_values, stage_costs};

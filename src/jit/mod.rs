@@ -11,7 +11,7 @@
 //! Invariant: the function pointers in a [`JitCode`] are valid while it lives; it
 //! frees the code when dropped, and its `eval` checks every slice length.
 
-pub mod kernels;
+pub mod evaluator;
 
 use crate::expr::tape::{Instr, Program};
 use crate::model::Func;

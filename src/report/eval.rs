@@ -8,7 +8,7 @@
 
 use crate::expr::kernel::{KernelSet, Slot};
 use crate::expr::tape::Instr;
-use crate::jit::kernels::{Evaluator, Part};
+use crate::jit::evaluator::{Evaluator, Part};
 use crate::lang::diag::closest;
 use crate::model::Model;
 use serde::Serialize;

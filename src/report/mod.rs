@@ -7,7 +7,7 @@ pub mod terminal;
 
 use crate::expr::kernel::{Kernel, KernelSet};
 use crate::expr::print::print;
-use crate::jit::kernels::{Evaluator, Part};
+use crate::jit::evaluator::{Evaluator, Part};
 use crate::model::Model;
 use std::fmt::Write;
 
@@ -219,7 +219,7 @@ pub fn ir(set: &KernelSet, ev: &Evaluator, select: Option<&str>) -> String {
             continue;
         }
         for part in Part::ALL {
-            let idx = crate::jit::kernels::PARTS * k + part as usize;
+            let idx = crate::jit::evaluator::PARTS * k + part as usize;
             let prog = &ev.programs[k][part as usize];
             let _ = writeln!(
                 out,

@@ -27,7 +27,7 @@ pub use static_nlp::StaticNlp;
 pub mod steady;
 
 use crate::expr::kernel::{Kernel, KernelKind, KernelSet};
-use crate::jit::kernels::{Evaluator, Part};
+use crate::jit::evaluator::{Evaluator, Part};
 pub use crate::model::Guess;
 use crate::model::{ControlHold, CostSampling, Model, VarId, VarKind};
 use crate::solve::Problem;

@@ -5,7 +5,7 @@
 use super::steady::SteadyNlp;
 use super::OcpSpec;
 use crate::expr::kernel::KernelSet;
-use crate::jit::kernels::Evaluator;
+use crate::jit::evaluator::Evaluator;
 use crate::model::{CostId, CostSampling, Model, Scenario, SetpointSpec, Terminal, VarId, VarKind};
 use crate::solve;
 

@@ -2,7 +2,7 @@
 //! [`Problem`], evaluated by their kernels.
 
 use crate::expr::kernel::{KernelKind, KernelSet};
-use crate::jit::kernels::{Evaluator, Part};
+use crate::jit::evaluator::{Evaluator, Part};
 use crate::model::{Model, VarKind};
 use crate::solve::{ParamDerivatives, Problem};
 

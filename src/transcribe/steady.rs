@@ -4,7 +4,7 @@
 //! solver. With no cost it finds the equilibrium at the fixed values.
 
 use crate::expr::kernel::{KernelKind, KernelSet};
-use crate::jit::kernels::{Evaluator, Part};
+use crate::jit::evaluator::{Evaluator, Part};
 use crate::model::{Model, VarId, VarKind};
 use crate::solve::Problem;
 

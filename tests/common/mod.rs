@@ -49,10 +49,10 @@ pub fn kernels(
     model: &nmpcc::model::Model,
 ) -> (
     nmpcc::expr::kernel::KernelSet,
-    nmpcc::jit::kernels::Evaluator,
+    nmpcc::jit::evaluator::Evaluator,
 ) {
     let set = nmpcc::expr::kernel::build(model);
-    let ev = nmpcc::jit::kernels::Evaluator::new(&set, true, &nmpcc::jit::JitOptions::default())
+    let ev = nmpcc::jit::evaluator::Evaluator::new(&set, true, &nmpcc::jit::JitOptions::default())
         .expect("native code");
     (set, ev)
 }
