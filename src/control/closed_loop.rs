@@ -45,9 +45,8 @@ pub struct LoopSettings {
     pub inject_failures: Vec<usize>,
     /// The barrier parameter a warm-started solve begins with. The shifted
     /// solution is near the next optimum, and starting at μ = 0.1 throws that
-    /// away: measured on the train's N = 5 problem after one step, 154
-    /// iterations at 0.1, 29 at 1e-3, 15 at 1e-5; on the noisy ABCD CSTR 1e-4
-    /// and 1e-5 cost one more failed NLP in 100 than 1e-3.
+    /// away; smaller values than 1e-3 cost robustness (docs/performance.md,
+    /// tuning decisions).
     pub warm_mu_init: f64,
     /// The QIH terminal region at the first setpoint, if already computed
     /// (else it is computed here, without progress output).
@@ -63,22 +62,14 @@ impl Default for LoopSettings {
             steps: None,
             solver: solve::Options {
                 max_iter: 500,
-                // IPOPT's acceptable_tol (1e-6). With the unpivoted
-                // factorization the train's warm-started N = 10 NLPs stalled
-                // at dual infeasibilities of 2e-4 to 2e-2 and needed 1e-2
-                // here; with pivoting every NLP of terminal_n10 and
-                // terminal_n15 ends optimal at either value
-                // (docs/performance.md). The violation an acceptable plan may
-                // have is tighter than IPOPT's 1e-2: the plan's states must
-                // satisfy the model to be worth applying.
+                // IPOPT's acceptable_tol (1e-6) stands. The violation an
+                // acceptable plan may have is tighter than IPOPT's 1e-2: the
+                // plan's states must satisfy the model to be worth applying.
                 acceptable_constr_viol_tol: 1e-6,
                 // IPOPT's default: the shifted plan's variables and
-                // multipliers at least 1e-3 inside their bounds. At 1e-9,
-                // pairs with both near zero left the first Newton step no
-                // room (the train's N = 10 warm starts: a step of 1.6e-6, then
-                // restoration; 350, 866 and 844 iterations at steps 1 to 3,
-                // two failed). At 1e-3: 103, 63; the noisy ABCD CSTR 15.4
-                // iterations a step (18.5), the periodic CSTR 4.1 (5.6).
+                // multipliers at least 1e-3 inside their bounds. Closer,
+                // pairs with both near zero leave the first Newton step no
+                // room (docs/performance.md, tuning decisions).
                 warm_start_bound_push: 1e-3,
                 ..Default::default()
             },
@@ -231,8 +222,8 @@ fn draw(rng: &mut ChaCha8Rng, d: Distribution) -> f64 {
 }
 
 /// The previous solution moved one element on, from the measured state `x0`.
-/// Multipliers move with their element too: on the noisy ABCD CSTR this took
-/// the iterations from 22.9 to 18.5 a step (the most from 516 to 87).
+/// Multipliers move with their element too, as the point is near the next
+/// optimum only with them (docs/performance.md, tuning decisions).
 fn shift(nlp: &CollocatedNlp, w: &WarmStart, x0: &[f64]) -> WarmStart {
     WarmStart {
         x: nlp.shifted(&w.x, x0),

@@ -185,7 +185,7 @@ const MAX_FILTER_RESETS: usize = 5;
 /// lhs <= rhs up to the round-off of `base` (IPOPT's `Compare_le`): once the
 /// barrier function's changes are below its own precision, a decrease test
 /// that insists on them backtracks to steps of 1e-10 and never ends (CUTE's
-/// PALMER1 ran its 3,000 iterations so).
+/// PALMER1 ran into the iteration limit so).
 fn le(lhs: f64, rhs: f64, base: f64) -> bool {
     lhs - rhs <= 10.0 * f64::EPSILON * base.abs()
 }

@@ -652,12 +652,11 @@ impl<'a> CollocatedNlp<'a> {
         // 3.2g, and 2.17 whose sums run to N; x_0 is fixed, so bounds there
         // would only add a constant): x + eps_lo >= lo, x - eps_hi <= hi, for
         // states and for algebraics (defined at the end point, which Radau
-        // collocates). At element starts, z_N was free: the train's N = 5
-        // optimum ran its last element out of the model's domain (a condenser
-        // holdup of -0.40, x = 7.76 at t = 5) for a gain of 0.01 in the
-        // objective, and the warm start that inherited it took 384 iterations
-        // against 47 cold; with the end bounds, 20. With an endpoint or a
-        // terminal region, that holds z_N instead, as in 3.2.
+        // collocates). At element starts z_N would be free, and an optimum
+        // may then run its last element out of the model's domain, which the
+        // next warm start inherits (docs/performance.md, tuning decisions).
+        // With an endpoint or a terminal region, that holds z_N instead, as
+        // in 3.2.
         let bounded_ends = if spec.endpoint || spec.terminal.is_some() {
             ne - 1
         } else {
