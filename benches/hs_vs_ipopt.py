@@ -44,21 +44,24 @@ def split_name(name):
 
 
 def build(dae):
-    sections = {}
-    current = None
+    # `compile --emit dae` prints the flat model in the language: one
+    # declaration a line (`param`, `var`, `constraint NAME:`, `minimize`),
+    # flat names quoted ('x[1]'); without the quotes they are Python indexing.
+    sections = {"parameters": [], "variables": [], "constraints": []}
     objective = None
     for line in dae.splitlines():
+        line = line.replace("'", "")
         if not line.strip() or line.startswith("#") or line.startswith("model "):
             continue
         if line.startswith("minimize ") or line.startswith("maximize "):
             sense, rest = line.split(" ", 1)
             objective = (sense, rest.split("=", 1)[1].strip())
-            continue
-        if not line.startswith(" "):
-            current = line.strip()
-            sections[current] = []
-            continue
-        sections[current].append(line.strip())
+        elif line.startswith("param "):
+            sections["parameters"].append(line[len("param "):])
+        elif line.startswith("var "):
+            sections["variables"].append(line[len("var "):])
+        elif line.startswith("constraint "):
+            sections["constraints"].append(line[len("constraint "):])
     env = dict(FUNCS)
     for line in sections.get("parameters", []):
         name, value = line.split(" = ")
