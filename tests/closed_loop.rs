@@ -247,25 +247,12 @@ fn a_closed_loop_with_control_values_at_points_reaches_its_endpoint() {
 /// is not part of it.
 #[test]
 fn the_tracking_cost_is_the_stage_cost_without_terminal_costs() {
-    let text = "model tc
-state x1 in [-10, 10] init 1
-state x2 in [-10, 10] init 0
-control u in [-5, 5] init 0
-der(x1) = x2
-der(x2) = -x1 + u - 0.1*x2^3
-cost tracking = 3*(x1 - ss(x1))^2 + 0.5*(x2 - ss(x2))^2 + 0.2*(u - ss(u))^2
-terminal cost psi = 7*(x1 - ss(x1))^2 + 7*(x2 - ss(x2))^2
-setpoint = {x1 = 0, x2 = 0, u = 0}
-scenario both { horizon = 10; step = 0.2; objective = tracking + psi; terminal = none; steps = 4 }
-";
     let dir = std::env::temp_dir().join(format!("nmpcc-tc-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
-    let file = dir.join("tc.nmpc");
-    std::fs::write(&file, text).expect("write");
     let json = dir.join("run.json");
     let (code, _, err) = common::nmpcc(&[
         "simulate",
-        file.to_str().unwrap_or_default(),
+        "tests/data/terminal_cost.nmpc",
         "--scenario",
         "both",
         "--quiet",

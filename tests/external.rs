@@ -11,6 +11,24 @@ const CSTRS: [(&str, &str); 2] = [
     ("models/external/vdv_cstr_kj.nmpc", "tracking"),
 ];
 
+/// IPOPT (exact bounds) on a scenario's NLP as `compile --emit nl` writes it
+/// into `dir`: its JSON line.
+fn ipopt_on_export(file: &str, scenario: &str, dir: &std::path::Path) -> serde_json::Value {
+    let nl = dir.join(format!("{scenario}.nl"));
+    let (code, _, err) = nmpcc(&[
+        "compile",
+        file,
+        "--scenario",
+        scenario,
+        "--emit",
+        "nl",
+        "-o",
+        nl.to_str().unwrap_or_default(),
+    ]);
+    assert_eq!(code, 0, "{file}: {err}");
+    ipopt_nl(&nl)
+}
+
 #[test]
 fn the_external_cstrs_solve_to_ipopts_optimum_in_ipopts_iterations() {
     let dir = std::env::temp_dir().join(format!("nmpcc_external_{}", std::process::id()));
@@ -18,19 +36,7 @@ fn the_external_cstrs_solve_to_ipopts_optimum_in_ipopts_iterations() {
     for (file, scenario) in CSTRS {
         let ours = nmpcc_json(&["solve", file, "--scenario", scenario]);
         assert_eq!(ours["status"], "optimal", "{file}: {ours}");
-        let nl = dir.join(format!("{scenario}.nl"));
-        let (code, _, err) = nmpcc(&[
-            "compile",
-            file,
-            "--scenario",
-            scenario,
-            "--emit",
-            "nl",
-            "-o",
-            nl.to_str().unwrap(),
-        ]);
-        assert_eq!(code, 0, "{err}");
-        let ipopt = ipopt_nl(&nl);
+        let ipopt = ipopt_on_export(file, scenario, &dir);
         assert_eq!(ipopt["status"], "Solve_Succeeded", "{file}: {ipopt}");
         let (f, g) = (
             ours["objective"].as_f64().unwrap(),
@@ -145,21 +151,9 @@ fn every_function_solves_to_ipopts_optimum() {
     let dir = std::env::temp_dir().join(format!("nmpcc_every_function_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let model = "tests/data/every_function.nmpc";
-    let nl = dir.join("every_function.nl");
-    let (code, _, err) = nmpcc(&[
-        "compile",
-        model,
-        "--scenario",
-        "s",
-        "--emit",
-        "nl",
-        "-o",
-        nl.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
     let ours = nmpcc_json(&["solve", model, "--scenario", "s"]);
     assert_eq!(ours["status"], "optimal");
-    let theirs = ipopt_nl(&nl);
+    let theirs = ipopt_on_export(model, "s", &dir);
     assert_eq!(theirs["status"], "Solve_Succeeded", "{theirs}");
     let (a, b) = (
         ours["objective"].as_f64().unwrap(),

@@ -22,6 +22,19 @@ fn solve(m: &nmpcc::model::Model) -> Solution {
     nmpcc::solve::solve(&mut nlp, &Options::default(), None)
 }
 
+/// Two `solve --json` outputs of the same NLP: the same iterations and
+/// objective (1e-9).
+fn same_solve(direct: &str, read: &str) {
+    let json = |out: &str| -> serde_json::Value { serde_json::from_str(out).expect("json") };
+    let (a, b) = (json(direct), json(read));
+    assert_eq!(a["iterations"], b["iterations"]);
+    let (fa, fb) = (
+        a["objective"].as_f64().unwrap_or(f64::NAN),
+        b["objective"].as_f64().unwrap_or(0.0),
+    );
+    assert!((fa - fb).abs() <= 1e-9 * fa.abs().max(1.0), "{fa} vs {fb}");
+}
+
 fn nmpcc(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_nmpcc"))
         .args(args)
@@ -224,18 +237,11 @@ fn nmpcc_reads_its_own_exports_back_to_the_same_solve() {
         &nl,
     ]);
     assert_eq!(code, 0, "{err}");
-    let json = |out: &str| -> serde_json::Value { serde_json::from_str(out).expect("json") };
     let (code, direct, err) = nmpcc(&["solve", model, "--scenario", "qih", "--json"]);
     assert_eq!(code, 0, "{err}");
     let (code, read, err) = nmpcc(&["solve", &nl, "--json"]);
     assert_eq!(code, 0, "{err}");
-    let (a, b) = (json(&direct), json(&read));
-    assert_eq!(a["iterations"], b["iterations"]);
-    let (fa, fb) = (
-        a["objective"].as_f64().unwrap_or(f64::NAN),
-        b["objective"].as_f64().unwrap_or(0.0),
-    );
-    assert!((fa - fb).abs() <= 1e-9 * fa.abs().max(1.0), "{fa} vs {fb}");
+    same_solve(&direct, &read);
     // A static one: the steady-state NLP.
     let snl = dir.join("steady.nl").to_string_lossy().into_owned();
     let (code, direct, err) = nmpcc(&[
@@ -250,13 +256,7 @@ fn nmpcc_reads_its_own_exports_back_to_the_same_solve() {
     assert_eq!(code, 0, "{err}");
     let (code, read, err) = nmpcc(&["solve", &snl, "--json"]);
     assert_eq!(code, 0, "{err}");
-    let (a, b) = (json(&direct), json(&read));
-    assert_eq!(a["iterations"], b["iterations"]);
-    let (fa, fb) = (
-        a["objective"].as_f64().unwrap_or(f64::NAN),
-        b["objective"].as_f64().unwrap_or(0.0),
-    );
-    assert!((fa - fb).abs() <= 1e-9 * fa.abs().max(1.0), "{fa} vs {fb}");
+    same_solve(&direct, &read);
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -410,13 +410,7 @@ fn scale_factors_round_trip_through_the_nl_suffix() {
     assert_eq!(code, 0, "{err}");
     let (code, read, err) = nmpcc(&["solve", &nl, "--json"]);
     assert_eq!(code, 0, "{err}");
-    let (a, b) = (json(&direct), json(&read));
-    assert_eq!(a["status"], "optimal");
-    assert_eq!(a["iterations"], b["iterations"]);
-    let (fa, fb) = (
-        a["objective"].as_f64().unwrap_or(f64::NAN),
-        b["objective"].as_f64().unwrap_or(0.0),
-    );
-    assert!((fa - fb).abs() <= 1e-9 * fa.abs().max(1.0), "{fa} vs {fb}");
+    assert_eq!(json(&direct)["status"], "optimal");
+    same_solve(&direct, &read);
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -14,9 +14,13 @@ fn solve_file(rel: &str, jit: bool, opts: &solve::Options) -> Solution {
     let model = common::compile_repo_file(rel, &Options::default())
         .model
         .expect("compiles");
-    let set = build(&model);
+    solve_model(&model, jit, opts)
+}
+
+fn solve_model(model: &nmpcc::model::Model, jit: bool, opts: &solve::Options) -> Solution {
+    let set = build(model);
     let ev = Evaluator::new(&set, jit, &JitOptions::default()).expect("jit");
-    let mut nlp = StaticNlp::new(&model, &set, &ev);
+    let mut nlp = StaticNlp::new(model, &set, &ev);
     solve::solve(&mut nlp, opts, None)
 }
 
@@ -364,10 +368,7 @@ fn solve_text(name: &str, text: &str, opts: &solve::Options) -> Solution {
     let model = common::compile_at(name, text.to_string(), &Options::default())
         .model
         .expect("compiles");
-    let set = build(&model);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).expect("jit");
-    let mut nlp = StaticNlp::new(&model, &set, &ev);
-    solve::solve(&mut nlp, opts, None)
+    solve_model(&model, true, opts)
 }
 
 /// HS071 with x in thousands and the constraints a million and 1e12 times

@@ -234,24 +234,11 @@ fn the_sigma_rule_and_the_setpoint_schedule_reach_c_f() {
     );
 }
 
-const WITH_TERMINAL_COST: &str = "model tc
-state x1 in [-10, 10] init 1
-state x2 in [-10, 10] init 0
-control u in [-5, 5] init 0
-der(x1) = x2
-der(x2) = -x1 + u - 0.1*x2^3
-cost tracking = 3*(x1 - ss(x1))^2 + 0.5*(x2 - ss(x2))^2 + 0.2*(u - ss(u))^2
-terminal cost psi = 7*(x1 - ss(x1))^2 + 7*(x2 - ss(x2))^2
-setpoint = {x1 = 0, x2 = 0, u = 0}
-scenario both { horizon = 10; step = 0.2; objective = tracking + psi; terminal = none; steps = 4 }
-scenario stage { horizon = 10; step = 0.2; objective = tracking; terminal = none; steps = 4 }
-";
-
 /// The LQR weights are L's Hessian: a terminal cost in the objective is not
 /// part of the stage cost (with it, Q was Q + Psi).
 #[test]
 fn the_lqr_weights_leave_terminal_costs_out() {
-    let model = common::compile_at("tc.nmpc", WITH_TERMINAL_COST.into(), &Options::default())
+    let model = common::compile_repo_file("tests/data/terminal_cost.nmpc", &Options::default())
         .model
         .expect("compiles");
     let (set, ev) = common::kernels(&model);

@@ -705,15 +705,7 @@ pub fn from_bound(
     q: f64,
 ) -> Result<TerminalRegion, String> {
     let qih = qih_settings(spec).ok_or("the scenario has no QIH terminal conditions")?;
-    let lq = lqr_at(
-        model,
-        set,
-        ev,
-        &spec.objective,
-        &spec.setpoint,
-        spec.step,
-        qih.rho,
-    )?;
+    let lq = lqr_for_scenario(model, set, ev, spec)?;
     region(
         model,
         &spec.setpoint,
