@@ -7,6 +7,7 @@ pub mod jit;
 pub mod lang;
 pub mod model;
 pub mod nl;
+pub mod pipeline;
 pub mod report;
 pub mod solve;
 pub mod source;

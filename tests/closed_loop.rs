@@ -3,10 +3,9 @@
 
 mod common;
 
-use nmpcc::control::closed_loop::{run, LoopRun, LoopSettings};
-use nmpcc::lang::Options;
+use nmpcc::control::closed_loop::{LoopRun, LoopSettings};
+use nmpcc::pipeline::{Prepare, RegionSource, ScenarioProblem};
 use nmpcc::solve::Status;
-use nmpcc::transcribe::{ControllerCode, ModelCode};
 
 fn simulate(rel: &str, scenario: &str, settings: &LoopSettings) -> LoopRun {
     try_simulate(rel, scenario, settings).expect("closed loop runs")
@@ -17,23 +16,19 @@ fn try_simulate(
     scenario: &str,
     settings: &LoopSettings,
 ) -> Result<LoopRun, nmpcc::control::closed_loop::LoopError> {
-    let model = common::compile_repo_file(rel, &Options::default())
-        .model
-        .expect("model compiles");
-    let (set, ev) = common::kernels(&model);
-    let sc = model
-        .scenarios
-        .iter()
-        .find(|s| s.name == scenario)
-        .expect("scenario");
-    let plant = ModelCode {
-        model: &model,
-        set: &set,
-        ev: &ev,
+    let compiled = common::compiled(rel);
+    // As the command line prepares it: explicit algebraics substituted, the
+    // region sampled with the run's seed.
+    let how = Prepare {
+        region: RegionSource::Sample {
+            seed: settings.seed,
+            samples: None,
+            threads: 2,
+        },
+        ..Default::default()
     };
-    // The controller as the CLI builds it: explicit algebraics substituted.
-    let controller = ControllerCode::new(plant, false, true).unwrap();
-    run(plant, controller.code(), sc, settings, &mut |_| {})
+    let problem = ScenarioProblem::prepare(&compiled, scenario, &how)?;
+    problem.closed_loop(settings, &mut |_| {})
 }
 
 #[test]

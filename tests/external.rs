@@ -175,7 +175,6 @@ fn every_function_solves_to_ipopts_optimum() {
 /// IPOPT's 53); the test checks that IPOPT says so.
 #[test]
 fn the_row_scaling_is_ipopts() {
-    use nmpcc::jit::evaluator::Evaluator;
     let script = "import sys\n\
 sys.path.insert(0, 'benches')\n\
 from ipopt_nl import without_comments\n\
@@ -223,9 +222,8 @@ s(x0=b.x_init, lbx=b.x_lb, ubx=b.x_ub, lbg=b.g_lb, ubg=b.g_ub)\n";
         }
 
         let p = nmpcc::nl::read(&nl).expect("readable");
-        let set = nmpcc::expr::kernel::build(&p.model);
-        let ev = Evaluator::new(&set, true, &Default::default()).expect("native code");
-        let mut nlp = nmpcc::transcribe::StaticNlp::new(&p.model, &set, &ev);
+        let code = common::code(&p.model);
+        let mut nlp = nmpcc::transcribe::StaticNlp::new(&code);
         let (_, _, gl, gu) = nmpcc::solve::Problem::bounds(&nlp);
         let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
         let (mut eq, mut ineq) = (Vec::new(), Vec::new());

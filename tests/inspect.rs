@@ -174,20 +174,22 @@ fn inspect_and_eval_work_on_every_model() {
         assert!(!report::derivatives(&m, &set, None).is_empty(), "{rel}");
         assert!(report::sparsity(&m, &set, None).contains("kernel"), "{rel}");
         // A complete point: every input slot by name, at its default value.
-        let ev = Evaluator::new(&set, true, &JitOptions::default()).unwrap();
-        let x = set.layout.default_inputs(&m);
+        let code = common::code(&m);
+        let x = code.set.layout.default_inputs(&m);
         let mut point = serde_json::Map::new();
         for s in 0..set.layout.n_slots() as u32 {
             // Parameters are optional (and may be infinite, which JSON cannot say).
-            if !matches!(set.layout.slot(s), nmpcc::expr::kernel::Slot::Param(_)) {
-                point.insert(set.layout.name(&m, s), serde_json::json!(x[s as usize]));
+            if !matches!(code.set.layout.slot(s), nmpcc::expr::kernel::Slot::Param(_)) {
+                point.insert(
+                    code.set.layout.name(&m, s),
+                    serde_json::json!(x[s as usize]),
+                );
             }
         }
-        let (inputs, lambda) =
-            report::eval::parse_point(&m, &set, &ev, &serde_json::Value::Object(point))
-                .unwrap_or_else(|e| panic!("{rel}: {e}"));
-        let rep = report::eval::evaluate(&m, &set, &ev, &inputs, &lambda);
-        assert_eq!(rep.kernels.len(), set.kernels.len(), "{rel}");
+        let (inputs, lambda) = report::eval::parse_point(&code, &serde_json::Value::Object(point))
+            .unwrap_or_else(|e| panic!("{rel}: {e}"));
+        let rep = report::eval::evaluate(&code, &inputs, &lambda);
+        assert_eq!(rep.kernels.len(), code.set.kernels.len(), "{rel}");
         assert!(!report::eval::render(&rep).is_empty());
     }
 }

@@ -5,8 +5,6 @@
 mod common;
 
 use common::nlbin::to_binary;
-use nmpcc::jit::evaluator::Evaluator;
-use nmpcc::jit::JitOptions;
 use nmpcc::model::Expr;
 use nmpcc::solve::{Options, Solution, Status};
 use std::process::Command;
@@ -16,9 +14,8 @@ fn data(name: &str) -> String {
 }
 
 fn solve(m: &nmpcc::model::Model) -> Solution {
-    let set = nmpcc::expr::kernel::build(m);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).expect("native code");
-    let mut nlp = nmpcc::transcribe::StaticNlp::new(m, &set, &ev);
+    let code = common::code(m);
+    let mut nlp = nmpcc::transcribe::StaticNlp::new(&code);
     nmpcc::solve::solve(&mut nlp, &Options::default(), None)
 }
 
@@ -159,9 +156,8 @@ fn asl_power_and_logistic_codes_evaluate_as_their_definitions() {
                 O0 0\no54\n4\no82\no0\nv0\nn-1\no79\nv0\no83\nn2\nv0\no81\nv0\nn3\n\
                 x1\n0 0.5\nb\n3\nG0 1\n0 0\n";
     let p = nmpcc::nl::read_bytes("pow.nl", text.as_bytes(), None, None).expect("readable");
-    let set = nmpcc::expr::kernel::build(&p.model);
-    let ev = Evaluator::new(&set, true, &JitOptions::default()).expect("native code");
-    let mut nlp = nmpcc::transcribe::StaticNlp::new(&p.model, &set, &ev);
+    let code = common::code(&p.model);
+    let mut nlp = nmpcc::transcribe::StaticNlp::new(&code);
     let x: f64 = 0.5;
     let want = (x - 1.0).powi(2) + 1.0 / (1.0 + (-x).exp()) + 2f64.powf(x) + x.powi(3);
     let got = nmpcc::solve::Problem::objective(&mut nlp, &[x]);

@@ -45,8 +45,8 @@ fn replay_deviation(
 #[test]
 fn the_scalar_system_matches_its_exact_discrete_map() {
     let m = model("models/scalar_lqr.nmpc");
-    let (set, ev) = common::kernels(&m);
-    let mut plant = Plant::new(&m, &set, &ev).unwrap();
+    let code = common::code(&m);
+    let mut plant = Plant::new(&code).unwrap();
     let u = m.var_by_name("u").unwrap();
     for (x0, uv) in [(10.0, 0.0), (10.0, 2.0), (-3.0, 5.0)] {
         plant.set_input(u, uv);
@@ -65,9 +65,9 @@ fn the_scalar_system_matches_its_exact_discrete_map() {
 #[test]
 fn fixed_step_radau_has_order_2k_minus_1() {
     let m = model("models/scalar_lqr.nmpc");
-    let (set, ev) = common::kernels(&m);
+    let code = common::code(&m);
     for k in 1..=3 {
-        let mut plant = Plant::new(&m, &set, &ev).unwrap();
+        let mut plant = Plant::new(&code).unwrap();
         // x' = ln(0.75) x from 10 over 4: exact 10 * 0.75^4.
         let exact = 10.0 * 0.75f64.powi(4);
         let err = |h: f64, plant: &mut Plant| {
@@ -91,8 +91,8 @@ fn fixed_step_radau_has_order_2k_minus_1() {
 #[test]
 fn algebraic_variables_come_out_consistent() {
     let m = model("models/cstr_abcd.nmpc");
-    let (set, ev) = common::kernels(&m);
-    let mut plant = Plant::new(&m, &set, &ev).unwrap();
+    let code = common::code(&m);
+    let mut plant = Plant::new(&code).unwrap();
     let x0: Vec<f64> = m
         .vars_of(nmpcc::model::VarKind::State)
         .map(|(_, v)| v.init.unwrap())
@@ -109,18 +109,18 @@ fn algebraic_variables_come_out_consistent() {
 #[test]
 fn the_open_loop_prediction_replays_on_the_plant() {
     let m = model("models/cstr_periodic.nmpc");
-    let (set, ev) = common::kernels(&m);
+    let code = common::code(&m);
     let sc = m.scenario_by_name("tracking").unwrap();
-    let mut spec = ocp_spec(&m, &set, &ev, sc).unwrap();
+    let mut spec = ocp_spec(&code, sc).unwrap();
     // Five Radau points (order 9): the prediction is then accurate enough to be
     // checked to 1e-6. With three points on these 1-minute elements the largest
     // deviation is 8.4e-4, with two 1.5e-2: the collocation's own error.
     spec.collocation = 5;
-    let mut nlp = CollocatedNlp::new(&m, &set, &ev, spec).unwrap();
+    let mut nlp = CollocatedNlp::new(&code, spec).unwrap();
     let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
     assert!(sol.status.is_success(), "{:?}: {}", sol.status, sol.message);
     let (states, controls) = nlp.trajectory(&sol.x);
-    let mut plant = Plant::new(&m, &set, &ev).unwrap();
+    let mut plant = Plant::new(&code).unwrap();
     let q = m.var_by_name("q").unwrap();
     let worst = replay_deviation(&mut plant, &states, &controls, 1.0, false, |p, u| {
         p.set_input(q, u[0])
@@ -141,21 +141,20 @@ fn the_open_loop_prediction_replays_on_the_plant() {
 #[test]
 fn the_quad_tank_open_loop_prediction_replays_on_the_plant() {
     let m = model("models/quad_tank.nmpc");
-    let (set, ev) = common::kernels(&m);
+    let code = common::code(&m);
     let sc = m.scenario_by_name("nmpc").unwrap();
-    let mut spec = ocp_spec(&m, &set, &ev, sc).unwrap();
-    let region =
-        nmpcc::control::terminal::for_scenario(&m, &set, &ev, &spec, 1, Some(500), 1, &|| {})
-            .unwrap()
-            .unwrap();
-    spec.terminal = Some(region.spec());
+    let mut spec = ocp_spec(&code, sc).unwrap();
+    let region = nmpcc::control::terminal::for_scenario(&code, &spec, 1, Some(500), 1, &|| {})
+        .unwrap()
+        .unwrap();
+    spec.set_region(region.spec());
     spec.collocation = 5;
     spec.x0 = vec![20.0, 18.0, 10.0, 12.0];
-    let mut nlp = CollocatedNlp::new(&m, &set, &ev, spec).unwrap();
+    let mut nlp = CollocatedNlp::new(&code, spec).unwrap();
     let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
     assert!(sol.status.is_success(), "{:?}: {}", sol.status, sol.message);
     let (states, controls) = nlp.trajectory(&sol.x);
-    let mut plant = Plant::new(&m, &set, &ev).unwrap();
+    let mut plant = Plant::new(&code).unwrap();
     let inputs: Vec<_> = m
         .vars_of(nmpcc::model::VarKind::Control)
         .map(|(v, _)| v)
@@ -177,18 +176,18 @@ fn the_quad_tank_open_loop_prediction_replays_on_the_plant() {
 #[test]
 fn control_values_at_points_replay_on_the_plant_as_their_polynomial() {
     let m = model("models/cstr_periodic.nmpc");
-    let (set, ev) = common::kernels(&m);
+    let code = common::code(&m);
     let sc = m.scenario_by_name("tracking").unwrap();
-    let mut spec = ocp_spec(&m, &set, &ev, sc).unwrap();
+    let mut spec = ocp_spec(&code, sc).unwrap();
     spec.collocation = 5;
     spec.controls = nmpcc::model::ControlHold::Points;
     spec.sampling = nmpcc::model::CostSampling::Quadrature;
-    let mut nlp = CollocatedNlp::new(&m, &set, &ev, spec).unwrap();
+    let mut nlp = CollocatedNlp::new(&code, spec).unwrap();
     let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
     assert!(sol.status.is_success(), "{:?}: {}", sol.status, sol.message);
     let (states, controls) = nlp.trajectory(&sol.x);
     assert!(controls.iter().all(|u| u.len() == 5));
-    let mut plant = Plant::new(&m, &set, &ev).unwrap();
+    let mut plant = Plant::new(&code).unwrap();
     let tau = nlp.radau().tau.clone();
     let worst = replay_deviation(&mut plant, &states, &controls, 1.0, false, |p, u| {
         p.set_control_profile(Some(ControlProfile {

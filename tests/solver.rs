@@ -3,9 +3,6 @@
 
 mod common;
 
-use nmpcc::expr::kernel::build;
-use nmpcc::jit::evaluator::Evaluator;
-use nmpcc::jit::JitOptions;
 use nmpcc::lang::Options;
 use nmpcc::solve::{self, Solution, Status};
 use nmpcc::transcribe::StaticNlp;
@@ -18,9 +15,8 @@ fn solve_file(rel: &str, jit: bool, opts: &solve::Options) -> Solution {
 }
 
 fn solve_model(model: &nmpcc::model::Model, jit: bool, opts: &solve::Options) -> Solution {
-    let set = build(model);
-    let ev = Evaluator::new(&set, jit, &JitOptions::default()).expect("jit");
-    let mut nlp = StaticNlp::new(model, &set, &ev);
+    let code = nmpcc::jit::ModelCode::new(model.clone(), jit).expect("jit");
+    let mut nlp = StaticNlp::new(&code);
     solve::solve(&mut nlp, opts, None)
 }
 
@@ -145,8 +141,8 @@ fn a_nan_at_the_start_is_an_evaluation_error_naming_the_function() {
     let model = common::compile_at("models/nlp/tmp.nmpc", text, &Options::default())
         .model
         .unwrap();
-    let (set, ev) = common::kernels(&model);
-    let mut nlp = StaticNlp::new(&model, &set, &ev);
+    let code = common::code(&model);
+    let mut nlp = StaticNlp::new(&code);
     let sol = solve::solve(&mut nlp, &solve::Options::default(), None);
     assert_eq!(sol.status, Status::EvaluationError);
     assert!(sol.message.contains("constraint c"), "{}", sol.message);
@@ -173,8 +169,8 @@ fn sensitivities_agree_with_finite_differences_of_resolved_problems() {
         let model = common::compile_at("models/nlp/tmp.nmpc", text.to_string(), &opts)
             .model
             .unwrap();
-        let (set, ev) = common::kernels(&model);
-        let mut nlp = StaticNlp::new(&model, &set, &ev);
+        let code = common::code(&model);
+        let mut nlp = StaticNlp::new(&code);
         let names: Vec<String> = model.params.iter().map(|p| p.name.clone()).collect();
         (solve::solve(&mut nlp, &tight, None), names)
     };
@@ -220,8 +216,8 @@ fn a_warm_start_from_the_solution_converges_in_a_few_iterations() {
     let model = common::compile_repo_file("models/nlp/hs071.nmpc", &Options::default())
         .model
         .unwrap();
-    let (set, ev) = common::kernels(&model);
-    let mut nlp = StaticNlp::new(&model, &set, &ev);
+    let code = common::code(&model);
+    let mut nlp = StaticNlp::new(&code);
     let cold = solve::solve(&mut nlp, &solve::Options::default(), None);
     assert_eq!(cold.status, Status::Optimal);
     let warm_opts = solve::Options {

@@ -52,8 +52,8 @@ fn the_plant_linearization_is_the_exact_discrete_map_and_matches_differences() {
     let m = common::compile_repo_file("models/scalar_lqr.nmpc", &Options::default())
         .model
         .unwrap();
-    let (set, ev) = common::kernels(&m);
-    let mut plant = Plant::new(&m, &set, &ev).unwrap();
+    let code = common::code(&m);
+    let mut plant = Plant::new(&code).unwrap();
     let (_, a, b) = plant
         .linearize(&[3.0], &[], 1.0, &PlantOptions::default())
         .unwrap();
@@ -65,8 +65,8 @@ fn the_plant_linearization_is_the_exact_discrete_map_and_matches_differences() {
     let m = common::compile_repo_file("models/quad_tank.nmpc", &Options::default())
         .model
         .unwrap();
-    let (set, ev) = common::kernels(&m);
-    let mut plant = Plant::new(&m, &set, &ev).unwrap();
+    let code = common::code(&m);
+    let mut plant = Plant::new(&code).unwrap();
     let controls: Vec<VarId> = m.vars_of(VarKind::Control).map(|(v, _)| v).collect();
     let u = [3.1, 2.7];
     for (c, v) in controls.iter().enumerate() {
@@ -154,11 +154,11 @@ fn the_hicks_reactor_region_is_reproducible_and_consistent() {
     let m = common::compile_repo_file("models/hicks_reactor.nmpc", &Options::default())
         .model
         .unwrap();
-    let (set, ev) = common::kernels(&m);
+    let code = common::code(&m);
     let sc = m.scenario_by_name("qih").unwrap();
-    let spec = ocp_spec(&m, &set, &ev, sc).unwrap();
+    let spec = ocp_spec(&code, sc).unwrap();
     let region = |threads| {
-        terminal::for_scenario(&m, &set, &ev, &spec, 1, Some(2000), threads, &|| {})
+        terminal::for_scenario(&code, &spec, 1, Some(2000), threads, &|| {})
             .unwrap()
             .unwrap()
     };
@@ -198,10 +198,10 @@ fn the_sigma_rule_and_the_setpoint_schedule_reach_c_f() {
     let m = common::compile_at(path, text, &Options::default())
         .model
         .unwrap();
-    let (set, ev) = common::kernels(&m);
+    let code = common::code(&m);
     let sc = m.scenario_by_name("qih").unwrap();
-    let spec = ocp_spec(&m, &set, &ev, sc).unwrap();
-    let first = terminal::for_scenario(&m, &set, &ev, &spec, 1, None, 2, &|| {})
+    let spec = ocp_spec(&code, sc).unwrap();
+    let first = terminal::for_scenario(&code, &spec, 1, None, 2, &|| {})
         .unwrap()
         .unwrap();
     assert_eq!(first.samples, 300);
@@ -215,7 +215,7 @@ fn the_sigma_rule_and_the_setpoint_schedule_reach_c_f() {
         first.q,
     );
     assert_eq!(first.c_f, want);
-    let later = terminal::along_schedule(&m, &set, &ev, sc, &spec, &first).unwrap();
+    let later = terminal::along_schedule(&code, sc, &spec, &first).unwrap();
     assert_eq!(later.len(), 1);
     let (at, r) = &later[0];
     assert_eq!(*at, 5);
@@ -241,16 +241,15 @@ fn the_lqr_weights_leave_terminal_costs_out() {
     let model = common::compile_repo_file("tests/data/terminal_cost.nmpc", &Options::default())
         .model
         .expect("compiles");
-    let (set, ev) = common::kernels(&model);
+    let code = common::code(&model);
     for name in ["both", "stage"] {
         let sc = model
             .scenarios
             .iter()
             .find(|s| s.name == name)
             .expect("scenario");
-        let spec = ocp_spec(&model, &set, &ev, sc).expect("spec");
-        let w =
-            terminal::weights(&model, &set, &ev, &spec.objective, &spec.setpoint).expect("weights");
+        let spec = ocp_spec(&code, sc).expect("spec");
+        let w = terminal::weights(&code, &spec.objective, &spec.setpoint).expect("weights");
         assert_eq!(
             w.q,
             DMatrix::from_row_slice(2, 2, &[3.0, 0.0, 0.0, 0.5]),

@@ -4,14 +4,10 @@
 mod common;
 
 use nmpcc::expr::kernel::build;
-use nmpcc::jit::evaluator::Evaluator;
-use nmpcc::jit::JitOptions;
 use nmpcc::lang::Options;
 use nmpcc::model::{ControlHold, CostSampling, Model, VarKind};
 use nmpcc::solve::{Problem, Status};
-use nmpcc::transcribe::{
-    controller_model, scenario::ocp_spec, CollocatedNlp, ControllerCode, ModelCode, OcpSpec,
-};
+use nmpcc::transcribe::{controller_model, scenario::ocp_spec, CollocatedNlp, ModelCode, OcpSpec};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
@@ -33,9 +29,9 @@ fn check(rel: &str, scenario: &str, horizon: usize, controls: ControlHold) {
     let model = common::compile_repo_file(rel, &Options::default())
         .model
         .unwrap();
-    let (set, ev) = common::kernels(&model);
+    let code = common::code(&model);
     let sc = model.scenario_by_name(scenario).unwrap();
-    let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+    let mut spec = ocp_spec(&code, sc).unwrap();
     spec.horizon = horizon;
     spec.controls = controls;
     if controls == ControlHold::Points {
@@ -44,7 +40,7 @@ fn check(rel: &str, scenario: &str, horizon: usize, controls: ControlHold) {
     // A small penalty keeps the objective's magnitude, and the rounding error of
     // its finite differences, small.
     spec.penalty = 1.0;
-    let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+    let mut nlp = CollocatedNlp::new(&code, spec).unwrap();
     let (n, m) = (nlp.n(), nlp.m());
     let mut rng = StdRng::seed_from_u64(3);
     let x0 = nlp.initial_point();
@@ -172,13 +168,13 @@ fn check_directions_of(rel: &str, scenario: &str, horizon: usize, edit: fn(&mut 
     let model = common::compile_repo_file(rel, &Options::default())
         .model
         .unwrap();
-    let (set, ev) = common::kernels(&model);
+    let code = common::code(&model);
     let sc = model.scenario_by_name(scenario).unwrap();
-    let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+    let mut spec = ocp_spec(&code, sc).unwrap();
     spec.horizon = horizon;
     spec.penalty = 1.0;
     edit(&mut spec);
-    let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+    let mut nlp = CollocatedNlp::new(&code, spec).unwrap();
     let (n, m) = (nlp.n(), nlp.m());
     let mut rng = StdRng::seed_from_u64(5);
     let x: Vec<f64> = nlp
@@ -257,10 +253,10 @@ fn open_loop(rel: &str, scenario: &str) -> OpenLoop {
     let model = common::compile_repo_file(rel, &Options::default())
         .model
         .unwrap();
-    let (set, ev) = common::kernels(&model);
+    let code = common::code(&model);
     let sc = model.scenario_by_name(scenario).unwrap();
-    let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
-    let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+    let spec = ocp_spec(&code, sc).unwrap();
+    let mut nlp = CollocatedNlp::new(&code, spec).unwrap();
     let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
     let (states, controls) = nlp.trajectory(&sol.x);
     OpenLoop {
@@ -314,9 +310,9 @@ fn scenarios_with_features_not_built_yet_are_refused() {
         let model = common::compile_repo_file(rel, &Options::default())
             .model
             .unwrap();
-        let (set, ev) = common::kernels(&model);
+        let code = common::code(&model);
         let sc = model.scenario_by_name(scenario).unwrap();
-        let err = ocp_spec(&model, &set, &ev, sc).unwrap_err();
+        let err = ocp_spec(&code, sc).unwrap_err();
         assert!(err.contains("yet"), "{err}");
     }
 }
@@ -332,30 +328,21 @@ fn nlp_sizes_of_every_scenario() {
         let model = common::compile_repo_file(&rel, &Options::default())
             .model
             .unwrap();
-        let (set, ev) = common::kernels(&model);
-        let plant = ModelCode {
-            model: &model,
-            set: &set,
-            ev: &ev,
-        };
+        let code = common::code(&model);
+        let plant = code.clone();
         let substituted = controller_model(&model, false).is_some();
-        let controller = ControllerCode::new(plant, false, true).unwrap();
+        let controller = plant.controller(false).unwrap();
         for sc in &model.scenarios {
-            let spec = ocp_spec(&model, &set, &ev, sc);
+            let spec = ocp_spec(&code, sc);
             let sizes = |c: ModelCode| match spec.clone() {
                 Err(e) => format!("refused: {e}"),
-                Ok(mut spec) => {
-                    if spec.qih.is_some() {
-                        spec.terminal =
-                            Some(nmpcc::transcribe::TerminalSpec::placeholder(spec.x0.len()));
-                    }
-                    let nlp = CollocatedNlp::new(c.model, c.set, c.ev, spec).unwrap();
-                    serde_json::to_string(&nlp.sizes()).unwrap()
+                Ok(spec) => {
+                    serde_json::to_string(&CollocatedNlp::shape(&c, spec).unwrap()).unwrap()
                 }
             };
-            let default = sizes(controller.code());
+            let default = sizes(controller.clone());
             out.push_str(&format!("{rel} {}: {default}\n", sc.name));
-            let kept = sizes(plant);
+            let kept = sizes(plant.clone());
             if substituted && default != kept {
                 out.push_str(&format!("{rel} {} --keep-algebraics: {kept}\n", sc.name));
             }
@@ -369,11 +356,11 @@ fn the_shifted_warm_start_moves_every_element_one_step() {
     let model = common::compile_repo_file("models/scalar_lqr.nmpc", &Options::default())
         .model
         .unwrap();
-    let (set, ev) = common::kernels(&model);
+    let code = common::code(&model);
     let sc = &model.scenarios[0];
-    let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+    let mut spec = ocp_spec(&code, sc).unwrap();
     spec.guess = nmpcc::transcribe::Guess::Linear;
-    let nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+    let nlp = CollocatedNlp::new(&code, spec).unwrap();
     let x: Vec<f64> = (0..nlp.n()).map(|i| i as f64).collect();
     let s = nlp.shifted(&x, &[42.0]);
     assert_eq!(s[0], 42.0);
@@ -408,16 +395,16 @@ fn the_shift_moves_slacks_and_multipliers_with_their_element() {
     let model = common::compile_repo_file("models/cstr_periodic.nmpc", &Options::default())
         .model
         .unwrap();
-    let (set, ev) = common::kernels(&model);
+    let code = common::code(&model);
     let sc = model
         .scenarios
         .iter()
         .find(|s| s.name == "tracking")
         .unwrap();
-    let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
+    let mut spec = ocp_spec(&code, sc).unwrap();
     let ne = 4;
     spec.horizon = ne;
-    let nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+    let nlp = CollocatedNlp::new(&code, spec).unwrap();
     let check = |count: usize, map: Vec<f64>, name: &dyn Fn(usize) -> String| {
         let mut moved = 0;
         for (i, &src) in map.iter().enumerate() {
@@ -489,33 +476,22 @@ fn ipopt_on_the_nl_file_finds_nmpccs_optimum() {
         let model = common::compile_repo_file(rel, &Options::default())
             .model
             .unwrap();
-        let (set, ev) = common::kernels(&model);
+        let code = common::code(&model);
         let sc = model.scenario_by_name(scenario).unwrap();
-        let mut spec = ocp_spec(&model, &set, &ev, sc).unwrap();
-        let region = nmpcc::control::terminal::for_scenario(
-            &model,
-            &set,
-            &ev,
-            &spec,
-            1,
-            Some(500),
-            2,
-            &|| {},
-        )
-        .unwrap();
-        spec.terminal = region.map(|r| r.spec());
-        let plant = ModelCode {
-            model: &model,
-            set: &set,
-            ev: &ev,
-        };
-        let controller = ControllerCode::new(plant, !substitute, true).unwrap();
-        let c = controller.code();
+        let mut spec = ocp_spec(&code, sc).unwrap();
+        let region =
+            nmpcc::control::terminal::for_scenario(&code, &spec, 1, Some(500), 2, &|| {}).unwrap();
+        if let Some(r) = region {
+            spec.set_region(r.spec());
+        }
+        let plant = code.clone();
+        let controller = plant.controller(!substitute).unwrap();
+        let c = controller.clone();
         assert_eq!(
             c.model.vars_of(VarKind::Substituted).count() > 0,
             substitute
         );
-        let mut nlp = CollocatedNlp::new(c.model, c.set, c.ev, spec).unwrap();
+        let mut nlp = CollocatedNlp::new(&c, spec).unwrap();
         let ours = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
         assert!(ours.status.is_success());
         let v = ipopt_on(&nlp.to_nl(), scenario);
@@ -536,11 +512,14 @@ fn ipopt_on_the_steady_state_nl_file_finds_the_same_optimum() {
     let model = common::compile_repo_file("models/cstr_abcd.nmpc", &Options::default())
         .model
         .unwrap();
-    let (set, ev) = common::kernels(&model);
-    let cost = set.kernels.iter().position(|k| k.name == "cost economic");
+    let code = common::code(&model);
+    let cost = code
+        .set
+        .kernels
+        .iter()
+        .position(|k| k.name == "cost economic");
     let guess: Vec<f64> = model.vars.iter().map(|v| v.init.unwrap_or(0.0)).collect();
-    let mut nlp =
-        nmpcc::transcribe::steady::SteadyNlp::new(&model, &set, &ev, cost, &[], &guess).unwrap();
+    let mut nlp = nmpcc::transcribe::steady::SteadyNlp::new(&code, cost, &[], &guess).unwrap();
     let ours = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
     assert!(ours.status.is_success());
     let v = ipopt_on(&nlp.to_nl(), "steady");
@@ -614,14 +593,12 @@ fn substitution_keeps_the_optimum_and_the_kernel_order() {
     let model = common::compile_repo_file("models/cstr_abcd.nmpc", &Options::default())
         .model
         .unwrap();
-    let (set, ev) = common::kernels(&model);
-    let reduced = controller_model(&model, false).expect("F_T is explicit");
-    let rset = build(&reduced);
-    let rev = Evaluator::new(&rset, true, &JitOptions::default()).unwrap();
+    let code = common::code(&model);
+    let reduced = common::code(&controller_model(&model, false).expect("F_T is explicit"));
     let sc = &model.scenarios[0];
-    let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
-    let mut full = CollocatedNlp::new(&model, &set, &ev, spec.clone()).unwrap();
-    let mut small = CollocatedNlp::new(&reduced, &rset, &rev, spec).unwrap();
+    let spec = ocp_spec(&code, sc).unwrap();
+    let mut full = CollocatedNlp::new(&code, spec.clone()).unwrap();
+    let mut small = CollocatedNlp::new(&reduced, spec).unwrap();
     assert!(small.n() < full.n());
     let opts = nmpcc::solve::Options::default();
     let a = nmpcc::solve::solve(&mut full, &opts, None);
@@ -657,10 +634,10 @@ fn double_integrator_model() -> Model {
 
 fn double_integrator(scenario: &str) -> (nmpcc::solve::Solution, Vec<f64>, Vec<String>) {
     let model = double_integrator_model();
-    let (set, ev) = common::kernels(&model);
+    let code = common::code(&model);
     let sc = model.scenario_by_name(scenario).unwrap();
-    let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
-    let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+    let spec = ocp_spec(&code, sc).unwrap();
+    let mut nlp = CollocatedNlp::new(&code, spec).unwrap();
     let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
     let (states, _) = nlp.trajectory(&sol.x);
     (sol, states[1].1.clone(), nlp.control_names())
@@ -693,10 +670,10 @@ fn control_values_at_points_need_their_costs_integrated() {
     let model = common::compile_at(DOUBLE_INTEGRATOR, text, &Options::default())
         .model
         .unwrap();
-    let (set, ev) = common::kernels(&model);
+    let code = common::code(&model);
     let sc = model.scenario_by_name("points").unwrap();
-    let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
-    let err = CollocatedNlp::new(&model, &set, &ev, spec).err().unwrap();
+    let spec = ocp_spec(&code, sc).unwrap();
+    let err = CollocatedNlp::new(&code, spec).err().unwrap();
     assert!(err.0.contains("stage_cost = quadrature"), "{}", err.0);
 }
 
@@ -705,11 +682,11 @@ fn control_values_at_points_need_their_costs_integrated() {
 #[test]
 fn a_scenario_chooses_the_linear_initial_guess() {
     let model = double_integrator_model();
-    let (set, ev) = common::kernels(&model);
+    let code = common::code(&model);
     let end_guess = |scenario: &str| {
         let sc = model.scenario_by_name(scenario).unwrap();
-        let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
-        let nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+        let spec = ocp_spec(&code, sc).unwrap();
+        let nlp = CollocatedNlp::new(&code, spec).unwrap();
         let x = nlp.initial_point();
         let (states, _) = nlp.trajectory(&x);
         states[1].1.clone()
@@ -742,10 +719,10 @@ scenario s {
 }
 "#;
     let model = model_of("models/soft_test.nmpc", text);
-    let (set, ev) = common::kernels(&model);
+    let code = common::code(&model);
     let sc = &model.scenarios[0];
-    let spec = ocp_spec(&model, &set, &ev, sc).unwrap();
-    let nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+    let spec = ocp_spec(&code, sc).unwrap();
+    let nlp = CollocatedNlp::new(&code, spec).unwrap();
     let (xl, xu, _, _) = nlp.bounds();
     let named = |prefix: &str| -> Vec<usize> {
         (0..nlp.n())
@@ -795,8 +772,7 @@ scenario s {
         .all(|&i| gl[i] == f64::NEG_INFINITY && gu[i] == f64::INFINITY));
 
     let guess: Vec<f64> = model.vars.iter().map(|v| v.init.unwrap_or(0.5)).collect();
-    let steady =
-        nmpcc::transcribe::steady::SteadyNlp::new(&model, &set, &ev, None, &[], &guess).unwrap();
+    let steady = nmpcc::transcribe::steady::SteadyNlp::new(&code, None, &[], &guess).unwrap();
     let (sl, su, _, _) = steady.bounds();
     let y = (0..steady.n())
         .find(|&j| steady.variable_name(j) == "y")
@@ -827,9 +803,9 @@ scenario s {
 }
 "#;
     let model = model_of("models/soft_end_test.nmpc", text);
-    let (set, ev) = common::kernels(&model);
-    let spec = ocp_spec(&model, &set, &ev, &model.scenarios[0]).unwrap();
-    let mut nlp = CollocatedNlp::new(&model, &set, &ev, spec).unwrap();
+    let code = common::code(&model);
+    let spec = ocp_spec(&code, &model.scenarios[0]).unwrap();
+    let mut nlp = CollocatedNlp::new(&code, spec).unwrap();
     let sol = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
     assert_eq!(sol.status, Status::Optimal);
     let (path, _) = nlp.trajectory(&sol.x);
@@ -906,19 +882,19 @@ fn the_scalar_lqr_nlp_is_the_discrete_problem_solved_in_closed_form() {
         let model = common::compile_repo_file("models/scalar_lqr.nmpc", &Options::default())
             .model
             .unwrap();
-        let (kset, ev) = common::kernels(&model);
+        let code = common::code(&model);
         let sc = model
             .scenarios
             .iter()
             .find(|s| s.name == "iss_constant")
             .unwrap();
-        let mut spec = ocp_spec(&model, &kset, &ev, sc).unwrap();
+        let mut spec = ocp_spec(&code, sc).unwrap();
         spec.collocation = k;
         spec.sampling = CostSampling::ElementStart;
         // The nominal problem (the scenario's disturbance starts at w = 1).
         let w = model.var_by_name("w").unwrap();
         spec.fixed[w.index()] = 0.0;
-        let mut nlp = CollocatedNlp::new(&model, &kset, &ev, spec).unwrap();
+        let mut nlp = CollocatedNlp::new(&code, spec).unwrap();
         let opts = nmpcc::solve::Options {
             tol: 1e-12,
             ..Default::default()

@@ -5,8 +5,6 @@
 //! written, whatever the solve's outcome (the `.sol` file says it); 1 when
 //! the problem could not be read or the options are wrong.
 
-use nmpcc::jit::evaluator::Evaluator;
-use nmpcc::jit::JitOptions;
 use nmpcc::lang::ast::Sense;
 use nmpcc::nl::sol;
 use nmpcc::report;
@@ -64,9 +62,8 @@ pub fn run(args: &[String]) -> Result<bool, String> {
             m.constraints.len()
         );
     }
-    let set = nmpcc::expr::kernel::build(m);
-    let ev = Evaluator::new(&set, opts.jit, &JitOptions::default()).map_err(|e| e.to_string())?;
-    let mut nlp = nmpcc::transcribe::StaticNlp::new(m, &set, &ev)
+    let code = nmpcc::jit::ModelCode::new(m.clone(), opts.jit).map_err(|e| e.to_string())?;
+    let mut nlp = nmpcc::transcribe::StaticNlp::new(&code)
         .with_exact(problem.exact_vars.clone(), problem.exact_rows.clone());
     let mut sopts = opts.solve.clone();
     if let Some(f) = problem.scaling.as_ref().and_then(|s| s.objective) {
@@ -74,7 +71,7 @@ pub fn run(args: &[String]) -> Result<bool, String> {
     }
     if opts.solve.print_level >= 5 {
         println!("{}", report::ITER_HEADER);
-        sopts.on_iteration = Some(show as fn(&nmpcc::solve::IterLog));
+        sopts.on_iteration = Some(nmpcc::solve::OnIteration::new(show));
     }
     let solution = nmpcc::solve::solve(&mut nlp, &sopts, None);
     let sense = m.objective.as_ref().map_or(Sense::Minimize, |o| o.sense);

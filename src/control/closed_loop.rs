@@ -26,8 +26,8 @@ use crate::expr::kernel::KernelSet;
 use crate::jit::evaluator::{Evaluator, Part};
 use crate::model::{Distribution, Model, Scenario, VarId, VarKind};
 use crate::solve::{self, Status, WarmStart};
-use crate::transcribe::scenario::{base_values, cost_kernel, ocp_spec, point_values, stage_costs};
-use crate::transcribe::{CollocatedNlp, ModelCode};
+use crate::transcribe::scenario::{base_values, cost_kernel, point_values, stage_costs};
+use crate::transcribe::{CollocatedNlp, ModelCode, OcpSpec};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
@@ -48,9 +48,6 @@ pub struct LoopSettings {
     /// away; smaller values than 1e-3 cost robustness (docs/performance.md,
     /// tuning decisions).
     pub warm_mu_init: f64,
-    /// The QIH terminal region at the first setpoint, if already computed
-    /// (else it is computed here, without progress output).
-    pub terminal: Option<TerminalRegion>,
     /// Simulate each new plan's first move on the model before applying it
     /// (see the module's doc). Off only to measure what the check costs.
     pub check_plan: bool,
@@ -77,7 +74,6 @@ impl Default for LoopSettings {
             seed: None,
             inject_failures: Vec::new(),
             warm_mu_init: 1e-3,
-            terminal: None,
             check_plan: true,
         }
     }
@@ -183,12 +179,12 @@ struct CostEval<'a> {
 }
 
 impl<'a> CostEval<'a> {
-    fn new(model: &'a Model, set: &'a KernelSet, ev: &'a Evaluator) -> CostEval<'a> {
+    fn new(code: &'a ModelCode) -> CostEval<'a> {
         CostEval {
-            model,
-            set,
-            ev,
-            inputs: set.layout.default_inputs(model),
+            model: &code.model,
+            set: &code.set,
+            ev: &code.ev,
+            inputs: code.set.layout.default_inputs(&code.model),
             scratch: Vec::new(),
         }
     }
@@ -251,7 +247,7 @@ fn control_profile(
 /// Set the plant's controls (the element's first values, and the profile if
 /// any) and its disturbances (from `values`, every model variable).
 fn apply_inputs(
-    plant: &mut Plant<'_>,
+    plant: &mut Plant,
     model: &Model,
     controls: &[VarId],
     u_elem: &[f64],
@@ -297,44 +293,44 @@ fn solve_step(
     sol
 }
 
-/// Run a scenario's closed loop. `on_step` sees every record as it is made (for
-/// progress bars).
+/// Run a scenario's closed loop from its first NLP's `spec` (terminal
+/// conditions in it, computed at the first setpoint: `first_region`).
+/// `on_step` sees every record as it is made (for progress bars).
 ///
 /// `plant` is the user's model; `controller` is the model the NLP is built
 /// from (the same, or with explicit algebraics substituted: variable ids and
 /// kernel order agree, see [`crate::transcribe::controller_model`]).
+/// [`crate::pipeline::ScenarioProblem::closed_loop`] prepares all of them.
 pub fn run(
-    plant: ModelCode<'_>,
-    controller: ModelCode<'_>,
+    plant: &ModelCode,
+    controller: &ModelCode,
     sc: &Scenario,
+    spec: OcpSpec,
+    first_region: Option<&TerminalRegion>,
     settings: &LoopSettings,
     on_step: &mut dyn FnMut(&StepRecord),
 ) -> Result<LoopRun, LoopError> {
-    let ModelCode { model, set, ev } = plant;
-    let steps = settings
-        .steps
-        .or(sc.steps)
-        .ok_or_else(|| format!("scenario `{}` gives no `steps`; pass --steps N", sc.name))?;
-    let mut spec = ocp_spec(model, set, ev, sc)?;
+    let code = plant;
+    let ModelCode { model, set, .. } = code;
+    let steps = settings.steps.or(sc.steps).ok_or_else(|| {
+        format!(
+            "scenario `{}` gives no `steps`: set `steps = N` in it or pass a step count",
+            sc.name
+        )
+    })?;
     let seed = settings.seed.or(sc.seed).unwrap_or(0);
-    let first_region = match &settings.terminal {
-        Some(r) => Some(r.clone()),
-        None => terminal::for_scenario(model, set, ev, &spec, seed, None, 2, &|| {})?,
-    };
-    spec.terminal = first_region.as_ref().map(TerminalRegion::spec);
     let step_len = spec.step;
     let stage_objective = stage_costs(model, set, &spec.objective);
     let mut setpoint = spec.setpoint.clone();
-    let mut nlp = CollocatedNlp::new(controller.model, controller.set, controller.ev, spec)
-        .map_err(|e| e.0)?;
-    let mut plant = Plant::new(model, set, ev).map_err(|e| e.0)?;
+    let mut nlp = CollocatedNlp::new(controller, spec).map_err(|e| e.0)?;
+    let mut plant = Plant::new(code).map_err(|e| e.0)?;
     let states: Vec<VarId> = model.vars_of(VarKind::State).map(|(v, _)| v).collect();
     let controls: Vec<VarId> = model.vars_of(VarKind::Control).map(|(v, _)| v).collect();
     let algebraics: Vec<VarId> = model.vars_of(VarKind::Algebraic).map(|(v, _)| v).collect();
     let economic = model
         .cost_by_name("economic")
         .and_then(|c| cost_kernel(model, set, c));
-    let mut costs = CostEval::new(model, set, ev);
+    let mut costs = CostEval::new(code);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
 
     // The plant's values of every variable: disturbances (nominal + noise),
@@ -359,12 +355,12 @@ pub fn run(
                 nlp.set_fixed(nominal.clone());
             }
             if let Some(s) = sc.setpoints.iter().find(|s| s.at == k) {
-                setpoint = point_values(model, set, ev, &s.value, &nominal)
+                setpoint = point_values(code, &s.value, &nominal)
                     .map_err(|e| format!("setpoint at step {k}: {e}"))?;
                 nlp.set_setpoint(setpoint.clone());
                 // Terminal conditions follow the setpoint (4.28).
-                if let Some(first) = &first_region {
-                    let region = terminal::at_new_setpoint(model, set, ev, &nlp.spec, first)
+                if let Some(first) = first_region {
+                    let region = terminal::at_new_setpoint(code, &nlp.spec, first)
                         .map_err(|e| format!("terminal region at step {k}: {e}"))?;
                     nlp.set_terminal(region.spec());
                 }

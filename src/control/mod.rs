@@ -2,6 +2,7 @@
 //! closed loop, and a scenario's solver settings.
 
 pub mod closed_loop;
+pub mod open_loop;
 pub mod plant;
 pub mod terminal;
 

@@ -10,6 +10,7 @@
 
 use crate::expr::kernel::{KernelKind, KernelSet, Slot};
 use crate::jit::evaluator::{Evaluator, Part};
+use crate::jit::ModelCode;
 use crate::model::{Model, VarId, VarKind};
 use crate::transcribe::radau::Radau;
 use faer::linalg::solvers::Solve;
@@ -17,6 +18,7 @@ use faer::sparse::linalg::solvers::Lu;
 use faer::sparse::{SparseColMat, Triplet};
 use faer::MatMut;
 use nalgebra::{DMatrix, DVector};
+use std::sync::Arc;
 
 #[derive(Debug, Clone)]
 pub struct PlantOptions {
@@ -59,9 +61,9 @@ impl std::fmt::Display for PlantError {
     }
 }
 
-pub struct Plant<'a> {
-    set: &'a KernelSet,
-    ev: &'a Evaluator,
+pub struct Plant {
+    set: Arc<KernelSet>,
+    ev: Arc<Evaluator>,
     dae: usize,
     radau: Radau,
     states: Vec<VarId>,
@@ -160,12 +162,9 @@ impl NewtonLu {
     }
 }
 
-impl<'a> Plant<'a> {
-    pub fn new(
-        model: &'a Model,
-        set: &'a KernelSet,
-        ev: &'a Evaluator,
-    ) -> Result<Plant<'a>, PlantError> {
+impl Plant {
+    pub fn new(code: &ModelCode) -> Result<Plant, PlantError> {
+        let (model, set): (&Model, &KernelSet) = (&code.model, &code.set);
         let dae = set
             .kernels
             .iter()
@@ -193,8 +192,8 @@ impl<'a> Plant<'a> {
             })
             .collect();
         Ok(Plant {
-            set,
-            ev,
+            set: code.set.clone(),
+            ev: code.ev.clone(),
             dae,
             // Rebuilt by each integration for its options' `collocation`.
             radau: Radau::new(PlantOptions::default().collocation),
@@ -241,7 +240,8 @@ impl<'a> Plant<'a> {
         let nv = nx + nz;
         let n = k * nv;
         let nu = self.controls.len();
-        let kernel = &self.set.kernels[self.dae];
+        let set = self.set.clone();
+        let kernel = &set.kernels[self.dae];
         let rows = kernel.rows.len();
         let mut vals = vec![0.0; rows];
         let mut jac = vec![0.0; kernel.jac.nnz()];

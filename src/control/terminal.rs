@@ -12,12 +12,12 @@
 //! an error, not a radius.
 
 use super::plant::{Plant, PlantOptions};
-use crate::expr::kernel::{KernelSet, Slot};
-use crate::jit::evaluator::{Evaluator, Part};
-use crate::jit::JitOptions;
-use crate::model::{Model, Scenario, Scheduled, SetpointSpec, SigmaRule, Terminal, VarId, VarKind};
+use crate::expr::kernel::Slot;
+use crate::jit::evaluator::Part;
+use crate::jit::ModelCode;
+use crate::model::{Model, Scenario, Scheduled, SetpointSpec, SigmaRule, VarId, VarKind};
 use crate::transcribe::scenario::{base_values, point_values, stage_costs};
-use crate::transcribe::{OcpSpec, TerminalSpec};
+use crate::transcribe::{OcpSpec, QihSettings, TerminalSpec};
 use nalgebra::{DMatrix, DVector};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -200,12 +200,11 @@ pub struct Linearization {
 /// (L = dx'Q dx + du'R du, so the Hessian is 2Q, 2R); terminal costs are not
 /// part of L and are left out.
 pub fn weights(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
+    code: &ModelCode,
     objective: &[(f64, usize)],
     setpoint: &[f64],
 ) -> Result<Weights, String> {
+    let ModelCode { model, set, ev } = code;
     let states: Vec<VarId> = model.vars_of(VarKind::State).map(|(v, _)| v).collect();
     let controls: Vec<VarId> = model.vars_of(VarKind::Control).map(|(v, _)| v).collect();
     let (nx, nu) = (states.len(), controls.len());
@@ -270,7 +269,7 @@ pub fn weights(
 /// A, B of the one-step map at the setpoint, with the plant.
 pub fn linearize(
     model: &Model,
-    plant: &mut Plant<'_>,
+    plant: &mut Plant,
     setpoint: &[f64],
     step: f64,
     opts: &PlantOptions,
@@ -289,7 +288,7 @@ fn values_of(model: &Model, all: &[f64], kind: VarKind) -> Vec<f64> {
 }
 
 /// Controls and disturbances of the plant at their values in `point`.
-fn set_inputs(model: &Model, plant: &mut Plant<'_>, point: &[f64]) {
+fn set_inputs(model: &Model, plant: &mut Plant, point: &[f64]) {
     for (i, var) in model.vars.iter().enumerate() {
         if matches!(var.kind, VarKind::Control | VarKind::Disturbance) {
             plant.set_input(VarId(i as u32), point[i]);
@@ -391,8 +390,7 @@ pub fn c_u(model: &Model, k: &DMatrix<f64>, setpoint: &[f64]) -> (f64, Option<St
 /// simulate. Runs on `threads` threads; `progress` is called once per sample.
 #[allow(clippy::too_many_arguments)]
 pub fn sample_nonlinearity(
-    model: &Model,
-    set: &KernelSet,
+    code: &ModelCode,
     setpoint: &[f64],
     step: f64,
     lqr: &Lqr,
@@ -400,6 +398,7 @@ pub fn sample_nonlinearity(
     progress: &(dyn Fn() + Sync),
 ) -> Result<(Vec<(f64, f64)>, usize), String> {
     let threads = sampling.threads.max(1).min(sampling.count.max(1));
+    let model: &Model = &code.model;
     let xs = values_of(model, setpoint, VarKind::State);
     let us = values_of(model, setpoint, VarKind::Control);
     let zs = values_of(model, setpoint, VarKind::Algebraic);
@@ -407,8 +406,7 @@ pub fn sample_nonlinearity(
     let nx = xs.len();
     type Found = (Vec<(usize, f64, f64)>, usize);
     let work = |first: usize, stride: usize| -> Result<Found, String> {
-        let ev = Evaluator::new(set, true, &JitOptions::default()).map_err(|e| e.to_string())?;
-        let mut plant = Plant::new(model, set, &ev).map_err(|e| e.0)?;
+        let mut plant = Plant::new(code).map_err(|e| e.0)?;
         set_inputs(model, &mut plant, setpoint);
         let opts = PlantOptions::default();
         let (mut points, mut failed) = (Vec::new(), 0usize);
@@ -477,47 +475,31 @@ pub fn sample_nonlinearity(
 /// The LQR data at a setpoint: the plant's one-step map linearized there, Q
 /// and R from the objective's Hessian, weighted by (1 + rho).
 pub fn lqr_at(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
+    code: &ModelCode,
     objective: &[(f64, usize)],
     setpoint: &[f64],
     step: f64,
     rho: (f64, f64),
 ) -> Result<Lqr, String> {
-    let mut plant = Plant::new(model, set, ev).map_err(|e| e.0)?;
+    let ModelCode { model, .. } = code;
+    let mut plant = Plant::new(code).map_err(|e| e.0)?;
     let (a, b) = linearize(model, &mut plant, setpoint, step, &PlantOptions::default())?;
-    let weights = weights(model, set, ev, objective, setpoint)?;
+    let weights = weights(code, objective, setpoint)?;
     lqr(&Linearization { a, b, weights }, rho.0, rho.1)
 }
 
 /// The LQR of a scenario at its first setpoint, without sampling: the
 /// scenario's rho_x, rho_u where it has QIH terminal conditions, none
 /// otherwise (`nmpcc lqr`).
-pub fn lqr_for_scenario(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
-    spec: &OcpSpec,
-) -> Result<Lqr, String> {
+pub fn lqr_for_scenario(code: &ModelCode, spec: &OcpSpec) -> Result<Lqr, String> {
     let rho = qih_settings(spec).map_or((0.0, 0.0), |q| q.rho);
-    lqr_at(
-        model,
-        set,
-        ev,
-        &spec.objective,
-        &spec.setpoint,
-        spec.step,
-        rho,
-    )
+    lqr_at(code, &spec.objective, &spec.setpoint, spec.step, rho)
 }
 
 /// The whole construction at one setpoint.
 #[allow(clippy::too_many_arguments)]
 pub fn construct(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
+    code: &ModelCode,
     objective: &[(f64, usize)],
     setpoint: &[f64],
     step: f64,
@@ -527,9 +509,9 @@ pub fn construct(
     given_radius: Option<f64>,
     progress: &(dyn Fn() + Sync),
 ) -> Result<TerminalRegion, String> {
-    let lq = lqr_at(model, set, ev, objective, setpoint, step, rho)?;
-    let (points, failed) =
-        sample_nonlinearity(model, set, setpoint, step, &lq, sampling, progress)?;
+    let ModelCode { model, .. } = code;
+    let lq = lqr_at(code, objective, setpoint, step, rho)?;
+    let (points, failed) = sample_nonlinearity(code, setpoint, step, &lq, sampling, progress)?;
     let (ln_m, q) = fit_bound(&points)?;
     region(
         model,
@@ -603,33 +585,8 @@ pub fn region(
     })
 }
 
-/// The scenario's QIH settings.
-struct QihSettings {
-    rho: (f64, f64),
-    samples: usize,
-    sample_radius: Option<f64>,
-    radius: Option<f64>,
-    sigma: SigmaRule,
-}
-
 fn qih_settings(spec: &OcpSpec) -> Option<QihSettings> {
-    match &spec.qih {
-        Some(Terminal::Qih {
-            rho_x,
-            rho_u,
-            samples,
-            sample_radius,
-            radius,
-            sigma,
-        }) => Some(QihSettings {
-            rho: (*rho_x, *rho_u),
-            samples: *samples,
-            sample_radius: *sample_radius,
-            radius: *radius,
-            sigma: *sigma,
-        }),
-        _ => None,
-    }
+    spec.qih().copied()
 }
 
 /// Default radius of the sampled ball: a tenth of the setpoint's size (at
@@ -644,15 +601,14 @@ fn default_sample_radius(model: &Model, setpoint: &[f64]) -> f64 {
 /// scenario's.
 #[allow(clippy::too_many_arguments)]
 pub fn for_scenario(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
+    code: &ModelCode,
     spec: &OcpSpec,
     seed: u64,
     samples: Option<usize>,
     threads: usize,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Option<TerminalRegion>, String> {
+    let ModelCode { model, .. } = code;
     let Some(qih) = qih_settings(spec) else {
         return Ok(None);
     };
@@ -665,9 +621,7 @@ pub fn for_scenario(
         threads,
     };
     construct(
-        model,
-        set,
-        ev,
+        code,
         &spec.objective,
         &spec.setpoint,
         spec.step,
@@ -684,28 +638,25 @@ pub fn for_scenario(
 /// thesis's 4.28 with Assumption 29(E): M and q do not depend on the setpoint;
 /// the linearization, Riccati solution and eigenvalues are recomputed).
 pub fn at_new_setpoint(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
+    code: &ModelCode,
     spec: &OcpSpec,
     first: &TerminalRegion,
 ) -> Result<TerminalRegion, String> {
-    from_bound(model, set, ev, spec, first.m, first.q)
+    from_bound(code, spec, first.m, first.q)
 }
 
 /// The region at the spec's setpoint from a given nonlinearity bound
 /// |phi| <= M |x|^q, without sampling: a bound fitted once (Assumption 29(E)),
 /// or a published one (`nmpcc terminal --bound M,q`).
 pub fn from_bound(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
+    code: &ModelCode,
     spec: &OcpSpec,
     m: f64,
     q: f64,
 ) -> Result<TerminalRegion, String> {
+    let ModelCode { model, .. } = code;
     let qih = qih_settings(spec).ok_or("the scenario has no QIH terminal conditions")?;
-    let lq = lqr_for_scenario(model, set, ev, spec)?;
+    let lq = lqr_for_scenario(code, spec)?;
     region(
         model,
         &spec.setpoint,
@@ -723,13 +674,12 @@ pub fn from_bound(
 /// M and q), each with the step it takes effect: the same setpoints the closed
 /// loop computes, with the disturbances scheduled up to that step.
 pub fn along_schedule(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
+    code: &ModelCode,
     sc: &Scenario,
     spec: &OcpSpec,
     first: &TerminalRegion,
 ) -> Result<Vec<(usize, TerminalRegion)>, String> {
+    let ModelCode { model, .. } = code;
     let mut later: Vec<&Scheduled<SetpointSpec>> =
         sc.setpoints.iter().filter(|s| s.at > 0).collect();
     later.sort_by_key(|s| s.at);
@@ -748,9 +698,9 @@ pub fn along_schedule(
             }
         }
         let mut at = spec.clone();
-        at.setpoint = point_values(model, set, ev, &s.value, &nominal)
+        at.setpoint = point_values(code, &s.value, &nominal)
             .map_err(|e| format!("setpoint at step {}: {e}", s.at))?;
-        let region = at_new_setpoint(model, set, ev, &at, first)
+        let region = at_new_setpoint(code, &at, first)
             .map_err(|e| format!("terminal region at step {}: {e}", s.at))?;
         out.push((s.at, region));
     }

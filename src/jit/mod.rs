@@ -11,7 +11,9 @@
 //! Invariant: the function pointers in a [`JitCode`] are valid while it lives; it
 //! frees the code when dropped, and its `eval` checks every slice length.
 
+pub mod code;
 pub mod evaluator;
+pub use code::ModelCode;
 
 use crate::expr::tape::{Instr, Program};
 use crate::model::Func;
@@ -117,15 +119,26 @@ struct CompiledProgram {
 
 /// Compiled programs and the memory that holds their code.
 pub struct JitCode {
-    module: Option<JITModule>,
+    module: Option<FinishedModule>,
     programs: Vec<CompiledProgram>,
     /// IR text per program, one entry per segment function (if kept).
     pub ir: Vec<Vec<String>>,
 }
 
+/// The JIT module that owns the finished code's memory, kept only to free it.
+struct FinishedModule(JITModule);
+
+// SAFETY: a `FinishedModule` is never used through a shared reference: it is
+// written once when the code is finalized and taken out only by `JitCode`'s
+// `Drop`, which has exclusive access. The module's interior (its symbol
+// table's `RefCell`, its memory provider) is therefore never reached from two
+// threads, and the finished code it owns is immutable machine code that
+// reads its arguments and writes only the caller's buffers.
+unsafe impl Sync for FinishedModule {}
+
 impl Drop for JitCode {
     fn drop(&mut self) {
-        if let Some(m) = self.module.take() {
+        if let Some(FinishedModule(m)) = self.module.take() {
             // SAFETY: no function pointer outlives `self`: they are only called
             // through `eval`, which borrows `self`.
             unsafe { m.free_memory() };
@@ -418,7 +431,7 @@ pub fn compile(programs: &[&Program], opts: &JitOptions) -> Result<JitCode, JitE
         });
     }
     Ok(JitCode {
-        module: Some(module),
+        module: Some(FinishedModule(module)),
         programs: compiled,
         ir,
     })

@@ -195,3 +195,16 @@ fn inline(e: &Expr, defs: &HashMap<VarId, Expr>) -> Expr {
         _ => e.clone(),
     }
 }
+
+/// The model the controller's NLP is built from: `None` when it is the user's
+/// model itself (`keep_algebraics`, or nothing to substitute).
+///
+/// Kernel order is the same in both models (DAE, costs, constraints), so a
+/// spec's cost-kernel indices mean the same kernels in both.
+pub fn controller_model(model: &Model, keep_algebraics: bool) -> Option<Model> {
+    if keep_algebraics {
+        return None;
+    }
+    let s = substitute_algebraics(model);
+    (!s.substituted.is_empty()).then_some(s.model)
+}

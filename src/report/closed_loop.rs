@@ -3,7 +3,7 @@
 //! and an SVG figure (states, controls, distance to the setpoint, solve times).
 
 use super::csv_field;
-use crate::control::closed_loop::{LoopRun, StepRecord};
+use crate::control::closed_loop::{LoopRun, StepRecord, Summary};
 use plotters::prelude::*;
 use std::fmt::Write;
 
@@ -284,4 +284,44 @@ pub fn plot(run: &LoopRun, path: &str) -> Result<(), String> {
     log_panel(&panels[3], "solve time [s]", &times, &secs, &failed)?;
     root.present().map_err(|e| e.to_string())?;
     Ok(())
+}
+
+/// The line printed when a step fell back to the shifted previous plan.
+pub fn fallback_line(r: &StepRecord) -> String {
+    let why = match &r.rejected {
+        Some(e) => format!("the NLP's plan failed the one-step model check ({e})"),
+        None => format!("the NLP failed ({:?})", r.status),
+    };
+    format!("step {}: {why}; applied the shifted previous plan", r.step)
+}
+
+/// Warnings and notes after a run: failed NLPs, and NLPs that ended other
+/// than optimal.
+pub fn summary_notes(summary: &Summary) -> Vec<String> {
+    let mut out = Vec::new();
+    if summary.failures > 0 {
+        out.push(format!(
+            "warning: {} of {} NLPs failed; the controller applied its shifted previous plan there (the initial controls while it had none)",
+            summary.failures, summary.steps
+        ));
+    }
+    let not_optimal: usize = summary
+        .statuses
+        .iter()
+        .filter(|(status, _)| status.as_str() != "optimal")
+        .map(|(_, n)| *n)
+        .sum();
+    if not_optimal > summary.failures {
+        out.push(format!(
+            "note: {not_optimal} of {} NLPs did not end optimal (statuses: {}); an `acceptable` plan met only acceptable_tol",
+            summary.steps,
+            summary
+                .statuses
+                .iter()
+                .map(|(s, n)| format!("{s} {n}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
+    out
 }

@@ -6,11 +6,11 @@
 //! Hessians (1 for every row not given). Every variable, derivative and setpoint
 //! that a kernel uses must be given; unknown names are errors.
 
-use crate::expr::kernel::{KernelSet, Slot};
+use crate::expr::kernel::Slot;
 use crate::expr::tape::Instr;
 use crate::jit::evaluator::{Evaluator, Part};
+use crate::jit::ModelCode;
 use crate::lang::diag::closest;
-use crate::model::Model;
 use serde::Serialize;
 use std::collections::{BTreeSet, HashMap};
 use std::fmt::Write;
@@ -53,11 +53,10 @@ fn used_slots(ev: &Evaluator) -> BTreeSet<u32> {
 
 /// Read a point: the input vector and the multiplier of each row by name.
 pub fn parse_point(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
+    code: &ModelCode,
     point: &serde_json::Value,
 ) -> Result<(Vec<f64>, HashMap<String, f64>), String> {
+    let ModelCode { model, set, ev } = code;
     let obj = point
         .as_object()
         .ok_or("the point must be a JSON object of names to numbers")?;
@@ -129,13 +128,8 @@ pub fn parse_point(
     Ok((inputs, lambda))
 }
 
-pub fn evaluate(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
-    inputs: &[f64],
-    lambda: &HashMap<String, f64>,
-) -> Report {
+pub fn evaluate(code: &ModelCode, inputs: &[f64], lambda: &HashMap<String, f64>) -> Report {
+    let ModelCode { model, set, ev } = code;
     let name = |s: u32| set.layout.name(model, s);
     let mut scratch = Vec::new();
     let mut kernels = Vec::new();

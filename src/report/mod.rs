@@ -8,6 +8,7 @@ pub mod terminal;
 use crate::expr::kernel::{Kernel, KernelSet};
 use crate::expr::print::print;
 use crate::jit::evaluator::{Evaluator, Part};
+use crate::jit::ModelCode;
 use crate::model::Model;
 use std::fmt::Write;
 
@@ -385,13 +386,8 @@ pub fn solve_json(model: &Model, sol: &crate::solve::Solution) -> serde_json::Va
 
 /// The first operation of kernel `k` whose result is NaN or infinite while its
 /// operands are finite, at these inputs: `log(cA) with operand(s) -1.2e-3`.
-fn first_non_finite_operation(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
-    k: usize,
-    inputs: &[f64],
-) -> Option<String> {
+fn first_non_finite_operation(code: &ModelCode, k: usize, inputs: &[f64]) -> Option<String> {
+    let ModelCode { model, set, ev } = code;
     let prog = &ev.programs[k][Part::Values as usize];
     let mut values = Vec::new();
     prog.eval_with(
@@ -433,12 +429,11 @@ fn first_non_finite_operation(
 /// first operation that went non-finite, and the values of the variables the
 /// row uses there.
 pub fn non_finite(
-    model: &Model,
+    code: &ModelCode,
     sources: &crate::source::Sources,
-    set: &KernelSet,
-    ev: &Evaluator,
     problems: &[crate::transcribe::NonFinite],
 ) -> String {
+    let ModelCode { model, set, .. } = code;
     let mut out = String::new();
     // One report per model row: its first point in full, the others counted.
     let mut rows: Vec<(usize, usize)> = problems.iter().map(|p| (p.kernel, p.row)).collect();
@@ -460,7 +455,7 @@ pub fn non_finite(
             p.value,
             place(&p.at)
         );
-        if let Some(op) = first_non_finite_operation(model, set, ev, kernel_index, &p.inputs) {
+        if let Some(op) = first_non_finite_operation(code, kernel_index, &p.inputs) {
             let _ = writeln!(out, "  the first non-finite operation: {op}");
         }
         let mut used: Vec<u32> = kernel
@@ -588,12 +583,11 @@ pub fn blocking_rows(p: &mut dyn crate::solve::Problem, x: &[f64], count: usize)
 }
 
 pub fn solve_failure(
-    model: &Model,
+    code: &ModelCode,
     sources: &crate::source::Sources,
-    set: &KernelSet,
-    ev: &Evaluator,
     sol: &crate::solve::Solution,
 ) -> String {
+    let ModelCode { model, set, ev } = code;
     use crate::expr::kernel::KernelKind;
     let mut out = String::new();
     let mut inputs = set.layout.default_inputs(model);
@@ -619,7 +613,7 @@ pub fn solve_failure(
                     vals[i]
                 );
             }
-            if let Some(op) = first_non_finite_operation(model, set, ev, k, &inputs) {
+            if let Some(op) = first_non_finite_operation(code, k, &inputs) {
                 let _ = writeln!(out, "  the first non-finite operation: {op}");
             }
         }
@@ -858,4 +852,66 @@ mod tests {
         assert_eq!(number(123456789.0), "123456789");
         assert_eq!(number(f64::NAN), "NaN");
     }
+}
+
+/// `nmpcc check`'s line for a model that checked: its sizes and warnings.
+pub fn check_line(path: &str, model: &Model, s: &crate::model::Summary, warnings: usize) -> String {
+    let what = if model.is_static_nlp() {
+        format!(
+            "{}, {}",
+            count(s.variables, "variable", "variables"),
+            count(s.constraints, "constraint", "constraints")
+        )
+    } else {
+        [
+            count(s.states, "state", "states"),
+            count(s.algebraics, "algebraic", "algebraics"),
+            count(s.controls, "control", "controls"),
+            count(s.disturbances, "disturbance", "disturbances"),
+            count(s.equations, "equation", "equations"),
+        ]
+        .join(", ")
+    };
+    let warn = if warnings > 0 {
+        format!(", {warnings} warning(s)")
+    } else {
+        String::new()
+    };
+    format!(
+        "ok {path}: model {}: {what}; {}, {}{warn}",
+        s.model,
+        count(s.parameters, "parameter", "parameters"),
+        count(s.scenarios.len(), "scenario", "scenarios")
+    )
+}
+
+/// `nmpcc solve --scenario`'s text: status, objective, iterations and times,
+/// and the NLP's sizes.
+pub fn scenario_solution_text(
+    sol: &crate::solve::Solution,
+    s: &crate::transcribe::NlpSizes,
+) -> String {
+    format!(
+        "status: {}\nobjective: {}\niterations: {}, solve time: {:.4} s ({:.4} s in functions and derivatives, {:.4} s in the linear solver)\nNLP: {} variables, {} equality and {} inequality constraints\n",
+        status_text(sol),
+        number(sol.objective),
+        sol.iterations,
+        sol.seconds,
+        sol.eval_seconds,
+        sol.linear_solver_seconds,
+        s.variables,
+        s.equality_constraints,
+        s.inequality_constraints
+    )
+}
+
+/// States over time as CSV: `time,STATE...`, one row per time.
+pub fn states_csv(names: &[String], rows: &[(f64, Vec<f64>)]) -> String {
+    let header: Vec<String> = names.iter().map(|n| csv_field(n)).collect();
+    let mut out = format!("time,{}\n", header.join(","));
+    for (t, x) in rows {
+        let values: Vec<String> = x.iter().map(|v| v.to_string()).collect();
+        let _ = writeln!(out, "{t},{}", values.join(","));
+    }
+    out
 }

@@ -184,3 +184,74 @@ pub fn linearization_json(
         "B": rows(b),
     })
 }
+
+/// `nmpcc terminal --json`: the region with K and P, and the regions along
+/// the setpoint schedule if it has more than one setpoint.
+pub fn region_json(
+    region: &TerminalRegion,
+    later: &[(usize, TerminalRegion)],
+) -> Result<serde_json::Value, String> {
+    let mut v = serde_json::to_value(region).map_err(|e| e.to_string())?;
+    v["K"] = rows(&region.k).into();
+    v["P"] = rows(&region.p).into();
+    if !later.is_empty() {
+        let mut all = vec![serde_json::json!({"at": 0, "region": region})];
+        all.extend(
+            later
+                .iter()
+                .map(|(at, r)| serde_json::json!({"at": at, "region": r})),
+        );
+        v["schedule"] = serde_json::Value::Array(all);
+    }
+    Ok(v)
+}
+
+/// `nmpcc terminal`'s table: the bound (`origin` says where it came from),
+/// then one row per setpoint of the schedule.
+pub fn region_text(
+    region: &TerminalRegion,
+    later: &[(usize, TerminalRegion)],
+    origin: &str,
+) -> String {
+    use std::fmt::Write;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "nonlinearity bound: M = {:.6e} (ln M = {:.4}), q = {:.4} {origin}",
+        region.m,
+        region.m.ln(),
+        region.q,
+    );
+    let _ = writeln!(
+        out,
+        "{:>5}  {:>12}  {:>12}  {:>12}  {:>12}  {:>12}  {:>12}  {:>12}  c_u set by",
+        "step",
+        "sigma_max_AK",
+        "spectral_AK",
+        "lambda_max_W",
+        "lambda_min_W",
+        "c_f",
+        "c_u",
+        "radius"
+    );
+    for (at, r) in std::iter::once((0, region)).chain(later.iter().map(|(a, r)| (*a, r))) {
+        let _ = writeln!(
+            out,
+            "{at:>5}  {:>12.6}  {:>12.6}  {:>12.6}  {:>12.6}  {:>12.6e}  {:>12.6e}  {:>12.6e}  {}",
+            r.sigma_max_ak,
+            r.spectral_radius_ak,
+            r.lambda_max_w,
+            r.lambda_min_w,
+            r.c_f,
+            r.c_u,
+            r.radius,
+            r.c_u_control.as_deref().unwrap_or("-")
+        );
+    }
+    let _ = writeln!(
+        out,
+        "(c_f from eq. 4.16 with the {} of A_K)",
+        region.sigma_rule.replace('_', " ")
+    );
+    out
+}

@@ -20,7 +20,7 @@ use super::problem::Problem;
 
 mod options;
 mod restoration;
-pub use options::{OptionNote, Options, ScalingMethod, NAMES as OPTION_NAMES};
+pub use options::{OnIteration, OptionNote, Options, ScalingMethod, NAMES as OPTION_NAMES};
 use serde::Serialize;
 use std::time::Instant;
 
@@ -1087,8 +1087,8 @@ fn run<P: Problem + ?Sized>(
             ls: last.2,
             tag: last.3,
         });
-        if let (Some(show), Some(line)) = (ipm.opts.on_iteration, log.last()) {
-            show(line);
+        if let (Some(show), Some(line)) = (&ipm.opts.on_iteration, log.last()) {
+            (show.0)(line);
         }
         if e0 <= ipm.opts.tol
             && viol_unscaled <= ipm.opts.constr_viol_tol

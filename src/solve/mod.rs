@@ -7,6 +7,7 @@ pub mod problem;
 mod scaled;
 
 pub use ipm::{
-    solve, IterLog, Options, ScalingMethod, Sensitivity, Solution, Status, WarmStart, OPTION_NAMES,
+    solve, IterLog, OnIteration, Options, ScalingMethod, Sensitivity, Solution, Status, WarmStart,
+    OPTION_NAMES,
 };
 pub use problem::{ParamDerivatives, Problem};

@@ -33,62 +33,10 @@ use crate::model::{ControlHold, CostSampling, Model, VarId, VarKind};
 use crate::solve::Problem;
 use radau::Radau;
 use std::collections::HashMap;
+use std::sync::Arc;
 
-/// A model with its kernels and their evaluator: what the numeric stages work
-/// on. The plant keeps the user's model; the controller's NLP may be built from
-/// the model with explicit algebraics substituted ([`controller_model`]).
-#[derive(Clone, Copy)]
-pub struct ModelCode<'a> {
-    pub model: &'a Model,
-    pub set: &'a KernelSet,
-    pub ev: &'a Evaluator,
-}
-
-/// The model the controller's NLP is built from: `None` when it is the user's
-/// model itself (`keep_algebraics`, or nothing to substitute).
-///
-/// Kernel order is the same in both models (DAE, costs, constraints), so an
-/// [`OcpSpec`]'s cost-kernel indices mean the same kernels in both.
-pub fn controller_model(model: &Model, keep_algebraics: bool) -> Option<Model> {
-    if keep_algebraics {
-        return None;
-    }
-    let s = crate::model::substitute::substitute_algebraics(model);
-    (!s.substituted.is_empty()).then_some(s.model)
-}
-
-/// The controller's model with its code: borrowed from the plant's where
-/// nothing is substituted, owned (compiled once more) where it is.
-pub struct ControllerCode<'a> {
-    plant: ModelCode<'a>,
-    reduced: Option<(Model, KernelSet, Evaluator)>,
-}
-
-impl<'a> ControllerCode<'a> {
-    /// `jit`: native code (else the interpreter) for the reduced model.
-    pub fn new(
-        plant: ModelCode<'a>,
-        keep_algebraics: bool,
-        jit: bool,
-    ) -> Result<Self, crate::jit::JitError> {
-        let reduced = match controller_model(plant.model, keep_algebraics) {
-            Some(m) => {
-                let set = crate::expr::kernel::build(&m);
-                let ev = Evaluator::new(&set, jit, &crate::jit::JitOptions::default())?;
-                Some((m, set, ev))
-            }
-            None => None,
-        };
-        Ok(ControllerCode { plant, reduced })
-    }
-
-    pub fn code(&self) -> ModelCode<'_> {
-        match &self.reduced {
-            Some((model, set, ev)) => ModelCode { model, set, ev },
-            None => self.plant,
-        }
-    }
-}
+pub use crate::jit::ModelCode;
+pub use crate::model::substitute::controller_model;
 
 /// What the transcription needs from a scenario, resolved to numbers.
 #[derive(Debug, Clone)]
@@ -101,9 +49,8 @@ pub struct OcpSpec {
     pub sampling: CostSampling,
     /// Control values per element: one, or one per collocation point.
     pub controls: ControlHold,
-    pub endpoint: bool,
-    /// The endpoint constraint softened with l1-penalized slacks (thesis 3.2g).
-    pub soft_endpoint: bool,
+    /// What holds at the horizon's end.
+    pub terminal: TerminalCondition,
     /// Penalty rho of soft-bound and soft-constraint slacks.
     pub penalty: f64,
     /// Setpoint value of every model variable (for `ss()` and the endpoint).
@@ -119,12 +66,72 @@ pub struct OcpSpec {
     pub fixed: Vec<f64>,
     /// How the first solve is initialized.
     pub guess: Guess,
-    /// The scenario asks for QIH terminal conditions (computed by
-    /// `control::terminal`, then given in `terminal`).
-    pub qih: Option<crate::model::Terminal>,
-    /// Terminal cost (z_N - x_ss)'P(z_N - x_ss) and region
-    /// |z_N - x_ss|^2 <= radius^2, softened with the scenario's penalty (3.2g).
-    pub terminal: Option<TerminalSpec>,
+}
+
+/// The conditions on the horizon's last state z_N.
+#[derive(Debug, Clone)]
+pub enum TerminalCondition {
+    /// None (thesis 2.17).
+    Free,
+    /// z_N = x_ss (2.21); `soft`: with l1-penalized slacks (3.2g with c_f = 0),
+    /// so that noise can never make the NLP infeasible.
+    Endpoint { soft: bool },
+    /// Quasi-infinite-horizon terminal cost and region (3.1, 4.28): the
+    /// scenario's settings, and the region computed from them
+    /// (`control::terminal`, `pipeline::ScenarioProblem::prepare`). The NLP
+    /// is not built while `region` is `None`.
+    Qih {
+        settings: QihSettings,
+        region: Option<TerminalSpec>,
+    },
+}
+
+/// A scenario's `terminal = qih(...)` settings (thesis 4.2.1, 6.2.1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QihSettings {
+    /// rho_x, rho_u: the LQR weights are (1 + rho) times the stage cost's.
+    pub rho: (f64, f64),
+    /// One-step simulations for the nonlinearity bound.
+    pub samples: usize,
+    /// Radius of the ball around the setpoint in which states are sampled.
+    pub sample_radius: Option<f64>,
+    /// A given terminal radius, replacing the computed one.
+    pub radius: Option<f64>,
+    /// Which norm of A_K enters eq. 4.16.
+    pub sigma: crate::model::SigmaRule,
+}
+
+impl OcpSpec {
+    /// The QIH settings, if the terminal conditions are QIH.
+    pub fn qih(&self) -> Option<&QihSettings> {
+        match &self.terminal {
+            TerminalCondition::Qih { settings, .. } => Some(settings),
+            _ => None,
+        }
+    }
+
+    pub fn qih_mut(&mut self) -> Option<&mut QihSettings> {
+        match &mut self.terminal {
+            TerminalCondition::Qih { settings, .. } => Some(settings),
+            _ => None,
+        }
+    }
+
+    /// The computed QIH terminal cost and region (thesis 3.2g, softened with
+    /// the scenario's penalty), if any.
+    pub fn region(&self) -> Option<&TerminalSpec> {
+        match &self.terminal {
+            TerminalCondition::Qih { region, .. } => region.as_ref(),
+            _ => None,
+        }
+    }
+
+    /// Give QIH terminal conditions their region (no effect on others).
+    pub fn set_region(&mut self, spec: TerminalSpec) {
+        if let TerminalCondition::Qih { region, .. } = &mut self.terminal {
+            *region = Some(spec);
+        }
+    }
 }
 
 /// A computed QIH terminal cost and region.
@@ -137,8 +144,8 @@ pub struct TerminalSpec {
 
 impl TerminalSpec {
     /// Stands in for a region not computed yet where only the NLP's shape
-    /// matters (`compile --emit nlp`): sizes do not depend on P or the radius.
-    pub fn placeholder(nx: usize) -> TerminalSpec {
+    /// matters ([`CollocatedNlp::shape`]): sizes do not depend on P or the radius.
+    fn placeholder(nx: usize) -> TerminalSpec {
         TerminalSpec {
             p: vec![1.0; nx * nx],
             radius: 1.0,
@@ -263,10 +270,10 @@ pub struct NlpSizes {
     pub collocation: usize,
 }
 
-pub struct CollocatedNlp<'a> {
-    model: &'a Model,
-    set: &'a KernelSet,
-    ev: &'a Evaluator,
+pub struct CollocatedNlp {
+    model: Arc<Model>,
+    set: Arc<KernelSet>,
+    ev: Arc<Evaluator>,
     pub spec: OcpSpec,
     radau: Radau,
     states: Vec<VarId>,
@@ -355,13 +362,18 @@ impl std::fmt::Display for TranscribeError {
     }
 }
 
-impl<'a> CollocatedNlp<'a> {
-    pub fn new(
-        model: &'a Model,
-        set: &'a KernelSet,
-        ev: &'a Evaluator,
-        spec: OcpSpec,
-    ) -> Result<Self, TranscribeError> {
+impl CollocatedNlp {
+    /// The sizes of the NLP of `spec`, its QIH region not computed yet.
+    pub fn shape(code: &ModelCode, mut spec: OcpSpec) -> Result<NlpSizes, TranscribeError> {
+        if spec.qih().is_some() && spec.region().is_none() {
+            let nx = spec.x0.len();
+            spec.set_region(TerminalSpec::placeholder(nx));
+        }
+        Ok(CollocatedNlp::new(code, spec)?.sizes())
+    }
+
+    pub fn new(code: &ModelCode, spec: OcpSpec) -> Result<Self, TranscribeError> {
+        let (model, set): (&Model, &KernelSet) = (&code.model, &code.set);
         let dae = set
             .kernels
             .iter()
@@ -377,7 +389,7 @@ impl<'a> CollocatedNlp<'a> {
                 "horizon >= 1, collocation 1..5 and step > 0 are needed".into(),
             ));
         }
-        if spec.qih.is_some() && spec.terminal.is_none() {
+        if spec.qih().is_some() && spec.region().is_none() {
             return Err(TranscribeError(
                 "the scenario asks for QIH terminal conditions: compute them first (control::terminal::for_scenario)".into(),
             ));
@@ -657,7 +669,7 @@ impl<'a> CollocatedNlp<'a> {
         // next warm start inherits (docs/performance.md, tuning decisions).
         // With an endpoint or a terminal region, that holds z_N instead, as
         // in 3.2.
-        let bounded_ends = if spec.endpoint || spec.terminal.is_some() {
+        let bounded_ends = if !matches!(spec.terminal, TerminalCondition::Free) {
             ne - 1
         } else {
             ne
@@ -709,12 +721,12 @@ impl<'a> CollocatedNlp<'a> {
             }
         }
         let mut endpoint_rows = Vec::new();
-        if spec.endpoint {
+        if let TerminalCondition::Endpoint { soft } = spec.terminal {
             for (s, &sv) in states.iter().enumerate() {
                 let target = spec.setpoint[sv.index()];
                 endpoint_rows.push((gl.len(), s));
                 let mut terms = vec![(xv(ne - 1, kk, s), 1.0)];
-                if spec.soft_endpoint {
+                if soft {
                     // z_N - eps_hi + eps_lo = x_ss, penalty rho (eps_hi + eps_lo).
                     for (sign, side) in [(-1.0, "hi"), (1.0, "lo")] {
                         terms.push((n, sign));
@@ -741,7 +753,7 @@ impl<'a> CollocatedNlp<'a> {
         // `terminal_terms`, the slack is a linear term.
         let end_vars: Vec<usize> = (0..nx).map(|s| xv(ne - 1, kk, s)).collect();
         let mut terminal_row = None;
-        if let Some(ts) = &spec.terminal {
+        if let Some(ts) = spec.region() {
             let row = gl.len();
             linear.push((row, vec![(n, -1.0)], 0.0));
             linear_obj.push((n, spec.penalty));
@@ -888,7 +900,7 @@ impl<'a> CollocatedNlp<'a> {
         // the cost's P and of the region's 2 I.
         let mut terminal_jac = Vec::new();
         let mut terminal_hess = Vec::new();
-        if spec.terminal.is_some() {
+        if spec.region().is_some() {
             for i in 0..nx {
                 if let Some(row) = terminal_row {
                     terminal_jac.push(entry(&mut jac_index, &mut jac_struct, (row, end_vars[i])));
@@ -916,9 +928,9 @@ impl<'a> CollocatedNlp<'a> {
         grad_plan.sort_by_key(|t| t.0);
         let inputs = set.layout.default_inputs(model);
         Ok(CollocatedNlp {
-            model,
-            set,
-            ev,
+            model: code.model.clone(),
+            set: code.set.clone(),
+            ev: code.ev.clone(),
             spec,
             radau,
             states,
@@ -1002,7 +1014,7 @@ impl<'a> CollocatedNlp<'a> {
         if let Some(row) = self.terminal_row {
             self.gu[row] = terminal.radius * terminal.radius;
         }
-        self.spec.terminal = Some(terminal);
+        self.spec.set_region(terminal);
     }
 
     /// z_N - x_ss per state.
@@ -1016,7 +1028,7 @@ impl<'a> CollocatedNlp<'a> {
 
     /// The terminal cost d'Pd (0 without QIH terms).
     fn terminal_cost(&self, x: &[f64]) -> f64 {
-        let Some(ts) = &self.spec.terminal else {
+        let Some(ts) = self.spec.region() else {
             return 0.0;
         };
         let d = self.terminal_deviation(x);
@@ -1111,11 +1123,11 @@ impl<'a> CollocatedNlp<'a> {
 
     /// The model, kernels and evaluator the NLP is built on (for reports in
     /// the model's terms).
-    pub fn code(&self) -> ModelCode<'_> {
+    pub fn code(&self) -> ModelCode {
         ModelCode {
-            model: self.model,
-            set: self.set,
-            ev: self.ev,
+            model: self.model.clone(),
+            set: self.set.clone(),
+            ev: self.ev.clone(),
         }
     }
 
@@ -1191,7 +1203,7 @@ impl<'a> CollocatedNlp<'a> {
     }
 }
 
-impl Problem for CollocatedNlp<'_> {
+impl Problem for CollocatedNlp {
     fn n(&self) -> usize {
         self.n
     }
@@ -1232,7 +1244,7 @@ impl Problem for CollocatedNlp<'_> {
         for &(v, rho) in &self.linear_obj {
             g[v] += rho;
         }
-        if let Some(ts) = &self.spec.terminal {
+        if let Some(ts) = self.spec.region() {
             let d = self.terminal_deviation(x);
             let nx = d.len();
             for i in 0..nx {
@@ -1328,7 +1340,7 @@ impl Problem for CollocatedNlp<'_> {
             values[idx] += a * self.buf[p];
         }
         self.hess_plan = plan;
-        if let Some(ts) = &self.spec.terminal {
+        if let Some(ts) = self.spec.region() {
             let nx = self.states.len();
             let lam = self.terminal_row.map_or(0.0, |r| lambda[r]);
             for &(idx, i, j) in &self.terminal_hess {

@@ -383,7 +383,7 @@ impl NlProblem<'_> {
     }
 }
 
-impl CollocatedNlp<'_> {
+impl CollocatedNlp {
     /// The inputs of every point: linear combinations for the kernel columns,
     /// numbers for the rest.
     fn point_inputs(&self) -> Vec<Vec<InputValue>> {
@@ -432,7 +432,7 @@ impl CollocatedNlp<'_> {
             objective.push(Term::linear(self.linear_obj.clone(), 0.0));
         }
         // QIH terminal cost d'Pd and the region row's |d|^2 (3.1, 3.2g).
-        if let Some(ts) = &self.spec.terminal {
+        if let Some(ts) = self.spec.region() {
             let nx = self.end_vars.len();
             let center: Vec<f64> = self
                 .states
@@ -457,7 +457,7 @@ impl CollocatedNlp<'_> {
         }
         let mut gradient: BTreeSet<usize> = self.grad_plan.iter().map(|t| t.2).collect();
         gradient.extend(self.linear_obj.iter().map(|t| t.0));
-        if self.spec.terminal.is_some() {
+        if self.spec.region().is_some() {
             gradient.extend(&self.end_vars);
         }
         NlProblem {

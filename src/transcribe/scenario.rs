@@ -3,9 +3,9 @@
 //! asks for `steady(...)`), the initial state and the disturbance values.
 
 use super::steady::SteadyNlp;
-use super::OcpSpec;
+use super::{OcpSpec, QihSettings, TerminalCondition};
 use crate::expr::kernel::KernelSet;
-use crate::jit::evaluator::Evaluator;
+use crate::jit::ModelCode;
 use crate::model::{CostId, CostSampling, Model, Scenario, SetpointSpec, Terminal, VarId, VarKind};
 use crate::solve;
 
@@ -59,11 +59,8 @@ pub fn base_values(model: &Model, scenario: &Scenario) -> Vec<f64> {
 /// them and settles elsewhere. Each is checked by solving the steady-state
 /// equations with its values fixed; where that has no solution, the warning
 /// says how far the closest point is from satisfying them.
-pub fn setpoint_warnings(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
-) -> Vec<(crate::source::Span, String)> {
+pub fn setpoint_warnings(code: &ModelCode) -> Vec<(crate::source::Span, String)> {
+    let ModelCode { model, .. } = code;
     let mut given: Vec<(crate::source::Span, &[(VarId, f64)])> = Vec::new();
     if let (Some(SetpointSpec::Values(v)), Some(span)) = (&model.setpoint, model.setpoint_span) {
         given.push((span, v));
@@ -84,7 +81,7 @@ pub fn setpoint_warnings(
     };
     let mut out = Vec::new();
     for (span, values) in given {
-        let Some(mut nlp) = SteadyNlp::new(model, set, ev, None, values, &base) else {
+        let Some(mut nlp) = SteadyNlp::new(code, None, values, &base) else {
             continue;
         };
         let sol = solve::solve(&mut nlp, &opts, None);
@@ -104,12 +101,11 @@ pub fn setpoint_warnings(
 
 /// The values of every variable at a point spec.
 pub fn point_values(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
+    code: &ModelCode,
     spec: &SetpointSpec,
     base: &[f64],
 ) -> Result<Vec<f64>, String> {
+    let ModelCode { model, set, .. } = code;
     match spec {
         SetpointSpec::Values(vals) => {
             let mut out = base.to_vec();
@@ -123,8 +119,7 @@ pub fn point_values(
                 Some(c) => Some(cost_kernel(model, set, *c).ok_or("unknown cost")?),
                 None => None,
             };
-            let mut nlp =
-                SteadyNlp::new(model, set, ev, k, fixed, base).ok_or("the model has no DAE")?;
+            let mut nlp = SteadyNlp::new(code, k, fixed, base).ok_or("the model has no DAE")?;
             let sol = solve::solve(&mut nlp, &solve::Options::default(), None);
             if !sol.status.is_success() {
                 return Err(format!(
@@ -138,23 +133,35 @@ pub fn point_values(
 }
 
 /// The first NLP of a scenario, from its initial state.
-pub fn ocp_spec(
-    model: &Model,
-    set: &KernelSet,
-    ev: &Evaluator,
-    sc: &Scenario,
-) -> Result<OcpSpec, String> {
+pub fn ocp_spec(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, String> {
+    let ModelCode { model, set, .. } = code;
     let horizon = sc
         .horizon
         .ok_or_else(|| format!("scenario `{}` gives no `horizon`", sc.name))?;
     let step = sc
         .step
         .ok_or_else(|| format!("scenario `{}` gives no `step`", sc.name))?;
-    let (endpoint, soft_endpoint) = match &sc.terminal {
-        None | Some(Terminal::None) => (false, false),
-        Some(Terminal::Endpoint) => (true, false),
-        Some(Terminal::SoftEndpoint) => (true, true),
-        Some(Terminal::Qih { .. }) => (false, false),
+    let terminal = match &sc.terminal {
+        None | Some(Terminal::None) => TerminalCondition::Free,
+        Some(Terminal::Endpoint) => TerminalCondition::Endpoint { soft: false },
+        Some(Terminal::SoftEndpoint) => TerminalCondition::Endpoint { soft: true },
+        Some(Terminal::Qih {
+            rho_x,
+            rho_u,
+            samples,
+            sample_radius,
+            radius,
+            sigma,
+        }) => TerminalCondition::Qih {
+            settings: QihSettings {
+                rho: (*rho_x, *rho_u),
+                samples: *samples,
+                sample_radius: *sample_radius,
+                radius: *radius,
+                sigma: *sigma,
+            },
+            region: None,
+        },
     };
     if sc.stabilizing.is_some() {
         return Err(format!(
@@ -188,13 +195,11 @@ pub fn ocp_spec(
         .map(|s| &s.value)
         .or(model.setpoint.as_ref());
     let setpoint = match setpoint_spec {
-        Some(s) => point_values(model, set, ev, s, &base).map_err(|e| format!("setpoint: {e}"))?,
+        Some(s) => point_values(code, s, &base).map_err(|e| format!("setpoint: {e}"))?,
         None => base.clone(),
     };
     let mut initial = match &sc.initial {
-        Some(s) => {
-            point_values(model, set, ev, s, &base).map_err(|e| format!("initial state: {e}"))?
-        }
+        Some(s) => point_values(code, s, &base).map_err(|e| format!("initial state: {e}"))?,
         None => base.clone(),
     };
     if let Some(r) = sc.resets.iter().find(|r| r.at == 0) {
@@ -216,8 +221,7 @@ pub fn ocp_spec(
         objective,
         sampling: sc.stage_cost.unwrap_or(CostSampling::ElementStart),
         controls: sc.controls.unwrap_or_default(),
-        endpoint,
-        soft_endpoint,
+        terminal,
         penalty: sc.penalty.unwrap_or(DEFAULT_PENALTY),
         setpoint,
         x0: states.iter().map(|v| initial[v.index()]).collect(),
@@ -226,10 +230,5 @@ pub fn ocp_spec(
         // Constant by default: the periodic CSTR with its 1e8 penalties solves
         // better from it than from the linear guess of thesis 3.5.2.
         guess: sc.guess.unwrap_or_default(),
-        qih: sc
-            .terminal
-            .clone()
-            .filter(|t| matches!(t, Terminal::Qih { .. })),
-        terminal: None,
     })
 }

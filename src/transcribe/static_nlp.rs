@@ -3,14 +3,16 @@
 
 use crate::expr::kernel::{KernelKind, KernelSet};
 use crate::jit::evaluator::{Evaluator, Part};
+use crate::jit::ModelCode;
 use crate::model::{Model, VarKind};
 use crate::solve::{ParamDerivatives, Problem};
+use std::sync::Arc;
 
 /// A static NLP of a model, evaluated by its kernels.
-pub struct StaticNlp<'a> {
-    model: &'a Model,
-    set: &'a KernelSet,
-    ev: &'a Evaluator,
+pub struct StaticNlp {
+    model: Arc<Model>,
+    set: Arc<KernelSet>,
+    ev: Arc<Evaluator>,
     objective: Option<usize>,
     constraints: Option<usize>,
     /// Input slot of each NLP variable.
@@ -28,8 +30,9 @@ pub struct StaticNlp<'a> {
     exact_rows: Vec<bool>,
 }
 
-impl<'a> StaticNlp<'a> {
-    pub fn new(model: &'a Model, set: &'a KernelSet, ev: &'a Evaluator) -> StaticNlp<'a> {
+impl StaticNlp {
+    pub fn new(code: &ModelCode) -> StaticNlp {
+        let (model, set): (&Model, &KernelSet) = (&code.model, &code.set);
         let objective = set
             .kernels
             .iter()
@@ -66,9 +69,9 @@ impl<'a> StaticNlp<'a> {
             set.kernels[k].hess.entries.iter().map(find).collect()
         });
         StaticNlp {
-            model,
-            set,
-            ev,
+            model: code.model.clone(),
+            set: code.set.clone(),
+            ev: code.ev.clone(),
             objective,
             constraints,
             slots,
@@ -85,7 +88,7 @@ impl<'a> StaticNlp<'a> {
 
     /// Variables and rows whose bounds are not to be relaxed (as the
     /// collocated NLP that wrote an `.nl` file marked its elastic slacks).
-    pub fn with_exact(mut self, vars: Vec<bool>, rows: Vec<bool>) -> StaticNlp<'a> {
+    pub fn with_exact(mut self, vars: Vec<bool>, rows: Vec<bool>) -> StaticNlp {
         self.exact_vars = vars;
         self.exact_rows = rows;
         self
@@ -110,7 +113,7 @@ impl<'a> StaticNlp<'a> {
     }
 }
 
-impl Problem for StaticNlp<'_> {
+impl Problem for StaticNlp {
     fn n(&self) -> usize {
         self.slots.len()
     }
@@ -290,7 +293,7 @@ impl Problem for StaticNlp<'_> {
     }
 
     fn variable_name(&self, j: usize) -> String {
-        self.set.layout.name(self.model, self.slots[j])
+        self.set.layout.name(&self.model, self.slots[j])
     }
 
     fn constraint_name(&self, i: usize) -> String {

@@ -5,13 +5,15 @@
 
 use crate::expr::kernel::{KernelKind, KernelSet};
 use crate::jit::evaluator::{Evaluator, Part};
+use crate::jit::ModelCode;
 use crate::model::{Model, VarId, VarKind};
 use crate::solve::Problem;
+use std::sync::Arc;
 
-pub struct SteadyNlp<'a> {
-    model: &'a Model,
-    set: &'a KernelSet,
-    ev: &'a Evaluator,
+pub struct SteadyNlp {
+    model: Arc<Model>,
+    set: Arc<KernelSet>,
+    ev: Arc<Evaluator>,
     dae: usize,
     /// The path constraints (purities, ...), hard at steady state.
     cons: Option<usize>,
@@ -32,17 +34,16 @@ pub struct SteadyNlp<'a> {
     hess_cons: Vec<Option<usize>>,
 }
 
-impl<'a> SteadyNlp<'a> {
+impl SteadyNlp {
     /// `fixed`: values that stay fixed (controls, states, disturbances);
     /// `inputs_at`: values of everything else (disturbances, setpoints) and the guess.
     pub fn new(
-        model: &'a Model,
-        set: &'a KernelSet,
-        ev: &'a Evaluator,
+        code: &ModelCode,
         cost: Option<usize>,
         fixed: &[(VarId, f64)],
         guess: &[f64],
-    ) -> Option<SteadyNlp<'a>> {
+    ) -> Option<SteadyNlp> {
+        let (model, set): (&Model, &KernelSet) = (&code.model, &code.set);
         let dae = set.kernels.iter().position(|k| k.kind == KernelKind::Dae)?;
         let cons = set
             .kernels
@@ -104,9 +105,9 @@ impl<'a> SteadyNlp<'a> {
         let hess_cost = cost_map.iter().map(find).collect();
         let hess_cons = cons_map.iter().map(find).collect();
         Some(SteadyNlp {
-            model,
-            set,
-            ev,
+            model: code.model.clone(),
+            set: code.set.clone(),
+            ev: code.ev.clone(),
             dae,
             cons,
             cost,
@@ -157,7 +158,7 @@ impl<'a> SteadyNlp<'a> {
     }
 }
 
-impl Problem for SteadyNlp<'_> {
+impl Problem for SteadyNlp {
     fn n(&self) -> usize {
         self.vars.len()
     }
@@ -297,7 +298,12 @@ impl Problem for SteadyNlp<'_> {
     }
 }
 
-impl SteadyNlp<'_> {
+impl SteadyNlp {
+    /// The number of DAE equations (rows at steady state, constraints aside).
+    pub fn equations(&self) -> usize {
+        self.set.kernels[self.dae].rows.len()
+    }
+
     /// The steady-state problem in AMPL's `.nl` format (for comparisons with IPOPT).
     pub fn to_nl(&self) -> String {
         use super::nl::{InputValue, NlProblem, Term};

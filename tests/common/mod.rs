@@ -45,17 +45,19 @@ pub fn files_in(rel: &str, ext: &str) -> Vec<String> {
 }
 
 /// A model's kernels and their native code, as every numeric test needs them.
-pub fn kernels(
-    model: &nmpcc::model::Model,
-) -> (
-    nmpcc::expr::kernel::KernelSet,
-    nmpcc::jit::evaluator::Evaluator,
-) {
-    let set = nmpcc::expr::kernel::build(model);
-    let ev = nmpcc::jit::evaluator::Evaluator::new(&set, true, &nmpcc::jit::JitOptions::default())
-        .expect("native code");
-    (set, ev)
+pub fn code(model: &nmpcc::model::Model) -> nmpcc::jit::ModelCode {
+    nmpcc::jit::ModelCode::new(model.clone(), true).expect("native code")
 }
+/// A repository model compiled to native code through the front door, as
+/// the command line compiles it.
+pub fn compiled(rel: &str) -> nmpcc::pipeline::CompiledModel {
+    let c = compile_repo_file(rel, &Options::default());
+    let Some(model) = c.model.clone() else {
+        panic!("{rel}: {}", rendered(&c));
+    };
+    nmpcc::pipeline::CompiledModel::new(model, c.sources, true).expect("native code")
+}
+
 #[allow(dead_code)]
 pub mod nlbin;
 

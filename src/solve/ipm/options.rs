@@ -21,6 +21,23 @@ pub enum ScalingMethod {
 }
 
 /// Settings, with IPOPT's defaults.
+/// What [`Options::on_iteration`] calls: shared, so options stay cheap to
+/// clone, and `Send + Sync`, so a solve may run on another thread.
+#[derive(Clone)]
+pub struct OnIteration(pub std::sync::Arc<dyn Fn(&IterLog) + Send + Sync>);
+
+impl OnIteration {
+    pub fn new(f: impl Fn(&IterLog) + Send + Sync + 'static) -> OnIteration {
+        OnIteration(std::sync::Arc::new(f))
+    }
+}
+
+impl std::fmt::Debug for OnIteration {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("OnIteration(..)")
+    }
+}
+
 #[derive(Debug, Clone)]
 pub struct Options {
     /// Tolerance of the scaled optimality error (IPOPT `tol`).
@@ -62,7 +79,9 @@ pub struct Options {
     pub restoration: bool,
     /// Called with each iteration's log line as soon as it is made: a solve
     /// of the train can take many minutes, and `-v` shows it as it goes.
-    pub on_iteration: Option<fn(&IterLog)>,
+    /// A closure, so that a front end can send the lines where it likes (a
+    /// file, a progress bar, a Python callback).
+    pub on_iteration: Option<OnIteration>,
     /// IPOPT's `print_level`: the library prints nothing; a front end shows
     /// the iteration log from 5 on.
     pub print_level: u8,

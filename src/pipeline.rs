@@ -1,0 +1,262 @@
+//! The front door: how a model file becomes compiled code, and how a scenario
+//! of it becomes a solvable NLP and a controller. The command line, the tests
+//! and the benches all go through here, so that every way in builds the same
+//! problem the same way.
+//!
+//! ```text
+//! file ──lang──▶ Model ──CompiledModel::new──▶ ModelCode (kernels, native code)
+//!                                                   │
+//!                        ScenarioProblem::prepare ◀─┘  scenario name, Prepare
+//!                           spec (OcpSpec), terminal region, controller code
+//!                           ├── nlp()         the first NLP (CollocatedNlp)
+//!                           └── closed_loop() the controller against the plant
+//! ```
+//!
+//! Invariant: a `ScenarioProblem`'s spec already holds its terminal
+//! conditions (the region computed as `Prepare` asked), so its NLP is the one
+//! `nmpcc solve --scenario`, `compile --emit nl` and the closed loop's first
+//! step all solve.
+
+use crate::control::closed_loop::{self, LoopError, LoopRun, LoopSettings, StepRecord};
+use crate::control::terminal::{self, TerminalRegion};
+use crate::jit::{JitError, ModelCode};
+use crate::lang::diag::Diagnostic;
+use crate::model::{Model, Scenario, SetpointSpec};
+use crate::source::Sources;
+use crate::transcribe::scenario::ocp_spec;
+use crate::transcribe::{CollocatedNlp, OcpSpec, TranscribeError};
+
+/// A checked model with its kernels and evaluator, and the sources its
+/// spans point into (for messages in the model's own lines).
+#[derive(Clone)]
+pub struct CompiledModel {
+    pub code: ModelCode,
+    pub sources: Sources,
+}
+
+impl CompiledModel {
+    /// Kernels and evaluator for a checked model (native code if `jit`).
+    pub fn new(model: Model, sources: Sources, jit: bool) -> Result<CompiledModel, JitError> {
+        Ok(CompiledModel {
+            code: ModelCode::new(model, jit)?,
+            sources,
+        })
+    }
+
+    pub fn model(&self) -> &Model {
+        &self.code.model
+    }
+
+    /// The scenario `name`, or an error that names the closest one (or all).
+    pub fn scenario(&self, name: &str) -> Result<&Scenario, String> {
+        find_scenario(self.model(), name)
+    }
+}
+
+/// A scenario by name, or an error naming the closest one (or all of them).
+pub fn find_scenario<'m>(model: &'m Model, name: &str) -> Result<&'m Scenario, String> {
+    model.scenario_by_name(name).ok_or_else(|| {
+        let names: Vec<&str> = model.scenarios.iter().map(|s| s.name.as_str()).collect();
+        let hint = crate::text::closest(name, names.iter().copied())
+            .map(|c| format!("; did you mean `{c}`?"))
+            .unwrap_or_else(|| format!("; the scenarios are: {}", names.join(", ")));
+        format!("model `{}` has no scenario `{name}`{hint}", model.name)
+    })
+}
+
+/// How a scenario's QIH terminal region is obtained.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RegionSource {
+    /// One-step simulations from sampled states (thesis 4.2.1): `seed` and
+    /// `samples` replace the scenario's where given.
+    Sample {
+        seed: Option<u64>,
+        samples: Option<usize>,
+        threads: usize,
+    },
+    /// A given nonlinearity bound |phi| <= M |x|^q, without sampling.
+    Bound { m: f64, q: f64 },
+}
+
+impl Default for RegionSource {
+    fn default() -> RegionSource {
+        RegionSource::Sample {
+            seed: None,
+            samples: None,
+            threads: std::thread::available_parallelism().map_or(1, |n| n.get()),
+        }
+    }
+}
+
+/// What [`ScenarioProblem::prepare`] is asked to do besides the defaults.
+pub struct Prepare<'p> {
+    /// Keep every algebraic variable in the controller's NLP (default: the
+    /// explicit, unbounded ones are substituted where they are used).
+    pub keep_algebraics: bool,
+    pub region: RegionSource,
+    /// Called once per sampled one-step simulation (progress bars).
+    pub on_sample: &'p (dyn Fn() + Sync),
+}
+
+impl Default for Prepare<'_> {
+    fn default() -> Self {
+        Prepare {
+            keep_algebraics: false,
+            region: RegionSource::default(),
+            on_sample: &|| {},
+        }
+    }
+}
+
+/// A scenario ready to solve: its first NLP's spec with the terminal
+/// conditions in it, the region they came from, the plant's code and the
+/// controller's (the plant's model with explicit algebraics substituted).
+pub struct ScenarioProblem {
+    pub scenario: Scenario,
+    pub spec: OcpSpec,
+    pub region: Option<TerminalRegion>,
+    pub plant: ModelCode,
+    pub controller: ModelCode,
+}
+
+impl ScenarioProblem {
+    /// Resolve scenario `name` of `compiled` to numbers, compute its terminal
+    /// region as `how` says, and build the controller's code.
+    pub fn prepare(
+        compiled: &CompiledModel,
+        name: &str,
+        how: &Prepare,
+    ) -> Result<ScenarioProblem, String> {
+        let scenario = compiled.scenario(name)?.clone();
+        let spec = ocp_spec(&compiled.code, &scenario)?;
+        Self::from_spec(&compiled.code, scenario, spec, how)
+    }
+
+    /// As [`ScenarioProblem::prepare`], from a spec already made (and perhaps
+    /// changed: `nmpcc terminal --rho-x`).
+    pub fn from_spec(
+        plant: &ModelCode,
+        scenario: Scenario,
+        mut spec: OcpSpec,
+        how: &Prepare,
+    ) -> Result<ScenarioProblem, String> {
+        let region = terminal_region(plant, &scenario, &spec, &how.region, how.on_sample)?;
+        if let Some(r) = &region {
+            spec.set_region(r.spec());
+        }
+        let controller = plant
+            .controller(how.keep_algebraics)
+            .map_err(|e| e.to_string())?;
+        Ok(ScenarioProblem {
+            scenario,
+            spec,
+            region,
+            plant: plant.clone(),
+            controller,
+        })
+    }
+
+    /// The scenario's first NLP (from its initial state).
+    pub fn nlp(&self) -> Result<CollocatedNlp, TranscribeError> {
+        CollocatedNlp::new(&self.controller, self.spec.clone())
+    }
+
+    /// The closed loop: NMPC on this problem against the plant simulator.
+    pub fn closed_loop(
+        &self,
+        settings: &LoopSettings,
+        on_step: &mut dyn FnMut(&StepRecord),
+    ) -> Result<LoopRun, LoopError> {
+        closed_loop::run(
+            &self.plant,
+            &self.controller,
+            &self.scenario,
+            self.spec.clone(),
+            self.region.as_ref(),
+            settings,
+            on_step,
+        )
+    }
+}
+
+/// The QIH terminal region of a scenario's spec (`None` without QIH terminal
+/// conditions), sampled or from a given bound.
+pub fn terminal_region(
+    code: &ModelCode,
+    scenario: &Scenario,
+    spec: &OcpSpec,
+    source: &RegionSource,
+    on_sample: &(dyn Fn() + Sync),
+) -> Result<Option<TerminalRegion>, String> {
+    if spec.qih().is_none() {
+        return Ok(None);
+    }
+    match *source {
+        RegionSource::Bound { m, q } => terminal::from_bound(code, spec, m, q).map(Some),
+        RegionSource::Sample {
+            seed,
+            samples,
+            threads,
+        } => terminal::for_scenario(
+            code,
+            spec,
+            seed.or(scenario.seed).unwrap_or(0),
+            samples,
+            threads,
+            on_sample,
+        ),
+    }
+}
+
+/// Given setpoints that are not steady states, as warnings for `check`
+/// (the model's functions interpreted: no native code for a check).
+pub fn setpoint_diagnostics(model: &Model) -> Result<Vec<Diagnostic>, JitError> {
+    let given = model.setpoint_span.is_some()
+        || model.scenarios.iter().any(|sc| {
+            sc.setpoints
+                .iter()
+                .any(|sp| matches!(sp.value, SetpointSpec::Values(_)))
+        });
+    if model.is_static_nlp() || !given {
+        return Ok(Vec::new());
+    }
+    let code = ModelCode::new(model.clone(), false)?;
+    Ok(crate::transcribe::scenario::setpoint_warnings(&code)
+        .into_iter()
+        .map(|(span, message)| Diagnostic::warning(span, message).with_label("not an equilibrium"))
+        .collect())
+}
+
+/// Every scenario's `solver` settings checked against the solver's options,
+/// as diagnostics for `check`.
+pub fn solver_setting_diagnostics(model: &Model) -> Vec<Diagnostic> {
+    model
+        .scenarios
+        .iter()
+        .filter_map(|sc| {
+            let mut opts = crate::solve::Options::default();
+            crate::control::apply_solver_settings(sc, &mut opts).err()
+        })
+        .map(|(span, e)| {
+            Diagnostic::error(span, e)
+                .with_label("solver option")
+                .with_hint("solver options go by IPOPT's names: docs/language.md, `solver`")
+        })
+        .collect()
+}
+
+/// The sizes of a scenario's first NLP without computing its terminal
+/// region: the NLP's shape does not depend on the region's P or radius.
+pub fn nlp_sizes(
+    compiled: &CompiledModel,
+    name: &str,
+    keep_algebraics: bool,
+) -> Result<crate::transcribe::NlpSizes, String> {
+    let sc = compiled.scenario(name)?;
+    let spec = ocp_spec(&compiled.code, sc)?;
+    let controller = compiled
+        .code
+        .controller(keep_algebraics)
+        .map_err(|e| e.to_string())?;
+    CollocatedNlp::shape(&controller, spec).map_err(|e| e.to_string())
+}
