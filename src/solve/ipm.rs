@@ -18,8 +18,12 @@
 use super::linsys::{Inertia, InertiaChecks, Ldlt, Pattern};
 use super::problem::Problem;
 
+mod line_search;
+mod newton;
 mod options;
 mod restoration;
+mod start;
+mod termination;
 pub use options::{OnIteration, OptionNote, Options, ScalingMethod, NAMES as OPTION_NAMES};
 use serde::Serialize;
 use std::time::Instant;
@@ -877,51 +881,20 @@ fn push_into_bounds(v: f64, lo: f64, hi: f64, has_l: bool, has_u: bool, kappa: f
     v
 }
 
+/// The main loop: measure the iterate and test termination, update the
+/// barrier, take the Newton step, search along it with the filter, accept
+/// the trial point (or restore feasibility), keep the bound multipliers near
+/// mu / slack, repeat.
 fn run<P: Problem + ?Sized>(
     ipm: &mut Ipm<'_, P>,
     x0: Vec<f64>,
     warm: Option<&WarmStart>,
 ) -> Solution {
     let (n, m, nw) = (ipm.n, ipm.m, ipm.nw);
-    let kappa = if warm.is_some() {
-        ipm.opts.warm_start_bound_push
-    } else {
-        KAPPA_1
-    };
+    let kappa = start::bound_push(ipm, warm.is_some());
     let mut log: Vec<IterLog> = Vec::new();
-    // Starting point (section 3.6): x pushed inside its bounds, slacks at d(x0).
-    let mut w = vec![0.0; nw];
-    for j in 0..n {
-        w[j] = push_into_bounds(
-            x0[j],
-            ipm.wl[j],
-            ipm.wu[j],
-            ipm.has_l[j],
-            ipm.has_u[j],
-            kappa,
-        );
-    }
+    let mut w = start::point(ipm, &x0, kappa);
     let mut c = vec![0.0; m];
-    {
-        let x = w[..n].to_vec();
-        ipm.gbuf.resize(m, 0.0);
-        let mut g = std::mem::take(&mut ipm.gbuf);
-        ipm.p.constraints(&x, &mut g);
-        for i in 0..m {
-            if let Some(k) = ipm.slack[i] {
-                let j = n + k;
-                w[j] = push_into_bounds(
-                    ipm.con_scale[i] * g[i],
-                    ipm.wl[j],
-                    ipm.wu[j],
-                    ipm.has_l[j],
-                    ipm.has_u[j],
-                    kappa,
-                );
-            }
-        }
-        ipm.gbuf = g;
-    }
     let mut f = ipm.f(&w);
     ipm.c(&w, &mut c);
     let mut grad = vec![0.0; nw];
@@ -947,50 +920,7 @@ fn run<P: Problem + ?Sized>(
             format!("{what} is not finite at the starting point"),
         );
     }
-    let mut zl: Vec<f64> = (0..nw)
-        .map(|j| if ipm.has_l[j] { 1.0 } else { 0.0 })
-        .collect();
-    let mut zu: Vec<f64> = (0..nw)
-        .map(|j| if ipm.has_u[j] { 1.0 } else { 0.0 })
-        .collect();
-    let mut y = match warm {
-        Some(ws) => {
-            // Given multipliers, kept positive (IPOPT warm_start_mult_bound_push),
-            // and slack multipliers from the constraint multipliers.
-            let push = ipm.opts.warm_start_bound_push;
-            for j in 0..n {
-                if ipm.has_l[j] {
-                    zl[j] = ws
-                        .z_lower
-                        .get(j)
-                        .map_or(push, |z| (z * ipm.obj_scale).max(push));
-                }
-                if ipm.has_u[j] {
-                    zu[j] = ws
-                        .z_upper
-                        .get(j)
-                        .map_or(push, |z| (z * ipm.obj_scale).max(push));
-                }
-            }
-            let y: Vec<f64> = (0..m)
-                .map(|i| ws.lambda[i] * ipm.obj_scale / ipm.con_scale[i])
-                .collect();
-            for i in 0..m {
-                if let Some(k) = ipm.slack[i] {
-                    let j = n + k;
-                    // Stationarity in s: -y - zl + zu = 0.
-                    if ipm.has_l[j] {
-                        zl[j] = (-y[i]).max(push);
-                    }
-                    if ipm.has_u[j] {
-                        zu[j] = y[i].max(push);
-                    }
-                }
-            }
-            y
-        }
-        None => ls_multipliers(ipm, &grad, &zl, &zu),
-    };
+    let (mut y, mut zl, mut zu) = start::multipliers(ipm, warm, &grad);
     let mut mu = ipm.opts.mu_init;
     let mut tau = TAU_MIN.max(1.0 - mu);
     let theta0 = norm_1(&c);
@@ -1004,7 +934,7 @@ fn run<P: Problem + ?Sized>(
     // The last iterate within the acceptable tolerance: IPOPT's
     // StoreAcceptablePoint, returned when the restoration phase fails later.
     let mut acceptable_point: Option<Iterate> = None;
-    let mut last = (0.0f64, 0.0f64, 0usize, 'f', None::<f64>, 0.0f64);
+    let mut last = LastStep::default();
     let mut atb = vec![0.0; nw];
     // Ends the solve at the current iterate.
     macro_rules! end_here {
@@ -1024,77 +954,17 @@ fn run<P: Problem + ?Sized>(
     }
 
     for iter in 0..=ipm.opts.max_iter {
-        // Optimality error (section 2.1).
         ipm.jac_t(&y, &mut atb);
-        let grad_l: Vec<f64> = (0..nw).map(|j| grad[j] + atb[j] - zl[j] + zu[j]).collect();
-        let (sl, su) = ipm.slacks(&w);
-        let inf_du = norm_inf(&grad_l);
-        let inf_pr = norm_inf(&c);
-        let compl = |mu: f64| {
-            let mut e = 0.0f64;
-            for j in 0..nw {
-                if ipm.has_l[j] {
-                    e = e.max((sl[j] * zl[j] - mu).abs());
-                }
-                if ipm.has_u[j] {
-                    e = e.max((su[j] * zu[j] - mu).abs());
-                }
-            }
-            e
-        };
-        let zsum = norm_1(&zl) + norm_1(&zu);
-        let s_d = S_MAX.max((norm_1(&y) + zsum) / ((m + nw).max(1) as f64)) / S_MAX;
-        let s_c = S_MAX.max(zsum / (nw.max(1) as f64)) / S_MAX;
-        let e0 = (inf_du / s_d).max(inf_pr).max(compl(0.0) / s_c);
-        // Unscaled measures (IPOPT's absolute tests).
-        let viol_unscaled = (0..m)
-            .map(|i| c[i].abs() / ipm.con_scale[i])
-            .fold(0.0f64, f64::max);
-        let acceptable =
-            e0 <= ipm.opts.acceptable_tol && viol_unscaled <= ipm.opts.acceptable_constr_viol_tol;
+        let me = termination::measure(ipm, (&w, &y, &zl, &zu), &c, &grad, &atb);
+        let acceptable = me.acceptable(ipm);
         if acceptable {
-            // Late iterations are mostly acceptable: reuse the buffers.
-            match &mut acceptable_point {
-                Some(a) => {
-                    a.w.clone_from(&w);
-                    a.y.clone_from(&y);
-                    a.zl.clone_from(&zl);
-                    a.zu.clone_from(&zu);
-                    a.iter = iter;
-                }
-                None => {
-                    acceptable_point = Some(Iterate {
-                        w: w.clone(),
-                        y: y.clone(),
-                        zl: zl.clone(),
-                        zu: zu.clone(),
-                        iter,
-                    })
-                }
-            }
+            store_acceptable(&mut acceptable_point, (&w, &y, &zl, &zu), iter);
         }
-        let du_unscaled = inf_du / ipm.obj_scale;
-        log.push(IterLog {
-            iter,
-            objective: f / ipm.obj_scale,
-            inf_pr: viol_unscaled,
-            inf_du: du_unscaled,
-            lg_mu: mu.log10(),
-            d_norm: last.1,
-            lg_rg: last.4.map(f64::log10),
-            alpha_du: last.5,
-            alpha_pr: last.0,
-            ls: last.2,
-            tag: last.3,
-        });
+        log.push(last.log_line(iter, f / ipm.obj_scale, &me, mu));
         if let (Some(show), Some(line)) = (&ipm.opts.on_iteration, log.last()) {
             (show.0)(line);
         }
-        if e0 <= ipm.opts.tol
-            && viol_unscaled <= ipm.opts.constr_viol_tol
-            && du_unscaled <= ipm.opts.dual_inf_tol
-            && compl(0.0) / ipm.obj_scale <= ipm.opts.compl_inf_tol
-        {
+        if me.optimal(ipm, &zl, &zu) {
             end_here!(Status::Optimal, iter, "optimal");
         }
         if acceptable {
@@ -1111,225 +981,38 @@ fn run<P: Problem + ?Sized>(
         if !ipm.time_left() {
             end_here!(Status::MaxTime, iter, "time limit reached");
         }
-        // Barrier update (section 3.1, monotone Fiacco-McCormick), down to
-        // IPOPT's floor: low enough for the scaled tolerance and for the
-        // unscaled complementarity (z/obj_scale times s: HS099's objective
-        // scaled by 4e-7 needs mu near 4e-12, where tol/10 stops at 1e-9).
-        let mu_floor =
-            ipm.opts.tol.min(ipm.opts.compl_inf_tol * ipm.obj_scale) / (BARRIER_TOL_FACTOR + 1.0);
-        loop {
-            let e_mu = (inf_du / s_d).max(inf_pr).max(compl(mu) / s_c);
-            if e_mu > KAPPA_EPS * mu || mu <= mu_floor {
-                break;
-            }
-            mu = mu_floor.max((KAPPA_MU * mu).min(mu.powf(THETA_MU)));
-            tau = TAU_MIN.max(1.0 - mu);
-            filter.clear();
-        }
-        // The Newton step.
-        ipm.hess(&w, 1.0, &y);
-        let sigma = ipm.sigma(&sl, &su, &zl, &zu);
-        let min_dc = ipm.opts.always_delta_c * mu.powf(KAPPA_C);
-        let Some((mut delta_w, _)) = ipm.factor(&sigma, mu, min_dc) else {
-            end_here!(
-                Status::SingularKkt,
-                iter,
-                "no regularization gives the KKT matrix the right inertia"
-            );
+        termination::update_barrier(ipm, &me, (&zl, &zu), &mut mu, &mut tau, &mut filter);
+        let at = newton::At {
+            w: &w,
+            y: &y,
+            zl: &zl,
+            zu: &zu,
+            c: &c,
+            grad: &grad,
+            atb: &atb,
+            sl: &me.sl,
+            su: &me.su,
         };
-        let grad_phi: Vec<f64> = (0..nw)
-            .map(|j| {
-                let mut g = grad[j];
-                if ipm.has_l[j] {
-                    g -= mu / sl[j];
-                }
-                if ipm.has_u[j] {
-                    g += mu / su[j];
-                }
-                g
-            })
-            .collect();
-        let mut rhs = vec![0.0; nw + m];
-        for j in 0..nw {
-            rhs[j] = -(grad_phi[j] + atb[j]);
-        }
-        for i in 0..m {
-            rhs[nw + i] = -c[i];
-        }
-        let original = rhs.clone();
-        let mut res = ipm.solve_kkt(&mut rhs);
-        // An inaccurate solve first asks for a more stable factorization (a
-        // larger pivot threshold), as IPOPT asks MUMPS; only if that does
-        // not help is the matrix treated as singular below.
-        while res > RESIDUAL_RATIO_MAX && ipm.kkt.ldlt.increase_quality() {
-            if ipm.kkt.factor() != ipm.wanted_inertia() {
-                break;
-            }
-            rhs.copy_from_slice(&original);
-            res = ipm.solve_kkt(&mut rhs);
-        }
-        let mut retries = 0;
-        while (res > RESIDUAL_RATIO_SINGULAR || res.is_nan()) && retries < MAX_ACCURACY_RETRIES {
-            let from = if delta_w == 0.0 {
-                DELTA_W_0
-            } else {
-                KAPPA_W_PLUS * delta_w
-            };
-            // Treated as singular: δc on, δw from `from` up.
-            let delta_c = (DELTA_C_BAR * mu.powf(KAPPA_C)).max(min_dc);
-            let Some((dw, _)) = ipm.regularize(&sigma, mu, from, delta_c, KAPPA_W_PLUS) else {
-                break;
-            };
-            delta_w = dw;
-            rhs.copy_from_slice(&original);
-            res = ipm.solve_kkt(&mut rhs);
-            retries += 1;
-        }
-        let dw = rhs[..nw].to_vec();
-        let dy = rhs[nw..].to_vec();
-        if !finite(&dw) || !finite(&dy) {
-            end_here!(Status::SingularKkt, iter, "the step is not finite");
-        }
-        let dzl: Vec<f64> = (0..nw)
-            .map(|j| {
-                if ipm.has_l[j] {
-                    (mu - zl[j] * sl[j]) / sl[j] - zl[j] / sl[j] * dw[j]
-                } else {
-                    0.0
-                }
-            })
-            .collect();
-        let dzu: Vec<f64> = (0..nw)
-            .map(|j| {
-                if ipm.has_u[j] {
-                    (mu - zu[j] * su[j]) / su[j] + zu[j] / su[j] * dw[j]
-                } else {
-                    0.0
-                }
-            })
-            .collect();
-        let alpha_max = ipm.alpha_primal(&w, &dw, tau);
-        let alpha_z = Ipm::<P>::fraction_to_boundary(&zl, &dzl, tau)
-            .min(Ipm::<P>::fraction_to_boundary(&zu, &dzu, tau));
-
-        // Filter line search (section 2.3) with second-order corrections (2.4).
-        let theta = norm_1(&c);
-        let phi = ipm.phi(f, &w, mu);
-        let gphi_d: f64 = grad_phi.iter().zip(&dw).map(|(a, b)| a * b).sum();
-        let acceptable_to_filter = |th: f64, ph: f64, filter: &[(f64, f64)]| {
-            th <= theta_max && filter.iter().all(|&(ft, fp)| th < ft || ph < fp)
+        let step = match newton::step(ipm, &at, mu, tau) {
+            Ok(step) => step,
+            Err((status, why)) => end_here!(status, iter, why),
         };
-        let alpha_min = {
-            let base = if gphi_d < 0.0 {
-                GAMMA_THETA
-                    .min(-GAMMA_PHI * theta / gphi_d)
-                    .min(DELTA * theta.powf(S_THETA) / (-gphi_d).powf(S_PHI))
-            } else {
-                GAMMA_THETA
-            };
-            GAMMA_ALPHA * base
+        let from = line_search::From {
+            w: &w,
+            f,
+            c: &c,
+            atb: &atb,
+            filter: &filter,
+            theta_max,
+            theta_min,
         };
-        let mut alpha = alpha_max;
-        let mut trials = 0;
-        let mut accepted: Option<Trial> = None;
-        let mut blocked_by_filter = false;
-        let mut ct = vec![0.0; m];
-        while alpha >= alpha_min.min(alpha_max) && alpha > 1e-16 {
-            let wt: Vec<f64> = (0..nw).map(|j| w[j] + alpha * dw[j]).collect();
-            let ft = ipm.f(&wt);
-            ipm.c(&wt, &mut ct);
-            if ft.is_finite() && finite(&ct) {
-                let tht = norm_1(&ct);
-                let pht = ipm.phi(ft, &wt, mu);
-                let switching =
-                    gphi_d < 0.0 && alpha * (-gphi_d).powf(S_PHI) > DELTA * theta.powf(S_THETA);
-                let (ok, f_type) = if theta <= theta_min && switching {
-                    (le(pht, phi + ETA_PHI * alpha * gphi_d, phi), true)
-                } else {
-                    (
-                        tht <= (1.0 - GAMMA_THETA) * theta || le(pht, phi - GAMMA_PHI * theta, phi),
-                        false,
-                    )
-                };
-                if trials == 0 && ok && !acceptable_to_filter(tht, pht, &filter) {
-                    blocked_by_filter = true;
-                }
-                if ok && acceptable_to_filter(tht, pht, &filter) {
-                    accepted = Some(Trial {
-                        w: wt,
-                        f: ft,
-                        c: ct.clone(),
-                        f_type,
-                        tag: if f_type { 'f' } else { 'h' },
-                        alpha,
-                        dy: dy.clone(),
-                    });
-                    break;
-                }
-                // Second-order correction on the first trial (section 2.4).
-                if trials == 0 && tht >= theta && m > 0 {
-                    let mut c_soc: Vec<f64> = (0..m).map(|i| alpha * c[i] + ct[i]).collect();
-                    let mut theta_soc = tht;
-                    for _ in 0..P_MAX {
-                        let mut r = vec![0.0; nw + m];
-                        for j in 0..nw {
-                            r[j] = -(grad_phi[j] + atb[j]);
-                        }
-                        for i in 0..m {
-                            r[nw + i] = -c_soc[i];
-                        }
-                        ipm.solve_kkt(&mut r);
-                        let dws = &r[..nw];
-                        let a_soc = ipm.alpha_primal(&w, dws, tau);
-                        let ws: Vec<f64> = (0..nw).map(|j| w[j] + a_soc * dws[j]).collect();
-                        let fs = ipm.f(&ws);
-                        let mut cs = vec![0.0; m];
-                        ipm.c(&ws, &mut cs);
-                        if !fs.is_finite() || !finite(&cs) {
-                            break;
-                        }
-                        let ths = norm_1(&cs);
-                        let phs = ipm.phi(fs, &ws, mu);
-                        let (ok, f_type) = if theta <= theta_min && switching {
-                            (le(phs, phi + ETA_PHI * alpha * gphi_d, phi), true)
-                        } else {
-                            (
-                                ths <= (1.0 - GAMMA_THETA) * theta
-                                    || le(phs, phi - GAMMA_PHI * theta, phi),
-                                false,
-                            )
-                        };
-                        if ok && acceptable_to_filter(ths, phs, &filter) {
-                            let dys = r[nw..].to_vec();
-                            accepted = Some(Trial {
-                                w: ws,
-                                f: fs,
-                                c: cs,
-                                f_type,
-                                tag: 's',
-                                alpha: a_soc,
-                                dy: dys,
-                            });
-                            break;
-                        }
-                        let theta_old = theta_soc;
-                        theta_soc = ths;
-                        if theta_soc > KAPPA_SOC * theta_old {
-                            break;
-                        }
-                        for i in 0..m {
-                            c_soc[i] = a_soc * c_soc[i] + cs[i];
-                        }
-                    }
-                    if accepted.is_some() {
-                        break;
-                    }
-                }
-            }
-            alpha *= 0.5;
-            trials += 1;
-        }
-        if blocked_by_filter && accepted.as_ref().is_some_and(|t| t.alpha < alpha_max) {
+        let found = line_search::search(ipm, &from, &step, mu, tau);
+        if found.blocked_by_filter
+            && found
+                .accepted
+                .as_ref()
+                .is_some_and(|t| t.alpha < step.alpha_max)
+        {
             filter_blocked += 1;
         } else {
             filter_blocked = 0;
@@ -1339,33 +1022,33 @@ fn run<P: Problem + ?Sized>(
             filter_blocked = 0;
             filter_resets += 1;
         }
-        let d_norm = norm_inf(&dw);
-        let reg = (delta_w > 0.0).then_some(delta_w);
-        match accepted {
-            Some(Trial {
-                w: wt,
-                f: ft,
-                c: ctv,
-                f_type,
-                tag,
-                alpha: a,
-                dy: dy_used,
-            }) => {
-                if !f_type {
+        let (theta, phi) = (found.theta, found.phi);
+        let d_norm = norm_inf(&step.dw);
+        let reg = (step.delta_w > 0.0).then_some(step.delta_w);
+        match found.accepted {
+            Some(trial) => {
+                if !trial.f_type {
                     filter.push(((1.0 - GAMMA_THETA) * theta, phi - GAMMA_PHI * theta));
                 }
-                w = wt;
+                w = trial.w;
                 ipm.move_bounds(&w, mu);
-                f = ft;
-                c = ctv;
+                f = trial.f;
+                c = trial.c;
                 for i in 0..m {
-                    y[i] += a * dy_used[i];
+                    y[i] += trial.alpha * trial.dy[i];
                 }
                 for j in 0..nw {
-                    zl[j] += alpha_z * dzl[j];
-                    zu[j] += alpha_z * dzu[j];
+                    zl[j] += step.alpha_z * step.dzl[j];
+                    zu[j] += step.alpha_z * step.dzu[j];
                 }
-                last = (a, d_norm, trials, tag, reg, alpha_z);
+                last = LastStep {
+                    alpha_pr: trial.alpha,
+                    d_norm,
+                    trials: found.trials,
+                    tag: trial.tag,
+                    reg,
+                    alpha_du: step.alpha_z,
+                };
                 if ipm.p.stop_at(&w[..n]) {
                     end_here!(
                         Status::Stopped,
@@ -1377,73 +1060,18 @@ fn run<P: Problem + ?Sized>(
             None => {
                 // Feasibility restoration (section 3.3): see `restoration`.
                 filter.push(((1.0 - GAMMA_THETA) * theta, phi - GAMMA_PHI * theta));
-                // As IPOPT: when the method cannot go on, the last iterate
-                // that met the acceptable tolerance is returned as such (it
-                // may be this one).
-                let stalled = |ipm: &mut Ipm<'_, P>,
-                               log: Vec<IterLog>,
-                               failed: Status,
-                               msg: String| {
-                    let (status, msg, at) = match &acceptable_point {
-                        Some(a) => (
-                            Status::Acceptable,
-                            format!(
-                                "the step stalled; returned iteration {}, within the acceptable tolerance ({msg})",
-                                a.iter
-                            ),
-                            (&a.w, &a.y, &a.zl, &a.zu),
-                        ),
-                        None => (failed, msg, (&w, &y, &zl, &zu)),
-                    };
-                    finish(ipm, status, at.0, at.1, at.2, at.3, iter, log, msg)
-                };
-                if !ipm.opts.restoration {
-                    return stalled(
-                        ipm,
-                        log,
-                        Status::LineSearchFailed,
-                        "the line search failed".into(),
-                    );
-                }
-                // At a point that is already feasible, the restoration phase
-                // has nothing to restore and judges only the violation: from a
-                // near-optimal warm start of the train it moved the elastic
-                // slacks to a point 1e5 times costlier, and the solve ended at
-                // a local optimum whose first control drove the plant
-                // simulation out of its domain. As IPOPT when "restoration
-                // phase is called at almost feasible point", the solve stops
-                // there: with its acceptable iterate if it has one, else as a
-                // failure (a closed loop then retries cold).
-                if viol_unscaled
-                    <= ipm
-                        .opts
-                        .constr_viol_tol
-                        .min(ipm.opts.acceptable_constr_viol_tol)
-                {
-                    return stalled(
-                        ipm,
-                        log,
-                        Status::LineSearchFailed,
-                        "the line search failed at a feasible point".into(),
-                    );
-                }
-                let start = restoration::Start {
-                    w: &w,
-                    zl: &zl,
-                    zu: &zu,
+                let stuck = Stuck {
+                    it: (&w, &y, &zl, &zu),
+                    acceptable: acceptable_point.as_ref(),
+                    iter,
+                    viol_unscaled: me.viol_unscaled,
                     mu,
                     filter: &filter,
                     theta_max,
-                    iterations_left: ipm.opts.max_iter - iter,
                 };
-                match restoration::restore(ipm, start) {
-                    restoration::Outcome::Accepted(wr) => w = wr,
-                    restoration::Outcome::Infeasible => {
-                        end_here!(Status::LocallyInfeasible, iter, "the constraints are locally infeasible: the restoration phase converged to a point of nonzero violation");
-                    }
-                    restoration::Outcome::Failed(msg) => {
-                        return stalled(ipm, log, Status::RestorationFailed, msg)
-                    }
+                match restore(ipm, &stuck, &mut log) {
+                    Ok(wr) => w = wr,
+                    Err(solution) => return *solution,
                 }
                 f = ipm.f(&w);
                 ipm.c(&w, &mut c);
@@ -1454,36 +1082,18 @@ fn run<P: Problem + ?Sized>(
                         "a function is not finite after restoration"
                     );
                 }
-                // Fresh multipliers after restoration.
-                let (sl, su) = ipm.slacks(&w);
-                for j in 0..nw {
-                    if ipm.has_l[j] {
-                        zl[j] = (mu / sl[j]).min(1e3);
-                    }
-                    if ipm.has_u[j] {
-                        zu[j] = (mu / su[j]).min(1e3);
-                    }
-                }
-                ipm.grad_f(&w, &mut grad);
-                ipm.jac(&w);
-                y = ls_multipliers(ipm, &grad, &zl, &zu);
-                last = (1.0, d_norm, trials, 'r', reg, 1.0);
+                (y, zl, zu) = fresh_multipliers(ipm, &w, mu, &mut grad);
+                last = LastStep {
+                    alpha_pr: 1.0,
+                    d_norm,
+                    trials: found.trials,
+                    tag: 'r',
+                    reg,
+                    alpha_du: 1.0,
+                };
             }
         }
-        // Keep the bound multipliers near mu / slack (section 3.7, eq. 16).
-        let (sl, su) = ipm.slacks(&w);
-        for j in 0..nw {
-            if ipm.has_l[j] {
-                zl[j] = zl[j]
-                    .min(KAPPA_SIGMA * mu / sl[j])
-                    .max(mu / (KAPPA_SIGMA * sl[j]));
-            }
-            if ipm.has_u[j] {
-                zu[j] = zu[j]
-                    .min(KAPPA_SIGMA * mu / su[j])
-                    .max(mu / (KAPPA_SIGMA * su[j]));
-            }
-        }
+        keep_multipliers_near_barrier(ipm, &w, mu, &mut zl, &mut zu);
         ipm.grad_f(&w, &mut grad);
         ipm.jac(&w);
         if !finite(&grad) || !finite(&ipm.jac_vals) {
@@ -1495,6 +1105,214 @@ fn run<P: Problem + ?Sized>(
         }
     }
     unreachable!("the loop returns at max_iter")
+}
+
+/// An iterate where the line search found no step.
+struct Stuck<'a> {
+    it: (&'a [f64], &'a [f64], &'a [f64], &'a [f64]),
+    /// The last iterate within the acceptable tolerance.
+    acceptable: Option<&'a Iterate>,
+    iter: usize,
+    viol_unscaled: f64,
+    mu: f64,
+    filter: &'a [(f64, f64)],
+    theta_max: f64,
+}
+
+/// After a failed line search: the restoration phase's point, or the solve's
+/// end. As IPOPT, when the method cannot go on, the last iterate that met the
+/// acceptable tolerance is returned as such (it may be this one).
+fn restore<P: Problem + ?Sized>(
+    ipm: &mut Ipm<'_, P>,
+    stuck: &Stuck,
+    log: &mut Vec<IterLog>,
+) -> Result<Vec<f64>, Box<Solution>> {
+    let iter = stuck.iter;
+    let mut stalled = |ipm: &mut Ipm<'_, P>, failed: Status, msg: String| {
+        let (status, msg, at) = match stuck.acceptable {
+            Some(a) => (
+                Status::Acceptable,
+                format!(
+                    "the step stalled; returned iteration {}, within the acceptable tolerance ({msg})",
+                    a.iter
+                ),
+                (&a.w[..], &a.y[..], &a.zl[..], &a.zu[..]),
+            ),
+            None => (failed, msg, stuck.it),
+        };
+        let log = std::mem::take(log);
+        Box::new(finish(ipm, status, at.0, at.1, at.2, at.3, iter, log, msg))
+    };
+    if !ipm.opts.restoration {
+        return Err(stalled(
+            ipm,
+            Status::LineSearchFailed,
+            "the line search failed".into(),
+        ));
+    }
+    // At a point that is already feasible, the restoration phase has
+    // nothing to restore and judges only the violation: from a near-optimal
+    // warm start of the train it moved the elastic slacks to a point 1e5
+    // times costlier, and the solve ended at a local optimum whose first
+    // control drove the plant simulation out of its domain. As IPOPT when
+    // "restoration phase is called at almost feasible point", the solve
+    // stops there: with its acceptable iterate if it has one, else as a
+    // failure (a closed loop then retries cold).
+    if stuck.viol_unscaled
+        <= ipm
+            .opts
+            .constr_viol_tol
+            .min(ipm.opts.acceptable_constr_viol_tol)
+    {
+        return Err(stalled(
+            ipm,
+            Status::LineSearchFailed,
+            "the line search failed at a feasible point".into(),
+        ));
+    }
+    let (w, _, zl, zu) = stuck.it;
+    let start = restoration::Start {
+        w,
+        zl,
+        zu,
+        mu: stuck.mu,
+        filter: stuck.filter,
+        theta_max: stuck.theta_max,
+        iterations_left: ipm.opts.max_iter - iter,
+    };
+    match restoration::restore(ipm, start) {
+        restoration::Outcome::Accepted(wr) => Ok(wr),
+        restoration::Outcome::Infeasible => {
+            let (w, y, zl, zu) = stuck.it;
+            Err(Box::new(finish(
+                ipm,
+                Status::LocallyInfeasible,
+                w,
+                y,
+                zl,
+                zu,
+                iter,
+                std::mem::take(log),
+                "the constraints are locally infeasible: the restoration phase converged to a point of nonzero violation".into(),
+            )))
+        }
+        restoration::Outcome::Failed(msg) => Err(stalled(ipm, Status::RestorationFailed, msg)),
+    }
+}
+
+/// What the iteration log's next line says about the step that led to it.
+#[derive(Default)]
+struct LastStep {
+    alpha_pr: f64,
+    d_norm: f64,
+    trials: usize,
+    tag: char,
+    reg: Option<f64>,
+    alpha_du: f64,
+}
+
+impl LastStep {
+    fn log_line(
+        &self,
+        iter: usize,
+        objective: f64,
+        me: &termination::Measures,
+        mu: f64,
+    ) -> IterLog {
+        IterLog {
+            iter,
+            objective,
+            inf_pr: me.viol_unscaled,
+            inf_du: me.du_unscaled,
+            lg_mu: mu.log10(),
+            d_norm: self.d_norm,
+            lg_rg: self.reg.map(f64::log10),
+            alpha_du: self.alpha_du,
+            alpha_pr: self.alpha_pr,
+            ls: self.trials,
+            tag: self.tag,
+        }
+    }
+}
+
+/// Keep `(w, y, zl, zu)` as the last acceptable iterate (reusing the buffers:
+/// late iterations are mostly acceptable).
+fn store_acceptable(
+    slot: &mut Option<Iterate>,
+    (w, y, zl, zu): (&[f64], &[f64], &[f64], &[f64]),
+    iter: usize,
+) {
+    match slot {
+        Some(a) => {
+            a.w.clear();
+            a.w.extend_from_slice(w);
+            a.y.clear();
+            a.y.extend_from_slice(y);
+            a.zl.clear();
+            a.zl.extend_from_slice(zl);
+            a.zu.clear();
+            a.zu.extend_from_slice(zu);
+            a.iter = iter;
+        }
+        None => {
+            *slot = Some(Iterate {
+                w: w.to_vec(),
+                y: y.to_vec(),
+                zl: zl.to_vec(),
+                zu: zu.to_vec(),
+                iter,
+            })
+        }
+    }
+}
+
+/// Multipliers after the restoration phase: bound multipliers mu / slack
+/// (at most 1e3), constraint multipliers by least squares; `grad` and the
+/// Jacobian are evaluated at `w` on the way.
+fn fresh_multipliers<P: Problem + ?Sized>(
+    ipm: &mut Ipm<'_, P>,
+    w: &[f64],
+    mu: f64,
+    grad: &mut [f64],
+) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let nw = ipm.nw;
+    let (sl, su) = ipm.slacks(w);
+    let (mut zl, mut zu) = (vec![0.0; nw], vec![0.0; nw]);
+    for j in 0..nw {
+        if ipm.has_l[j] {
+            zl[j] = (mu / sl[j]).min(1e3);
+        }
+        if ipm.has_u[j] {
+            zu[j] = (mu / su[j]).min(1e3);
+        }
+    }
+    ipm.grad_f(w, grad);
+    ipm.jac(w);
+    let y = ls_multipliers(ipm, grad, &zl, &zu);
+    (y, zl, zu)
+}
+
+/// Keep the bound multipliers near mu / slack (section 3.7, eq. 16).
+fn keep_multipliers_near_barrier<P: Problem + ?Sized>(
+    ipm: &Ipm<'_, P>,
+    w: &[f64],
+    mu: f64,
+    zl: &mut [f64],
+    zu: &mut [f64],
+) {
+    let (sl, su) = ipm.slacks(w);
+    for j in 0..ipm.nw {
+        if ipm.has_l[j] {
+            zl[j] = zl[j]
+                .min(KAPPA_SIGMA * mu / sl[j])
+                .max(mu / (KAPPA_SIGMA * sl[j]));
+        }
+        if ipm.has_u[j] {
+            zu[j] = zu[j]
+                .min(KAPPA_SIGMA * mu / su[j])
+                .max(mu / (KAPPA_SIGMA * su[j]));
+        }
+    }
 }
 
 /// A stored iterate: primal (with slacks), constraint and bound multipliers.
