@@ -19,6 +19,7 @@
 // Layouts are indexed by (element, point, state) as the method is written.
 #![allow(clippy::needless_range_loop)]
 
+mod build;
 pub mod nl;
 pub mod radau;
 pub mod scenario;
@@ -26,13 +27,12 @@ pub mod static_nlp;
 pub use static_nlp::StaticNlp;
 pub mod steady;
 
-use crate::expr::kernel::{Kernel, KernelKind, KernelSet};
+use crate::expr::kernel::KernelSet;
 use crate::jit::evaluator::{Evaluator, Part};
 pub use crate::model::Guess;
 use crate::model::{ControlHold, CostSampling, Model, VarId, VarKind};
 use crate::solve::Problem;
 use radau::Radau;
-use std::collections::HashMap;
 use std::sync::Arc;
 
 pub use crate::jit::ModelCode;
@@ -372,561 +372,50 @@ impl CollocatedNlp {
         Ok(CollocatedNlp::new(code, spec)?.sizes())
     }
 
+    /// The NLP of `spec` on `code`'s model (see [`build`] for the steps).
     pub fn new(code: &ModelCode, spec: OcpSpec) -> Result<Self, TranscribeError> {
         let (model, set): (&Model, &KernelSet) = (&code.model, &code.set);
-        let dae = set
-            .kernels
-            .iter()
-            .position(|k| k.kind == KernelKind::Dae)
-            .ok_or_else(|| TranscribeError("the model has no DAE equations to collocate".into()))?;
-        let states: Vec<VarId> = model.vars_of(VarKind::State).map(|(v, _)| v).collect();
-        let algebraics: Vec<VarId> = model.vars_of(VarKind::Algebraic).map(|(v, _)| v).collect();
-        let controls: Vec<VarId> = model.vars_of(VarKind::Control).map(|(v, _)| v).collect();
-        let (nx, nz, nu) = (states.len(), algebraics.len(), controls.len());
-        let (ne, kk) = (spec.horizon, spec.collocation);
-        if ne == 0 || !(1..=5).contains(&kk) || spec.step.is_nan() || spec.step <= 0.0 {
-            return Err(TranscribeError(
-                "horizon >= 1, collocation 1..5 and step > 0 are needed".into(),
-            ));
-        }
-        if spec.qih().is_some() && spec.region().is_none() {
-            return Err(TranscribeError(
-                "the scenario asks for QIH terminal conditions: compute them first (control::terminal::for_scenario)".into(),
-            ));
-        }
-        let radau = Radau::new(kk);
-        let h = spec.step;
-        let layout = Layout {
-            nx,
-            nz,
-            nu,
-            kk,
-            ku: match spec.controls {
-                ControlHold::Element => 1,
-                ControlHold::Points => kk,
-            },
-        };
-        let x0_at = |s: usize| s;
-        let xv = |e, j, s| layout.xv(e, j, s);
-        let zv = |e, k, a| layout.zv(e, k, a);
-        let uv = |e, k, c| layout.uv(e, k, c);
-        let mut n = layout.base(ne);
-        let first_slack = n;
-        // The element each variable and row belongs to (None: x_0, endpoint and
-        // terminal parts), for the receding-horizon shift.
-        let mut var_elem: Vec<Option<usize>> = (0..n).map(|j| layout.element_of(j)).collect();
-        let mut row_elem: Vec<Option<usize>> = Vec::new();
-
-        // Column maps: the kernel columns are [der(states), states, algebraics, controls].
-        let kernel0: &Kernel = &set.kernels[dae];
-        let ncols = kernel0.columns.len();
-        debug_assert_eq!(ncols, 2 * nx + nz + nu);
-        let mut points: Vec<ColMap> = Vec::new();
-        let mut point_where: Vec<PointWhere> = Vec::new();
-        let mut colloc_point = vec![vec![0usize; kk]; ne];
-        for (e, row) in colloc_point.iter_mut().enumerate() {
-            for (k, slot) in row.iter_mut().enumerate() {
-                let mut cm: ColMap = vec![Vec::new(); ncols];
-                for s in 0..nx {
-                    cm[s] = (0..=kk).map(|j| (xv(e, j, s), radau.d[k][j] / h)).collect();
-                    cm[nx + s] = vec![(xv(e, k + 1, s), 1.0)];
-                }
-                for a in 0..nz {
-                    cm[2 * nx + a] = vec![(zv(e, k, a), 1.0)];
-                }
-                for c in 0..nu {
-                    cm[2 * nx + nz + c] = vec![(uv(e, k, c), 1.0)];
-                }
-                *slot = points.len();
-                points.push(cm);
-                point_where.push(PointWhere {
-                    element: e,
-                    point: Some(k),
-                    time: (e as f64 + radau.tau[k]) * h,
-                });
-            }
-        }
-        let mut start_point = vec![0usize; ne];
-        for (e, slot) in start_point.iter_mut().enumerate() {
-            let mut cm: ColMap = vec![Vec::new(); ncols];
-            for s in 0..nx {
-                cm[nx + s] = vec![(xv(e, 0, s), 1.0)];
-            }
-            // The element's first control value is in force at its start.
-            for c in 0..nu {
-                cm[2 * nx + nz + c] = vec![(uv(e, 0, c), 1.0)];
-            }
-            *slot = points.len();
-            points.push(cm);
-            point_where.push(PointWhere {
-                element: e,
-                point: None,
-                time: e as f64 * h,
-            });
-        }
-        let end_point = {
-            let mut cm: ColMap = vec![Vec::new(); ncols];
-            for s in 0..nx {
-                cm[nx + s] = vec![(xv(ne - 1, kk, s), 1.0)];
-            }
-            for a in 0..nz {
-                cm[2 * nx + a] = vec![(zv(ne - 1, kk - 1, a), 1.0)];
-            }
-            for c in 0..nu {
-                cm[2 * nx + nz + c] = vec![(uv(ne - 1, kk - 1, c), 1.0)];
-            }
-            points.push(cm);
-            point_where.push(PointWhere {
-                element: ne - 1,
-                point: Some(kk - 1),
-                time: ne as f64 * h,
-            });
-            points.len() - 1
-        };
-
-        // Variable bounds and names.
-        let mut xl = vec![f64::NEG_INFINITY; n];
-        let mut xu = vec![f64::INFINITY; n];
-        let mut var_names = vec![String::new(); n];
-        // The model's `scale` of each NLP variable and row (1 where none).
-        let mut var_scale = vec![1.0; n];
-        let scale_of = |v: VarId| model.var(v).scale.unwrap_or(1.0);
-        let name = |v: VarId| model.var(v).name.clone();
-        for s in 0..nx {
-            var_names[x0_at(s)] = format!("{}@0", name(states[s]));
-            var_scale[x0_at(s)] = scale_of(states[s]);
-        }
-        for e in 0..ne {
-            for k in 0..kk {
-                for s in 0..nx {
-                    let v = model.var(states[s]);
-                    let j = xv(e, k + 1, s);
-                    if v.soft.is_none() {
-                        xl[j] = v.lo;
-                        xu[j] = v.hi;
-                    }
-                    var_names[j] = format!("{}@{}", v.name, e as f64 + radau.tau[k]);
-                    var_scale[j] = scale_of(states[s]);
-                }
-                for a in 0..nz {
-                    let v = model.var(algebraics[a]);
-                    let j = zv(e, k, a);
-                    if v.soft.is_none() {
-                        xl[j] = v.lo;
-                        xu[j] = v.hi;
-                    }
-                    var_names[j] = format!("{}@{}", v.name, e as f64 + radau.tau[k]);
-                    var_scale[j] = scale_of(algebraics[a]);
-                }
-            }
-            for piece in 0..layout.ku {
-                for c in 0..nu {
-                    let v = model.var(controls[c]);
-                    let j = uv(e, piece, c);
-                    xl[j] = v.lo;
-                    xu[j] = v.hi;
-                    var_scale[j] = scale_of(controls[c]);
-                    var_names[j] = if layout.ku == 1 {
-                        format!("{}@{e}", v.name)
-                    } else {
-                        format!("{}@{}", v.name, e as f64 + radau.tau[piece])
-                    };
-                }
-            }
-        }
-        // Initial guess (see `Guess`).
-        let mut x_init = vec![0.0; n];
-        let horizon_time = ne as f64 * h;
-        let state_at = |s: usize, t: f64| {
-            let target = spec.setpoint[states[s].index()];
-            guessed_state(spec.guess, spec.x0[s], target, t / horizon_time)
-        };
-        for s in 0..nx {
-            x_init[x0_at(s)] = spec.x0[s];
-            for e in 0..ne {
-                for j in 1..=kk {
-                    x_init[xv(e, j, s)] = state_at(s, (e as f64 + radau.tau[j - 1]) * h);
-                }
-            }
-        }
-        let other = |v: VarId| match spec.guess {
-            Guess::Constant => model.var(v).init.unwrap_or(0.0),
-            Guess::Linear => spec.setpoint[v.index()],
-        };
-        for e in 0..ne {
-            for k in 0..kk {
-                for a in 0..nz {
-                    x_init[zv(e, k, a)] = other(algebraics[a]);
-                }
-            }
-            for piece in 0..layout.ku {
-                for c in 0..nu {
-                    x_init[uv(e, piece, c)] = other(controls[c]);
-                }
-            }
-        }
-
-        // Rows.
-        let mut gl = Vec::new();
-        let mut gu = Vec::new();
-        let mut row_names = Vec::new();
-        let mut row_scale = Vec::new();
-        let mut linear: Vec<LinearRow> = Vec::new();
-        let mut blocks: Vec<Block> = Vec::new();
-        let mut linear_obj: Vec<(usize, f64)> = Vec::new();
-        for s in 0..nx {
-            linear.push((gl.len(), vec![(x0_at(s), 1.0)], 0.0));
-            gl.push(spec.x0[s]);
-            gu.push(spec.x0[s]);
-            row_names.push(format!("initial {}", name(states[s])));
-            row_scale.push(scale_of(states[s]));
-            row_elem.push(None);
-        }
-        let constraints = set
-            .kernels
-            .iter()
-            .position(|k| k.kind == KernelKind::Constraints);
-        for e in 0..ne {
-            for k in 0..kk {
-                let p = colloc_point[e][k];
-                blocks.push(Block {
-                    point: p,
-                    kernel: dae,
-                    row0: Some(gl.len()),
-                    weight: 0.0,
-                });
-                for (i, r) in kernel0.rows.iter().enumerate() {
-                    gl.push(0.0);
-                    gu.push(0.0);
-                    row_names.push(format!("{r}@{}", e as f64 + radau.tau[k]));
-                    row_scale.push(model.equations.get(i).and_then(|q| q.scale).unwrap_or(1.0));
-                    row_elem.push(Some(e));
-                }
-                if let Some(ck) = constraints {
-                    let row0 = gl.len();
-                    blocks.push(Block {
-                        point: p,
-                        kernel: ck,
-                        row0: Some(row0),
-                        weight: 0.0,
-                    });
-                    for (i, c) in model.constraints.iter().enumerate() {
-                        match c.soft {
-                            None => {
-                                gl.push(c.lo);
-                                gu.push(c.hi);
-                            }
-                            // `soft 0`: held at steady state only.
-                            Some(Some(0.0)) => {
-                                gl.push(f64::NEG_INFINITY);
-                                gu.push(f64::INFINITY);
-                            }
-                            Some(pen) => {
-                                // g + eps_lo - eps_hi within [lo, hi], eps >= 0.
-                                gl.push(c.lo);
-                                gu.push(c.hi);
-                                let rho = pen.unwrap_or(spec.penalty);
-                                let mut terms = Vec::new();
-                                if c.lo.is_finite() {
-                                    terms.push((n, 1.0));
-                                    linear_obj.push((n, rho));
-                                    xl.push(0.0);
-                                    xu.push(f64::INFINITY);
-                                    x_init.push(0.0);
-                                    var_names.push(format!("slack lo {}@{e}", c.name));
-                                    var_scale.push(c.scale.unwrap_or(1.0));
-                                    var_elem.push(Some(e));
-                                    n += 1;
-                                }
-                                if c.hi.is_finite() {
-                                    terms.push((n, -1.0));
-                                    linear_obj.push((n, rho));
-                                    xl.push(0.0);
-                                    xu.push(f64::INFINITY);
-                                    x_init.push(0.0);
-                                    var_names.push(format!("slack hi {}@{e}", c.name));
-                                    var_scale.push(c.scale.unwrap_or(1.0));
-                                    var_elem.push(Some(e));
-                                    n += 1;
-                                }
-                                linear.push((row0 + i, terms, 0.0));
-                            }
-                        }
-                        row_names.push(format!("{}@{}", c.name, e as f64 + radau.tau[k]));
-                        row_scale.push(c.scale.unwrap_or(1.0));
-                        row_elem.push(Some(e));
-                    }
-                }
-            }
-        }
-        // Soft bounds at element ends, the sampling instants t = 1..N-1, and
-        // t = N where no terminal condition holds z_N (thesis 3.2c-d with
-        // 3.2g, and 2.17 whose sums run to N; x_0 is fixed, so bounds there
-        // would only add a constant): x + eps_lo >= lo, x - eps_hi <= hi, for
-        // states and for algebraics (defined at the end point, which Radau
-        // collocates). At element starts z_N would be free, and an optimum
-        // may then run its last element out of the model's domain, which the
-        // next warm start inherits (docs/performance.md, tuning decisions).
-        // With an endpoint or a terminal region, that holds z_N instead, as
-        // in 3.2.
-        let bounded_ends = if !matches!(spec.terminal, TerminalCondition::Free) {
-            ne - 1
-        } else {
-            ne
-        };
-        // Entry k: state k, or algebraic k - nx; its value at element e's end.
-        let at_end = |e: usize, k: usize| {
-            if k < nx {
-                xv(e, kk, k)
-            } else {
-                zv(e, kk - 1, k - nx)
-            }
-        };
-        let soft_at_end: Vec<(usize, VarId)> = states
-            .iter()
-            .chain(&algebraics)
-            .copied()
-            .enumerate()
-            .filter(|(_, v)| matches!(model.var(*v).soft, Some(p) if p != Some(0.0)))
-            .collect();
-        for e in 0..bounded_ends {
-            for &(k, sv) in &soft_at_end {
-                let v = model.var(sv);
-                let rho = v.soft.flatten().unwrap_or(spec.penalty);
-                for (bound, sign, is_lo) in [(v.lo, 1.0, true), (v.hi, -1.0, false)] {
-                    if !bound.is_finite() {
-                        continue;
-                    }
-                    linear.push((gl.len(), vec![(at_end(e, k), 1.0), (n, sign)], 0.0));
-                    if is_lo {
-                        gl.push(bound);
-                        gu.push(f64::INFINITY);
-                    } else {
-                        gl.push(f64::NEG_INFINITY);
-                        gu.push(bound);
-                    }
-                    let side = if is_lo { "lower" } else { "upper" };
-                    row_names.push(format!("soft {side} {}@{}", v.name, e + 1));
-                    row_scale.push(v.scale.unwrap_or(1.0));
-                    row_elem.push(Some(e));
-                    linear_obj.push((n, rho));
-                    xl.push(0.0);
-                    xu.push(f64::INFINITY);
-                    x_init.push(0.0);
-                    var_names.push(format!("slack {side} {}@{}", v.name, e + 1));
-                    var_scale.push(v.scale.unwrap_or(1.0));
-                    var_elem.push(Some(e));
-                    n += 1;
-                }
-            }
-        }
-        let mut endpoint_rows = Vec::new();
-        if let TerminalCondition::Endpoint { soft } = spec.terminal {
-            for (s, &sv) in states.iter().enumerate() {
-                let target = spec.setpoint[sv.index()];
-                endpoint_rows.push((gl.len(), s));
-                let mut terms = vec![(xv(ne - 1, kk, s), 1.0)];
-                if soft {
-                    // z_N - eps_hi + eps_lo = x_ss, penalty rho (eps_hi + eps_lo).
-                    for (sign, side) in [(-1.0, "hi"), (1.0, "lo")] {
-                        terms.push((n, sign));
-                        linear_obj.push((n, spec.penalty));
-                        xl.push(0.0);
-                        xu.push(f64::INFINITY);
-                        x_init.push(0.0);
-                        var_names.push(format!("slack endpoint {side} {}", name(sv)));
-                        var_scale.push(scale_of(sv));
-                        var_elem.push(None);
-                        n += 1;
-                    }
-                }
-                linear.push((gl.len(), terms, 0.0));
-                gl.push(target);
-                gu.push(target);
-                row_names.push(format!("endpoint {}", name(sv)));
-                row_scale.push(scale_of(sv));
-                row_elem.push(None);
-            }
-        }
-        // QIH terminal region (3.2g): |z_N - x_ss|^2 - eps_f <= c_f^2, eps_f >= 0
-        // with the scenario's penalty; the quadratic part is evaluated in
-        // `terminal_terms`, the slack is a linear term.
-        let end_vars: Vec<usize> = (0..nx).map(|s| xv(ne - 1, kk, s)).collect();
-        let mut terminal_row = None;
-        if let Some(ts) = spec.region() {
-            let row = gl.len();
-            linear.push((row, vec![(n, -1.0)], 0.0));
-            linear_obj.push((n, spec.penalty));
-            xl.push(0.0);
-            xu.push(f64::INFINITY);
-            x_init.push(0.0);
-            var_names.push("slack terminal region".into());
-            var_scale.push(1.0);
-            var_elem.push(None);
-            n += 1;
-            gl.push(f64::NEG_INFINITY);
-            gu.push(ts.radius * ts.radius);
-            row_names.push("terminal region".into());
-            row_scale.push(1.0);
-            row_elem.push(None);
-            terminal_row = Some(row);
-        }
-        let m = gl.len();
-        debug_assert_eq!((var_elem.len(), row_elem.len()), (n, m));
-        debug_assert_eq!((var_scale.len(), row_scale.len()), (n, m));
-        debug_assert_eq!(kernel0.rows.len(), model.equations.len());
-        let shift_var = shift_map(&var_elem, ne);
-        let shift_row = shift_map(&row_elem, ne);
+        let cx = build::Context::new(model, set, &spec)?;
+        let pts = build::kernel_points(&cx);
+        let mut vars = build::element_vars(&cx);
+        let first_slack = vars.len();
+        let mut rows = build::Rows::default();
+        let mut blocks = Vec::new();
+        build::initial_rows(&cx, &mut rows);
+        build::collocation_rows(&cx, &pts, &mut vars, &mut rows, &mut blocks);
+        build::soft_bound_rows(&cx, &mut vars, &mut rows);
+        let endpoint_rows = build::endpoint_rows(&cx, &mut vars, &mut rows);
+        let terminal_row = build::terminal_region_row(&cx, &mut vars, &mut rows);
+        build::objective_blocks(&cx, &pts, &mut blocks)?;
+        let (n, m) = (vars.len(), rows.len());
+        debug_assert_eq!((vars.elem.len(), rows.elem.len()), (n, m));
+        debug_assert_eq!((vars.scale.len(), rows.scale.len()), (n, m));
+        debug_assert_eq!(cx.dae_kernel().rows.len(), model.equations.len());
+        let ne = spec.horizon;
+        let shift_var = shift_map(&vars.elem, ne);
+        let shift_row = shift_map(&rows.elem, ne);
         let mut elastic_rows = vec![false; m];
-        for (row, terms, _) in &linear {
+        for (row, terms, _) in &rows.linear {
             if terms.iter().any(|&(j, _)| j >= first_slack) {
                 elastic_rows[*row] = true;
             }
         }
-
-        // Objective blocks.
-        for &(w, k) in &spec.objective {
-            let cost = &set.kernels[k];
-            if scenario::is_terminal_cost(model, set, k) {
-                blocks.push(Block {
-                    point: end_point,
-                    kernel: k,
-                    row0: None,
-                    weight: w,
-                });
-                continue;
-            }
-            match spec.sampling {
-                CostSampling::ElementStart => {
-                    if layout.ku > 1 {
-                        return Err(TranscribeError(format!(
-                            "{} is sampled at element starts, where only the first of an element's control values is in force: with `controls = points` use `stage_cost = quadrature`, so that every value is weighed",
-                            cost.name
-                        )));
-                    }
-                    let uses_z = cost
-                        .jac
-                        .entries
-                        .iter()
-                        .any(|&(_, c)| (2 * nx..2 * nx + nz).contains(&(c as usize)));
-                    if uses_z {
-                        return Err(TranscribeError(format!(
-                            "{} uses algebraic variables, which are not defined at element starts: use `stage_cost = quadrature`",
-                            cost.name
-                        )));
-                    }
-                    // The thesis's discrete sum over i = 0..N-1 (no factor h).
-                    for &p in &start_point {
-                        blocks.push(Block {
-                            point: p,
-                            kernel: k,
-                            row0: None,
-                            weight: w,
-                        });
-                    }
-                }
-                CostSampling::Quadrature => {
-                    for e in 0..ne {
-                        for kq in 0..kk {
-                            blocks.push(Block {
-                                point: colloc_point[e][kq],
-                                kernel: k,
-                                row0: None,
-                                weight: w * h * radau.b[kq],
-                            });
-                        }
-                    }
-                }
-            }
-        }
-
-        // Plans: scatter the kernels' sparse derivatives into the NLP's.
-        let mut jac_index: HashMap<(usize, usize), usize> = HashMap::new();
-        let mut jac_struct = Vec::new();
-        let mut jac_plan = Vec::new();
-        let mut grad_plan = Vec::new();
-        let mut hess_index: HashMap<(usize, usize), usize> = HashMap::new();
-        let mut hess_struct = Vec::new();
-        let mut hess_plan = Vec::new();
-        let entry = |index: &mut HashMap<(usize, usize), usize>,
-                     st: &mut Vec<(usize, usize)>,
-                     key: (usize, usize)|
-         -> usize {
-            *index.entry(key).or_insert_with(|| {
-                st.push(key);
-                st.len() - 1
-            })
-        };
-        for (b, blk) in blocks.iter().enumerate() {
-            let kernel = &set.kernels[blk.kernel];
-            let cm = &points[blk.point];
-            for (p, &(i, c)) in kernel.jac.entries.iter().enumerate() {
-                for &(v, a) in &cm[c as usize] {
-                    match blk.row0 {
-                        Some(r0) => {
-                            let idx = entry(&mut jac_index, &mut jac_struct, (r0 + i as usize, v));
-                            jac_plan.push((b, p, idx, a));
-                        }
-                        None => grad_plan.push((b, p, v, a)),
-                    }
-                }
-            }
-            for (p, &(r, c)) in kernel.hess.entries.iter().enumerate() {
-                let (lr, lc) = (&cm[r as usize], &cm[c as usize]);
-                for (i, &(v1, a1)) in lr.iter().enumerate() {
-                    for (j, &(v2, a2)) in lc.iter().enumerate() {
-                        // G = T' H T over NLP variables, stored as its lower triangle:
-                        // a diagonal kernel entry gives each unordered pair once, an
-                        // off-diagonal one gives both orders (twice on G's diagonal).
-                        let _ = (i, j);
-                        let coef = if r == c {
-                            if v1 < v2 {
-                                continue;
-                            }
-                            a1 * a2
-                        } else if v1 == v2 {
-                            2.0 * a1 * a2
-                        } else {
-                            a1 * a2
-                        };
-                        let key = if v1 >= v2 { (v1, v2) } else { (v2, v1) };
-                        let idx = entry(&mut hess_index, &mut hess_struct, key);
-                        hess_plan.push((b, p, idx, coef));
-                    }
-                }
-            }
-        }
-        // Terminal terms: Jacobian entries of the region row, Hessian entries of
-        // the cost's P and of the region's 2 I.
-        let mut terminal_jac = Vec::new();
-        let mut terminal_hess = Vec::new();
-        if spec.region().is_some() {
-            for i in 0..nx {
-                if let Some(row) = terminal_row {
-                    terminal_jac.push(entry(&mut jac_index, &mut jac_struct, (row, end_vars[i])));
-                }
-                for j in 0..=i {
-                    let idx = entry(
-                        &mut hess_index,
-                        &mut hess_struct,
-                        (end_vars[i], end_vars[j]),
-                    );
-                    terminal_hess.push((idx, i, j));
-                }
-            }
-        }
-        let mut jac_const = Vec::new();
-        for (row, terms, _) in &linear {
-            for &(v, a) in terms {
-                let idx = entry(&mut jac_index, &mut jac_struct, (*row, v));
-                jac_const.push((idx, a));
-            }
-        }
-        // Group plans by block for locality.
-        jac_plan.sort_by_key(|t| t.0);
-        hess_plan.sort_by_key(|t| t.0);
-        grad_plan.sort_by_key(|t| t.0);
-        let inputs = set.layout.default_inputs(model);
+        let l = cx.layout;
+        let end_vars: Vec<usize> = (0..l.nx).map(|s| l.xv(ne - 1, l.kk, s)).collect();
+        let terminal = spec
+            .region()
+            .is_some()
+            .then_some((&end_vars[..], terminal_row));
+        let plans = build::scatter_plans(set, &pts.points, &blocks, &rows.linear, terminal);
+        let scaling = (vars.scale.iter().chain(&rows.scale).any(|&f| f != 1.0))
+            .then(|| (vars.scale.clone(), rows.scale.clone()));
+        let build::Context {
+            states,
+            controls,
+            layout,
+            radau,
+            ..
+        } = cx;
         Ok(CollocatedNlp {
             model: code.model.clone(),
             set: code.set.clone(),
@@ -938,29 +427,28 @@ impl CollocatedNlp {
             layout,
             n,
             m,
-            points,
-            point_where,
+            points: pts.points,
+            point_where: pts.point_where,
             blocks,
-            xl,
-            xu,
-            gl,
-            gu,
-            x_init,
-            linear,
-            linear_obj,
-            jac_struct,
-            jac_plan,
-            jac_const,
-            hess_struct,
-            hess_plan,
-            grad_plan,
-            inputs,
+            xl: vars.xl,
+            xu: vars.xu,
+            gl: rows.gl,
+            gu: rows.gu,
+            x_init: vars.init,
+            linear: rows.linear,
+            linear_obj: vars.penalties,
+            jac_struct: plans.jac_struct,
+            jac_plan: plans.jac_plan,
+            jac_const: plans.jac_const,
+            hess_struct: plans.hess_struct,
+            hess_plan: plans.hess_plan,
+            grad_plan: plans.grad_plan,
+            inputs: set.layout.default_inputs(model),
             buf: Vec::new(),
             scratch: Vec::new(),
-            var_names,
-            scaling: (var_scale.iter().chain(&row_scale).any(|&f| f != 1.0))
-                .then(|| (var_scale.clone(), row_scale.clone())),
-            row_names,
+            var_names: vars.names,
+            scaling,
+            row_names: rows.names,
             endpoint_rows,
             first_slack,
             elastic_rows,
@@ -968,8 +456,8 @@ impl CollocatedNlp {
             shift_row,
             end_vars,
             terminal_row,
-            terminal_jac,
-            terminal_hess,
+            terminal_jac: plans.terminal_jac,
+            terminal_hess: plans.terminal_hess,
         })
     }
 
