@@ -1,7 +1,7 @@
 //! The interior-point solver on the Hock-Schittkowski set and on problems that
 //! must end with a clear status.
 
-mod common;
+use crate::common;
 
 use nmpcc::lang::Options;
 use nmpcc::solve::{self, Solution, Status};

@@ -1,7 +1,7 @@
 //! The closed loop: convergence in the nominal case, reproducibility under a
 //! seed, the fallback on a failed NLP, and a thesis number (Table 5.2).
 
-mod common;
+use crate::common;
 
 use nmpcc::control::closed_loop::{LoopRun, LoopSettings};
 use nmpcc::pipeline::{Prepare, RegionSource, ScenarioProblem};

@@ -87,14 +87,34 @@ pub fn nmpcc_json(args: &[&str]) -> serde_json::Value {
 /// IPOPT (benches/ipopt_nl.py, CasADi) on an .nl file with exact bounds: its
 /// JSON line.
 pub fn ipopt_nl(nl: &std::path::Path) -> serde_json::Value {
+    ipopt(nl, &[])
+}
+
+/// IPOPT on an .nl file with exact bounds (as nmpcc keeps its elastic
+/// slacks') and the script's further options `extra`: its JSON line.
+pub fn ipopt(nl: &std::path::Path, extra: &[&str]) -> serde_json::Value {
     let out = std::process::Command::new("python3")
         .arg("benches/ipopt_nl.py")
         .arg(nl)
         .args(["--bound-relax-factor", "0"])
+        .args(extra)
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .expect("python3 (pip install casadi)");
     let stdout = String::from_utf8_lossy(&out.stdout);
-    serde_json::from_str(stdout.lines().last().unwrap_or_default())
-        .unwrap_or_else(|_| panic!("ipopt_nl.py: {stdout}"))
+    serde_json::from_str(stdout.lines().last().unwrap_or_default()).unwrap_or_else(|_| {
+        panic!(
+            "ipopt_nl.py: {stdout}\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        )
+    })
+}
+
+/// A repository model, required to compile.
+pub fn model(rel: &str) -> nmpcc::model::Model {
+    let c = compile_repo_file(rel, &Options::default());
+    match c.model {
+        Some(m) => m,
+        None => panic!("{rel}: {}", rendered(&c)),
+    }
 }

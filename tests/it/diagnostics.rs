@@ -2,7 +2,7 @@
 //! them, are a snapshot. Files named `warn_*` must compile with warnings only;
 //! every other file must fail, and every diagnostic names file, line and column.
 
-mod common;
+use crate::common;
 
 use nmpcc::lang::Options;
 

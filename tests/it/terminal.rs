@@ -1,6 +1,6 @@
 //! LQR, the one-step map's Jacobians, the nonlinearity bound and eq. 4.16.
 
-mod common;
+use crate::common;
 
 use nalgebra::DMatrix;
 use nmpcc::control::plant::{Plant, PlantOptions};

@@ -8,7 +8,7 @@
 //! The finite-difference part checks a random subset of the columns at each point
 //! (all of them for small models); native vs interpreter checks everything.
 
-mod common;
+use crate::common;
 
 use nmpcc::expr::kernel::{build, KernelSet, Slot};
 use nmpcc::jit::evaluator::{Evaluator, Part};

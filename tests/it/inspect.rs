@@ -1,19 +1,13 @@
 //! `nmpcc inspect` output (snapshots) and `nmpcc eval` at a point.
 
-mod common;
+use crate::common;
 
 use nmpcc::expr::kernel::build;
 use nmpcc::jit::evaluator::Evaluator;
 use nmpcc::jit::JitOptions;
-use nmpcc::lang::Options;
 use nmpcc::report;
-use std::process::Command;
 
-fn model(rel: &str) -> nmpcc::model::Model {
-    common::compile_repo_file(rel, &Options::default())
-        .model
-        .expect("compiles")
-}
+use crate::common::model;
 
 #[test]
 fn inspect_snapshots() {
@@ -59,18 +53,7 @@ fn ir_shows_every_kernel_function() {
     assert!(ir.contains("fmul"), "{ir}");
 }
 
-fn nmpcc(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_nmpcc"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run nmpcc");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use crate::common::nmpcc;
 
 #[test]
 fn eval_at_the_steady_state_of_the_periodic_cstr() {

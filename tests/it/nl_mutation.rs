@@ -5,7 +5,7 @@
 //! without a panic. In-process, through the library, to stay fast.
 //! `NMPCC_MUTATION_CASES` and `NMPCC_MUTATION_SEED` hunt further.
 
-mod common;
+use crate::common;
 
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};

@@ -1,7 +1,7 @@
 //! The model library: every file checks cleanly, and the flat DAE of each model
 //! is a snapshot.
 
-mod common;
+use crate::common;
 
 use nmpcc::lang::Options;
 

@@ -1,19 +1,7 @@
 //! The `nmpcc` binary as a user runs it: exit codes, JSON keys, emitted text.
 
+use crate::common::nmpcc;
 use std::process::Command;
-
-fn nmpcc(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_nmpcc"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run nmpcc");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 #[test]
 fn check_passes_on_the_library_and_prints_one_line_per_model() {
@@ -540,17 +528,8 @@ fn terminal_writes_the_linearized_one_step_map() {
 /// IPOPT on `nl` with exact bounds at tolerance 1e-12, and one more option
 /// naming a file (`--solution` to write, `--start` to read): its JSON line.
 fn ipopt_nl(nl: &std::path::Path, flag: &str, file: &std::path::Path) -> serde_json::Value {
-    let out = Command::new("python3")
-        .arg("benches/ipopt_nl.py")
-        .arg(nl)
-        .args(["--bound-relax-factor", "0", "--tol", "1e-12", flag])
-        .arg(file)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("python3 (pip install casadi)");
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    serde_json::from_str(stdout.lines().last().unwrap_or_default())
-        .unwrap_or_else(|_| panic!("ipopt_nl.py: {stdout}"))
+    let file = file.to_string_lossy();
+    crate::common::ipopt(nl, &["--tol", "1e-12", flag, &file])
 }
 
 /// `solve --start` takes IPOPT's solution of nmpcc's own `.nl` file

@@ -2,7 +2,7 @@
 //! files in binary, nmpcc's own `.nl` exports read back, located errors, and
 //! the command line (`solve FILE.nl`, `nmpcc STUB -AMPL`, `nmpcc -v`).
 
-mod common;
+use crate::common;
 
 use common::nlbin::to_binary;
 use nmpcc::model::Expr;
@@ -32,17 +32,7 @@ fn same_solve(direct: &str, read: &str) {
     assert!((fa - fb).abs() <= 1e-9 * fa.abs().max(1.0), "{fa} vs {fb}");
 }
 
-fn nmpcc(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_nmpcc"))
-        .args(args)
-        .output()
-        .expect("run nmpcc");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use crate::common::nmpcc;
 
 #[test]
 fn pyomo_hs071_reads_with_its_names_and_solves_to_the_published_optimum() {

@@ -2,7 +2,7 @@
 //! duplicated, swapped, replaced; files truncated) must never panic or hang the
 //! front end, and every failure must name a line and a column.
 
-mod common;
+use crate::common;
 
 use nmpcc::lang::Options;
 use rand::rngs::StdRng;

@@ -1,7 +1,7 @@
 //! Models written by other people (models/external, tests/external): the
 //! solver must do on them what IPOPT does.
 
-mod common;
+use crate::common;
 
 use common::{ipopt_nl, nmpcc, nmpcc_json};
 

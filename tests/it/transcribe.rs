@@ -1,7 +1,7 @@
 //! The collocated NLP: its gradient, Jacobian and Hessian (scattered from the
 //! per-point kernels) against finite differences of its own values.
 
-mod common;
+use crate::common;
 
 use nmpcc::expr::kernel::build;
 use nmpcc::lang::Options;
@@ -438,28 +438,14 @@ fn the_shift_moves_slacks_and_multipliers_with_their_element() {
 /// benches/ipopt_nl.py; `.ci/run` installs CasADi), gives nmpcc's optimum.
 /// IPOPT's JSON report (benches/ipopt_nl.py) on the `.nl` text `nl`.
 fn ipopt_on(nl: &str, tag: &str) -> serde_json::Value {
-    let script = common::root().join("benches/ipopt_nl.py");
-    assert!(script.exists(), "{} is missing", script.display());
     let path = std::env::temp_dir().join(format!("nmpcc_{tag}_{}.nl", std::process::id()));
     std::fs::write(&path, nl).unwrap();
     // Bounds exact, as nmpcc keeps its elastic slacks' (see benches/ipopt_nl.py),
     // and a tight tolerance: IPOPT scales its objective by the slacks' penalty,
     // so at its default tol it stops 2e-6 short of the optimum (nmpcc: 2e-8).
-    let out = std::process::Command::new("python3")
-        .arg(&script)
-        .arg(&path)
-        .args(["--bound-relax-factor", "0", "--tol", "1e-12"])
-        .output()
-        .expect("python3 (pip install casadi)");
+    let v = common::ipopt(&path, &["--tol", "1e-12"]);
     let _ = std::fs::remove_file(&path);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    let line = stdout.lines().last().unwrap_or_default();
-    serde_json::from_str(line).unwrap_or_else(|_| {
-        panic!(
-            "ipopt_nl.py: {stdout}\n{}",
-            String::from_utf8_lossy(&out.stderr)
-        )
-    })
+    v
 }
 
 /// Also with QIH terminal cost and region (chen_allgower, hicks_reactor) and

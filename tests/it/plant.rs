@@ -1,18 +1,12 @@
 //! The plant simulator: exact solutions, order of accuracy, consistent
 //! algebraic variables, and the open-loop prediction replayed on the plant.
 
-mod common;
+use crate::common;
 
 use nmpcc::control::plant::{ControlProfile, Plant, PlantOptions};
-use nmpcc::lang::Options;
-use nmpcc::model::Model;
 use nmpcc::transcribe::{scenario::ocp_spec, CollocatedNlp};
 
-fn model(rel: &str) -> Model {
-    common::compile_repo_file(rel, &Options::default())
-        .model
-        .unwrap()
-}
+use crate::common::model;
 
 /// Replays an open-loop plan on the plant element by element (`apply` sets
 /// an element's controls) and returns the largest deviation of the plant's

@@ -1,0 +1,20 @@
+//! The integration tests, one module per pipeline stage, in one crate (one
+//! binary to build and link), sharing the helpers of `common`.
+
+mod common;
+
+mod cli;
+mod closed_loop;
+mod derivatives;
+mod diagnostics;
+mod external;
+mod inspect;
+mod models;
+mod mutation;
+mod nl;
+mod nl_mutation;
+mod plant;
+mod pyomo;
+mod solver;
+mod terminal;
+mod transcribe;
