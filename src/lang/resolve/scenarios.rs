@@ -1,0 +1,213 @@
+//! Scenarios and setpoints: inheritance, settings checked by `lang::scenario`, the setpoint.
+
+use super::*;
+
+impl<'a> Resolver<'a> {
+    pub(super) fn finish_global(&mut self) {
+        let items = self.scopes[0].items.clone();
+        let mut scenarios: HashMap<String, &'a ScenarioDecl> = HashMap::new();
+        for item in &items {
+            match item {
+                Item::Point(p) => {
+                    if let Some(prev) = self.points.get(&p.name.name) {
+                        let prev = prev.name.span;
+                        self.diags.push(
+                            Diagnostic::error(
+                                p.name.span,
+                                format!("point `{}` is declared twice", p.name.name),
+                            )
+                            .with_note(prev, "first declared here"),
+                        );
+                    } else {
+                        self.points.insert(p.name.name.clone(), p);
+                    }
+                }
+                Item::Scenario(sc) => {
+                    if let Some(prev) = scenarios.get(&sc.name.name) {
+                        let prev = prev.name.span;
+                        self.diags.push(
+                            Diagnostic::error(
+                                sc.name.span,
+                                format!("scenario `{}` is declared twice", sc.name.name),
+                            )
+                            .with_note(prev, "first declared here"),
+                        );
+                    } else {
+                        scenarios.insert(sc.name.name.clone(), sc);
+                    }
+                }
+                _ => {}
+            }
+        }
+        for item in items {
+            match item {
+                Item::Setpoint(sp) => {
+                    if self.model.setpoint.is_some() {
+                        self.diags.push(
+                            Diagnostic::error(sp.span, "the model's setpoint is given twice")
+                                .with_hint("scenarios can give their own setpoints"),
+                        );
+                        continue;
+                    }
+                    let mut cx = ScenarioCx { r: self };
+                    if let Ok(v) = crate::lang::scenario::point_spec(&mut cx, &sp.value, "setpoint")
+                    {
+                        self.model.setpoint = Some(v);
+                        self.model.setpoint_span = Some(sp.span);
+                    }
+                }
+                Item::Point(p) => {
+                    // Check every point once, even if no scenario uses it.
+                    let mut cx = ScenarioCx { r: self };
+                    let _ = crate::lang::scenario::point_spec(&mut cx, &p.value, "point");
+                }
+                Item::Scenario(sc) => {
+                    if !scenarios
+                        .get(&sc.name.name)
+                        .is_some_and(|s| std::ptr::eq(*s, sc))
+                    {
+                        continue;
+                    }
+                    let Ok(settings) = self.effective_settings(sc, &scenarios, 0) else {
+                        continue;
+                    };
+                    let mut cx = ScenarioCx { r: self };
+                    if let Ok(s) = crate::lang::scenario::scenario(&mut cx, sc, &settings) {
+                        self.model.scenarios.push(s);
+                    }
+                }
+                _ => {}
+            }
+        }
+        if let Some(span) = self.setpoint_used {
+            let scenario_sets = self.model.scenarios.iter().all(|s| !s.setpoints.is_empty());
+            if self.model.setpoint.is_none() && (self.model.scenarios.is_empty() || !scenario_sets)
+            {
+                self.diags.push(
+                    Diagnostic::warning(span, "`ss()` is used but no setpoint is given")
+                        .with_label("setpoint value needed here")
+                        .with_hint("add `setpoint = steady(COST)` or `setpoint = {x = value, ...}` to the model or to each scenario"),
+                );
+            }
+        }
+    }
+}
+
+impl<'a> Resolver<'a> {
+    /// The settings of a scenario: its base's (recursively), except for the keys the
+    /// scenario sets itself, then its own.
+    pub(super) fn effective_settings(
+        &mut self,
+        sc: &'a ScenarioDecl,
+        all: &HashMap<String, &'a ScenarioDecl>,
+        depth: usize,
+    ) -> R<Vec<&'a Setting>> {
+        let own: Vec<&'a Setting> = sc.settings.iter().collect();
+        let Some(base_name) = &sc.extends else {
+            return Ok(own);
+        };
+        let Some(base) = all.get(&base_name.name).copied() else {
+            let names: Vec<&str> = all.keys().map(String::as_str).collect();
+            let mut d = Diagnostic::error(
+                base_name.span,
+                format!("no scenario named `{}` to extend", base_name.name),
+            )
+            .with_label("unknown scenario");
+            if let Some(c) = closest(&base_name.name, names) {
+                d = d.with_hint(format!("did you mean `{c}`?"));
+            }
+            return Err(self.err(d));
+        };
+        if depth > MAX_DEPTH || std::ptr::eq(base, sc) {
+            return Err(self.err(
+                Diagnostic::error(base_name.span, "scenarios extend each other in a cycle")
+                    .with_label("cycle")
+                    .with_hint("a scenario may extend another, not itself"),
+            ));
+        }
+        let inherited = self.effective_settings(base, all, depth + 1)?;
+        let mut out: Vec<&'a Setting> = inherited
+            .into_iter()
+            .filter(|s| !own.iter().any(|o| o.key.name == s.key.name))
+            .collect();
+        out.extend(own);
+        Ok(out)
+    }
+}
+
+/// What the scenario checker may ask of the resolver.
+pub(crate) struct ScenarioCx<'r, 'a> {
+    r: &'r mut Resolver<'a>,
+}
+
+impl<'r, 'a> ScenarioCx<'r, 'a> {
+    pub(crate) fn error(&mut self, d: Diagnostic) -> Reported {
+        self.r.err(d)
+    }
+
+    pub(crate) fn warn(&mut self, d: Diagnostic) {
+        self.r.diags.push(d);
+    }
+
+    /// A variable named by a reference in the file scope.
+    pub(crate) fn var(&mut self, e: &'a ast::Expr) -> R<VarId> {
+        let ExprKind::Ref(r) = &e.kind else {
+            return Err(self.r.err(
+                Diagnostic::error(e.span, "expected a variable name").with_label("not a name"),
+            ));
+        };
+        match self.r.resolve_ref(0, &Env::default(), r)? {
+            Target::Var(v) => Ok(v),
+            _ => Err(self.r.err(
+                Diagnostic::error(
+                    e.span,
+                    "expected a variable (state, algebraic, control or disturbance)",
+                )
+                .with_label("not a variable"),
+            )),
+        }
+    }
+
+    /// A number known at compile time (parameters allowed).
+    pub(crate) fn number(&mut self, e: &'a ast::Expr) -> R<f64> {
+        self.r.eval_num(0, &Env::default(), e)
+    }
+
+    pub(crate) fn var_kind(&self, v: VarId) -> VarKind {
+        self.r.model.vars[v.index()].kind
+    }
+
+    pub(crate) fn var_name(&self, v: VarId) -> String {
+        self.r.model.vars[v.index()].name.clone()
+    }
+
+    /// The value of a named point, if `name` is one.
+    pub(crate) fn point(&mut self, name: &Ident) -> R<Option<&'a SValue>> {
+        let Some(p) = self.r.points.get(&name.name).copied() else {
+            return Ok(None);
+        };
+        self.r.enter(name.span)?;
+        Ok(Some(&p.value))
+    }
+
+    /// Call after finishing with a value returned by [`ScenarioCx::point`].
+    pub(crate) fn leave(&mut self) {
+        self.r.depth -= 1;
+    }
+
+    /// A cost of the model, by its flat name.
+    pub(crate) fn cost(&mut self, name: &Ident) -> R<model::CostId> {
+        if let Some(id) = self.r.model.cost_by_name(&name.name) {
+            return Ok(id);
+        }
+        let names: Vec<String> = self.r.model.costs.iter().map(|c| c.name.clone()).collect();
+        let mut d = Diagnostic::error(name.span, format!("the model has no cost `{}`", name.name))
+            .with_label("unknown cost");
+        d = match closest(&name.name, names.iter().map(String::as_str)) {
+            Some(c) => d.with_hint(format!("did you mean `{c}`?")),
+            None if names.is_empty() => d.with_hint("declare one with `cost NAME = expression`"),
+            None => d.with_hint(format!("the costs are: {}", names.join(", "))),
+        };
+        Err(self.r.err(d))
+    }
+}
