@@ -2,6 +2,8 @@
 //! model predictive control of process plants. See `ARCHITECTURE.md`.
 
 pub mod control;
+pub mod error;
+pub use error::Error;
 pub mod expr;
 pub mod jit;
 pub mod lang;

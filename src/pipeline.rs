@@ -25,6 +25,7 @@ use crate::model::{Model, Scenario, SetpointSpec};
 use crate::source::Sources;
 use crate::transcribe::scenario::ocp_spec;
 use crate::transcribe::{CollocatedNlp, OcpSpec, TranscribeError};
+use crate::Error;
 
 /// A checked model with its kernels and evaluator, and the sources its
 /// spans point into (for messages in the model's own lines).
@@ -48,19 +49,22 @@ impl CompiledModel {
     }
 
     /// The scenario `name`, or an error that names the closest one (or all).
-    pub fn scenario(&self, name: &str) -> Result<&Scenario, String> {
+    pub fn scenario(&self, name: &str) -> Result<&Scenario, Error> {
         find_scenario(self.model(), name)
     }
 }
 
 /// A scenario by name, or an error naming the closest one (or all of them).
-pub fn find_scenario<'m>(model: &'m Model, name: &str) -> Result<&'m Scenario, String> {
+pub fn find_scenario<'m>(model: &'m Model, name: &str) -> Result<&'m Scenario, Error> {
     model.scenario_by_name(name).ok_or_else(|| {
         let names: Vec<&str> = model.scenarios.iter().map(|s| s.name.as_str()).collect();
         let hint = crate::text::closest(name, names.iter().copied())
             .map(|c| format!("; did you mean `{c}`?"))
             .unwrap_or_else(|| format!("; the scenarios are: {}", names.join(", ")));
-        format!("model `{}` has no scenario `{name}`{hint}", model.name)
+        Error::new(format!(
+            "model `{}` has no scenario `{name}`{hint}",
+            model.name
+        ))
     })
 }
 
@@ -126,7 +130,7 @@ impl ScenarioProblem {
         compiled: &CompiledModel,
         name: &str,
         how: &Prepare,
-    ) -> Result<ScenarioProblem, String> {
+    ) -> Result<ScenarioProblem, Error> {
         let scenario = compiled.scenario(name)?.clone();
         let spec = ocp_spec(&compiled.code, &scenario)?;
         Self::from_spec(&compiled.code, scenario, spec, how)
@@ -139,14 +143,14 @@ impl ScenarioProblem {
         scenario: Scenario,
         mut spec: OcpSpec,
         how: &Prepare,
-    ) -> Result<ScenarioProblem, String> {
+    ) -> Result<ScenarioProblem, Error> {
         let region = terminal_region(plant, &scenario, &spec, &how.region, how.on_sample)?;
         if let Some(r) = &region {
             spec.set_region(r.spec());
         }
         let controller = plant
             .controller(how.keep_algebraics)
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| Error::new(e.to_string()))?;
         Ok(ScenarioProblem {
             scenario,
             spec,
@@ -187,12 +191,15 @@ pub fn terminal_region(
     spec: &OcpSpec,
     source: &RegionSource,
     on_sample: &(dyn Fn() + Sync),
-) -> Result<Option<TerminalRegion>, String> {
+) -> Result<Option<TerminalRegion>, Error> {
     if spec.qih().is_none() {
         return Ok(None);
     }
+    let located = |e: String| Error::new(e).context("terminal region").at(scenario.span);
     match *source {
-        RegionSource::Bound { m, q } => terminal::from_bound(code, spec, m, q).map(Some),
+        RegionSource::Bound { m, q } => terminal::from_bound(code, spec, m, q)
+            .map(Some)
+            .map_err(located),
         RegionSource::Sample {
             seed,
             samples,
@@ -204,7 +211,8 @@ pub fn terminal_region(
             samples,
             threads,
             on_sample,
-        ),
+        )
+        .map_err(located),
     }
 }
 
@@ -251,12 +259,12 @@ pub fn nlp_sizes(
     compiled: &CompiledModel,
     name: &str,
     keep_algebraics: bool,
-) -> Result<crate::transcribe::NlpSizes, String> {
+) -> Result<crate::transcribe::NlpSizes, Error> {
     let sc = compiled.scenario(name)?;
     let spec = ocp_spec(&compiled.code, sc)?;
     let controller = compiled
         .code
         .controller(keep_algebraics)
-        .map_err(|e| e.to_string())?;
-    CollocatedNlp::shape(&controller, spec).map_err(|e| e.to_string())
+        .map_err(|e| Error::new(e.to_string()))?;
+    CollocatedNlp::shape(&controller, spec).map_err(|e| Error::new(e.0).at(sc.span))
 }

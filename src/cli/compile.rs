@@ -1,7 +1,7 @@
 //! `nmpcc compile FILE`: the flat model in the language, or a scenario's
 //! collocated NLP (its sizes, or an AMPL `.nl` file).
 
-use super::{compile_and_report, write, ModelArgs, NlpArgs, QihArgs};
+use super::{compile_and_report, write, Explain, ModelArgs, NlpArgs, QihArgs};
 use clap::ValueEnum;
 use nmpcc::pipeline::CompiledModel;
 
@@ -64,7 +64,8 @@ pub fn run(args: Args) -> Result<bool, String> {
                 .ok_or("--emit nlp needs --scenario NAME")?;
             let compiled =
                 CompiledModel::new(m, compiled.sources, true).map_err(|e| e.to_string())?;
-            let s = nmpcc::pipeline::nlp_sizes(&compiled, name, args.nlp.keep_algebraics)?;
+            let s = nmpcc::pipeline::nlp_sizes(&compiled, name, args.nlp.keep_algebraics)
+                .explain(&compiled)?;
             if args.json {
                 super::pretty(&s)? + "\n"
             } else {

@@ -1,6 +1,6 @@
 //! `nmpcc lqr FILE --scenario S`: the LQR at a scenario's first setpoint.
 
-use super::{compiled_model, pretty, ModelArgs};
+use super::{compiled_model, pretty, Explain, ModelArgs};
 use nmpcc::report;
 
 #[derive(clap::Args)]
@@ -19,8 +19,8 @@ pub fn run(args: Args) -> Result<bool, String> {
     let Some(compiled) = compiled_model(&args.file, &args.model, true)? else {
         return Ok(false);
     };
-    let sc = compiled.scenario(&args.scenario)?;
-    let spec = nmpcc::transcribe::scenario::ocp_spec(&compiled.code, sc)?;
+    let sc = compiled.scenario(&args.scenario).explain(&compiled)?;
+    let spec = nmpcc::transcribe::scenario::ocp_spec(&compiled.code, sc).explain(&compiled)?;
     let lq = nmpcc::control::terminal::lqr_for_scenario(&compiled.code, &spec)?;
     let m = compiled.model();
     if args.json {

@@ -316,6 +316,18 @@ fn is_nl_file(path: &str) -> bool {
     nmpcc::nl::is_nl(path, &head[..n])
 }
 
+/// A library error as the command line prints it: after the model location
+/// it points at (`file:line:col: ...`).
+trait Explain<T> {
+    fn explain(self, compiled: &CompiledModel) -> Result<T, String>;
+}
+
+impl<T> Explain<T> for Result<T, nmpcc::Error> {
+    fn explain(self, compiled: &CompiledModel) -> Result<T, String> {
+        self.map_err(|e| e.render(&compiled.sources))
+    }
+}
+
 fn read(path: &str) -> Result<String, String> {
     std::fs::read_to_string(path).map_err(|e| format!("cannot read `{path}`: {e}"))
 }
@@ -368,8 +380,8 @@ fn prepare(
     nlp: NlpArgs,
     quiet: bool,
 ) -> Result<nmpcc::pipeline::ScenarioProblem, String> {
-    let sc = compiled.scenario(name)?.clone();
-    let spec = nmpcc::transcribe::scenario::ocp_spec(&compiled.code, &sc)?;
+    let sc = compiled.scenario(name).explain(compiled)?.clone();
+    let spec = nmpcc::transcribe::scenario::ocp_spec(&compiled.code, &sc).explain(compiled)?;
     let source = qih.source(seed)?;
     let bar = sampling_bar(samples_of(&spec, &source), quiet)?;
     let how = nmpcc::pipeline::Prepare {
@@ -379,5 +391,5 @@ fn prepare(
     };
     let problem = nmpcc::pipeline::ScenarioProblem::from_spec(&compiled.code, sc, spec, &how);
     bar.finish_and_clear();
-    problem
+    problem.explain(compiled)
 }

@@ -2,8 +2,8 @@
 //! and its outputs; with `--open-loop --controls FILE.csv`, the plant alone.
 
 use super::{
-    compiled_model, progress_bar, read, scenario_solver, write, ModelArgs, NlpArgs, QihArgs,
-    SolverArgs,
+    compiled_model, progress_bar, read, scenario_solver, write, Explain, ModelArgs, NlpArgs,
+    QihArgs, SolverArgs,
 };
 use nmpcc::control::closed_loop::{LoopSettings, StepRecord};
 use nmpcc::control::open_loop::{self, OpenLoopError};
@@ -108,8 +108,10 @@ fn run_open_loop(args: &Args) -> Result<bool, String> {
     let m = compiled.model();
     let start = match &args.scenario {
         Some(name) => {
-            let sc = compiled.scenario(name)?;
-            nmpcc::transcribe::scenario::ocp_spec(&compiled.code, sc)?.x0
+            let sc = compiled.scenario(name).explain(&compiled)?;
+            nmpcc::transcribe::scenario::ocp_spec(&compiled.code, sc)
+                .explain(&compiled)?
+                .x0
         }
         None => m
             .vars_of(VarKind::State)
@@ -200,7 +202,7 @@ fn run_closed_loop(args: &Args, scenario: &str) -> Result<bool, String> {
     };
     let run = problem.closed_loop(&settings, &mut on_step);
     bar.finish_and_clear();
-    let run = run.map_err(|e| e.to_string())?;
+    let run = run.explain(&compiled)?;
     let summary = run.summary();
     if let Some(p) = &args.json {
         write(p, report::closed_loop::run_json(&run)?)?;

@@ -1,7 +1,9 @@
 //! `nmpcc terminal FILE --scenario S`: a scenario's QIH terminal region, and
 //! along its setpoint schedule.
 
-use super::{compiled_model, pretty, region_source, samples_of, sampling_bar, write, ModelArgs};
+use super::{
+    compiled_model, pretty, region_source, samples_of, sampling_bar, write, Explain, ModelArgs,
+};
 use nmpcc::pipeline::{self, RegionSource};
 use nmpcc::report;
 
@@ -48,8 +50,8 @@ pub fn run(args: Args) -> Result<bool, String> {
         return Ok(false);
     };
     let scenario = &args.scenario;
-    let sc = compiled.scenario(scenario)?;
-    let mut spec = nmpcc::transcribe::scenario::ocp_spec(&compiled.code, sc)?;
+    let sc = compiled.scenario(scenario).explain(&compiled)?;
+    let mut spec = nmpcc::transcribe::scenario::ocp_spec(&compiled.code, sc).explain(&compiled)?;
     let Some(qih) = spec.qih_mut() else {
         return Err(format!(
             "scenario `{scenario}` has no `terminal = qih(...)`: nothing to compute"
@@ -77,7 +79,9 @@ pub fn run(args: Args) -> Result<bool, String> {
     let bar = sampling_bar(samples_of(&spec, &source), args.quiet)?;
     let region = pipeline::terminal_region(&compiled.code, sc, &spec, &source, &|| bar.inc(1));
     bar.finish_and_clear();
-    let region = region?.ok_or("no QIH terminal conditions")?;
+    let region = region
+        .explain(&compiled)?
+        .ok_or("no QIH terminal conditions")?;
     let m = compiled.model();
     if let Some(path) = &args.linearization {
         let v = report::terminal::linearization_json(

@@ -153,20 +153,9 @@ pub struct LoopRun {
     pub records: Vec<StepRecord>,
 }
 
-#[derive(Debug, Clone)]
-pub struct LoopError(pub String);
-
-impl std::fmt::Display for LoopError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl From<String> for LoopError {
-    fn from(s: String) -> LoopError {
-        LoopError(s)
-    }
-}
+/// Why a closed loop could not run on: the library's located error (with
+/// the step where it stopped).
+pub type LoopError = crate::Error;
 
 /// Evaluates a cost kernel at a plant point (state, algebraics, controls,
 /// disturbances) against a setpoint.
@@ -356,12 +345,15 @@ pub fn run(
             }
             if let Some(s) = sc.setpoints.iter().find(|s| s.at == k) {
                 setpoint = point_values(code, &s.value, &nominal)
-                    .map_err(|e| format!("setpoint at step {k}: {e}"))?;
+                    .map_err(|e| e.context(format!("setpoint at step {k}")).at_step(k))?;
                 nlp.set_setpoint(setpoint.clone());
                 // Terminal conditions follow the setpoint (4.28).
                 if let Some(first) = first_region {
-                    let region = terminal::at_new_setpoint(code, &nlp.spec, first)
-                        .map_err(|e| format!("terminal region at step {k}: {e}"))?;
+                    let region =
+                        terminal::at_new_setpoint(code, &nlp.spec, first).map_err(|e| {
+                            crate::Error::new(format!("terminal region at step {k}: {e}"))
+                                .at_step(k)
+                        })?;
                     nlp.set_terminal(region.spec());
                 }
             }
@@ -493,7 +485,7 @@ pub fn run(
         apply_inputs(&mut plant, model, &controls, &u_elem, profile, &disturbed);
         let next = plant
             .integrate(&x, &z, step_len, &settings.plant)
-            .map_err(|e| format!("step {k}: {e}"))?;
+            .map_err(|e| crate::Error::new(format!("step {k}: {e}")).at_step(k))?;
         x = next.x;
         z = next.z;
         if let Some(noise) = sc.noise {

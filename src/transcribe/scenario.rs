@@ -8,6 +8,7 @@ use crate::expr::kernel::KernelSet;
 use crate::jit::ModelCode;
 use crate::model::{CostId, CostSampling, Model, Scenario, SetpointSpec, Terminal, VarId, VarKind};
 use crate::solve;
+use crate::Error;
 
 /// Default penalty of soft constraints when a scenario gives none.
 pub const DEFAULT_PENALTY: f64 = 1e4;
@@ -104,7 +105,7 @@ pub fn point_values(
     code: &ModelCode,
     spec: &SetpointSpec,
     base: &[f64],
-) -> Result<Vec<f64>, String> {
+) -> Result<Vec<f64>, Error> {
     let ModelCode { model, set, .. } = code;
     match spec {
         SetpointSpec::Values(vals) => {
@@ -122,18 +123,23 @@ pub fn point_values(
             let mut nlp = SteadyNlp::new(code, k, fixed, base).ok_or("the model has no DAE")?;
             let sol = solve::solve(&mut nlp, &solve::Options::default(), None);
             if !sol.status.is_success() {
-                return Err(format!(
+                return Err(Error::new(format!(
                     "the steady-state problem failed: {:?} ({})",
                     sol.status, sol.message
-                ));
+                )));
             }
             Ok(nlp.values(&sol.x))
         }
     }
 }
 
-/// The first NLP of a scenario, from its initial state.
-pub fn ocp_spec(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, String> {
+/// The first NLP of a scenario, from its initial state; errors point at the
+/// scenario (or its initial state).
+pub fn ocp_spec(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, Error> {
+    spec_of(code, sc).map_err(|e| e.at(sc.span))
+}
+
+fn spec_of(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, Error> {
     let ModelCode { model, set, .. } = code;
     let horizon = sc
         .horizon
@@ -167,16 +173,16 @@ pub fn ocp_spec(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, String> {
         return Err(format!(
             "scenario `{}` has a stabilizing constraint (eNMPC-sc), which the transcription does not build yet",
             sc.name
-        ));
+        ).into());
     }
     if sc.adaptive.is_some() {
         return Err(format!(
             "scenario `{}` asks for adaptive horizons (Algorithm 48), which the controller does not run yet",
             sc.name
-        ));
+        ).into());
     }
     if sc.objective.is_empty() {
-        return Err(format!("scenario `{}` gives no `objective`", sc.name));
+        return Err(format!("scenario `{}` gives no `objective`", sc.name).into());
     }
     let objective = sc
         .objective
@@ -195,7 +201,7 @@ pub fn ocp_spec(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, String> {
         .map(|s| &s.value)
         .or(model.setpoint.as_ref());
     let setpoint = match setpoint_spec {
-        Some(s) => point_values(code, s, &base).map_err(|e| format!("setpoint: {e}"))?,
+        Some(s) => point_values(code, s, &base).map_err(|e| e.context("setpoint"))?,
         None => base.clone(),
     };
     let mut initial = match &sc.initial {

@@ -902,3 +902,15 @@ fn simulate_says_when_nlps_end_acceptable_rather_than_optimal() {
     assert_eq!(v["statuses"]["acceptable"], 3);
     assert!(err.contains("3 of 3 NLPs did not end optimal"), "{err}");
 }
+
+/// A scenario the library refuses is named by its place in the file, as
+/// every other bad input is.
+#[test]
+fn a_refused_scenario_is_named_by_file_line_and_column() {
+    let (code, _, err) = nmpcc(&["solve", "models/cstr_periodic.nmpc", "--scenario", "esc"]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("error: models/cstr_periodic.nmpc:40:1: scenario `esc`"),
+        "{err}"
+    );
+}

@@ -95,9 +95,10 @@ fn a_plan_that_leaves_the_model_domain_within_the_step_is_rejected() {
     let e = try_simulate("tests/data/oscillator_wall.nmpc", "drop", &unchecked)
         .expect_err("without the check the plant leaves its domain");
     assert!(
-        e.0.starts_with("step 2: the plant simulation failed"),
+        e.message.starts_with("step 2: the plant simulation failed"),
         "{e}"
     );
+    assert_eq!(e.step, Some(2), "the error says where the run stopped");
 
     let run = simulate(
         "tests/data/oscillator_wall.nmpc",

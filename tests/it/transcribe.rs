@@ -313,7 +313,8 @@ fn scenarios_with_features_not_built_yet_are_refused() {
         let code = common::code(&model);
         let sc = model.scenario_by_name(scenario).unwrap();
         let err = ocp_spec(&code, sc).unwrap_err();
-        assert!(err.contains("yet"), "{err}");
+        assert!(err.message.contains("yet"), "{err}");
+        assert_eq!(err.span, Some(sc.span), "the error points at the scenario");
     }
 }
 
