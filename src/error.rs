@@ -35,7 +35,7 @@ impl Error {
     }
 
     /// At the closed loop's step `k`.
-    pub fn at_step(mut self, k: usize) -> Error {
+    pub(crate) fn at_step(mut self, k: usize) -> Error {
         self.step.get_or_insert(k);
         self
     }
@@ -46,7 +46,7 @@ impl Error {
     }
 
     /// `what: message`, the place kept.
-    pub fn context(mut self, what: impl std::fmt::Display) -> Error {
+    pub(crate) fn context(mut self, what: impl std::fmt::Display) -> Error {
         self.message = format!("{what}: {}", self.message);
         self
     }

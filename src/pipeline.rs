@@ -55,7 +55,7 @@ impl CompiledModel {
 }
 
 /// A scenario by name, or an error naming the closest one (or all of them).
-pub fn find_scenario<'m>(model: &'m Model, name: &str) -> Result<&'m Scenario, Error> {
+pub(crate) fn find_scenario<'m>(model: &'m Model, name: &str) -> Result<&'m Scenario, Error> {
     model.scenario_by_name(name).ok_or_else(|| {
         let names: Vec<&str> = model.scenarios.iter().map(|s| s.name.as_str()).collect();
         let hint = crate::text::closest(name, names.iter().copied())

@@ -61,7 +61,7 @@ impl SourceFile {
     }
 
     /// 1-based line and column (in characters) of a byte offset.
-    pub fn line_col(&self, offset: usize) -> (usize, usize) {
+    pub(crate) fn line_col(&self, offset: usize) -> (usize, usize) {
         let offset = offset.min(self.text.len());
         let line = match self.line_starts.binary_search(&offset) {
             Ok(i) => i,
@@ -84,13 +84,13 @@ impl Sources {
         Sources::default()
     }
 
-    pub fn add(&mut self, path: impl Into<String>, text: impl Into<String>) -> FileId {
+    pub(crate) fn add(&mut self, path: impl Into<String>, text: impl Into<String>) -> FileId {
         self.files.push(SourceFile::new(path.into(), text.into()));
         FileId(self.files.len() as u32 - 1)
     }
 
     /// A binary file: spans into it are byte offsets, shown as such.
-    pub fn add_binary(&mut self, path: impl Into<String>) -> FileId {
+    pub(crate) fn add_binary(&mut self, path: impl Into<String>) -> FileId {
         let mut f = SourceFile::new(path.into(), String::new());
         f.binary = true;
         self.files.push(f);

@@ -389,7 +389,7 @@ pub fn c_u(model: &Model, k: &DMatrix<f64>, setpoint: &[f64]) -> (f64, Option<St
 /// (ln|x - x_ss|, ln|phi|) and the number of samples the plant could not
 /// simulate. Runs on `threads` threads; `progress` is called once per sample.
 #[allow(clippy::too_many_arguments)]
-pub fn sample_nonlinearity(
+pub(crate) fn sample_nonlinearity(
     code: &ModelCode,
     setpoint: &[f64],
     step: f64,
@@ -474,7 +474,7 @@ pub fn sample_nonlinearity(
 
 /// The LQR data at a setpoint: the plant's one-step map linearized there, Q
 /// and R from the objective's Hessian, weighted by (1 + rho).
-pub fn lqr_at(
+pub(crate) fn lqr_at(
     code: &ModelCode,
     objective: &[(f64, usize)],
     setpoint: &[f64],
@@ -498,7 +498,7 @@ pub fn lqr_for_scenario(code: &ModelCode, spec: &OcpSpec) -> Result<Lqr, String>
 
 /// The whole construction at one setpoint.
 #[allow(clippy::too_many_arguments)]
-pub fn construct(
+pub(crate) fn construct(
     code: &ModelCode,
     objective: &[(f64, usize)],
     setpoint: &[f64],
@@ -637,7 +637,7 @@ pub fn for_scenario(
 /// The region at a new setpoint with the first one's nonlinearity bound (the
 /// thesis's 4.28 with Assumption 29(E): M and q do not depend on the setpoint;
 /// the linearization, Riccati solution and eigenvalues are recomputed).
-pub fn at_new_setpoint(
+pub(crate) fn at_new_setpoint(
     code: &ModelCode,
     spec: &OcpSpec,
     first: &TerminalRegion,
@@ -648,7 +648,7 @@ pub fn at_new_setpoint(
 /// The region at the spec's setpoint from a given nonlinearity bound
 /// |phi| <= M |x|^q, without sampling: a bound fitted once (Assumption 29(E)),
 /// or a published one (`nmpcc terminal --bound M,q`).
-pub fn from_bound(
+pub(crate) fn from_bound(
     code: &ModelCode,
     spec: &OcpSpec,
     m: f64,

@@ -190,10 +190,15 @@ pub fn lower(g: &mut Graph, layout: &Layout, e: &Expr) -> NodeId {
 /// The nodes of shared expressions ([`Expr::Shared`]) already lowered, by
 /// address: one map for a whole model, so that a defined variable used in a
 /// thousand constraints is lowered once. Valid while the model lives.
-pub type SharedNodes = HashMap<*const Expr, NodeId>;
+pub(crate) type SharedNodes = HashMap<*const Expr, NodeId>;
 
 /// [`lower`], reusing and extending `shared`.
-pub fn lower_shared(g: &mut Graph, layout: &Layout, e: &Expr, shared: &mut SharedNodes) -> NodeId {
+pub(crate) fn lower_shared(
+    g: &mut Graph,
+    layout: &Layout,
+    e: &Expr,
+    shared: &mut SharedNodes,
+) -> NodeId {
     enum Work<'e> {
         Visit(&'e Expr),
         Build(&'e Expr),

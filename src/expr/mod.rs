@@ -71,7 +71,7 @@ impl Node {
 
 /// Integer exponents up to this size are computed by multiplication (exactly the
 /// same sequence in the interpreter and the JIT).
-pub const MAX_POWI: i64 = 64;
+pub(crate) const MAX_POWI: i64 = 64;
 
 /// `x^n` for an integer `n` by binary exponentiation.
 pub fn powi(x: f64, n: i64) -> f64 {
@@ -96,7 +96,7 @@ pub fn powi(x: f64, n: i64) -> f64 {
 
 /// `x^(n + 1/2)` with square roots and multiplications: `powi(x, n)*sqrt(x)`
 /// for n >= 0, `1/(powi(x, -n - 1)*sqrt(x))` below (so `0^-0.5` is `inf`).
-pub fn pow_half(x: f64, n: i64) -> f64 {
+pub(crate) fn pow_half(x: f64, n: i64) -> f64 {
     if n >= 0 {
         powi(x, n) * x.sqrt()
     } else {
@@ -105,7 +105,7 @@ pub fn pow_half(x: f64, n: i64) -> f64 {
 }
 
 /// The exponent as a small integer, if it is one.
-pub fn small_int(c: f64) -> Option<i64> {
+pub(crate) fn small_int(c: f64) -> Option<i64> {
     (c.fract() == 0.0 && c.abs() <= MAX_POWI as f64).then_some(c as i64)
 }
 
@@ -138,7 +138,7 @@ impl Graph {
         self.nodes.is_empty()
     }
 
-    pub fn node(&self, id: NodeId) -> Node {
+    pub(crate) fn node(&self, id: NodeId) -> Node {
         self.nodes[id.index()]
     }
 
@@ -167,7 +167,7 @@ impl Graph {
         self.intern(Node::Const(bits))
     }
 
-    pub fn const_value(&self, id: NodeId) -> Option<f64> {
+    pub(crate) fn const_value(&self, id: NodeId) -> Option<f64> {
         match self.node(id) {
             Node::Const(b) => Some(f64::from_bits(b)),
             _ => None,
@@ -186,7 +186,7 @@ impl Graph {
         self.intern(Node::Lambda(i))
     }
 
-    pub fn neg(&mut self, a: NodeId) -> NodeId {
+    pub(crate) fn neg(&mut self, a: NodeId) -> NodeId {
         if let Some(c) = self.const_value(a) {
             return self.constant(-c);
         }
@@ -197,7 +197,7 @@ impl Graph {
         }
     }
 
-    pub fn add(&mut self, a: NodeId, b: NodeId) -> NodeId {
+    pub(crate) fn add(&mut self, a: NodeId, b: NodeId) -> NodeId {
         match (self.const_value(a), self.const_value(b)) {
             (Some(x), Some(y)) => return self.constant(x + y),
             (Some(x), None) if x == 0.0 => return b,
@@ -230,7 +230,7 @@ impl Graph {
         self.intern(Node::Sub(a, b))
     }
 
-    pub fn mul(&mut self, a: NodeId, b: NodeId) -> NodeId {
+    pub(crate) fn mul(&mut self, a: NodeId, b: NodeId) -> NodeId {
         match (self.const_value(a), self.const_value(b)) {
             (Some(x), Some(y)) => return self.constant(x * y),
             (Some(x), _) | (_, Some(x)) if x == 0.0 => return self.constant(0.0),
@@ -268,7 +268,7 @@ impl Graph {
         self.intern(Node::Mul(a, b))
     }
 
-    pub fn div(&mut self, a: NodeId, b: NodeId) -> NodeId {
+    pub(crate) fn div(&mut self, a: NodeId, b: NodeId) -> NodeId {
         match (self.const_value(a), self.const_value(b)) {
             (Some(x), Some(y)) => return self.constant(x / y),
             (Some(x), None) if x == 0.0 => return self.constant(0.0),
@@ -337,7 +337,7 @@ impl Graph {
     }
 
     /// Nodes reachable from `roots`, in increasing id order (a topological order).
-    pub fn reachable(&self, roots: &[NodeId]) -> Vec<NodeId> {
+    pub(crate) fn reachable(&self, roots: &[NodeId]) -> Vec<NodeId> {
         let mut seen = vec![false; self.nodes.len()];
         let mut stack: Vec<NodeId> = roots.to_vec();
         while let Some(id) = stack.pop() {
@@ -358,7 +358,7 @@ impl Graph {
 }
 
 /// `x^y` as nodes evaluate it: small integer exponents by multiplication.
-pub fn eval_pow(x: f64, y: f64, _folding: bool) -> f64 {
+pub(crate) fn eval_pow(x: f64, y: f64, _folding: bool) -> f64 {
     match (small_int(y), small_int(y - 0.5)) {
         (Some(n), _) => powi(x, n),
         (None, Some(n)) => pow_half(x, n),
@@ -368,7 +368,7 @@ pub fn eval_pow(x: f64, y: f64, _folding: bool) -> f64 {
 
 /// Which input slots each node depends on: sorted, shared between nodes.
 #[derive(Default)]
-pub struct Deps {
+pub(crate) struct Deps {
     sets: Vec<Rc<[u32]>>,
     /// Only these slots count (the differentiation variables).
     tracked: Vec<bool>,
@@ -391,7 +391,7 @@ impl Deps {
     }
 
     /// Bring the sets up to date with the graph (new nodes only).
-    pub fn update(&mut self, g: &Graph) {
+    pub(crate) fn update(&mut self, g: &Graph) {
         for id in self.sets.len()..g.len() {
             let node = g.node(NodeId(id as u32));
             let set: Rc<[u32]> = match node {
@@ -455,7 +455,7 @@ fn merge(a: &Rc<[u32]>, b: &Rc<[u32]>) -> Rc<[u32]> {
 }
 
 /// Symbolic derivatives, memoized per (node, slot).
-pub struct Differentiator {
+pub(crate) struct Differentiator {
     pub deps: Deps,
     memo: HashMap<(NodeId, u32), NodeId>,
 }

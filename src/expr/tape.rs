@@ -108,7 +108,7 @@ impl Program {
 
     /// Evaluate: `out[k]` is output `k`. `scratch` is resized as needed (reuse it
     /// across calls to avoid allocating).
-    pub fn eval_with(
+    pub(crate) fn eval_with(
         &self,
         inputs: &[f64],
         lambda: &[f64],

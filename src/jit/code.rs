@@ -26,7 +26,11 @@ impl ModelCode {
         Self::with_options(model, jit, &JitOptions::default())
     }
 
-    pub fn with_options(model: Model, jit: bool, opts: &JitOptions) -> Result<ModelCode, JitError> {
+    pub(crate) fn with_options(
+        model: Model,
+        jit: bool,
+        opts: &JitOptions,
+    ) -> Result<ModelCode, JitError> {
         let set = kernel::build(&model);
         let ev = Evaluator::new(&set, jit, opts)?;
         Ok(ModelCode {

@@ -8,7 +8,7 @@ use crate::expr::tape::Program;
 use std::time::Instant;
 
 /// Programs per kernel.
-pub const PARTS: usize = 5;
+pub(crate) const PARTS: usize = 5;
 
 /// The parts of a kernel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -86,7 +86,7 @@ impl Evaluator {
         })
     }
 
-    pub fn is_jit(&self) -> bool {
+    pub(crate) fn is_jit(&self) -> bool {
         self.code.is_some()
     }
 

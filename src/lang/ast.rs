@@ -410,7 +410,7 @@ pub struct Reference {
 
 impl Reference {
     /// The single name of a one-segment reference without an index, if it is one.
-    pub fn bare_name(&self) -> Option<&Ident> {
+    pub(crate) fn bare_name(&self) -> Option<&Ident> {
         match self.segments.as_slice() {
             [seg] if seg.index.is_none() => Some(&seg.name),
             _ => None,

@@ -11,7 +11,7 @@ use crate::lang::source::{FileId, Sources, Span};
 use std::path::{Component, Path, PathBuf};
 
 /// The standard library, compiled into the binary.
-pub const STDLIB: &[(&str, &str)] = &[
+pub(crate) const STDLIB: &[(&str, &str)] = &[
     (
         "distillation.nmpc",
         include_str!("../../stdlib/distillation.nmpc"),
@@ -19,7 +19,7 @@ pub const STDLIB: &[(&str, &str)] = &[
     ("smooth.nmpc", include_str!("../../stdlib/smooth.nmpc")),
 ];
 
-pub struct Loaded {
+pub(crate) struct Loaded {
     pub sources: Sources,
     pub main: ast::File,
     pub main_id: FileId,
@@ -28,7 +28,7 @@ pub struct Loaded {
 }
 
 /// Parse `text` (the contents of `path`) and every library it uses.
-pub fn load(path: &str, text: String) -> Loaded {
+pub(crate) fn load(path: &str, text: String) -> Loaded {
     let mut sources = Sources::new();
     let main_id = sources.add(path, text);
     let (main, mut diags) = parse_file(main_id, &sources.file(main_id).text);

@@ -17,7 +17,7 @@ use std::collections::HashMap;
 type R<T> = Result<T, Reported>;
 
 /// Every scenario key, with the shape of its value, for messages and docs.
-pub const KEYS: &[(&str, &str)] = &[
+pub(crate) const KEYS: &[(&str, &str)] = &[
     ("horizon", "number of sampling steps in the prediction horizon, e.g. `horizon = 25`"),
     ("step", "sampling time (length of a finite element), e.g. `step = 1`"),
     ("collocation", "Radau collocation points per element, 1 to 5, e.g. `collocation = 3`"),

@@ -7,7 +7,7 @@ use super::*;
 use std::fmt::{self, Write};
 
 /// A number as a user would write it: `0.1`, `1e-08` rather than `0.00000001`.
-pub fn fmt_num(x: f64) -> String {
+pub(crate) fn fmt_num(x: f64) -> String {
     if x == f64::INFINITY {
         return "inf".into();
     }
@@ -72,7 +72,7 @@ const KEYWORDS: &[&str] = &[
 
 /// A flat name as the language reads it back: as it is where it is a plain
 /// identifier, quoted where not (indices, instance paths, keywords).
-pub fn fmt_name(name: &str) -> String {
+pub(crate) fn fmt_name(name: &str) -> String {
     let plain = name
         .chars()
         .next()
@@ -107,7 +107,7 @@ fn is_negative(e: &Expr) -> bool {
 
 impl Model {
     /// Write an expression with the fewest parentheses that keep its meaning.
-    pub fn write_expr(&self, out: &mut String, e: &Expr) {
+    pub(crate) fn write_expr(&self, out: &mut String, e: &Expr) {
         match e {
             Expr::Const(c) => out.push_str(&fmt_num(*c)),
             Expr::Var(v) => out.push_str(&fmt_name(&self.vars[v.index()].name)),

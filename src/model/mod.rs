@@ -28,7 +28,7 @@ pub enum VarKind {
 }
 
 impl VarKind {
-    pub fn keyword(self) -> &'static str {
+    pub(crate) fn keyword(self) -> &'static str {
         match self {
             VarKind::State => "state",
             VarKind::Algebraic => "algebraic",
@@ -160,7 +160,7 @@ impl Func {
         }
     }
 
-    pub fn from_name(name: &str) -> Option<Func> {
+    pub(crate) fn from_name(name: &str) -> Option<Func> {
         Func::ALL.into_iter().find(|f| f.name() == name)
     }
 
@@ -242,7 +242,7 @@ impl Expr {
         }
     }
 
-    pub fn as_const(&self) -> Option<f64> {
+    pub(crate) fn as_const(&self) -> Option<f64> {
         match self {
             Expr::Const(c) => Some(*c),
             _ => None,

@@ -64,7 +64,7 @@ pub enum SigmaRule {
 }
 
 impl SigmaRule {
-    pub fn keyword(self) -> &'static str {
+    pub(crate) fn keyword(self) -> &'static str {
         match self {
             SigmaRule::SingularValue => "singular_value",
             SigmaRule::SpectralRadius => "spectral_radius",

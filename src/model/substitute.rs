@@ -26,7 +26,7 @@ use super::{Expr, Model, VarId, VarKind};
 use std::collections::{HashMap, HashSet};
 
 /// Largest inlined definition, in expression nodes.
-pub const MAX_NODES: usize = 64;
+pub(crate) const MAX_NODES: usize = 64;
 
 /// The reduced model and what was taken out of it.
 #[derive(Debug, Clone)]

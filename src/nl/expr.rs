@@ -13,7 +13,7 @@ use std::sync::Arc;
 /// Deepest expression accepted, counting through defined variables: far
 /// beyond what AMPL or Pyomo write (sums are n-ary there), small enough that
 /// recursive drops and comparisons of the trees stay within a thread's stack.
-pub const MAX_DEPTH: u32 = 4000;
+pub(crate) const MAX_DEPTH: u32 = 4000;
 
 /// A defined variable (`V` segment): its expression, stored once and shared by
 /// every use, and its depth.
@@ -123,7 +123,7 @@ fn opcode(code: usize) -> Option<Op> {
 }
 
 /// A balanced sum of terms (0 for none), with its depth.
-pub fn balanced_sum(mut terms: Vec<(Expr, u32)>) -> (Expr, u32) {
+pub(crate) fn balanced_sum(mut terms: Vec<(Expr, u32)>) -> (Expr, u32) {
     if terms.is_empty() {
         return (Expr::Const(0.0), 1);
     }

@@ -46,7 +46,7 @@ impl<'a> Input<'a> {
     /// Bytes not read yet: no count in the file can ask for more items than
     /// this (each item takes at least one byte), which is checked before
     /// anything is allocated for them.
-    pub fn remaining(&self) -> usize {
+    pub(crate) fn remaining(&self) -> usize {
         self.bytes.len() - self.pos
     }
 
@@ -57,12 +57,12 @@ impl<'a> Input<'a> {
         })
     }
 
-    pub fn at_end(&self) -> bool {
+    pub(crate) fn at_end(&self) -> bool {
         self.pos >= self.bytes.len()
     }
 
     /// Text: skips blank lines and spaces before a segment letter.
-    pub fn skip_blank(&mut self) {
+    pub(crate) fn skip_blank(&mut self) {
         if self.binary {
             return;
         }
@@ -141,7 +141,7 @@ impl<'a> Input<'a> {
     }
 
     /// A nonnegative integer.
-    pub fn uint(&mut self) -> R<usize> {
+    pub(crate) fn uint(&mut self) -> R<usize> {
         let v = self.int()?;
         if v < 0 {
             return self.fail(format!("expected a nonnegative integer, found {v}"));
@@ -161,7 +161,7 @@ impl<'a> Input<'a> {
     }
 
     /// A text number that may be absent at the end of a header line.
-    pub fn optional_uint(&mut self) -> R<Option<usize>> {
+    pub(crate) fn optional_uint(&mut self) -> R<Option<usize>> {
         self.skip_space();
         match self.bytes.get(self.pos) {
             Some(c) if c.is_ascii_digit() => self.uint().map(Some),
@@ -170,7 +170,7 @@ impl<'a> Input<'a> {
     }
 
     /// A text number that may be absent (header option values).
-    pub fn optional_double(&mut self) -> R<Option<f64>> {
+    pub(crate) fn optional_double(&mut self) -> R<Option<f64>> {
         self.skip_space();
         match self.bytes.get(self.pos) {
             Some(c) if c.is_ascii_digit() || matches!(c, b'-' | b'+' | b'.') => {
@@ -229,7 +229,7 @@ impl<'a> Input<'a> {
     }
 
     /// The rest of the current line, not consumed (for header comments).
-    pub fn rest_of_line(&self) -> &'a [u8] {
+    pub(crate) fn rest_of_line(&self) -> &'a [u8] {
         let start = self.pos.min(self.bytes.len());
         let rest = &self.bytes[start..];
         let end = rest.iter().position(|&c| c == b'\n').unwrap_or(rest.len());
@@ -237,7 +237,7 @@ impl<'a> Input<'a> {
     }
 
     /// Text: the rest of the line (a comment) and its newline. Binary: nothing.
-    pub fn end_line(&mut self) -> R<()> {
+    pub(crate) fn end_line(&mut self) -> R<()> {
         if self.binary {
             return Ok(());
         }

@@ -28,7 +28,7 @@ use input::{Fail, Input, R};
 
 /// Bounds at or beyond this magnitude mean no bound (IPOPT's
 /// `nlp_lower_bound_inf` / `nlp_upper_bound_inf`).
-pub const INFINITE_BOUND: f64 = 1e19;
+pub(crate) const INFINITE_BOUND: f64 = 1e19;
 
 /// What the ten header lines say (the sizes nmpcc uses, and what a `.sol`
 /// file must echo).

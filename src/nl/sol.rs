@@ -9,7 +9,7 @@ use std::fmt::Write;
 
 /// The options only the AMPL interface takes; every other key is one of the
 /// solver's, by IPOPT's name ([`OPTION_NAMES`]).
-pub const AMPL_OPTIONS: [(&str, &str); 3] = [
+pub(crate) const AMPL_OPTIONS: [(&str, &str); 3] = [
     ("outlev", "the same as print_level"),
     (
         "wantsol",
@@ -86,7 +86,7 @@ pub fn parse_options<'a>(words: impl IntoIterator<Item = &'a str>) -> Result<Amp
 /// ASL's `solve_result_num` of a status (the ranges AMPL and Pyomo read:
 /// 0-99 solved, 100-199 solved?, 200-299 infeasible, 400-499 limit, 500-599
 /// failure), with IPOPT's numbers where IPOPT has the same outcome.
-pub fn solve_result_num(status: Status) -> i32 {
+pub(crate) fn solve_result_num(status: Status) -> i32 {
     match status {
         Status::Optimal => 0,
         Status::Acceptable => 1,

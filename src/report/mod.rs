@@ -274,7 +274,7 @@ pub fn iter_line(l: &crate::solve::IterLog) -> String {
 /// A summary of a static solve for people.
 /// The objective as the model states it: the solver minimizes the negated
 /// objective of a `maximize` model.
-pub fn model_objective(model: &Model, sol: &crate::solve::Solution) -> f64 {
+pub(crate) fn model_objective(model: &Model, sol: &crate::solve::Solution) -> f64 {
     match &model.objective {
         Some(o) if o.sense == crate::model::Sense::Maximize => -sol.objective,
         _ => sol.objective,
@@ -678,7 +678,7 @@ pub fn solve_failure(
 /// the element that starts at that time; empty at the horizon's end).
 /// A CSV field, quoted (RFC 4180) when it holds a comma, a quote or a line
 /// break: indexed names such as `col1.x[4,B]` do.
-pub fn csv_field(s: &str) -> String {
+pub(crate) fn csv_field(s: &str) -> String {
     if s.contains([',', '"', '\n', '\r']) {
         format!("\"{}\"", s.replace('"', "\"\""))
     } else {
@@ -687,7 +687,7 @@ pub fn csv_field(s: &str) -> String {
 }
 
 /// The fields of one CSV line, quotes honored, each trimmed.
-pub fn csv_split(line: &str) -> Vec<String> {
+pub(crate) fn csv_split(line: &str) -> Vec<String> {
     let mut fields = Vec::new();
     let mut field = String::new();
     let mut quoted = false;

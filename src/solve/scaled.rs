@@ -11,7 +11,7 @@
 use super::ipm::{Sensitivity, Solution, WarmStart};
 use super::problem::{ParamDerivatives, Problem};
 
-pub struct UserScaled<'p, P: Problem + ?Sized> {
+pub(crate) struct UserScaled<'p, P: Problem + ?Sized> {
     inner: &'p mut P,
     dx: Vec<f64>,
     dg: Vec<f64>,
@@ -42,7 +42,7 @@ impl<'p, P: Problem + ?Sized> UserScaled<'p, P> {
         self.x.extend(xs.iter().zip(&self.dx).map(|(v, d)| v / d));
     }
 
-    pub fn scale_start(&self, ws: &WarmStart) -> WarmStart {
+    pub(crate) fn scale_start(&self, ws: &WarmStart) -> WarmStart {
         WarmStart {
             x: ws.x.iter().zip(&self.dx).map(|(v, d)| v * d).collect(),
             lambda: ws.lambda.iter().zip(&self.dg).map(|(v, d)| v / d).collect(),
@@ -62,7 +62,7 @@ impl<'p, P: Problem + ?Sized> UserScaled<'p, P> {
     }
 
     /// The solution in the problem's own units, its violation measured there.
-    pub fn unscale_solution(&mut self, mut sol: Solution) -> Solution {
+    pub(crate) fn unscale_solution(&mut self, mut sol: Solution) -> Solution {
         for (v, d) in sol.x.iter_mut().zip(&self.dx) {
             *v /= d;
         }

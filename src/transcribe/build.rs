@@ -82,7 +82,7 @@ impl<'a> Context<'a> {
         })
     }
 
-    pub fn dae_kernel(&self) -> &'a Kernel {
+    pub(crate) fn dae_kernel(&self) -> &'a Kernel {
         &self.set.kernels[self.dae]
     }
 

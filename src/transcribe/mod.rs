@@ -465,7 +465,7 @@ impl CollocatedNlp {
     ///
     /// The cold initial guess follows: states as [`Guess`] says from the new
     /// initial state (controls and algebraics keep theirs).
-    pub fn set_initial_state(&mut self, x0: &[f64]) {
+    pub(crate) fn set_initial_state(&mut self, x0: &[f64]) {
         let (nx, kk) = (self.states.len(), self.radau.k);
         for (s, &v) in x0.iter().enumerate().take(nx) {
             self.gl[s] = v;
@@ -488,7 +488,7 @@ impl CollocatedNlp {
 
     /// A new setpoint (every model variable): the tracking costs' `ss()` values
     /// and the endpoint constraint follow it.
-    pub fn set_setpoint(&mut self, setpoint: Vec<f64>) {
+    pub(crate) fn set_setpoint(&mut self, setpoint: Vec<f64>) {
         for &(row, s) in &self.endpoint_rows {
             let target = setpoint[self.states[s].index()];
             self.gl[row] = target;
@@ -498,7 +498,7 @@ impl CollocatedNlp {
     }
 
     /// New QIH terminal conditions (recomputed at a new setpoint, 4.28).
-    pub fn set_terminal(&mut self, terminal: TerminalSpec) {
+    pub(crate) fn set_terminal(&mut self, terminal: TerminalSpec) {
         if let Some(row) = self.terminal_row {
             self.gu[row] = terminal.radius * terminal.radius;
         }
@@ -527,7 +527,7 @@ impl CollocatedNlp {
     }
 
     /// New values of the fixed inputs (disturbances the controller knows).
-    pub fn set_fixed(&mut self, fixed: Vec<f64>) {
+    pub(crate) fn set_fixed(&mut self, fixed: Vec<f64>) {
         self.spec.fixed = fixed;
     }
 

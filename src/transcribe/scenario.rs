@@ -11,7 +11,7 @@ use crate::solve;
 use crate::Error;
 
 /// Default penalty of soft constraints when a scenario gives none.
-pub const DEFAULT_PENALTY: f64 = 1e4;
+pub(crate) const DEFAULT_PENALTY: f64 = 1e4;
 
 pub fn cost_kernel(model: &Model, set: &KernelSet, cost: CostId) -> Option<usize> {
     let name = format!("cost {}", model.costs[cost.index()].name);
@@ -20,7 +20,7 @@ pub fn cost_kernel(model: &Model, set: &KernelSet, cost: CostId) -> Option<usize
 
 /// Whether kernel `k` is a `terminal cost` (weighed at the horizon's end, not
 /// along it).
-pub fn is_terminal_cost(model: &Model, set: &KernelSet, k: usize) -> bool {
+pub(crate) fn is_terminal_cost(model: &Model, set: &KernelSet, k: usize) -> bool {
     let name = &set.kernels[k].name;
     model
         .costs
@@ -31,7 +31,7 @@ pub fn is_terminal_cost(model: &Model, set: &KernelSet, k: usize) -> bool {
 /// The objective's stage costs: its terms without the terminal costs. What
 /// the closed loop's `tracking_cost` sums and what the LQR weights of a
 /// terminal region come from (a terminal cost is not part of L(x, u)).
-pub fn stage_costs(
+pub(crate) fn stage_costs(
     model: &Model,
     set: &KernelSet,
     objective: &[(f64, usize)],
@@ -45,7 +45,7 @@ pub fn stage_costs(
 
 /// Every variable at its initial value (0 without one), disturbances as the
 /// scenario sets them at step 0.
-pub fn base_values(model: &Model, scenario: &Scenario) -> Vec<f64> {
+pub(crate) fn base_values(model: &Model, scenario: &Scenario) -> Vec<f64> {
     let mut v: Vec<f64> = model.vars.iter().map(|v| v.init.unwrap_or(0.0)).collect();
     if let Some(d) = scenario.disturbance_steps.iter().find(|d| d.at == 0) {
         for &(var, x) in &d.value {
@@ -60,7 +60,7 @@ pub fn base_values(model: &Model, scenario: &Scenario) -> Vec<f64> {
 /// them and settles elsewhere. Each is checked by solving the steady-state
 /// equations with its values fixed; where that has no solution, the warning
 /// says how far the closest point is from satisfying them.
-pub fn setpoint_warnings(code: &ModelCode) -> Vec<(crate::source::Span, String)> {
+pub(crate) fn setpoint_warnings(code: &ModelCode) -> Vec<(crate::source::Span, String)> {
     let ModelCode { model, .. } = code;
     let mut given: Vec<(crate::source::Span, &[(VarId, f64)])> = Vec::new();
     if let (Some(SetpointSpec::Values(v)), Some(span)) = (&model.setpoint, model.setpoint_span) {
@@ -101,7 +101,7 @@ pub fn setpoint_warnings(code: &ModelCode) -> Vec<(crate::source::Span, String)>
 }
 
 /// The values of every variable at a point spec.
-pub fn point_values(
+pub(crate) fn point_values(
     code: &ModelCode,
     spec: &SetpointSpec,
     base: &[f64],

@@ -27,8 +27,8 @@ struct NmpcParser;
 const MAX_SYNTAX_ERRORS: usize = 10;
 /// Longest operator chain in one expression (`a + b + ...`) and deepest nesting of
 /// parentheses, calls and sums: later stages recurse over expressions.
-pub const MAX_EXPR_OPERATORS: usize = 10_000;
-pub const MAX_EXPR_NESTING: usize = 500;
+pub(crate) const MAX_EXPR_OPERATORS: usize = 10_000;
+pub(crate) const MAX_EXPR_NESTING: usize = 500;
 
 fn pratt() -> &'static PrattParser<Rule> {
     static PRATT: OnceLock<PrattParser<Rule>> = OnceLock::new();

@@ -31,22 +31,22 @@ mod variables;
 pub(crate) use scenarios::ScenarioCx;
 
 /// Largest set that may be expanded.
-pub const MAX_SET: usize = 1_000_000;
+pub(crate) const MAX_SET: usize = 1_000_000;
 /// Largest index domain (product of sets) that may be expanded.
-pub const MAX_DOMAIN: usize = 2_000_000;
+pub(crate) const MAX_DOMAIN: usize = 2_000_000;
 /// Budget of expansion work (expression nodes and domain tuples) for one model.
-pub const MAX_WORK: u64 = 50_000_000;
+pub(crate) const MAX_WORK: u64 = 50_000_000;
 /// Deepest nesting of user-function calls, cost references and block instances.
 const MAX_DEPTH: usize = 64;
 
 /// An error was reported in `diags`.
 #[derive(Debug, Clone, Copy)]
-pub struct Reported;
+pub(crate) struct Reported;
 type R<T> = Result<T, Reported>;
 
 /// An element of a set: an integer or a symbol.
 #[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Elem {
+pub(crate) enum Elem {
     Int(i64),
     Sym(Rc<str>),
 }

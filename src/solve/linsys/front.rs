@@ -33,14 +33,14 @@ const PANEL: usize = 16;
 const SMALL_UPDATE: usize = 4096;
 /// The largest Duff–Reid threshold u the solver may ask for (IPOPT's
 /// `mumps_pivtolmax`): a pivot's entries of L are bounded by 1/u.
-pub const MAX_THRESHOLD: f64 = 0.1;
+pub(crate) const MAX_THRESHOLD: f64 = 0.1;
 /// Entries at most this large (of a matrix whose rows are equilibrated to norm
 /// one) are round-off: a column of nothing larger is a zero pivot.
-pub const ZERO_PIVOT: f64 = 1e-13;
+pub(crate) const ZERO_PIVOT: f64 = 1e-13;
 
 /// One block of D.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Block {
+pub(crate) enum Block {
     /// A 1×1 pivot (0 for a zero pivot).
     One(f64),
     /// A 2×2 pivot [[a, b], [b, c]] with ac − b² ≠ 0.
@@ -49,7 +49,7 @@ pub enum Block {
 
 /// Buffers reused from front to front.
 #[derive(Default)]
-pub struct Workspace {
+pub(crate) struct Workspace {
     /// m × (PANEL + 1): the panel's updated columns, W = L D.
     w: Vec<f64>,
     v1: Vec<f64>,
@@ -465,7 +465,7 @@ fn trailing_update(panel: &mut Panel, w: &[f64]) {
 
 /// y = D⁻¹ y for the blocks (a zero pivot gives 0: a least-norm choice on a
 /// singular matrix, whose inertia has already told the caller).
-pub fn solve_diagonal(blocks: &[Block], y: &mut [f64]) {
+pub(crate) fn solve_diagonal(blocks: &[Block], y: &mut [f64]) {
     let mut i = 0;
     for b in blocks {
         match *b {

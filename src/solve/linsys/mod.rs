@@ -63,7 +63,7 @@ enum Backend {
     Unpivoted(Box<Unpivoted>),
 }
 
-pub struct Ldlt {
+pub(crate) struct Ldlt {
     n: usize,
     pattern: SymbolicSparseColMat<usize>,
     backend: Backend,
@@ -92,12 +92,12 @@ pub struct Ldlt {
 }
 
 /// The largest pivot threshold (IPOPT's `mumps_pivtolmax`).
-pub fn front_max_threshold() -> f64 {
+pub(crate) fn front_max_threshold() -> f64 {
     front::MAX_THRESHOLD
 }
 
 /// The pivot threshold a solve starts with.
-pub const DEFAULT_THRESHOLD: f64 = 1e-6;
+pub(crate) const DEFAULT_THRESHOLD: f64 = 1e-6;
 
 /// IPOPT's `min_refinement_steps` and `residual_ratio_max`.
 const MIN_REFINEMENT_STEPS: usize = 1;
@@ -109,11 +109,12 @@ const CHECK_INERTIA_MAX_N: usize = 3000;
 impl Ldlt {
     /// Analyze the pattern (upper triangle, compressed columns) for the default
     /// solver.
+    #[cfg(test)]
     pub fn new(n: usize, col_ptr: Vec<usize>, row_idx: Vec<usize>) -> Result<Ldlt, String> {
         Ldlt::with_solver(n, col_ptr, row_idx, LinearSolver::default())
     }
 
-    pub fn with_solver(
+    pub(crate) fn with_solver(
         n: usize,
         col_ptr: Vec<usize>,
         row_idx: Vec<usize>,
@@ -150,13 +151,13 @@ impl Ldlt {
 
     /// Check every factorization's inertia against the eigenvalues (dense,
     /// O(n³): for matrices up to 3000 rows).
-    pub fn set_check_inertia(&mut self, on: bool) {
+    pub(crate) fn set_check_inertia(&mut self, on: bool) {
         self.check_inertia = on;
     }
 
     /// Write every matrix factored from now on into `dir` as
     /// `kkt-NNNN.mtx` (Matrix Market, symmetric, the values as given).
-    pub fn set_dump(&mut self, dir: Option<std::path::PathBuf>) {
+    pub(crate) fn set_dump(&mut self, dir: Option<std::path::PathBuf>) {
         self.dump = dir;
     }
 
@@ -185,7 +186,7 @@ impl Ldlt {
 
     /// The pivot threshold u (IPOPT's `mumps_pivtol`): small pivots for
     /// sparsity, large for stability.
-    pub fn set_pivot_threshold(&mut self, u: f64, max: f64) {
+    pub(crate) fn set_pivot_threshold(&mut self, u: f64, max: f64) {
         self.max_threshold = max.clamp(0.0, front::MAX_THRESHOLD);
         self.threshold = u.clamp(0.0, self.max_threshold);
     }
@@ -194,7 +195,7 @@ impl Ldlt {
     /// larger pivot threshold, u ← min(u_max, u^¾) as IPOPT's MUMPS interface
     /// raises it. False when it is at its largest already (or the solver does
     /// not pivot); the caller refactors after true.
-    pub fn increase_quality(&mut self) -> bool {
+    pub(crate) fn increase_quality(&mut self) -> bool {
         let max = self.max_threshold;
         if !matches!(self.backend, Backend::Multifrontal(_)) || self.threshold >= max {
             return false;
@@ -206,28 +207,12 @@ impl Ldlt {
         true
     }
 
-    pub fn pivot_threshold(&self) -> f64 {
-        self.threshold
-    }
-
     pub fn inertia_checks(&self) -> InertiaChecks {
         self.checks
     }
 
-    pub fn dim(&self) -> usize {
-        self.n
-    }
-
-    /// Nonzeros of the factor.
-    pub fn factor_nnz(&self) -> usize {
-        match &self.backend {
-            Backend::Multifrontal(f) => f.factor_nnz(),
-            Backend::Unpivoted(f) => f.factor_nnz(),
-        }
-    }
-
     /// Columns the last factorization passed from a front to its parent.
-    pub fn delayed_pivots(&self) -> usize {
+    pub(crate) fn delayed_pivots(&self) -> usize {
         match &self.backend {
             Backend::Multifrontal(f) => f.delayed,
             Backend::Unpivoted(_) => 0,
@@ -363,7 +348,7 @@ impl Ldlt {
     }
 
     /// y = A x for the factored matrix (symmetric, from its upper triangle).
-    pub fn multiply(&self, x: &[f64], y: &mut [f64]) {
+    pub(crate) fn multiply(&self, x: &[f64], y: &mut [f64]) {
         y.iter_mut().for_each(|v| *v = 0.0);
         let cp = self.pattern.col_ptr();
         let ri = self.pattern.row_idx();
@@ -432,7 +417,9 @@ fn inertia_agrees(factor: Inertia, dense: Inertia, near_zero: usize) -> bool {
 }
 
 /// A symmetric matrix pattern built from (row, col) entries, upper triangle.
-pub struct Pattern {
+pub(crate) struct Pattern {
+    /// The dimension (tests read it).
+    #[cfg_attr(not(test), allow(dead_code))]
     pub n: usize,
     pub col_ptr: Vec<usize>,
     pub row_idx: Vec<usize>,
@@ -481,10 +468,6 @@ impl Pattern {
 
     pub fn nnz(&self) -> usize {
         self.row_idx.len()
-    }
-
-    pub fn diagonal(&self, j: usize) -> usize {
-        self.col_ptr[j + 1] - 1
     }
 }
 
@@ -758,7 +741,7 @@ mod tests {
                 raises += 1;
                 assert!(raises < 20, "max {max}: raised {raises} times");
             }
-            assert_eq!(l.pivot_threshold(), max);
+            assert_eq!(l.threshold, max);
         }
     }
 

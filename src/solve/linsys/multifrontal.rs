@@ -125,7 +125,7 @@ impl Scratch {
     }
 }
 
-pub struct Multifrontal {
+pub(crate) struct Multifrontal {
     n: usize,
     pattern: SymbolicSparseColMat<usize>,
     /// Analysed at the first factorization, whose values choose the pairs of
@@ -273,11 +273,6 @@ impl Multifrontal {
             gather: Vec::new(),
             delayed: 0,
         })
-    }
-
-    /// Entries of the last factor (L's columns, the pivot blocks included).
-    pub fn factor_nnz(&self) -> usize {
-        self.states.iter().map(|s| lock(s).factor.l.len()).sum()
     }
 
     /// Factor the matrix with these values (in the pattern's order) and return

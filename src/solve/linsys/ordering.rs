@@ -21,7 +21,7 @@ const PARTNER_FRACTION: f64 = 0.1;
 
 /// `fwd[new] = old` and `inv[old] = new` for the upper-triangle pattern with
 /// these (equilibrated) values.
-pub fn paired_amd(
+pub(crate) fn paired_amd(
     pattern: SymbolicSparseColMatRef<'_, usize>,
     values: &[f64],
     threshold: f64,

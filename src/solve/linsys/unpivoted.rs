@@ -29,7 +29,7 @@ pub enum FactorLayout {
     Supernodal,
 }
 
-pub struct Unpivoted {
+pub(crate) struct Unpivoted {
     symbolic: SymbolicCholesky<usize>,
     l_values: Vec<f64>,
     diag: Vec<usize>,
@@ -105,15 +105,11 @@ impl Unpivoted {
         })
     }
 
-    pub fn factor_nnz(&self) -> usize {
-        self.l_values.len()
-    }
-
     /// The largest |L_ij| of the last factor: at most 1/u, it is a factor
     /// that threshold pivoting with u could have chosen (the a posteriori test
     /// of Hogg, Duff & Lopez 2020).
     #[cfg_attr(not(test), allow(dead_code))]
-    pub fn max_l(&self) -> f64 {
+    pub(crate) fn max_l(&self) -> f64 {
         let mut big = 0.0f64;
         for &(a, b) in &self.below {
             for v in &self.l_values[a..b] {
