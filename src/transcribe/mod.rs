@@ -20,6 +20,7 @@
 #![allow(clippy::needless_range_loop)]
 
 mod build;
+mod kernel_nlp;
 pub mod nl;
 pub mod radau;
 pub mod scenario;
