@@ -914,3 +914,22 @@ fn a_refused_scenario_is_named_by_file_line_and_column() {
         "{err}"
     );
 }
+
+/// The tables of docs/results.md that benches/docs_tables.py generates are
+/// what the commands give today: the docs' numbers cannot drift from the code.
+#[test]
+fn the_generated_tables_of_the_docs_are_current() {
+    let out = Command::new("python3")
+        .args(["benches/docs_tables.py", "--check", "--nmpcc"])
+        .arg(env!("CARGO_BIN_EXE_nmpcc"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("python3");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "docs/results.md is out of date ({stdout}{}): rerun `python3 benches/docs_tables.py`",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(stdout.contains("changed: none"), "{stdout}");
+}

@@ -1,0 +1,177 @@
+#!/usr/bin/env python3
+"""Rerun the commands behind docs/results.md's tables and rewrite them.
+
+A generated table sits between two markers in the Markdown:
+
+    <!-- generated: NAME -->
+    ...table, rewritten...
+    <!-- end generated -->
+
+and NAME is one of TABLES below: the thesis's row (typed once, from the
+thesis) and ours (from the nmpcc command, rerun here), followed by the commit
+and date of the run. Typed numbers drift with every change; these do not.
+
+    cargo build --release
+    python3 benches/docs_tables.py [--nmpcc target/release/nmpcc] [--check] [--only NAME]
+
+--check rewrites nothing and exits 1 when a table would change (the numbers
+are deterministic: seeds are fixed and the solver does not depend on timing).
+Timings are not in these tables.
+"""
+import argparse
+import datetime
+import json
+import re
+import subprocess
+import sys
+
+NMPCC = "target/release/nmpcc"
+
+
+def run_json(*args):
+    out = subprocess.run([NMPCC, *args], capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit(f"nmpcc {' '.join(args)} failed:\n{out.stderr}")
+    return json.loads(out.stdout)
+
+
+def table(header, rows):
+    def line(cells):
+        return "|" + "|".join(f" {c} " if c else " " for c in map(str, cells)) + "|"
+
+    return "\n".join([line(header), "|" + " --- |" * len(header)] + [line(r) for r in rows])
+
+
+def sci(x, digits):
+    """x in scientific notation as the docs write it: 1.60e-2, 1.9530e4."""
+    return re.sub(r"e\+?(-?)0*(\d+)", r"e\1\2", f"{x:.{digits}e}")
+
+
+def steady_abcd():
+    v = run_json("steady", "models/cstr_abcd.nmpc", "--objective", "economic", "--json")
+    x = v["values"]
+    ours = [f"{x[k]:.5f}" for k in ["CA", "CB", "CC", "CD", "FA", "FB"]]
+    ours += [f"{x['FW']:.0f}", f"{v['objective']:.5f}"]
+    return table(
+        ["", "C_A", "C_B", "C_C", "C_D", "F_A", "F_B", "F_W", "l_ss"],
+        [
+            ["thesis", "1.665", "0.200", "1.044", "0.349", "14.650", "9.305", "0", "-1.044"],
+            ["nmpcc", *ours],
+        ],
+    )
+
+
+def region(file, scenario, *extra):
+    return run_json("terminal", file, "--scenario", scenario, "--json", "-q", *extra)
+
+
+def chen_allgower():
+    import math
+
+    r = region("models/chen_allgower.nmpc", "qih")
+    return table(
+        ["", "ln M", "q", "c_f"],
+        [
+            ["thesis", "-0.5", "2", "1.18e-3"],
+            ["nmpcc", f"{math.log(r['M']):.3f}", f"{r['q']:.3f}", sci(r["c_f"], 2)],
+        ],
+    )
+
+
+def quad_tank_region():
+    r = region("models/quad_tank.nmpc", "nmpc")
+    return table(
+        ["", "M", "q", "c_f"],
+        [
+            ["thesis", "0.005", "2.1", "28.3 (28.1 in the text)"],
+            ["nmpcc", f"{r['M']:.3g}", f"{r['q']:.3f}", f"{r['c_f']:.2f}"],
+        ],
+    )
+
+
+def closed_loop(file, scenario):
+    out = subprocess.run(
+        [NMPCC, "simulate", file, "--scenario", scenario, "--quiet"],
+        capture_output=True,
+        text=True,
+    )
+    if out.returncode != 0:
+        sys.exit(f"nmpcc simulate {file} --scenario {scenario} failed:\n{out.stderr}")
+    return json.loads(out.stdout)
+
+
+def quad_tank_loops():
+    nominal = closed_loop("models/quad_tank.nmpc", "nmpc")["tracking_cost_sum"]
+    noise = closed_loop("models/quad_tank.nmpc", "nmpc_noise")["tracking_cost_sum"]
+    return table(
+        ["Σ x'Qx + u'Ru", "nominal", "with noise"],
+        [["thesis, NMPC", "5.468e4", "5.9644e4"], ["nmpcc", sci(nominal, 4), sci(noise, 4)]],
+    )
+
+
+def periodic_tracking():
+    s = closed_loop("models/cstr_periodic.nmpc", "tracking")
+    return table(
+        ["Σ_k L_ec(x_k, u_k) - L_ss", "thesis", "nmpcc"],
+        [["tracking NMPC (3.1), N = 100", "-14.0177", f"{s['economic_cost_sum']:.3f}"]],
+    )
+
+
+TABLES = {
+    "table-3.2": steady_abcd,
+    "table-4.1-entry": chen_allgower,
+    "table-6.1-quad-tank": quad_tank_region,
+    "table-6.3-quad-tank": quad_tank_loops,
+    "table-5.2-tracking": periodic_tracking,
+}
+
+BLOCK = re.compile(r"<!-- generated: ([\w.-]+) -->\n(.*?)<!-- end generated -->", re.S)
+
+
+def stamp():
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+    dirty = subprocess.run(["git", "status", "--porcelain", "src"], capture_output=True, text=True).stdout.strip()
+    return f"{commit}{'+changes' if dirty else ''}, {datetime.date.today().isoformat()}"
+
+
+def main():
+    global NMPCC
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--nmpcc", default=NMPCC)
+    ap.add_argument("--doc", default="docs/results.md")
+    ap.add_argument("--check", action="store_true")
+    ap.add_argument("--only")
+    a = ap.parse_args()
+    NMPCC = a.nmpcc
+    text = open(a.doc).read()
+    when = stamp()
+    changed = []
+
+    def rewrite(m):
+        name, old = m.group(1), m.group(2)
+        if name not in TABLES:
+            sys.exit(f"{a.doc}: unknown generated table `{name}` (known: {', '.join(TABLES)})")
+        if a.only and name != a.only:
+            return m.group(0)
+        new_table = TABLES[name]()
+        old_table = old.split("\n_Rerun")[0].strip()
+        if old_table != new_table:
+            changed.append(name)
+        body = f"{new_table}\n\n_Rerun by `benches/docs_tables.py` at {when}._\n"
+        if old_table == new_table and "(pending)" not in old:
+            body = old  # keep the date of the run that last changed it
+        return f"<!-- generated: {name} -->\n{body}<!-- end generated -->"
+
+    new_text = BLOCK.sub(rewrite, text)
+    missing = set(TABLES) - set(BLOCK.findall(text) and [n for n, _ in BLOCK.findall(text)])
+    if missing and not a.only:
+        print(f"note: not in {a.doc}: {', '.join(sorted(missing))}", file=sys.stderr)
+    if a.check:
+        print("changed: " + (", ".join(changed) or "none"))
+        sys.exit(1 if changed else 0)
+    open(a.doc, "w").write(new_text)
+    print("rewrote: " + (", ".join(changed) or "nothing changed"))
+
+
+if __name__ == "__main__":
+    main()
