@@ -299,216 +299,334 @@ pub fn run(
     settings: &LoopSettings,
     on_step: &mut dyn FnMut(&StepRecord),
 ) -> Result<LoopRun, LoopError> {
-    let code = plant;
-    let ModelCode { model, set, .. } = code;
     let steps = settings.steps.or(sc.steps).ok_or_else(|| {
         format!(
             "scenario `{}` gives no `steps`: set `steps = N` in it or pass a step count",
             sc.name
         )
     })?;
-    let seed = settings.seed.or(sc.seed).unwrap_or(0);
-    let step_len = spec.step;
-    let stage_objective = stage_costs(model, set, &spec.objective);
-    let mut setpoint = spec.setpoint.clone();
-    let mut nlp = CollocatedNlp::new(controller, spec).map_err(|e| e.0)?;
-    let mut plant = Plant::new(code).map_err(|e| e.0)?;
-    let states: Vec<VarId> = model.vars_of(VarKind::State).map(|(v, _)| v).collect();
-    let controls: Vec<VarId> = model.vars_of(VarKind::Control).map(|(v, _)| v).collect();
-    let algebraics: Vec<VarId> = model.vars_of(VarKind::Algebraic).map(|(v, _)| v).collect();
-    let economic = model
-        .cost_by_name("economic")
-        .and_then(|c| cost_kernel(model, set, c));
-    let mut costs = CostEval::new(code);
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-
-    // The plant's values of every variable: disturbances (nominal + noise),
-    // the applied controls, its states and algebraics.
-    let mut nominal = base_values(model, sc);
-    let mut x: Vec<f64> = nlp.spec.x0.clone();
-    let mut z: Vec<f64> = algebraics
-        .iter()
-        .map(|v| model.var(*v).init.unwrap_or(0.0))
-        .collect();
-    let mut plan: Vec<Vec<f64>> = Vec::new();
-    let mut warm: Option<WarmStart> = None;
+    let mut lp = Loop::new(plant, controller, sc, spec, first_region, settings)?;
     let mut records = Vec::with_capacity(steps);
-
     for k in 0..steps {
         // Scheduled changes take effect at the start of step k.
         if k > 0 {
-            if let Some(d) = sc.disturbance_steps.iter().find(|d| d.at == k) {
-                for &(v, val) in &d.value {
-                    nominal[v.index()] = val;
-                }
-                nlp.set_fixed(nominal.clone());
+            lp.apply_schedule(k)?;
+        }
+        let mut decision = lp.decide(k);
+        let record = lp.record(k, &mut decision);
+        on_step(&record);
+        records.push(record);
+        lp.advance_plant(k, &decision.u_elem)?;
+    }
+    Ok(lp.finish(records))
+}
+
+/// The closed loop's state between steps: the controller's NLP and plan,
+/// the plant and its state, the schedule's current values, the noise stream.
+struct Loop<'a> {
+    code: &'a ModelCode,
+    sc: &'a Scenario,
+    settings: &'a LoopSettings,
+    first_region: Option<&'a TerminalRegion>,
+    nlp: CollocatedNlp,
+    plant: Plant,
+    costs: CostEval<'a>,
+    rng: ChaCha8Rng,
+    states: Vec<VarId>,
+    controls: Vec<VarId>,
+    algebraics: Vec<VarId>,
+    /// The objective without its terminal costs, and the model's `economic`.
+    stage_objective: Vec<(f64, usize)>,
+    economic: Option<usize>,
+    step_len: f64,
+    /// Every variable's nominal value (disturbances as scheduled), and the
+    /// setpoint in force.
+    nominal: Vec<f64>,
+    setpoint: Vec<f64>,
+    /// The plant's states and algebraics.
+    x: Vec<f64>,
+    z: Vec<f64>,
+    /// The plan in force (element control values) and the warm start for the
+    /// next solve.
+    plan: Vec<Vec<f64>>,
+    warm: Option<WarmStart>,
+}
+
+/// What the controller did at one step.
+struct Decision {
+    /// The element's control values applied: one per control, or pieces.
+    u_elem: Vec<f64>,
+    sol: solve::Solution,
+    /// The solve's plan was applied (else the shifted previous plan).
+    ok: bool,
+    rejected: Option<String>,
+    check_seconds: f64,
+}
+
+impl<'a> Loop<'a> {
+    fn new(
+        code: &'a ModelCode,
+        controller: &ModelCode,
+        sc: &'a Scenario,
+        spec: OcpSpec,
+        first_region: Option<&'a TerminalRegion>,
+        settings: &'a LoopSettings,
+    ) -> Result<Loop<'a>, LoopError> {
+        let ModelCode { model, set, .. } = code;
+        let seed = settings.seed.or(sc.seed).unwrap_or(0);
+        let step_len = spec.step;
+        let stage_objective = stage_costs(model, set, &spec.objective);
+        let setpoint = spec.setpoint.clone();
+        let nlp = CollocatedNlp::new(controller, spec).map_err(|e| e.0)?;
+        let plant = Plant::new(code).map_err(|e| e.0)?;
+        let ids = |kind| model.vars_of(kind).map(|(v, _)| v).collect::<Vec<VarId>>();
+        let algebraics = ids(VarKind::Algebraic);
+        let z = algebraics
+            .iter()
+            .map(|v| model.var(*v).init.unwrap_or(0.0))
+            .collect();
+        Ok(Loop {
+            code,
+            sc,
+            settings,
+            first_region,
+            x: nlp.spec.x0.clone(),
+            z,
+            nlp,
+            plant,
+            costs: CostEval::new(code),
+            rng: ChaCha8Rng::seed_from_u64(seed),
+            states: ids(VarKind::State),
+            controls: ids(VarKind::Control),
+            algebraics,
+            stage_objective,
+            economic: model
+                .cost_by_name("economic")
+                .and_then(|c| cost_kernel(model, set, c)),
+            step_len,
+            nominal: base_values(model, sc),
+            setpoint,
+            plan: Vec::new(),
+            warm: None,
+        })
+    }
+
+    /// The scenario's disturbance steps, setpoint changes (terminal
+    /// conditions follow, 4.28) and state resets at step k.
+    fn apply_schedule(&mut self, k: usize) -> Result<(), LoopError> {
+        let sc = self.sc;
+        if let Some(d) = sc.disturbance_steps.iter().find(|d| d.at == k) {
+            for &(v, val) in &d.value {
+                self.nominal[v.index()] = val;
             }
-            if let Some(s) = sc.setpoints.iter().find(|s| s.at == k) {
-                setpoint = point_values(code, &s.value, &nominal)
-                    .map_err(|e| e.context(format!("setpoint at step {k}")).at_step(k))?;
-                nlp.set_setpoint(setpoint.clone());
-                // Terminal conditions follow the setpoint (4.28).
-                if let Some(first) = first_region {
-                    let region =
-                        terminal::at_new_setpoint(code, &nlp.spec, first).map_err(|e| {
-                            crate::Error::new(format!("terminal region at step {k}: {e}"))
-                                .at_step(k)
-                        })?;
-                    nlp.set_terminal(region.spec());
-                }
+            self.nlp.set_fixed(self.nominal.clone());
+        }
+        if let Some(s) = sc.setpoints.iter().find(|s| s.at == k) {
+            self.setpoint = point_values(self.code, &s.value, &self.nominal)
+                .map_err(|e| e.context(format!("setpoint at step {k}")).at_step(k))?;
+            self.nlp.set_setpoint(self.setpoint.clone());
+            if let Some(first) = self.first_region {
+                let region =
+                    terminal::at_new_setpoint(self.code, &self.nlp.spec, first).map_err(|e| {
+                        crate::Error::new(format!("terminal region at step {k}: {e}")).at_step(k)
+                    })?;
+                self.nlp.set_terminal(region.spec());
             }
-            if let Some(r) = sc.resets.iter().find(|r| r.at == k) {
-                for &(v, val) in &r.value {
-                    if let Some(s) = states.iter().position(|w| *w == v) {
-                        x[s] = val;
-                    }
+        }
+        if let Some(r) = sc.resets.iter().find(|r| r.at == k) {
+            for &(v, val) in &r.value {
+                if let Some(s) = self.states.iter().position(|w| *w == v) {
+                    self.x[s] = val;
                 }
             }
         }
+        Ok(())
+    }
 
-        // The controller.
-        nlp.set_initial_state(&x);
-        let mut opts = settings.solver.clone();
-        if settings.inject_failures.contains(&k) {
+    /// Solve from the plant's state (warm from the shifted solution), check
+    /// the plan, and choose the element's controls: the new plan's first, or
+    /// the shifted previous plan's after a failure (the initial controls
+    /// while there is none).
+    fn decide(&mut self, k: usize) -> Decision {
+        self.nlp.set_initial_state(&self.x);
+        let mut opts = self.settings.solver.clone();
+        if self.settings.inject_failures.contains(&k) {
             opts.max_iter = 0;
         }
-        let start = warm.as_ref().map(|w| shift(&nlp, w, &x));
-        let mut sol = solve_step(&mut nlp, &opts, settings.warm_mu_init, start.as_ref());
-        let nu = controls.len();
+        let start = self.warm.as_ref().map(|w| shift(&self.nlp, w, &self.x));
+        let sol = solve_step(
+            &mut self.nlp,
+            &opts,
+            self.settings.warm_mu_init,
+            start.as_ref(),
+        );
         let mut ok = sol.status.is_success();
-        let mut rejected = None;
-        let solved_plan = ok.then(|| nlp.trajectory(&sol.x).1);
-        let mut check_seconds = 0.0;
-        if let Some(candidate) = solved_plan.as_ref().filter(|_| settings.check_plan) {
-            // At the plant's own tolerance: at 1e-6 the train's step 101
-            // (module doc) stepped over the dry tray and passed.
-            let clock = std::time::Instant::now();
-            let profile = control_profile(&nlp, &candidate[0], nu, step_len);
-            apply_inputs(
-                &mut plant,
-                model,
-                &controls,
-                &candidate[0],
-                profile,
-                &nominal,
-            );
-            if let Err(e) = plant.integrate(&x, &z, step_len, &settings.plant) {
-                rejected = Some(e.0);
-                ok = false;
-            }
-            check_seconds = clock.elapsed().as_secs_f64();
+        let solved_plan = ok.then(|| self.nlp.trajectory(&sol.x).1);
+        let (mut rejected, mut check_seconds) = (None, 0.0);
+        if let Some(candidate) = solved_plan.as_ref().filter(|_| self.settings.check_plan) {
+            (rejected, check_seconds) = self.check_plan(&candidate[0]);
+            ok &= rejected.is_none();
         }
-        // The element's control values: one value per control, or pieces
-        // (`controls = points`); the initial controls are one value.
         let u_elem: Vec<f64> = match solved_plan.filter(|_| ok) {
             Some(us) => {
-                plan = us;
-                warm = Some(WarmStart::from_solution(&sol));
-                plan[0].clone()
+                self.plan = us;
+                self.warm = Some(WarmStart::from_solution(&sol));
+                self.plan[0].clone()
             }
             None => {
-                if !plan.is_empty() {
+                if !self.plan.is_empty() {
                     // Shift the previous plan: its next control, holding the last.
-                    if plan.len() > 1 {
-                        plan.remove(0);
+                    if self.plan.len() > 1 {
+                        self.plan.remove(0);
                     }
-                    warm = start;
+                    self.warm = start;
                 }
-                match plan.first() {
+                match self.plan.first() {
                     Some(u) => u.clone(),
-                    None => nlp.spec.u0.clone(),
+                    None => self.nlp.spec.u0.clone(),
                 }
             }
         };
-
-        // With values at the collocation points the plant follows their
-        // polynomial; the record shows the first point's values.
-        let profile = control_profile(&nlp, &u_elem, nu, step_len);
-        let u = u_elem[..nu].to_vec();
-
-        // Stage costs at (x_k, u_k), with the plant's algebraics.
-        let mut values = nominal.clone();
-        for (s, v) in states.iter().enumerate() {
-            values[v.index()] = x[s];
+        Decision {
+            u_elem,
+            sol,
+            ok,
+            rejected,
+            check_seconds,
         }
-        for (a, v) in algebraics.iter().enumerate() {
-            values[v.index()] = z[a];
+    }
+
+    /// The plan's first move simulated on the model at the nominal
+    /// disturbances, at the plant's own tolerance (at 1e-6 the train's step
+    /// 101, module doc, stepped over the dry tray and passed): why it fails,
+    /// if it does, and the seconds it took.
+    fn check_plan(&mut self, first_move: &[f64]) -> (Option<String>, f64) {
+        let clock = std::time::Instant::now();
+        let nu = self.controls.len();
+        let profile = control_profile(&self.nlp, first_move, nu, self.step_len);
+        let model = &self.code.model;
+        apply_inputs(
+            &mut self.plant,
+            model,
+            &self.controls,
+            first_move,
+            profile,
+            &self.nominal,
+        );
+        let rejected = self
+            .plant
+            .integrate(&self.x, &self.z, self.step_len, &self.settings.plant)
+            .err()
+            .map(|e| e.0);
+        (rejected, clock.elapsed().as_secs_f64())
+    }
+
+    /// The step's record: state, control (the first point's values with
+    /// `controls = points`), setpoint, stage costs at (x_k, u_k) with the
+    /// plant's algebraics, and the solve.
+    fn record(&mut self, k: usize, d: &mut Decision) -> StepRecord {
+        let nu = self.controls.len();
+        let u = d.u_elem[..nu].to_vec();
+        let mut values = self.nominal.clone();
+        for (s, v) in self.states.iter().enumerate() {
+            values[v.index()] = self.x[s];
         }
-        for (c, v) in controls.iter().enumerate() {
+        for (a, v) in self.algebraics.iter().enumerate() {
+            values[v.index()] = self.z[a];
+        }
+        for (c, v) in self.controls.iter().enumerate() {
             values[v.index()] = u[c];
         }
-        let tracking_cost: f64 = stage_objective
+        let setpoint = &self.setpoint;
+        let costs = &mut self.costs;
+        let tracking_cost: f64 = self
+            .stage_objective
             .iter()
-            .map(|&(w, kern)| w * costs.eval(kern, &values, &setpoint))
+            .map(|&(w, kern)| w * costs.eval(kern, &values, setpoint))
             .sum();
-        let economic_cost = economic.map(|kern| {
-            costs.eval(kern, &values, &setpoint) - costs.eval(kern, &setpoint, &setpoint)
-        });
-        let distance: f64 = states
+        let economic_cost = self
+            .economic
+            .map(|kern| costs.eval(kern, &values, setpoint) - costs.eval(kern, setpoint, setpoint));
+        let distance: f64 = self
+            .states
             .iter()
             .enumerate()
-            .map(|(s, v)| (x[s] - setpoint[v.index()]).powi(2))
+            .map(|(s, v)| (self.x[s] - setpoint[v.index()]).powi(2))
             .sum();
-        let record = StepRecord {
+        StepRecord {
             step: k,
-            time: k as f64 * step_len,
-            x: x.clone(),
-            u: u.clone(),
-            setpoint_x: states.iter().map(|v| setpoint[v.index()]).collect(),
-            setpoint_u: controls.iter().map(|v| setpoint[v.index()]).collect(),
+            time: k as f64 * self.step_len,
+            x: self.x.clone(),
+            u,
+            setpoint_x: self.states.iter().map(|v| setpoint[v.index()]).collect(),
+            setpoint_u: self.controls.iter().map(|v| setpoint[v.index()]).collect(),
             tracking_cost,
             economic_cost,
             distance,
-            solve_seconds: sol.seconds,
-            check_seconds,
-            iterations: sol.iterations,
-            horizon: nlp.spec.horizon,
-            status: sol.status,
-            fallback: !ok,
-            rejected,
-            plan: plan.clone(),
-            log: std::mem::take(&mut sol.log),
-        };
-        on_step(&record);
-        records.push(record);
+            solve_seconds: d.sol.seconds,
+            check_seconds: d.check_seconds,
+            iterations: d.sol.iterations,
+            horizon: self.nlp.spec.horizon,
+            status: d.sol.status,
+            fallback: !d.ok,
+            rejected: d.rejected.take(),
+            plan: self.plan.clone(),
+            log: std::mem::take(&mut d.sol.log),
+        }
+    }
 
-        // The plant: controls, disturbances with their noise, one step.
-        let mut disturbed = nominal.clone();
+    /// The plant over one step: the element's controls (with values at the
+    /// collocation points it follows their polynomial), the disturbances
+    /// with their noise, then the state noise.
+    fn advance_plant(&mut self, k: usize, u_elem: &[f64]) -> Result<(), LoopError> {
+        let (model, sc) = (&self.code.model, self.sc);
+        let profile = control_profile(&self.nlp, u_elem, self.controls.len(), self.step_len);
+        let mut disturbed = self.nominal.clone();
         for (i, var) in model.vars.iter().enumerate() {
             if var.kind == VarKind::Disturbance {
                 let v = VarId(i as u32);
                 if let Some(&(_, d)) = sc.disturbance_noise.iter().find(|(w, _)| *w == v) {
-                    disturbed[i] += draw(&mut rng, d);
+                    disturbed[i] += draw(&mut self.rng, d);
                 }
             }
         }
-        apply_inputs(&mut plant, model, &controls, &u_elem, profile, &disturbed);
-        let next = plant
-            .integrate(&x, &z, step_len, &settings.plant)
+        apply_inputs(
+            &mut self.plant,
+            model,
+            &self.controls,
+            u_elem,
+            profile,
+            &disturbed,
+        );
+        let next = self
+            .plant
+            .integrate(&self.x, &self.z, self.step_len, &self.settings.plant)
             .map_err(|e| crate::Error::new(format!("step {k}: {e}")).at_step(k))?;
-        x = next.x;
-        z = next.z;
+        self.x = next.x;
+        self.z = next.z;
         if let Some(noise) = sc.noise {
-            for (s, v) in states.iter().enumerate() {
+            for (s, v) in self.states.iter().enumerate() {
                 let scale = if noise.relative {
-                    setpoint[v.index()].abs()
+                    self.setpoint[v.index()].abs()
                 } else {
                     1.0
                 };
-                x[s] += scale * draw(&mut rng, noise.dist);
+                self.x[s] += scale * draw(&mut self.rng, noise.dist);
             }
         }
+        Ok(())
     }
-    Ok(LoopRun {
-        scenario: sc.name.clone(),
-        state_names: states.iter().map(|v| model.var(*v).name.clone()).collect(),
-        control_names: controls
-            .iter()
-            .map(|v| model.var(*v).name.clone())
-            .collect(),
-        step: step_len,
-        records,
-    })
+
+    fn finish(self, records: Vec<StepRecord>) -> LoopRun {
+        let name = |v: &VarId| self.code.model.var(*v).name.clone();
+        LoopRun {
+            scenario: self.sc.name.clone(),
+            state_names: self.states.iter().map(name).collect(),
+            control_names: self.controls.iter().map(name).collect(),
+            step: self.step_len,
+            records,
+        }
+    }
 }
 
 impl LoopRun {
