@@ -272,6 +272,10 @@ pub(crate) fn lower_shared(
 type Spec = (String, KernelKind, Vec<String>, Vec<Span>, Vec<NodeId>);
 
 /// Build every kernel of a model with its derivatives.
+///
+/// Long on purpose: the kernels share one expression graph and one cache of
+/// shared nodes, built in a fixed order (DAE, costs, constraints, objective)
+/// that the kernels' indices and the transcription rely on.
 pub fn build(model: &Model) -> KernelSet {
     let layout = Layout::new(model);
     let mut g = Graph::new();

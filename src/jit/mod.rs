@@ -204,6 +204,10 @@ impl JitCode {
 }
 
 /// Compile programs to native code.
+///
+/// One function on purpose: its body is the instruction selection, one match
+/// arm per tape instruction, around one Cranelift builder and symbol table
+/// that every arm uses; cut up, each piece would take all of them.
 pub fn compile(programs: &[&Program], opts: &JitOptions) -> Result<JitCode, JitError> {
     let mut flags = settings::builder();
     flags.set("opt_level", "speed").map_err(err)?;

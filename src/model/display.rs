@@ -219,6 +219,8 @@ impl Model {
         out.push('}');
     }
 
+    /// A scenario as the language writes it. Long on purpose: one line per
+    /// setting, in the order of `lang::scenario::KEYS`.
     fn write_scenario(&self, out: &mut String, s: &Scenario) {
         let mut parts: Vec<String> = Vec::new();
         let mut push = |k: &str, v: String| parts.push(format!("{k} = {v}"));

@@ -262,7 +262,9 @@ impl Reader {
         Ok(())
     }
 
-    /// The flat model, once every segment is read.
+    /// The flat model, once every segment is read. Long on purpose: each
+    /// part of the model (variables, rows, objective, suffixes) is read off
+    /// the segments in the order AMPL's format defines them.
     pub(super) fn finish(
         mut self,
         path: &str,

@@ -15,9 +15,11 @@
 // The algorithm works on parallel arrays (w, bounds, multipliers) by index, as the
 // paper writes it.
 #![allow(clippy::needless_range_loop)]
-use super::linsys::{Inertia, InertiaChecks, Ldlt, Pattern};
+use super::linsys::{Inertia, InertiaChecks};
 use super::problem::Problem;
+use kkt::Kkt;
 
+mod kkt;
 mod line_search;
 mod newton;
 mod options;
@@ -204,33 +206,6 @@ fn norm_1(v: &[f64]) -> f64 {
 
 fn finite(v: &[f64]) -> bool {
     v.iter().all(|x| x.is_finite())
-}
-
-struct Kkt {
-    pattern: Pattern,
-    ldlt: Ldlt,
-    values: Vec<f64>,
-    /// Entry ranges in `pattern.position`.
-    hess_range: std::ops::Range<usize>,
-    diag_w_range: std::ops::Range<usize>,
-    jac_range: std::ops::Range<usize>,
-    slack_range: std::ops::Range<usize>,
-    diag_y_range: std::ops::Range<usize>,
-    delta_w_last: f64,
-    /// Time spent factoring and solving.
-    seconds: f64,
-    delayed_pivots: usize,
-}
-
-impl Kkt {
-    /// Factor the assembled values (no allocation after the first call).
-    fn factor(&mut self) -> Inertia {
-        let t = Instant::now();
-        let inertia = self.ldlt.factor(&self.values);
-        self.delayed_pivots += self.ldlt.delayed_pivots();
-        self.seconds += t.elapsed().as_secs_f64();
-        inertia
-    }
 }
 
 /// The solver's state and the scaled problem around a [`Problem`].
@@ -782,48 +757,9 @@ fn solve_unscaled<P: Problem + ?Sized>(
     let has_l: Vec<bool> = wl.iter().map(|v| v.is_finite()).collect();
     let has_u: Vec<bool> = wu.iter().map(|v| v.is_finite()).collect();
 
-    // The KKT pattern: Hessian, w diagonal, Jacobian (as A^T), slack -1s, y diagonal.
-    let mut entries: Vec<(usize, usize)> = Vec::new();
-    let h0 = entries.len();
-    entries.extend(hess_struct.iter().map(|&(r, c)| (c, r)));
-    let d0 = entries.len();
-    entries.extend((0..nw).map(|j| (j, j)));
-    let j0 = entries.len();
-    entries.extend(jac_struct.iter().map(|&(i, j)| (j, nw + i)));
-    let s0 = entries.len();
-    for i in 0..m {
-        if let Some(k) = slack[i] {
-            entries.push((n + k, nw + i));
-        }
-    }
-    let y0 = entries.len();
-    entries.extend((0..m).map(|i| (nw + i, nw + i)));
-    let pattern = Pattern::new(nw + m, &entries);
-    let mut ldlt = match Ldlt::with_solver(
-        nw + m,
-        pattern.col_ptr.clone(),
-        pattern.row_idx.clone(),
-        opts.linear_solver,
-    ) {
-        Ok(l) => l,
+    let kkt = match kkt::build(opts, n, nw, &hess_struct, &jac_struct, &slack) {
+        Ok(kkt) => kkt,
         Err(e) => return fail(Status::SingularKkt, e, x0),
-    };
-    ldlt.set_check_inertia(opts.check_inertia);
-    ldlt.set_pivot_threshold(opts.pivot_threshold, opts.pivot_threshold_max);
-    ldlt.set_dump(opts.kkt_dump_dir.clone());
-    let nnz = pattern.nnz();
-    let kkt = Kkt {
-        pattern,
-        ldlt,
-        values: vec![0.0; nnz],
-        hess_range: h0..d0,
-        diag_w_range: d0..j0,
-        jac_range: j0..s0,
-        slack_range: s0..y0,
-        diag_y_range: y0..entries.len(),
-        delta_w_last: 0.0,
-        seconds: 0.0,
-        delayed_pivots: 0,
     };
     let mut ipm = Ipm {
         p,
@@ -885,6 +821,11 @@ fn push_into_bounds(v: f64, lo: f64, hi: f64, has_l: bool, has_u: bool, kappa: f
 /// barrier, take the Newton step, search along it with the filter, accept
 /// the trial point (or restore feasibility), keep the bound multipliers near
 /// mu / slack, repeat.
+///
+/// Over 150 lines on purpose: the iterate (w, y, zl, zu, f, c, ∇f), the
+/// barrier, the filter and the acceptable point are the loop's locals, and
+/// each step above is a function that borrows exactly what it reads; what
+/// remains is the order of the steps as the paper writes it.
 fn run<P: Problem + ?Sized>(
     ipm: &mut Ipm<'_, P>,
     x0: Vec<f64>,

@@ -90,6 +90,8 @@ impl Builder<'_> {
             .unwrap_or_default()
     }
 
+    /// One item of a file. Long on purpose: one short match arm per item
+    /// kind of the grammar, read side by side with `grammar/nmpc.pest`.
     pub(super) fn item(&self, pair: Pair<'_, Rule>) -> Item {
         let span = self.span(&pair);
         match pair.as_rule() {
