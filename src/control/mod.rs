@@ -1,5 +1,7 @@
-//! The controller side: the plant simulator, LQR and terminal regions, the
-//! closed loop, and a scenario's solver settings.
+//! The controller side: the plant simulator (and the plant alone under a
+//! schedule of inputs), LQR and terminal regions, the closed loop, and a
+//! scenario's solver settings. A scenario reaches the closed loop prepared
+//! by `pipeline`.
 
 pub mod closed_loop;
 pub mod open_loop;

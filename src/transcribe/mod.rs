@@ -5,11 +5,15 @@
 //! collocation points `x_{e,1..K}` (the last is the element's end and the next
 //! element's start, so states are continuous), the algebraics at its points
 //! `z_{e,1..K}` and its controls (`u_e`, held over the element, or `u_{e,1..K}`
-//! with `controls = points`, see [`ControlHold`]), then slacks of soft
-//! bounds and soft constraints. Rows: `x_0 = p` (the initial state, a parameter),
-//! the DAE residual at every collocation point with `xdot` from the collocation
+//! with `controls = points`, see [`ControlHold`]), then the elastic slacks
+//! of soft constraints, soft bounds and soft terminal conditions, in the
+//! order of their rows. Rows: `x_0 = p` (the initial state, a parameter), the
+//! DAE residual at every collocation point with `xdot` from the collocation
 //! polynomial, path constraints at collocation points, soft bounds at element
-//! starts (thesis eq. 3.2 at i = 0..N-1) and an endpoint constraint if asked.
+//! ends (thesis eq. 3.2 at the sampling instants 1..N-1, and at N without a
+//! terminal condition), then the terminal condition ([`TerminalCondition`]):
+//! an endpoint, hard or softened, or the QIH region's row. `build.rs` makes
+//! them in this order.
 //!
 //! Invariant: a kernel column maps to NLP variables through a short linear
 //! combination per point ([`ColMap`]), so Jacobians and Hessians of the NLP are
