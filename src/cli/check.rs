@@ -32,17 +32,7 @@ pub fn run(args: Args) -> Result<bool, String> {
 fn check_model(path: &str, opts: &nmpcc::lang::Options, json: bool) -> Result<bool, String> {
     let mut compiled = match compile(path, opts) {
         Ok(c) => c,
-        Err(msg) => {
-            if json {
-                println!(
-                    "{}",
-                    serde_json::json!({"file": path, "ok": false, "error": msg})
-                );
-            } else {
-                eprintln!("error: {msg}");
-            }
-            return Ok(false);
-        }
+        Err(msg) => return Ok(unreadable(path, &msg, json)),
     };
     if let Some(m) = &compiled.model {
         let extra = nmpcc::pipeline::solver_setting_diagnostics(m);
@@ -116,16 +106,19 @@ fn check_nl(path: &str, json: bool) -> Result<bool, String> {
             }
             Ok(true)
         }
-        Err(msg) => {
-            if json {
-                println!(
-                    "{}",
-                    serde_json::json!({"file": path, "ok": false, "error": msg})
-                );
-            } else {
-                eprintln!("error: {msg}");
-            }
-            Ok(false)
-        }
+        Err(msg) => Ok(unreadable(path, &msg, json)),
     }
+}
+
+/// A file that could not be read: its error as JSON or on stderr; `false`.
+fn unreadable(path: &str, msg: &str, json: bool) -> bool {
+    if json {
+        println!(
+            "{}",
+            serde_json::json!({"file": path, "ok": false, "error": msg})
+        );
+    } else {
+        eprintln!("error: {msg}");
+    }
+    false
 }

@@ -57,7 +57,7 @@ pub fn run(args: Args) -> Result<bool, String> {
             "scenario `{scenario}` has no `terminal = qih(...)`: nothing to compute"
         ));
     };
-    let (rho_x, rho_u) = (&mut qih.rho.0, &mut qih.rho.1);
+    let (rho_x, rho_u) = (&mut qih.rho_x, &mut qih.rho_u);
     for (given, flag, slot) in [
         (args.rho_x, "--rho-x", rho_x),
         (args.rho_u, "--rho-u", rho_u),

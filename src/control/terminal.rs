@@ -492,7 +492,7 @@ pub(crate) fn lqr_at(
 /// scenario's rho_x, rho_u where it has QIH terminal conditions, none
 /// otherwise (`nmpcc lqr`).
 pub fn lqr_for_scenario(code: &ModelCode, spec: &OcpSpec) -> Result<Lqr, String> {
-    let rho = qih_settings(spec).map_or((0.0, 0.0), |q| q.rho);
+    let rho = qih_settings(spec).map_or((0.0, 0.0), |q| (q.rho_x, q.rho_u));
     lqr_at(code, &spec.objective, &spec.setpoint, spec.step, rho)
 }
 
@@ -625,7 +625,7 @@ pub fn for_scenario(
         &spec.objective,
         &spec.setpoint,
         spec.step,
-        qih.rho,
+        (qih.rho_x, qih.rho_u),
         qih.sigma,
         &sampling,
         qih.radius,

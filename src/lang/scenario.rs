@@ -582,14 +582,14 @@ fn terminal<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Terminal> {
                     }
                 },
             };
-            Ok(Terminal::Qih {
+            Ok(Terminal::Qih(crate::model::QihSettings {
                 rho_x,
                 rho_u,
                 samples,
                 sample_radius,
                 radius,
                 sigma,
-            })
+            }))
         }
         _ => Err(shape(
             cx,

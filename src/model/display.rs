@@ -261,14 +261,14 @@ impl Model {
                     Terminal::None => "none".into(),
                     Terminal::Endpoint => "endpoint".into(),
                     Terminal::SoftEndpoint => "soft_endpoint".into(),
-                    Terminal::Qih {
+                    Terminal::Qih(QihSettings {
                         rho_x,
                         rho_u,
                         samples,
                         sample_radius,
                         radius,
                         sigma,
-                    } => {
+                    }) => {
                         let mut a = format!(
                             "qih(rho_x = {}, rho_u = {}, samples = {samples}",
                             fmt_num(*rho_x),

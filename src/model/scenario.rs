@@ -36,17 +36,23 @@ pub enum Terminal {
     /// times `|z_N - x_ss|_1`, so that noise can never make the NLP infeasible.
     SoftEndpoint,
     /// Quasi-infinite-horizon terminal cost and region from LQR (thesis 4.2.1, 6.2.1).
-    Qih {
-        rho_x: f64,
-        rho_u: f64,
-        samples: usize,
-        /// Radius of the ball around the setpoint in which initial states are sampled.
-        sample_radius: Option<f64>,
-        /// A given terminal radius, replacing the computed one (thesis 6.5.2 uses 1).
-        radius: Option<f64>,
-        /// Which norm of A_K enters eq. 4.16.
-        sigma: SigmaRule,
-    },
+    Qih(QihSettings),
+}
+
+/// A scenario's `terminal = qih(...)` settings (thesis 4.2.1, 6.2.1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QihSettings {
+    /// The LQR weights are (1 + rho_x) Q and (1 + rho_u) R.
+    pub rho_x: f64,
+    pub rho_u: f64,
+    /// One-step simulations for the nonlinearity bound.
+    pub samples: usize,
+    /// Radius of the ball around the setpoint in which initial states are sampled.
+    pub sample_radius: Option<f64>,
+    /// A given terminal radius, replacing the computed one (thesis 6.5.2 uses 1).
+    pub radius: Option<f64>,
+    /// Which norm of A_K enters eq. 4.16.
+    pub sigma: SigmaRule,
 }
 
 /// The contraction factor of A_K = A - BK in eq. 4.16 (`qih(sigma = ...)`).

@@ -91,20 +91,7 @@ pub enum TerminalCondition {
     },
 }
 
-/// A scenario's `terminal = qih(...)` settings (thesis 4.2.1, 6.2.1).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct QihSettings {
-    /// rho_x, rho_u: the LQR weights are (1 + rho) times the stage cost's.
-    pub rho: (f64, f64),
-    /// One-step simulations for the nonlinearity bound.
-    pub samples: usize,
-    /// Radius of the ball around the setpoint in which states are sampled.
-    pub sample_radius: Option<f64>,
-    /// A given terminal radius, replacing the computed one.
-    pub radius: Option<f64>,
-    /// Which norm of A_K enters eq. 4.16.
-    pub sigma: crate::model::SigmaRule,
-}
+pub use crate::model::QihSettings;
 
 impl OcpSpec {
     /// The QIH settings, if the terminal conditions are QIH.

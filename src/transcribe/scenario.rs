@@ -3,7 +3,7 @@
 //! asks for `steady(...)`), the initial state and the disturbance values.
 
 use super::steady::SteadyNlp;
-use super::{OcpSpec, QihSettings, TerminalCondition};
+use super::{OcpSpec, TerminalCondition};
 use crate::expr::kernel::KernelSet;
 use crate::jit::ModelCode;
 use crate::model::{CostId, CostSampling, Model, Scenario, SetpointSpec, Terminal, VarId, VarKind};
@@ -151,21 +151,8 @@ fn spec_of(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, Error> {
         None | Some(Terminal::None) => TerminalCondition::Free,
         Some(Terminal::Endpoint) => TerminalCondition::Endpoint { soft: false },
         Some(Terminal::SoftEndpoint) => TerminalCondition::Endpoint { soft: true },
-        Some(Terminal::Qih {
-            rho_x,
-            rho_u,
-            samples,
-            sample_radius,
-            radius,
-            sigma,
-        }) => TerminalCondition::Qih {
-            settings: QihSettings {
-                rho: (*rho_x, *rho_u),
-                samples: *samples,
-                sample_radius: *sample_radius,
-                radius: *radius,
-                sigma: *sigma,
-            },
+        Some(Terminal::Qih(settings)) => TerminalCondition::Qih {
+            settings: *settings,
             region: None,
         },
     };
