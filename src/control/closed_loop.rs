@@ -22,7 +22,7 @@
 
 use super::plant::{ControlProfile, Plant, PlantOptions};
 use super::terminal::{self, TerminalRegion};
-use crate::expr::kernel::KernelSet;
+use crate::expr::kernel::{KernelId, KernelSet};
 use crate::jit::evaluator::{Evaluator, Part};
 use crate::model::{Distribution, Model, Scenario, VarId, VarKind};
 use crate::solve::{self, Status, WarmStart};
@@ -179,7 +179,7 @@ impl<'a> CostEval<'a> {
     }
 
     /// `values`: every model variable; `setpoint`: every model variable.
-    fn eval(&mut self, kernel: usize, values: &[f64], setpoint: &[f64]) -> f64 {
+    fn eval(&mut self, kernel: KernelId, values: &[f64], setpoint: &[f64]) -> f64 {
         let layout = &self.set.layout;
         for i in 0..self.model.vars.len() {
             let v = VarId(i as u32);
@@ -188,7 +188,7 @@ impl<'a> CostEval<'a> {
         }
         let mut out = [0.0];
         self.ev.eval(
-            kernel,
+            kernel.index(),
             Part::Values,
             &self.inputs,
             &[],
@@ -336,8 +336,8 @@ struct Loop<'a> {
     controls: Vec<VarId>,
     algebraics: Vec<VarId>,
     /// The objective without its terminal costs, and the model's `economic`.
-    stage_objective: Vec<(f64, usize)>,
-    economic: Option<usize>,
+    stage_objective: Vec<(f64, KernelId)>,
+    economic: Option<KernelId>,
     step_len: f64,
     /// Every variable's nominal value (disturbances as scheduled), and the
     /// setpoint in force.

@@ -12,7 +12,7 @@
 //! an error, not a radius.
 
 use super::plant::{Plant, PlantOptions};
-use crate::expr::kernel::Slot;
+use crate::expr::kernel::{KernelId, Slot};
 use crate::jit::evaluator::Part;
 use crate::jit::ModelCode;
 use crate::model::{Model, Scenario, Scheduled, SetpointSpec, SigmaRule, VarId, VarKind};
@@ -201,7 +201,7 @@ pub struct Linearization {
 /// part of L and are left out.
 pub fn weights(
     code: &ModelCode,
-    objective: &[(f64, usize)],
+    objective: &[(f64, KernelId)],
     setpoint: &[f64],
 ) -> Result<Weights, String> {
     let ModelCode { model, set, ev } = code;
@@ -218,9 +218,16 @@ pub fn weights(
     }
     let mut scratch = Vec::new();
     for (w, kern) in stage_costs(model, set, objective) {
-        let kernel = &set.kernels[kern];
+        let kernel = set.get(kern);
         let mut h = vec![0.0; kernel.hess.nnz()];
-        ev.eval(kern, Part::Hess, &inputs, &[w], &mut h, &mut scratch);
+        ev.eval(
+            kern.index(),
+            Part::Hess,
+            &inputs,
+            &[w],
+            &mut h,
+            &mut scratch,
+        );
         let place = |c: u32| -> Option<(bool, usize)> {
             match set.layout.slot(kernel.columns[c as usize]) {
                 Slot::Var(v) => {
@@ -476,7 +483,7 @@ pub(crate) fn sample_nonlinearity(
 /// and R from the objective's Hessian, weighted by (1 + rho).
 pub(crate) fn lqr_at(
     code: &ModelCode,
-    objective: &[(f64, usize)],
+    objective: &[(f64, KernelId)],
     setpoint: &[f64],
     step: f64,
     rho: (f64, f64),
@@ -500,7 +507,7 @@ pub fn lqr_for_scenario(code: &ModelCode, spec: &OcpSpec) -> Result<Lqr, String>
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn construct(
     code: &ModelCode,
-    objective: &[(f64, usize)],
+    objective: &[(f64, KernelId)],
     setpoint: &[f64],
     step: f64,
     rho: (f64, f64),

@@ -176,9 +176,33 @@ pub struct KernelSet {
     pub kernels: Vec<Kernel>,
 }
 
+/// A kernel of a [`KernelSet`], by its position: the DAE, the costs, the
+/// constraints and the objective come in that order, the same in the user's
+/// model and in the controller's (algebraics substituted).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct KernelId(pub u32);
+
+impl KernelId {
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
 impl KernelSet {
     pub fn kernel(&self, name: &str) -> Option<&Kernel> {
         self.kernels.iter().find(|k| k.name == name)
+    }
+
+    pub fn get(&self, id: KernelId) -> &Kernel {
+        &self.kernels[id.index()]
+    }
+
+    /// The first kernel of `kind`.
+    pub fn find(&self, kind: KernelKind) -> Option<KernelId> {
+        self.kernels
+            .iter()
+            .position(|k| k.kind == kind)
+            .map(|i| KernelId(i as u32))
     }
 }
 

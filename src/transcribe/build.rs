@@ -548,10 +548,10 @@ pub(super) fn objective_blocks(
 ) -> Result<(), TranscribeError> {
     let l = cx.layout;
     for &(w, k) in &cx.spec.objective {
-        let cost = &cx.set.kernels[k];
+        let cost = cx.set.get(k);
         let block = |point, weight| Block {
             point,
-            kernel: k,
+            kernel: k.index(),
             row0: None,
             weight,
         };

@@ -32,7 +32,7 @@ pub mod static_nlp;
 pub use static_nlp::StaticNlp;
 pub mod steady;
 
-use crate::expr::kernel::KernelSet;
+use crate::expr::kernel::{KernelId, KernelSet};
 use crate::jit::evaluator::{Evaluator, Part};
 pub use crate::model::Guess;
 use crate::model::{ControlHold, CostSampling, Model, VarId, VarKind};
@@ -49,8 +49,8 @@ pub struct OcpSpec {
     pub horizon: usize,
     pub step: f64,
     pub collocation: usize,
-    /// Objective: weight and cost kernel index.
-    pub objective: Vec<(f64, usize)>,
+    /// Objective: weight and cost kernel.
+    pub objective: Vec<(f64, KernelId)>,
     pub sampling: CostSampling,
     /// Control values per element: one, or one per collocation point.
     pub controls: ControlHold,

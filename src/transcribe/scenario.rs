@@ -4,7 +4,7 @@
 
 use super::steady::SteadyNlp;
 use super::{OcpSpec, TerminalCondition};
-use crate::expr::kernel::KernelSet;
+use crate::expr::kernel::{KernelId, KernelSet};
 use crate::jit::ModelCode;
 use crate::model::{CostId, CostSampling, Model, Scenario, SetpointSpec, Terminal, VarId, VarKind};
 use crate::solve;
@@ -13,15 +13,19 @@ use crate::Error;
 /// Default penalty of soft constraints when a scenario gives none.
 pub(crate) const DEFAULT_PENALTY: f64 = 1e4;
 
-pub fn cost_kernel(model: &Model, set: &KernelSet, cost: CostId) -> Option<usize> {
+/// The kernel of a model's cost.
+pub fn cost_kernel(model: &Model, set: &KernelSet, cost: CostId) -> Option<KernelId> {
     let name = format!("cost {}", model.costs[cost.index()].name);
-    set.kernels.iter().position(|k| k.name == name)
+    set.kernels
+        .iter()
+        .position(|k| k.name == name)
+        .map(|i| KernelId(i as u32))
 }
 
 /// Whether kernel `k` is a `terminal cost` (weighed at the horizon's end, not
 /// along it).
-pub(crate) fn is_terminal_cost(model: &Model, set: &KernelSet, k: usize) -> bool {
-    let name = &set.kernels[k].name;
+pub(crate) fn is_terminal_cost(model: &Model, set: &KernelSet, k: KernelId) -> bool {
+    let name = &set.get(k).name;
     model
         .costs
         .iter()
@@ -34,8 +38,8 @@ pub(crate) fn is_terminal_cost(model: &Model, set: &KernelSet, k: usize) -> bool
 pub(crate) fn stage_costs(
     model: &Model,
     set: &KernelSet,
-    objective: &[(f64, usize)],
-) -> Vec<(f64, usize)> {
+    objective: &[(f64, KernelId)],
+) -> Vec<(f64, KernelId)> {
     objective
         .iter()
         .copied()

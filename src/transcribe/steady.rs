@@ -4,7 +4,7 @@
 //! solver. With no cost it finds the equilibrium at the fixed values.
 
 use super::kernel_nlp::KernelNlp;
-use crate::expr::kernel::{KernelKind, KernelSet};
+use crate::expr::kernel::{KernelId, KernelKind, KernelSet};
 use crate::jit::ModelCode;
 use crate::model::{Model, VarId, VarKind};
 use crate::solve::Problem;
@@ -28,14 +28,16 @@ pub struct SteadyNlp {
 }
 
 impl SteadyNlp {
-    /// `fixed`: values that stay fixed (controls, states, disturbances);
-    /// `inputs_at`: values of everything else (disturbances, setpoints) and the guess.
+    /// `cost`: the kernel to minimize (none: the equilibrium); `fixed`:
+    /// values that stay fixed (controls, states, disturbances); `guess`:
+    /// every variable's value (the start, and the inputs not solved for).
     pub fn new(
         code: &ModelCode,
-        cost: Option<usize>,
+        cost: Option<KernelId>,
         fixed: &[(VarId, f64)],
         guess: &[f64],
     ) -> Option<SteadyNlp> {
+        let cost = cost.map(KernelId::index);
         let (model, set): (&Model, &KernelSet) = (&code.model, &code.set);
         let dae = set.kernels.iter().position(|k| k.kind == KernelKind::Dae)?;
         let cons = set

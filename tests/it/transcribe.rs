@@ -504,7 +504,8 @@ fn ipopt_on_the_steady_state_nl_file_finds_the_same_optimum() {
         .set
         .kernels
         .iter()
-        .position(|k| k.name == "cost economic");
+        .position(|k| k.name == "cost economic")
+        .map(|i| nmpcc::expr::kernel::KernelId(i as u32));
     let guess: Vec<f64> = model.vars.iter().map(|v| v.init.unwrap_or(0.0)).collect();
     let mut nlp = nmpcc::transcribe::steady::SteadyNlp::new(&code, cost, &[], &guess).unwrap();
     let ours = nmpcc::solve::solve(&mut nlp, &nmpcc::solve::Options::default(), None);
