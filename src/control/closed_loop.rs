@@ -51,6 +51,9 @@ pub struct LoopSettings {
     /// Simulate each new plan's first move on the model before applying it
     /// (see the module's doc). Off only to measure what the check costs.
     pub check_plan: bool,
+    /// eNMPC-sc: also start the stabilized NLP from its economic optimum and
+    /// keep the better solution (see `Loop::better_of_economic_start`).
+    pub economic_start: bool,
 }
 
 impl Default for LoopSettings {
@@ -75,6 +78,7 @@ impl Default for LoopSettings {
             inject_failures: Vec::new(),
             warm_mu_init: 1e-3,
             check_plan: true,
+            economic_start: true,
         }
     }
 }
@@ -116,6 +120,20 @@ pub struct StepRecord {
     /// warm start), for `simulate --solver-log`.
     #[serde(skip)]
     pub log: Vec<solve::IterLog>,
+    /// eNMPC-sc (5.6): the step's stabilizing bound Δ_k (None: left out),
+    /// V_k of the plan in force (5.5), L_tr(x_k, u_k), the row's slack ξ^S
+    /// and multiplier (the adaptive regularization weight).
+    pub stabilizing: Option<StabilizingRecord>,
+}
+
+/// The stabilizing constraint at one step of an eNMPC-sc loop.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct StabilizingRecord {
+    pub bound: Option<f64>,
+    pub value: f64,
+    pub stage_cost: f64,
+    pub slack: f64,
+    pub multiplier: f64,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -350,6 +368,9 @@ struct Loop<'a> {
     /// next solve.
     plan: Vec<Vec<f64>>,
     warm: Option<WarmStart>,
+    /// eNMPC-sc: V and L_tr of the last step (None: the row is left out at
+    /// the next solve, as at k = 0 and after a setpoint change or reset).
+    stabilizing_prev: Option<(f64, f64)>,
 }
 
 /// What the controller did at one step.
@@ -361,6 +382,8 @@ struct Decision {
     ok: bool,
     rejected: Option<String>,
     check_seconds: f64,
+    /// eNMPC-sc: Δ_k, V_k of the plan in force, ξ^S and the multiplier.
+    stabilizing: Option<(Option<f64>, f64, f64, f64)>,
 }
 
 impl<'a> Loop<'a> {
@@ -408,6 +431,7 @@ impl<'a> Loop<'a> {
             setpoint,
             plan: Vec::new(),
             warm: None,
+            stabilizing_prev: None,
         })
     }
 
@@ -424,6 +448,8 @@ impl<'a> Loop<'a> {
         if let Some(s) = sc.setpoints.iter().find(|s| s.at == k) {
             self.setpoint = point_values(self.code, &s.value, &self.nominal)
                 .map_err(|e| e.context(format!("setpoint at step {k}")).at_step(k))?;
+            // V of the old setpoint means nothing at the new one.
+            self.stabilizing_prev = None;
             self.nlp.set_setpoint(self.setpoint.clone());
             if let Some(first) = self.first_region {
                 let region =
@@ -434,6 +460,7 @@ impl<'a> Loop<'a> {
             }
         }
         if let Some(r) = sc.resets.iter().find(|r| r.at == k) {
+            self.stabilizing_prev = None;
             for &(v, val) in &r.value {
                 if let Some(s) = self.states.iter().position(|w| *w == v) {
                     self.x[s] = val;
@@ -449,17 +476,24 @@ impl<'a> Loop<'a> {
     /// while there is none).
     fn decide(&mut self, k: usize) -> Decision {
         self.nlp.set_initial_state(&self.x);
+        if let Some(st) = self.nlp.spec.stabilizing {
+            let bound = self.stabilizing_prev.map(|(v, l)| v - st.delta * l);
+            self.nlp.set_stabilizing_bound(bound);
+        }
         let mut opts = self.settings.solver.clone();
         if self.settings.inject_failures.contains(&k) {
             opts.max_iter = 0;
         }
         let start = self.warm.as_ref().map(|w| shift(&self.nlp, w, &self.x));
-        let sol = solve_step(
+        let mut sol = solve_step(
             &mut self.nlp,
             &opts,
             self.settings.warm_mu_init,
             start.as_ref(),
         );
+        if self.nlp.stabilizing_bound().is_some() && self.settings.economic_start {
+            sol = self.better_of_economic_start(sol, &opts, start.as_ref());
+        }
         let mut ok = sol.status.is_success();
         let solved_plan = ok.then(|| self.nlp.trajectory(&sol.x).1);
         let (mut rejected, mut check_seconds) = (None, 0.0);
@@ -487,13 +521,71 @@ impl<'a> Loop<'a> {
                 }
             }
         };
+        let stabilizing = self.stabilizing_after(&sol, ok);
         Decision {
             u_elem,
             sol,
             ok,
             rejected,
             check_seconds,
+            stabilizing,
         }
+    }
+
+    /// The stabilized NLP is nonconvex: from the shifted plan the solver can
+    /// stop at a local optimum deep inside the trust region. A second start:
+    /// the NLP's economic optimum (the row left out), then the stabilized NLP
+    /// from there; the better successful solution is kept (thesis 5.5 with
+    /// the spec's remedy, docs/results.md).
+    fn better_of_economic_start(
+        &mut self,
+        first: solve::Solution,
+        opts: &solve::Options,
+        start: Option<&WarmStart>,
+    ) -> solve::Solution {
+        let bound = self.nlp.stabilizing_bound();
+        self.nlp.set_stabilizing_bound(None);
+        let economic = solve_step(&mut self.nlp, opts, self.settings.warm_mu_init, start);
+        self.nlp.set_stabilizing_bound(bound);
+        let mut spent = (economic.iterations, economic.seconds);
+        let mut best = first;
+        if economic.status.is_success() {
+            let from = WarmStart::from_solution(&economic);
+            let second = solve_step(&mut self.nlp, opts, self.settings.warm_mu_init, Some(&from));
+            spent.0 += second.iterations;
+            spent.1 += second.seconds;
+            let better = second.status.is_success()
+                && (!best.status.is_success() || second.objective < best.objective);
+            if better {
+                best = second;
+            }
+        }
+        best.iterations += spent.0;
+        best.seconds += spent.1;
+        best
+    }
+
+    /// eNMPC-sc after a solve: Δ_k, V_k (5.5) of the plan in force (the
+    /// solution's, or the shifted previous plan's after a failure), the
+    /// slack and the multiplier.
+    fn stabilizing_after(
+        &mut self,
+        sol: &solve::Solution,
+        ok: bool,
+    ) -> Option<(Option<f64>, f64, f64, f64)> {
+        self.nlp.spec.stabilizing?;
+        let bound = self.nlp.stabilizing_bound();
+        let (point, slack, multiplier) = if ok {
+            let (slack, mult) = self
+                .nlp
+                .stabilizing_slack_and_multiplier(&sol.x, &sol.lambda)?;
+            (sol.x.clone(), slack, mult)
+        } else {
+            let x = self.warm.as_ref().map_or(sol.x.clone(), |w| w.x.clone());
+            (x, 0.0, 0.0)
+        };
+        let value = self.nlp.stabilizing_value(&point)?;
+        Some((bound, value, slack, multiplier))
     }
 
     /// The plan's first move simulated on the model at the nominal
@@ -547,6 +639,20 @@ impl<'a> Loop<'a> {
         let economic_cost = self
             .economic
             .map(|kern| costs.eval(kern, &values, setpoint) - costs.eval(kern, setpoint, setpoint));
+        let stabilizing = match (d.stabilizing, self.nlp.spec.stabilizing) {
+            (Some((bound, value, slack, multiplier)), Some(st)) => {
+                let stage_cost = costs.eval(st.kernel, &values, setpoint);
+                self.stabilizing_prev = Some((value, stage_cost));
+                Some(StabilizingRecord {
+                    bound,
+                    value,
+                    stage_cost,
+                    slack,
+                    multiplier,
+                })
+            }
+            _ => None,
+        };
         let distance: f64 = self
             .states
             .iter()
@@ -572,6 +678,7 @@ impl<'a> Loop<'a> {
             rejected: d.rejected.take(),
             plan: self.plan.clone(),
             log: std::mem::take(&mut d.sol.log),
+            stabilizing,
         }
     }
 

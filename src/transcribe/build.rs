@@ -386,7 +386,7 @@ pub(super) fn collocation_rows(
                 point: p,
                 kernel: cx.dae,
                 row0: Some(rows.len()),
-                weight: 0.0,
+                weight: 1.0,
             });
             for (i, r) in cx.dae_kernel().rows.iter().enumerate() {
                 let scale = model.equations.get(i).and_then(|q| q.scale).unwrap_or(1.0);
@@ -400,7 +400,7 @@ pub(super) fn collocation_rows(
                 point: p,
                 kernel: ck,
                 row0: Some(row0),
-                weight: 0.0,
+                weight: 1.0,
             });
             for (i, c) in model.constraints.iter().enumerate() {
                 let scale = c.scale.unwrap_or(1.0);
@@ -538,6 +538,36 @@ pub(super) fn terminal_region_row(cx: &Context, vars: &mut Vars, rows: &mut Rows
     Some(row)
 }
 
+/// eNMPC-sc's stabilizing row (5.6g): Σ_{i=0}^{N-1} L_tr(z_i, v_i) - ξ^S,
+/// at most Δ_k, the sum over element starts as V_k (5.5) is written; the
+/// slack penalized by the scenario's penalty. Its upper bound starts
+/// infinite (the row left out, as at k = 0). Returns (row, slack).
+pub(super) fn stabilizing_row(
+    cx: &Context,
+    pts: &KernelPoints,
+    vars: &mut Vars,
+    rows: &mut Rows,
+    blocks: &mut Vec<Block>,
+) -> Option<(usize, usize)> {
+    let st = cx.spec.stabilizing?;
+    let row = rows.push(
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        "stabilizing constraint".into(),
+        1.0,
+        None,
+    );
+    let slack = vars.slack("slack stabilizing".into(), 1.0, None, cx.spec.penalty);
+    rows.linear.push((row, vec![(slack, -1.0)], 0.0));
+    blocks.extend(pts.starts.iter().map(|&point| Block {
+        point,
+        kernel: st.kernel.index(),
+        row0: Some(row),
+        weight: 1.0,
+    }));
+    Some((row, slack))
+}
+
 /// The objective's kernel blocks: terminal costs at the horizon's end, stage
 /// costs at element starts (the thesis's sum over i = 0..N-1, no factor h)
 /// or by Radau quadrature.
@@ -644,7 +674,10 @@ pub(super) fn scatter_plans(
         for (p, &(i, c)) in kernel.jac.entries.iter().enumerate() {
             for &(v, a) in &cm[c as usize] {
                 match blk.row0 {
-                    Some(r0) => jac_plan.push((b, p, jac.entry((r0 + i as usize, v)), a)),
+                    Some(r0) => {
+                        let idx = jac.entry((r0 + i as usize, v));
+                        jac_plan.push((b, p, idx, a * blk.weight));
+                    }
                     None => grad_plan.push((b, p, v, a)),
                 }
             }

@@ -71,6 +71,18 @@ pub struct OcpSpec {
     pub fixed: Vec<f64>,
     /// How the first solve is initialized.
     pub guess: Guess,
+    /// eNMPC-sc's stabilizing constraint (5.6g): Σ_{i<N} L_tr(z_i, v_i) <=
+    /// Δ_k + ξ^S, Δ_k set between solves ([`CollocatedNlp::set_stabilizing_bound`]).
+    pub stabilizing: Option<StabilizingSpec>,
+}
+
+/// The stabilizing constraint of eNMPC-sc (thesis 5.4f, 5.6g).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StabilizingSpec {
+    /// The cost L_tr summed over the horizon (at element starts, as 5.5).
+    pub kernel: KernelId,
+    /// δ of Δ_k = V_{k-1} - δ L_tr(x_{k-1}, u_{k-1}).
+    pub delta: f64,
 }
 
 /// The conditions on the horizon's last state z_N.
@@ -224,7 +236,9 @@ struct Block {
     kernel: usize,
     /// First NLP row (constraint blocks) or None (objective blocks).
     row0: Option<usize>,
-    /// Objective weight (objective blocks).
+    /// The block's factor: its objective weight, or 1 for the rows of the
+    /// DAE and path constraints (the stabilizing row's terms sum several
+    /// blocks into one row).
     weight: f64,
 }
 
@@ -318,6 +332,8 @@ pub struct CollocatedNlp {
     /// per state; Hessian entries (index, i, j) of the terminal terms.
     end_vars: Vec<usize>,
     terminal_row: Option<usize>,
+    /// The stabilizing constraint's row and its slack ξ^S.
+    stabilizing_row: Option<(usize, usize)>,
     terminal_jac: Vec<usize>,
     terminal_hess: Vec<(usize, usize, usize)>,
 }
@@ -378,6 +394,7 @@ impl CollocatedNlp {
         build::soft_bound_rows(&cx, &mut vars, &mut rows);
         let endpoint_rows = build::endpoint_rows(&cx, &mut vars, &mut rows);
         let terminal_row = build::terminal_region_row(&cx, &mut vars, &mut rows);
+        let stabilizing_row = build::stabilizing_row(&cx, &pts, &mut vars, &mut rows, &mut blocks);
         build::objective_blocks(&cx, &pts, &mut blocks)?;
         let (n, m) = (vars.len(), rows.len());
         debug_assert_eq!((vars.elem.len(), rows.elem.len()), (n, m));
@@ -448,6 +465,7 @@ impl CollocatedNlp {
             shift_row,
             end_vars,
             terminal_row,
+            stabilizing_row,
             terminal_jac: plans.terminal_jac,
             terminal_hess: plans.terminal_hess,
         })
@@ -519,6 +537,46 @@ impl CollocatedNlp {
     }
 
     /// New values of the fixed inputs (disturbances the controller knows).
+    /// Δ_k of the stabilizing row (5.6g), or `None` to leave the row out
+    /// (an infinite bound: at k = 0 and after a setpoint change). A bound,
+    /// not a rebuilt NLP: nothing is recompiled between solves.
+    pub fn set_stabilizing_bound(&mut self, delta: Option<f64>) {
+        if let Some((row, _)) = self.stabilizing_row {
+            self.gu[row] = delta.unwrap_or(f64::INFINITY);
+        }
+    }
+
+    /// The stabilizing row's bound Δ_k in force (`None`: left out).
+    pub fn stabilizing_bound(&self) -> Option<f64> {
+        let (row, _) = self.stabilizing_row?;
+        self.gu[row].is_finite().then_some(self.gu[row])
+    }
+
+    /// V = Σ_{i<N} L_tr(z_i, v_i) at the point `x` (5.5), the slack left out.
+    pub fn stabilizing_value(&mut self, x: &[f64]) -> Option<f64> {
+        let (row, _) = self.stabilizing_row?;
+        self.fixed_inputs();
+        let mut v = 0.0;
+        for b in 0..self.blocks.len() {
+            if self.blocks[b].row0 == Some(row) {
+                self.run_block(b, Part::Values, x, &[]);
+                v += self.blocks[b].weight * self.buf[0];
+            }
+        }
+        Some(v)
+    }
+
+    /// The stabilizing row's slack ξ^S and its multiplier (the adaptive
+    /// regularization weight, "price of stability") at a solution.
+    pub fn stabilizing_slack_and_multiplier(
+        &self,
+        x: &[f64],
+        lambda: &[f64],
+    ) -> Option<(f64, f64)> {
+        let (row, slack) = self.stabilizing_row?;
+        Some((x[slack], lambda[row]))
+    }
+
     pub(crate) fn set_fixed(&mut self, fixed: Vec<f64>) {
         self.spec.fixed = fixed;
     }
@@ -658,6 +716,16 @@ impl CollocatedNlp {
         }
     }
 
+    /// Block `b` is a term of the stabilizing row while the row is left out
+    /// (Δ = ∞): then it is not evaluated, so that the NLP is the one without
+    /// the row (values, derivatives and the Lagrangian's Hessian alike).
+    fn skipped(&self, b: usize) -> bool {
+        match (self.stabilizing_row, self.blocks[b].row0) {
+            (Some((row, _)), Some(r0)) => r0 == row && self.gu[row] == f64::INFINITY,
+            _ => false,
+        }
+    }
+
     fn run_block(&mut self, b: usize, part: Part, x: &[f64], lambda: &[f64]) {
         let blk = self.blocks[b].clone();
         self.load(blk.point, x);
@@ -749,9 +817,13 @@ impl Problem for CollocatedNlp {
         c.iter_mut().for_each(|v| *v = 0.0);
         for b in 0..self.blocks.len() {
             if let Some(r0) = self.blocks[b].row0 {
+                if self.skipped(b) {
+                    continue;
+                }
                 self.run_block(b, Part::Values, x, &[]);
+                let w = self.blocks[b].weight;
                 for (i, v) in self.buf.iter().enumerate() {
-                    c[r0 + i] += v;
+                    c[r0 + i] += w * v;
                 }
             }
         }
@@ -777,6 +849,9 @@ impl Problem for CollocatedNlp {
         let plan = std::mem::take(&mut self.jac_plan);
         let mut current = usize::MAX;
         for &(b, p, idx, a) in &plan {
+            if self.skipped(b) {
+                continue;
+            }
             if b != current {
                 self.run_block(b, Part::Jac, x, &[]);
                 current = b;
@@ -806,12 +881,15 @@ impl Problem for CollocatedNlp {
         let mut current = usize::MAX;
         let mut lam: Vec<f64> = Vec::new();
         for &(b, p, idx, a) in &plan {
+            if self.skipped(b) {
+                continue;
+            }
             if b != current {
                 let blk = &self.blocks[b];
                 let rows = self.set.kernels[blk.kernel].rows.len();
                 lam.clear();
                 match blk.row0 {
-                    Some(r0) => lam.extend_from_slice(&lambda[r0..r0 + rows]),
+                    Some(r0) => lam.extend(lambda[r0..r0 + rows].iter().map(|l| l * blk.weight)),
                     None => lam.push(sigma * blk.weight),
                 }
                 self.run_block(b, Part::Hess, x, &lam);

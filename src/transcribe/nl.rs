@@ -410,7 +410,7 @@ impl CollocatedNlp {
         for blk in &self.blocks {
             let Some(r0) = blk.row0 else { continue };
             for (i, &node) in self.set.kernels[blk.kernel].values.iter().enumerate() {
-                rows[r0 + i].push(Term::kernel(node, &inputs[blk.point], 1.0));
+                rows[r0 + i].push(Term::kernel(node, &inputs[blk.point], blk.weight));
             }
         }
         for (row, terms, k) in &self.linear {

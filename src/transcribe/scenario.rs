@@ -3,7 +3,7 @@
 //! asks for `steady(...)`), the initial state and the disturbance values.
 
 use super::steady::SteadyNlp;
-use super::{OcpSpec, TerminalCondition};
+use super::{OcpSpec, StabilizingSpec, TerminalCondition};
 use crate::expr::kernel::{KernelId, KernelSet};
 use crate::jit::ModelCode;
 use crate::model::{CostId, CostSampling, Model, Scenario, SetpointSpec, Terminal, VarId, VarKind};
@@ -160,12 +160,20 @@ fn spec_of(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, Error> {
             region: None,
         },
     };
-    if sc.stabilizing.is_some() {
-        return Err(format!(
-            "scenario `{}` has a stabilizing constraint (eNMPC-sc), which the transcription does not build yet",
-            sc.name
-        ).into());
-    }
+    let stabilizing = match &sc.stabilizing {
+        None => None,
+        Some(_) if matches!(terminal, TerminalCondition::Qih { .. }) => {
+            return Err(format!(
+                "scenario `{}` combines the stabilizing constraint with QIH terminal conditions (5.37), which the transcription does not build yet: use `terminal = endpoint` or `soft_endpoint` (5.6)",
+                sc.name
+            )
+            .into())
+        }
+        Some(st) => Some(StabilizingSpec {
+            kernel: cost_kernel(model, set, st.cost).ok_or("unknown cost")?,
+            delta: st.delta,
+        }),
+    };
     if sc.adaptive.is_some() {
         return Err(format!(
             "scenario `{}` asks for adaptive horizons (Algorithm 48), which the controller does not run yet",
@@ -227,5 +235,6 @@ fn spec_of(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, Error> {
         // Constant by default: the periodic CSTR with its 1e8 penalties solves
         // better from it than from the linear guess of thesis 3.5.2.
         guess: sc.guess.unwrap_or_default(),
+        stabilizing,
     })
 }

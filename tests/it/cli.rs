@@ -907,10 +907,10 @@ fn simulate_says_when_nlps_end_acceptable_rather_than_optimal() {
 /// every other bad input is.
 #[test]
 fn a_refused_scenario_is_named_by_file_line_and_column() {
-    let (code, _, err) = nmpcc(&["solve", "models/cstr_periodic.nmpc", "--scenario", "esc"]);
+    let (code, _, err) = nmpcc(&["solve", "models/quad_tank.nmpc", "--scenario", "ahnmpc"]);
     assert_eq!(code, 1);
     assert!(
-        err.contains("error: models/cstr_periodic.nmpc:40:1: scenario `esc`"),
+        err.contains("error: models/quad_tank.nmpc:62:1: scenario `ahnmpc`"),
         "{err}"
     );
 }

@@ -165,6 +165,18 @@ fn check_directions(rel: &str, scenario: &str, horizon: usize) {
 
 /// As `check_directions`, with the scenario's OCP changed by `edit` first.
 fn check_directions_of(rel: &str, scenario: &str, horizon: usize, edit: fn(&mut OcpSpec)) {
+    check_directions_with(rel, scenario, horizon, edit, None);
+}
+
+/// As `check_directions_of`, with eNMPC-sc's stabilizing row active at
+/// `bound` when given.
+fn check_directions_with(
+    rel: &str,
+    scenario: &str,
+    horizon: usize,
+    edit: fn(&mut OcpSpec),
+    bound: Option<f64>,
+) {
     let model = common::compile_repo_file(rel, &Options::default())
         .model
         .unwrap();
@@ -175,6 +187,7 @@ fn check_directions_of(rel: &str, scenario: &str, horizon: usize, edit: fn(&mut 
     spec.penalty = 1.0;
     edit(&mut spec);
     let mut nlp = CollocatedNlp::new(&code, spec).unwrap();
+    nlp.set_stabilizing_bound(bound);
     let (n, m) = (nlp.n(), nlp.m());
     let mut rng = StdRng::seed_from_u64(5);
     let x: Vec<f64> = nlp
@@ -303,19 +316,15 @@ fn the_abcd_cstr_problem_solves() {
 
 #[test]
 fn scenarios_with_features_not_built_yet_are_refused() {
-    for (rel, scenario) in [
-        ("models/cstr_periodic.nmpc", "esc"),
-        ("models/quad_tank.nmpc", "ahnmpc"),
-    ] {
-        let model = common::compile_repo_file(rel, &Options::default())
-            .model
-            .unwrap();
-        let code = common::code(&model);
-        let sc = model.scenario_by_name(scenario).unwrap();
-        let err = ocp_spec(&code, sc).unwrap_err();
-        assert!(err.message.contains("yet"), "{err}");
-        assert_eq!(err.span, Some(sc.span), "the error points at the scenario");
-    }
+    let (rel, scenario) = ("models/quad_tank.nmpc", "ahnmpc");
+    let model = common::compile_repo_file(rel, &Options::default())
+        .model
+        .unwrap();
+    let code = common::code(&model);
+    let sc = model.scenario_by_name(scenario).unwrap();
+    let err = ocp_spec(&code, sc).unwrap_err();
+    assert!(err.message.contains("yet"), "{err}");
+    assert_eq!(err.span, Some(sc.span), "the error points at the scenario");
 }
 
 /// Every scenario of every model: its NLP's sizes with explicit algebraics
@@ -908,4 +917,82 @@ fn the_scalar_lqr_nlp_is_the_discrete_problem_solved_in_closed_form() {
             assert!((states[i].1[0] - exact).abs() <= 1e-6, "K = {k}: x_{i}");
         }
     }
+}
+
+/// eNMPC-sc's stabilizing row (5.6g): its derivatives, and its bound Δ as a
+/// parameter of one NLP object — left out (Δ = ∞) the NLP is the purely
+/// economic one, and a finite Δ between solves constrains Σ L_tr without a
+/// new NLP or new native code.
+#[test]
+fn the_stabilizing_row_is_a_parameter_of_one_nlp() {
+    check_directions_with("models/cstr_periodic.nmpc", "esc", 4, |_| {}, Some(1.0));
+    let compiled = common::compiled("models/cstr_periodic.nmpc");
+    let prepare = |name: &str| {
+        nmpcc::pipeline::ScenarioProblem::prepare(&compiled, name, &Default::default()).unwrap()
+    };
+    // The scenarios as they are (N = 100): shorter horizons end only
+    // `acceptable` from the cold start, and two acceptable points say little.
+    let (esc, economic) = (prepare("esc"), prepare("economic"));
+    let mut nlp = esc.nlp().unwrap();
+    let evaluator = std::sync::Arc::as_ptr(&nlp.code().ev);
+    let opts = nmpcc::solve::Options::default();
+    let free = nmpcc::solve::solve(&mut nlp, &opts, None);
+    assert!(free.status.is_success(), "{:?}", free.status);
+    // Left out, the row changes nothing: its optimum is one of the economic
+    // NLP's (the row and its slack come last; the problem is nonconvex, so
+    // a cold start of either may end at another local optimum).
+    let mut plain = economic.nlp().unwrap();
+    let (n, m) = (plain.n(), plain.m());
+    assert_eq!((n + 1, m + 1), (nlp.n(), nlp.m()));
+    let start = nmpcc::solve::WarmStart {
+        x: free.x[..n].to_vec(),
+        lambda: free.lambda[..m].to_vec(),
+        z_lower: free.z_lower[..n].to_vec(),
+        z_upper: free.z_upper[..n].to_vec(),
+    };
+    let warm = nmpcc::solve::Options {
+        mu_init: 1e-9,
+        warm_start_bound_push: 1e-9,
+        ..Default::default()
+    };
+    let there = nmpcc::solve::solve(&mut plain, &warm, Some(&start));
+    assert!(there.status.is_success(), "{:?}", there.status);
+    assert!(
+        (there.objective - free.objective).abs() <= 1e-7 * free.objective.abs(),
+        "{} against {}",
+        there.objective,
+        free.objective
+    );
+    assert!(
+        there.iterations <= 5,
+        "{} iterations from its optimum",
+        there.iterations
+    );
+    let v_free = nlp.stabilizing_value(&free.x).unwrap();
+    nlp.set_stabilizing_bound(Some(0.5 * v_free));
+    assert_eq!(nlp.stabilizing_bound(), Some(0.5 * v_free));
+    let bounded = nmpcc::solve::solve(&mut nlp, &opts, None);
+    assert!(bounded.status.is_success(), "{:?}", bounded.status);
+    let v = nlp.stabilizing_value(&bounded.x).unwrap();
+    let (slack, multiplier) = nlp
+        .stabilizing_slack_and_multiplier(&bounded.x, &bounded.lambda)
+        .unwrap();
+    assert!(
+        v <= 0.5 * v_free + slack + 1e-6,
+        "V = {v}, bound {}",
+        0.5 * v_free
+    );
+    assert!(
+        multiplier > 0.0,
+        "the active row prices stability: {multiplier}"
+    );
+    assert!(
+        bounded.objective > free.objective,
+        "a bound costs economic performance"
+    );
+    assert_eq!(
+        std::sync::Arc::as_ptr(&nlp.code().ev),
+        evaluator,
+        "the same native code"
+    );
 }
