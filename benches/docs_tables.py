@@ -109,6 +109,45 @@ def quad_tank_loops():
     )
 
 
+TABLE_5_2 = [
+    ("Tracking (3.1)", "tracking_colloc", -14.0177),
+    ("eNMPC-reg 100 %", "reg_100", -14.3527),
+    ("75 %", "reg_075", -14.4694),
+    ("50 %", "reg_050", -14.7109),
+    ("25 %", "reg_025", -15.5087),
+    ("Average", None, -14.7604),
+    ("eNMPC-sc δ = 0.99", "esc", -20.8853),
+    ("0.9", "esc_090", -20.8774),
+    ("0.7", "esc_070", -20.9073),
+    ("0.5", "esc_050", -20.9122),
+    ("0.3", "esc_030", -20.9106),
+    ("0.1", "esc_010", -20.9116),
+    ("0.01", "esc_001", -20.9168),
+    ("Average", None, -20.9030),
+    ("Purely economic (5.2)", "economic", -21.7259),
+]
+
+
+def table_5_2():
+    rows, group = [], []
+    for case, scenario, thesis in TABLE_5_2:
+        if scenario is None:
+            mean = sum(v for v, _ in group) / len(group)
+            rows.append([case, f"{thesis}", f"{mean:.4f}", "", ""])
+            group = []
+            continue
+        s = closed_loop("models/cstr_periodic.nmpc", scenario)
+        v = s["economic_cost_sum"]
+        if case != "Tracking (3.1)":
+            group.append((v, scenario))
+        statuses = ", ".join(f"{n} {k}" for k, n in sorted(s["statuses"].items()))
+        rows.append([case, f"{thesis}", f"{v:.4f}", f"{s['iterations']['mean']:.1f}", statuses])
+    return table(
+        ["Σ_{k=0}^{9} (L_ec(x_k, u_k) − L_ss), no uncertainty", "thesis", "nmpcc", "iterations per step", "NLPs ended"],
+        rows,
+    )
+
+
 def periodic_tracking():
     s = closed_loop("models/cstr_periodic.nmpc", "tracking")
     return table(
@@ -123,7 +162,12 @@ TABLES = {
     "table-6.1-quad-tank": quad_tank_region,
     "table-6.3-quad-tank": quad_tank_loops,
     "table-5.2-tracking": periodic_tracking,
+    "table-5.2": table_5_2,
 }
+
+# Tables whose runs take a minute or depend on which local optimum a
+# nonconvex NLP ends at: not part of the test's --check --fast.
+SLOW = {"table-5.2"}
 
 BLOCK = re.compile(r"<!-- generated: ([\w.-]+) -->\n(.*?)<!-- end generated -->", re.S)
 
@@ -141,6 +185,7 @@ def main():
     ap.add_argument("--doc", default="docs/results.md")
     ap.add_argument("--check", action="store_true")
     ap.add_argument("--only")
+    ap.add_argument("--fast", action="store_true", help="leave out the tables in SLOW")
     a = ap.parse_args()
     NMPCC = a.nmpcc
     text = open(a.doc).read()
@@ -151,7 +196,7 @@ def main():
         name, old = m.group(1), m.group(2)
         if name not in TABLES:
             sys.exit(f"{a.doc}: unknown generated table `{name}` (known: {', '.join(TABLES)})")
-        if a.only and name != a.only:
+        if (a.only and name != a.only) or (a.fast and name in SLOW):
             return m.group(0)
         new_table = TABLES[name]()
         old_table = old.split("\n_Rerun")[0].strip()

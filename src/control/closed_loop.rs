@@ -24,7 +24,7 @@ use super::plant::{ControlProfile, Plant, PlantOptions};
 use super::terminal::{self, TerminalRegion};
 use crate::expr::kernel::{KernelId, KernelSet};
 use crate::jit::evaluator::{Evaluator, Part};
-use crate::model::{Distribution, Model, Scenario, VarId, VarKind};
+use crate::model::{Distribution, Model, PlantModel, Scenario, VarId, VarKind};
 use crate::solve::{self, Status, WarmStart};
 use crate::transcribe::scenario::{base_values, cost_kernel, point_values, stage_costs};
 use crate::transcribe::{CollocatedNlp, ModelCode, OcpSpec};
@@ -371,6 +371,9 @@ struct Loop<'a> {
     /// eNMPC-sc: V and L_tr of the last step (None: the row is left out at
     /// the next solve, as at k = 0 and after a setpoint change or reset).
     stabilizing_prev: Option<(f64, f64)>,
+    /// How the plant is simulated: the settings' integrator, or one element
+    /// of the controller's collocation (`plant = collocation`).
+    plant_options: PlantOptions,
 }
 
 /// What the controller did at one step.
@@ -400,6 +403,14 @@ impl<'a> Loop<'a> {
         let step_len = spec.step;
         let stage_objective = stage_costs(model, set, &spec.objective);
         let setpoint = spec.setpoint.clone();
+        let plant_options = match sc.plant.unwrap_or_default() {
+            PlantModel::Integrator => settings.plant.clone(),
+            PlantModel::Collocation => PlantOptions {
+                collocation: spec.collocation,
+                fixed_step: Some(step_len),
+                ..settings.plant.clone()
+            },
+        };
         let nlp = CollocatedNlp::new(controller, spec).map_err(|e| e.0)?;
         let plant = Plant::new(code).map_err(|e| e.0)?;
         let ids = |kind| model.vars_of(kind).map(|(v, _)| v).collect::<Vec<VarId>>();
@@ -432,6 +443,7 @@ impl<'a> Loop<'a> {
             plan: Vec::new(),
             warm: None,
             stabilizing_prev: None,
+            plant_options,
         })
     }
 
@@ -607,7 +619,7 @@ impl<'a> Loop<'a> {
         );
         let rejected = self
             .plant
-            .integrate(&self.x, &self.z, self.step_len, &self.settings.plant)
+            .integrate(&self.x, &self.z, self.step_len, &self.plant_options)
             .err()
             .map(|e| e.0);
         (rejected, clock.elapsed().as_secs_f64())
@@ -707,7 +719,7 @@ impl<'a> Loop<'a> {
         );
         let next = self
             .plant
-            .integrate(&self.x, &self.z, self.step_len, &self.settings.plant)
+            .integrate(&self.x, &self.z, self.step_len, &self.plant_options)
             .map_err(|e| crate::Error::new(format!("step {k}: {e}")).at_step(k))?;
         self.x = next.x;
         self.z = next.z;

@@ -9,8 +9,8 @@ use crate::lang::ast::{
 use crate::lang::diag::{closest, Diagnostic};
 use crate::lang::resolve::{Reported, ScenarioCx};
 use crate::model::{
-    Adaptive, ControlHold, CostSampling, Distribution, Guess, Noise, Scenario, Scheduled,
-    SetpointSpec, SigmaRule, SolverSetting, Stabilizing, Terminal, VarId,
+    Adaptive, ControlHold, CostSampling, Distribution, Guess, Noise, PlantModel, Scenario,
+    Scheduled, SetpointSpec, SigmaRule, SolverSetting, Stabilizing, Terminal, VarId,
 };
 use std::collections::HashMap;
 
@@ -37,6 +37,7 @@ pub(crate) const KEYS: &[(&str, &str)] = &[
     ("stage_cost", "`quadrature` or `element_start` (as the thesis's AMPL models)"),
     ("controls", "`element` (one value per element, held; the default) or `points` (one value per collocation point)"),
     ("guess", "cold initial guess: `constant` (states at the initial state; the default) or `linear` (states linear in time to the setpoint, thesis 3.5.2)"),
+    ("plant", "the closed loop's plant: `integrator` (Radau with error control to 1e-10; the default) or `collocation` (one element of the controller's collocation per step, as the thesis's AMPL)"),
     ("solver", "solver options by IPOPT's names for this scenario's NLPs: `{tol = 1e-10, acceptable_tol = 1e-6, max_iter = 200}` (`--option` on the command line overrides them)"),
 ];
 
@@ -72,6 +73,7 @@ pub(crate) fn scenario<'a>(
         stage_cost: None,
         controls: None,
         guess: None,
+        plant: None,
         solver: Vec::new(),
     };
     let mut seen: HashMap<&str, &'a Setting> = HashMap::new();
@@ -258,6 +260,16 @@ fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) 
             )?)
         }
         "solver" => out.solver = solver_settings(cx, s)?,
+        "plant" => {
+            out.plant = Some(word(
+                cx,
+                s,
+                &[
+                    ("integrator", PlantModel::Integrator),
+                    ("collocation", PlantModel::Collocation),
+                ],
+            )?)
+        }
         "controls" => {
             out.controls = Some(word(
                 cx,

@@ -361,6 +361,15 @@ impl Model {
                 }
             ));
         }
+        if let Some(p) = &s.plant {
+            parts.push(format!(
+                "plant = {}",
+                match p {
+                    PlantModel::Integrator => "integrator",
+                    PlantModel::Collocation => "collocation",
+                }
+            ));
+        }
         if let Some(c) = &s.controls {
             parts.push(format!(
                 "controls = {}",

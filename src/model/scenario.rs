@@ -114,6 +114,19 @@ pub enum CostSampling {
     ElementStart,
 }
 
+/// What the closed loop simulates the plant with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PlantModel {
+    /// Radau IIA with step doubling to a relative error of 1e-10: the plant
+    /// as accurate as the model allows.
+    #[default]
+    Integrator,
+    /// The controller's own discretization: one Radau element of the
+    /// scenario's collocation per sampling step, as the thesis's AMPL models
+    /// simulate the plant with an extra element.
+    Collocation,
+}
+
 /// The cold initial guess of a scenario's NLP (the first one of a closed
 /// loop, and any re-solve after a failed warm start).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -173,6 +186,8 @@ pub struct Scenario {
     pub stage_cost: Option<CostSampling>,
     pub controls: Option<ControlHold>,
     pub guess: Option<Guess>,
+    /// What the closed loop simulates the plant with (default: the integrator).
+    pub plant: Option<PlantModel>,
     /// Solver options by IPOPT's names (`solver = {tol = 1e-10}`), checked
     /// by the solver when the scenario's NLPs are set up.
     pub solver: Vec<SolverSetting>,

@@ -920,7 +920,7 @@ fn a_refused_scenario_is_named_by_file_line_and_column() {
 #[test]
 fn the_generated_tables_of_the_docs_are_current() {
     let out = Command::new("python3")
-        .args(["benches/docs_tables.py", "--check", "--nmpcc"])
+        .args(["benches/docs_tables.py", "--check", "--fast", "--nmpcc"])
         .arg(env!("CARGO_BIN_EXE_nmpcc"))
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()

@@ -31,6 +31,19 @@ fn try_simulate(
     problem.closed_loop(settings, &mut |_| {})
 }
 
+/// With the plant simulated as the thesis's AMPL does (one collocation
+/// element per step), Table 5.2's tracking row comes out to its printed digits.
+#[test]
+fn table_5_2s_tracking_row_with_the_collocation_plant() {
+    let run = simulate(
+        "models/cstr_periodic.nmpc",
+        "tracking_colloc",
+        &LoopSettings::default(),
+    );
+    let econ = run.summary().economic_cost_sum.expect("economic cost");
+    assert!((econ - (-14.0177)).abs() < 5e-5, "{econ}");
+}
+
 #[test]
 fn tracking_nmpc_reaches_the_setpoint_and_reproduces_table_5_2() {
     let run = simulate(
