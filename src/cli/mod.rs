@@ -9,6 +9,7 @@ mod compile;
 mod eval;
 mod inspect;
 mod lqr;
+mod regularize;
 mod simulate;
 mod solve;
 mod steady;
@@ -51,6 +52,10 @@ enum Command {
     Lqr(lqr::Args),
     /// Solve the steady-state problem: the optimum of a cost at steady state
     Steady(steady::Args),
+    /// Sufficient regularization weights for eNMPC-reg (thesis 5.3): the
+    /// Gershgorin bounds of the rotated stage cost's Hessian at the economic
+    /// steady state, and a `cost` line to paste
+    Regularize(regularize::Args),
     /// Evaluate residuals, Jacobians and Hessians at a point given by name (JSON)
     Eval(eval::Args),
 }
@@ -67,6 +72,7 @@ pub fn run(cli: Cli) -> Result<bool, String> {
         Command::Terminal(a) => terminal::run(a),
         Command::Lqr(a) => lqr::run(a),
         Command::Steady(a) => steady::run(a),
+        Command::Regularize(a) => regularize::run(a),
         Command::Eval(a) => eval::run(a),
     }
 }

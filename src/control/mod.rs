@@ -6,6 +6,7 @@
 pub mod closed_loop;
 pub mod open_loop;
 pub mod plant;
+pub mod regularize;
 pub mod terminal;
 
 /// A standard normal draw (Box-Muller; 1 - u keeps the logarithm finite). The

@@ -915,3 +915,33 @@ pub fn states_csv(names: &[String], rows: &[(f64, Vec<f64>)]) -> String {
     }
     out
 }
+
+/// `nmpcc regularize`'s text: the weights per variable and a `cost` line to
+/// paste into the model (weights of the states and controls; algebraics, if
+/// any, are listed but left out of the line).
+pub fn regularization_text(
+    model: &Model,
+    r: &crate::control::regularize::Regularization,
+) -> String {
+    use crate::model::display::{fmt_name, fmt_num};
+    let mut out = format!(
+        "Gershgorin weights at the economic steady state (margin {}):\n",
+        fmt_num(r.margin)
+    );
+    // Six digits: the weights come from a solve at tolerance 1e-8.
+    let short = |x: f64| fmt_num(format!("{x:.6}").parse().unwrap_or(x));
+    let mut terms = Vec::new();
+    for ((name, w), x) in r.names.iter().zip(&r.weights).zip(&r.values) {
+        let (w, x) = (short(*w), short(*x));
+        let _ = writeln!(out, "  {name:<24} w = {w:<12} (steady state {x})");
+        let algebraic = model
+            .var_by_name(name)
+            .is_some_and(|v| model.var(v).kind == crate::model::VarKind::Algebraic);
+        if !algebraic {
+            let n = fmt_name(name);
+            terms.push(format!("{w}*({n} - ss({n}))^2"));
+        }
+    }
+    let _ = writeln!(out, "cost tracking = {}", terms.join(" + "));
+    out
+}

@@ -933,3 +933,20 @@ fn the_generated_tables_of_the_docs_are_current() {
     );
     assert!(stdout.contains("changed: none"), "{stdout}");
 }
+
+/// Thesis 5.5.1's regularization weights (1.01, 0.01, 1.01) are the
+/// Gershgorin bounds of the rotated stage cost at the economic steady state.
+#[test]
+fn regularize_gives_the_periodic_cstrs_weights() {
+    let (code, out, err) = nmpcc(&["regularize", "models/cstr_periodic.nmpc"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains(
+            "cost tracking = 1.01*(cA - ss(cA))^2 + 0.01*(cB - ss(cB))^2 + 1.01*(q - ss(q))^2"
+        ),
+        "{out}"
+    );
+    let (code, _, err) = nmpcc(&["regularize", "models/cstr_periodic.nmpc", "--cost", "nope"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("no cost `nope`"), "{err}");
+}
