@@ -47,6 +47,11 @@ pub struct Args {
     /// model (to measure what the check costs)
     #[arg(long)]
     no_plan_check: bool,
+    /// eNMPC-sc (thesis Table 5.1): at step K, also solve the NLP for each δ
+    /// with the run's V and L_tr, and print the predicted Σ (L_ec - L_ss) and
+    /// first move of each: `--sweep-delta 5:0.99,0.9,0.7,0.5,0.3,0.1,0.01`
+    #[arg(long, value_name = "K:D1,D2,...")]
+    sweep_delta: Option<String>,
     #[command(flatten)]
     qih: QihArgs,
     /// Write every step's solver iteration log to FILE (as it runs)
@@ -90,6 +95,7 @@ fn run_open_loop(args: &Args) -> Result<bool, String> {
         ("--seed", args.seed.is_some()),
         ("--inject-failure", !args.inject_failure.is_empty()),
         ("--solver-log", args.solver_log.is_some()),
+        ("--sweep-delta", args.sweep_delta.is_some()),
     ];
     if let Some((flag, _)) = closed_loop_only.iter().find(|(_, given)| *given) {
         return Err(format!(
@@ -148,8 +154,14 @@ fn run_closed_loop(args: &Args, scenario: &str) -> Result<bool, String> {
         seed: args.seed,
         inject_failures: args.inject_failure.clone(),
         check_plan: !args.no_plan_check,
+        delta_sweep: args.sweep_delta.as_deref().map(parse_sweep).transpose()?,
         ..Default::default()
     };
+    if settings.delta_sweep.is_some() && sc.stabilizing.is_none() {
+        return Err(format!(
+            "--sweep-delta needs an eNMPC-sc scenario (`stabilizing = sc(...)`); `{scenario}` has none"
+        ));
+    }
     // The closed loop's defaults, then the scenario's, then the command line's.
     scenario_solver(&compiled.sources, sc, &mut settings.solver)?;
     args.solver.apply(&mut settings.solver)?;
@@ -211,8 +223,38 @@ fn run_closed_loop(args: &Args, scenario: &str) -> Result<bool, String> {
         report::closed_loop::plot(&run, p).map_err(|e| format!("cannot plot to `{p}`: {e}"))?;
     }
     println!("{}", super::pretty(&summary)?);
+    if let Some(ds) = &settings.delta_sweep {
+        if run.sweep.is_empty() {
+            eprintln!(
+                "note: no δ sweep at step {}: the stabilizing row was left out there (k = 0, or just after a setpoint change or reset)",
+                ds.at
+            );
+        } else {
+            eprint!("{}", report::closed_loop::sweep_table(&run, ds.at));
+        }
+    }
     for line in report::closed_loop::summary_notes(&summary) {
         eprintln!("{line}");
     }
     Ok(true)
+}
+
+/// `--sweep-delta K:D1,D2,...`.
+fn parse_sweep(text: &str) -> Result<nmpcc::control::closed_loop::DeltaSweep, String> {
+    let bad = || {
+        format!("--sweep-delta takes `K:D1,D2,...` (a step and δ values > 0), e.g. `5:0.99,0.5,0.01`, not `{text}`")
+    };
+    let (at, list) = text.split_once(':').ok_or_else(bad)?;
+    let at: usize = at.trim().parse().map_err(|_| bad())?;
+    let deltas = list
+        .split(',')
+        .map(|d| {
+            d.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|d| *d > 0.0 && d.is_finite())
+        })
+        .collect::<Option<Vec<f64>>>()
+        .ok_or_else(bad)?;
+    Ok(nmpcc::control::closed_loop::DeltaSweep { at, deltas })
 }

@@ -54,6 +54,28 @@ pub struct LoopSettings {
     /// eNMPC-sc: also start the stabilized NLP from its economic optimum and
     /// keep the better solution (see `Loop::better_of_economic_start`).
     pub economic_start: bool,
+    /// eNMPC-sc: at one step, also solve the NLP for other δ with the run's
+    /// V_{k-1}, l_{k-1} (thesis Table 5.1); the loop itself goes on with the
+    /// scenario's δ.
+    pub delta_sweep: Option<DeltaSweep>,
+}
+
+/// The δ of a Table 5.1 sweep and the step at which it is made.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeltaSweep {
+    pub at: usize,
+    pub deltas: Vec<f64>,
+}
+
+/// One δ of a sweep: the predicted plan's Σ_{i<N} (L_ec(z_i, v_i) - L_ss)
+/// and its first move.
+#[derive(Debug, Clone, Serialize)]
+pub struct SweepRow {
+    pub delta: f64,
+    pub predicted_economic: Option<f64>,
+    pub first_move: Vec<f64>,
+    pub status: Status,
+    pub iterations: usize,
 }
 
 impl Default for LoopSettings {
@@ -79,6 +101,7 @@ impl Default for LoopSettings {
             warm_mu_init: 1e-3,
             check_plan: true,
             economic_start: true,
+            delta_sweep: None,
         }
     }
 }
@@ -169,6 +192,8 @@ pub struct LoopRun {
     pub control_names: Vec<String>,
     pub step: f64,
     pub records: Vec<StepRecord>,
+    /// The δ sweep, if one was asked for (`LoopSettings::delta_sweep`).
+    pub sweep: Vec<SweepRow>,
 }
 
 /// Why a closed loop could not run on: the library's located error (with
@@ -325,10 +350,14 @@ pub fn run(
     })?;
     let mut lp = Loop::new(plant, controller, sc, spec, first_region, settings)?;
     let mut records = Vec::with_capacity(steps);
+    let mut sweep = Vec::new();
     for k in 0..steps {
         // Scheduled changes take effect at the start of step k.
         if k > 0 {
             lp.apply_schedule(k)?;
+        }
+        if let Some(ds) = settings.delta_sweep.as_ref().filter(|ds| ds.at == k) {
+            sweep = lp.sweep(&ds.deltas);
         }
         let mut decision = lp.decide(k);
         let record = lp.record(k, &mut decision);
@@ -336,7 +365,9 @@ pub fn run(
         records.push(record);
         lp.advance_plant(k, &decision.u_elem)?;
     }
-    Ok(lp.finish(records))
+    let mut run = lp.finish(records);
+    run.sweep = sweep;
+    Ok(run)
 }
 
 /// The closed loop's state between steps: the controller's NLP and plan,
@@ -744,7 +775,59 @@ impl<'a> Loop<'a> {
             control_names: self.controls.iter().map(name).collect(),
             step: self.step_len,
             records,
+            sweep: Vec::new(),
         }
+    }
+
+    /// Table 5.1's sweep at this step: the stabilized NLP at the plant's
+    /// state for each δ, with this run's V_{k-1} and l_{k-1} (nothing of the
+    /// loop changes). Empty without a stabilizing row in force.
+    fn sweep(&mut self, deltas: &[f64]) -> Vec<SweepRow> {
+        let Some((v, l)) = self.stabilizing_prev else {
+            return Vec::new();
+        };
+        self.nlp.set_initial_state(&self.x);
+        let start = self.warm.as_ref().map(|w| shift(&self.nlp, w, &self.x));
+        let opts = self.settings.solver.clone();
+        let mut rows = Vec::new();
+        for &delta in deltas {
+            self.nlp.set_stabilizing_bound(Some(v - delta * l));
+            let mut sol = solve_step(
+                &mut self.nlp,
+                &opts,
+                self.settings.warm_mu_init,
+                start.as_ref(),
+            );
+            if self.settings.economic_start {
+                sol = self.better_of_economic_start(sol, &opts, start.as_ref());
+            }
+            let (states, controls) = self.nlp.trajectory(&sol.x);
+            let nu = self.controls.len();
+            let predicted_economic = self.economic.map(|kern| {
+                let setpoint = self.setpoint.clone();
+                let l_ss = self.costs.eval(kern, &setpoint, &setpoint);
+                (0..controls.len())
+                    .map(|i| {
+                        let mut values = self.nominal.clone();
+                        for (s, id) in self.states.iter().enumerate() {
+                            values[id.index()] = states[i].1[s];
+                        }
+                        for (c, id) in self.controls.iter().enumerate() {
+                            values[id.index()] = controls[i][c];
+                        }
+                        self.costs.eval(kern, &values, &setpoint) - l_ss
+                    })
+                    .sum()
+            });
+            rows.push(SweepRow {
+                delta,
+                predicted_economic,
+                first_move: controls.first().map_or(Vec::new(), |u| u[..nu].to_vec()),
+                status: sol.status,
+                iterations: sol.iterations,
+            });
+        }
+        rows
     }
 }
 

@@ -21,6 +21,12 @@ pub fn run_json(run: &LoopRun) -> Result<String, String> {
             "records".into(),
             serde_json::to_value(&run.records).map_err(|e| e.to_string())?,
         );
+        if !run.sweep.is_empty() {
+            map.insert(
+                "sweep".into(),
+                serde_json::to_value(&run.sweep).map_err(|e| e.to_string())?,
+            );
+        }
     }
     serde_json::to_string_pretty(&v).map_err(|e| e.to_string())
 }
@@ -322,6 +328,28 @@ pub fn summary_notes(summary: &Summary) -> Vec<String> {
                 .collect::<Vec<_>>()
                 .join(", ")
         ));
+    }
+    out
+}
+
+/// A δ sweep (thesis Table 5.1) as a Markdown table.
+pub fn sweep_table(run: &LoopRun, at: usize) -> String {
+    let mut out = format!(
+        "δ sweep at step {at}:\n\n| δ | Σ_i (L_ec − L_ss), predicted | first move | NLP |\n| --- | --- | --- | --- |\n"
+    );
+    for r in &run.sweep {
+        let sum = r
+            .predicted_economic
+            .map_or("-".to_string(), |v| format!("{v:.4}"));
+        let u: Vec<String> = r.first_move.iter().map(|v| format!("{v:.4}")).collect();
+        let _ = writeln!(
+            out,
+            "| {} | {sum} | {} | {} ({} it) |",
+            r.delta,
+            u.join(", "),
+            r.status.name(),
+            r.iterations
+        );
     }
     out
 }

@@ -950,3 +950,25 @@ fn regularize_gives_the_periodic_cstrs_weights() {
     assert_eq!(code, 1);
     assert!(err.contains("no cost `nope`"), "{err}");
 }
+
+/// `--sweep-delta` is checked before anything runs, and only eNMPC-sc
+/// scenarios take it.
+#[test]
+fn sweep_delta_is_checked() {
+    for (args, says) in [
+        (
+            vec!["--scenario", "esc", "--sweep-delta", "5:0.9,x"],
+            "--sweep-delta takes `K:D1,D2,...`",
+        ),
+        (
+            vec!["--scenario", "tracking", "--sweep-delta", "5:0.9"],
+            "needs an eNMPC-sc scenario",
+        ),
+    ] {
+        let mut all = vec!["simulate", "models/cstr_periodic.nmpc", "--quiet"];
+        all.extend(args);
+        let (code, _, err) = nmpcc(&all);
+        assert_eq!(code, 1, "{err}");
+        assert!(err.contains(says), "{err}");
+    }
+}
