@@ -24,7 +24,7 @@ use super::plant::{ControlProfile, Plant, PlantOptions};
 use super::terminal::{self, TerminalRegion};
 use crate::expr::kernel::{KernelId, KernelSet};
 use crate::jit::evaluator::{Evaluator, Part};
-use crate::model::{Distribution, Model, PlantModel, Scenario, VarId, VarKind};
+use crate::model::{Distribution, Guess, Model, PlantModel, Scenario, Start, VarId, VarKind};
 use crate::solve::{self, Status, WarmStart};
 use crate::transcribe::scenario::{base_values, cost_kernel, point_values, stage_costs};
 use crate::transcribe::{CollocatedNlp, ModelCode, OcpSpec};
@@ -51,9 +51,6 @@ pub struct LoopSettings {
     /// Simulate each new plan's first move on the model before applying it
     /// (see the module's doc). Off only to measure what the check costs.
     pub check_plan: bool,
-    /// eNMPC-sc: also start the stabilized NLP from its economic optimum and
-    /// keep the better solution (see `Loop::better_of_economic_start`).
-    pub economic_start: bool,
     /// eNMPC-sc: at one step, also solve the NLP for other δ with the run's
     /// V_{k-1}, l_{k-1} (thesis Table 5.1); the loop itself goes on with the
     /// scenario's δ.
@@ -100,7 +97,6 @@ impl Default for LoopSettings {
             inject_failures: Vec::new(),
             warm_mu_init: 1e-3,
             check_plan: true,
-            economic_start: true,
             delta_sweep: None,
         }
     }
@@ -147,6 +143,8 @@ pub struct StepRecord {
     /// V_k of the plan in force (5.5), L_tr(x_k, u_k), the row's slack ξ^S
     /// and multiplier (the adaptive regularization weight).
     pub stabilizing: Option<StabilizingRecord>,
+    /// The start whose solution was kept (`starts`).
+    pub start: &'static str,
 }
 
 /// The stabilizing constraint at one step of an eNMPC-sc loop.
@@ -418,6 +416,8 @@ struct Decision {
     check_seconds: f64,
     /// eNMPC-sc: Δ_k, V_k of the plan in force, ξ^S and the multiplier.
     stabilizing: Option<(Option<f64>, f64, f64, f64)>,
+    /// The start whose solution was kept.
+    start: Start,
 }
 
 impl<'a> Loop<'a> {
@@ -528,15 +528,7 @@ impl<'a> Loop<'a> {
             opts.max_iter = 0;
         }
         let start = self.warm.as_ref().map(|w| shift(&self.nlp, w, &self.x));
-        let mut sol = solve_step(
-            &mut self.nlp,
-            &opts,
-            self.settings.warm_mu_init,
-            start.as_ref(),
-        );
-        if self.nlp.stabilizing_bound().is_some() && self.settings.economic_start {
-            sol = self.better_of_economic_start(sol, &opts, start.as_ref());
-        }
+        let (sol, start_kept) = self.solve_from_starts(&opts, start.as_ref());
         let mut ok = sol.status.is_success();
         let solved_plan = ok.then(|| self.nlp.trajectory(&sol.x).1);
         let (mut rejected, mut check_seconds) = (None, 0.0);
@@ -572,40 +564,68 @@ impl<'a> Loop<'a> {
             rejected,
             check_seconds,
             stabilizing,
+            start: start_kept,
         }
     }
 
-    /// The stabilized NLP is nonconvex: from the shifted plan the solver can
-    /// stop at a local optimum deep inside the trust region. A second start:
-    /// the NLP's economic optimum (the row left out), then the stabilized NLP
-    /// from there; the better successful solution is kept (thesis 5.5 with
-    /// the spec's remedy, docs/results.md).
-    fn better_of_economic_start(
+    /// The scenario's starts (default: shifted, and economic too while a
+    /// stabilizing row is in force), the best successful solution kept; the
+    /// iterations and seconds of all of them counted.
+    fn solve_from_starts(
         &mut self,
-        first: solve::Solution,
         opts: &solve::Options,
-        start: Option<&WarmStart>,
+        shifted: Option<&WarmStart>,
+    ) -> (solve::Solution, Start) {
+        let mut best = solve_step(&mut self.nlp, opts, self.settings.warm_mu_init, shifted);
+        let mut kept = Start::Shifted;
+        let default = [Start::Shifted, Start::Economic];
+        let starts = self.sc.starts.as_deref().unwrap_or(&default);
+        for &start in starts.iter().skip(1) {
+            let sol = match start {
+                Start::Economic if self.nlp.stabilizing_bound().is_some() => {
+                    self.solve_from_economic_optimum(opts, shifted)
+                }
+                Start::Linear => {
+                    let x = self.nlp.cold_point(Guess::Linear);
+                    solve::solve(&mut self.nlp, opts, Some(&WarmStart::cold(x)))
+                }
+                _ => continue,
+            };
+            let better = sol.status.is_success()
+                && (!best.status.is_success() || sol.objective < best.objective);
+            let (iterations, seconds) =
+                (best.iterations + sol.iterations, best.seconds + sol.seconds);
+            if better {
+                best = sol;
+                kept = start;
+            }
+            best.iterations = iterations;
+            best.seconds = seconds;
+        }
+        (best, kept)
+    }
+
+    /// The stabilized NLP is nonconvex: from the shifted plan the solver can
+    /// stop at a local optimum deep inside the trust region. This start: the
+    /// NLP's economic optimum (the row left out), then the stabilized NLP
+    /// from there (thesis 5.5 with the spec's remedy, docs/results.md).
+    fn solve_from_economic_optimum(
+        &mut self,
+        opts: &solve::Options,
+        shifted: Option<&WarmStart>,
     ) -> solve::Solution {
         let bound = self.nlp.stabilizing_bound();
         self.nlp.set_stabilizing_bound(None);
-        let economic = solve_step(&mut self.nlp, opts, self.settings.warm_mu_init, start);
+        let economic = solve_step(&mut self.nlp, opts, self.settings.warm_mu_init, shifted);
         self.nlp.set_stabilizing_bound(bound);
-        let mut spent = (economic.iterations, economic.seconds);
-        let mut best = first;
-        if economic.status.is_success() {
-            let from = WarmStart::from_solution(&economic);
-            let second = solve_step(&mut self.nlp, opts, self.settings.warm_mu_init, Some(&from));
-            spent.0 += second.iterations;
-            spent.1 += second.seconds;
-            let better = second.status.is_success()
-                && (!best.status.is_success() || second.objective < best.objective);
-            if better {
-                best = second;
-            }
+        if !economic.status.is_success() {
+            return economic;
         }
-        best.iterations += spent.0;
-        best.seconds += spent.1;
-        best
+        let from = WarmStart::from_solution(&economic);
+        let mut sol = solve_step(&mut self.nlp, opts, self.settings.warm_mu_init, Some(&from));
+        sol.iterations += economic.iterations;
+        sol.seconds += economic.seconds;
+        sol
     }
 
     /// eNMPC-sc after a solve: Δ_k, V_k (5.5) of the plan in force (the
@@ -722,6 +742,7 @@ impl<'a> Loop<'a> {
             plan: self.plan.clone(),
             log: std::mem::take(&mut d.sol.log),
             stabilizing,
+            start: d.start.keyword(),
         }
     }
 
@@ -792,15 +813,7 @@ impl<'a> Loop<'a> {
         let mut rows = Vec::new();
         for &delta in deltas {
             self.nlp.set_stabilizing_bound(Some(v - delta * l));
-            let mut sol = solve_step(
-                &mut self.nlp,
-                &opts,
-                self.settings.warm_mu_init,
-                start.as_ref(),
-            );
-            if self.settings.economic_start {
-                sol = self.better_of_economic_start(sol, &opts, start.as_ref());
-            }
+            let (sol, _) = self.solve_from_starts(&opts, start.as_ref());
             let (states, controls) = self.nlp.trajectory(&sol.x);
             let nu = self.controls.len();
             let predicted_economic = self.economic.map(|kern| {

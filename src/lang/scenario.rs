@@ -37,6 +37,7 @@ pub(crate) const KEYS: &[(&str, &str)] = &[
     ("stage_cost", "`quadrature` or `element_start` (as the thesis's AMPL models)"),
     ("controls", "`element` (one value per element, held; the default) or `points` (one value per collocation point)"),
     ("guess", "cold initial guess: `constant` (states at the initial state; the default) or `linear` (states linear in time to the setpoint, thesis 3.5.2)"),
+    ("starts", "the starting points of each step's NLP, the best successful solution kept: `[shifted, economic, linear]` (default `[shifted, economic]` with a stabilizing constraint, else `[shifted]`)"),
     ("plant", "the closed loop's plant: `integrator` (Radau with error control to 1e-10; the default) or `collocation` (one element of the controller's collocation per step, as the thesis's AMPL)"),
     ("solver", "solver options by IPOPT's names for this scenario's NLPs: `{tol = 1e-10, acceptable_tol = 1e-6, max_iter = 200}` (`--option` on the command line overrides them)"),
 ];
@@ -74,6 +75,7 @@ pub(crate) fn scenario<'a>(
         controls: None,
         guess: None,
         plant: None,
+        starts: None,
         solver: Vec::new(),
     };
     let mut seen: HashMap<&str, &'a Setting> = HashMap::new();
@@ -260,6 +262,7 @@ fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) 
             )?)
         }
         "solver" => out.solver = solver_settings(cx, s)?,
+        "starts" => out.starts = Some(starts(cx, s)?),
         "plant" => {
             out.plant = Some(word(
                 cx,
@@ -961,4 +964,36 @@ pub(crate) fn point_spec<'a>(
             "`steady(COST)` or `{x = value, ...}`",
         )),
     }
+}
+
+/// `starts = [shifted, economic, linear]`: a non-empty list of distinct
+/// starts, `shifted` first.
+fn starts<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting) -> R<Vec<crate::model::Start>> {
+    use crate::model::Start;
+    let want =
+        "a list of `shifted`, `economic` and `linear`, `shifted` first, e.g. `[shifted, economic]`";
+    let ast::SValue::List(items, span) = &s.value else {
+        return Err(shape(cx, s.value.span(), &s.key.name, want));
+    };
+    let mut out = Vec::new();
+    for item in items {
+        let word = match item {
+            ast::SValue::Expr(e) => bare(e),
+            _ => None,
+        };
+        let start = match word {
+            Some("shifted") => Start::Shifted,
+            Some("economic") => Start::Economic,
+            Some("linear") => Start::Linear,
+            _ => return Err(shape(cx, item.span(), &s.key.name, want)),
+        };
+        if out.contains(&start) {
+            return Err(shape(cx, item.span(), &s.key.name, want));
+        }
+        out.push(start);
+    }
+    if out.first() != Some(&Start::Shifted) {
+        return Err(shape(cx, *span, &s.key.name, want));
+    }
+    Ok(out)
 }

@@ -361,6 +361,10 @@ impl Model {
                 }
             ));
         }
+        if let Some(st) = &s.starts {
+            let words: Vec<&str> = st.iter().map(|x| x.keyword()).collect();
+            parts.push(format!("starts = [{}]", words.join(", ")));
+        }
         if let Some(p) = &s.plant {
             parts.push(format!(
                 "plant = {}",

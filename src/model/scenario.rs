@@ -114,6 +114,30 @@ pub enum CostSampling {
     ElementStart,
 }
 
+/// A starting point of a step's NLP (`starts = [shifted, economic, linear]`):
+/// the stabilized NLP of eNMPC-sc is nonconvex, and the best successful
+/// solution of several starts is kept.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Start {
+    /// The previous solution shifted one element (the cold guess at k = 0).
+    Shifted,
+    /// The NLP's economic optimum (the stabilizing row left out), then the
+    /// stabilized NLP from there.
+    Economic,
+    /// The cold linear guess (states linear in time to the setpoint).
+    Linear,
+}
+
+impl Start {
+    pub fn keyword(self) -> &'static str {
+        match self {
+            Start::Shifted => "shifted",
+            Start::Economic => "economic",
+            Start::Linear => "linear",
+        }
+    }
+}
+
 /// What the closed loop simulates the plant with.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum PlantModel {
@@ -188,6 +212,9 @@ pub struct Scenario {
     pub guess: Option<Guess>,
     /// What the closed loop simulates the plant with (default: the integrator).
     pub plant: Option<PlantModel>,
+    /// The starts of each step's NLP (default: shifted, and economic too for
+    /// eNMPC-sc).
+    pub starts: Option<Vec<Start>>,
     /// Solver options by IPOPT's names (`solver = {tol = 1e-10}`), checked
     /// by the solver when the scenario's NLPs are set up.
     pub solver: Vec<SolverSetting>,

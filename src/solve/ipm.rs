@@ -571,6 +571,18 @@ pub struct WarmStart {
 }
 
 impl WarmStart {
+    /// A cold start from the point `x`: no multipliers, so the solve begins
+    /// as from the problem's own initial point (bound push, least-squares
+    /// multipliers), only elsewhere.
+    pub fn cold(x: Vec<f64>) -> WarmStart {
+        WarmStart {
+            x,
+            lambda: Vec::new(),
+            z_lower: Vec::new(),
+            z_upper: Vec::new(),
+        }
+    }
+
     pub fn from_solution(s: &Solution) -> WarmStart {
         WarmStart {
             x: s.x.clone(),

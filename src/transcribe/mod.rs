@@ -496,6 +496,42 @@ impl CollocatedNlp {
         }
     }
 
+    /// The cold guess from the current initial state and setpoint as `guess`
+    /// says (see [`Guess`]), the NLP's own guess left as it is.
+    pub(crate) fn cold_point(&self, guess: Guess) -> Vec<f64> {
+        let mut x = self.x_init.clone();
+        let (nx, kk, ne) = (self.states.len(), self.radau.k, self.spec.horizon);
+        for s in 0..nx {
+            let target = self.spec.setpoint[self.states[s].index()];
+            for e in 0..ne {
+                for j in 1..=kk {
+                    let t = (e as f64 + self.radau.tau[j - 1]) / ne as f64;
+                    x[self.layout.xv(e, j, s)] = guessed_state(guess, self.spec.x0[s], target, t);
+                }
+            }
+        }
+        if guess == Guess::Linear {
+            let algebraics: Vec<VarId> = self
+                .model
+                .vars_of(VarKind::Algebraic)
+                .map(|(v, _)| v)
+                .collect();
+            for e in 0..ne {
+                for k in 0..kk {
+                    for (a, v) in algebraics.iter().enumerate() {
+                        x[self.layout.zv(e, k, a)] = self.spec.setpoint[v.index()];
+                    }
+                }
+                for piece in 0..self.layout.ku {
+                    for (c, v) in self.controls.iter().enumerate() {
+                        x[self.layout.uv(e, piece, c)] = self.spec.setpoint[v.index()];
+                    }
+                }
+            }
+        }
+        x
+    }
+
     /// A new setpoint (every model variable): the tracking costs' `ss()` values
     /// and the endpoint constraint follow it.
     pub(crate) fn set_setpoint(&mut self, setpoint: Vec<f64>) {

@@ -294,3 +294,42 @@ fn the_tracking_cost_is_the_stage_cost_without_terminal_costs() {
     assert!((total - sum).abs() <= 1e-12 * sum, "{total} vs {sum}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `starts = [...]`: each step's NLP solved from every start, the best kept
+/// and named in the record; a wrong list is an error at its place.
+#[test]
+fn starts_are_tried_and_the_kept_one_is_recorded() {
+    let base = std::fs::read_to_string(common::root().join("models/cstr_periodic.nmpc")).unwrap();
+    let text = format!(
+        "{base}\nscenario both extends tracking_colloc \"two starts\" {{ starts = [shifted, linear] }}\n"
+    );
+    let c = common::compile_at(
+        "models/cstr_periodic_starts.nmpc",
+        text,
+        &Default::default(),
+    );
+    let model = c.model.clone().expect("compiles");
+    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
+    let problem = ScenarioProblem::prepare(&compiled, "both", &Prepare::default()).unwrap();
+    let run = problem
+        .closed_loop(&LoopSettings::default(), &mut |_| {})
+        .unwrap();
+    assert!(run
+        .records
+        .iter()
+        .all(|r| r.start == "shifted" || r.start == "linear"));
+    let econ = run.summary().economic_cost_sum.unwrap();
+    assert!((econ - (-14.0177)).abs() < 5e-5, "{econ}");
+    for (list, says) in [
+        ("[economic, shifted]", "`shifted` first"),
+        ("shifted", "a list of"),
+        ("[shifted, shifted]", "a list of"),
+        ("[shifted, fast]", "a list of"),
+    ] {
+        let text = format!("{base}\nscenario bad extends tracking {{ starts = {list} }}\n");
+        let c = common::compile_at("models/cstr_periodic_bad.nmpc", text, &Default::default());
+        assert!(c.model.is_none(), "{list}");
+        let shown = common::rendered(&c);
+        assert!(shown.contains(says), "{list}: {shown}");
+    }
+}
