@@ -168,7 +168,13 @@ pub struct Summary {
     pub scenario: String,
     pub steps: usize,
     pub tracking_cost_sum: f64,
+    /// Σ_{k = sum_from}^{sum_to} (L_ec(x_k, u_k) − L_ec(setpoint)), where the
+    /// model has a cost `economic` (the thesis's Σ_{k=0}^{K}: K = 9 is ten
+    /// steps).
     pub economic_cost_sum: Option<f64>,
+    /// The steps the sums run over, both included.
+    pub sum_from: usize,
+    pub sum_to: usize,
     pub solve_seconds: Stat,
     pub check_seconds: Stat,
     pub iterations: Stat,
@@ -866,6 +872,8 @@ impl LoopRun {
             } else {
                 economic
             },
+            sum_from: self.records.first().map_or(0, |r| r.step),
+            sum_to: self.records.last().map_or(0, |r| r.step),
             solve_seconds: stat(&|r| r.solve_seconds),
             check_seconds: stat(&|r| r.check_seconds),
             iterations: stat(&|r| r.iterations as f64),

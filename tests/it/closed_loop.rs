@@ -40,8 +40,11 @@ fn table_5_2s_tracking_row_with_the_collocation_plant() {
         "tracking_colloc",
         &LoopSettings::default(),
     );
-    let econ = run.summary().economic_cost_sum.expect("economic cost");
+    let summary = run.summary();
+    let econ = summary.economic_cost_sum.expect("economic cost");
     assert!((econ - (-14.0177)).abs() < 5e-5, "{econ}");
+    // The thesis's Σ_{k=0}^{9}: ten terms.
+    assert_eq!((summary.sum_from, summary.sum_to), (0, 9));
 }
 
 #[test]
