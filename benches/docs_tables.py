@@ -208,7 +208,7 @@ def main():
         return f"<!-- generated: {name} -->\n{body}<!-- end generated -->"
 
     new_text = BLOCK.sub(rewrite, text)
-    missing = set(TABLES) - set(BLOCK.findall(text) and [n for n, _ in BLOCK.findall(text)])
+    missing = set(TABLES) - {name for name, _ in BLOCK.findall(text)}
     if missing and not a.only:
         print(f"note: not in {a.doc}: {', '.join(sorted(missing))}", file=sys.stderr)
     if a.check:

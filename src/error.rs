@@ -40,11 +40,6 @@ impl Error {
         self
     }
 
-    pub fn for_variable(mut self, name: impl Into<String>) -> Error {
-        self.variable.get_or_insert(name.into());
-        self
-    }
-
     /// `what: message`, the place kept.
     pub(crate) fn context(mut self, what: impl std::fmt::Display) -> Error {
         self.message = format!("{what}: {}", self.message);

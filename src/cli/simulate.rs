@@ -131,7 +131,7 @@ fn run_open_loop(args: &Args) -> Result<bool, String> {
         .vars_of(VarKind::State)
         .map(|(_, v)| v.name.clone())
         .collect();
-    let out = report::states_csv(&names, &path_of_states);
+    let out = report::trajectory_csv(&names, &[], &path_of_states, &[]);
     match &args.csv {
         Some(p) => write(p, out)?,
         None => print!("{out}"),

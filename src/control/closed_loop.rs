@@ -648,12 +648,11 @@ impl<'a> Loop<'a> {
             let (slack, mult) = self
                 .nlp
                 .stabilizing_slack_and_multiplier(&sol.x, &sol.lambda)?;
-            (sol.x.clone(), slack, mult)
+            (&sol.x, slack, mult)
         } else {
-            let x = self.warm.as_ref().map_or(sol.x.clone(), |w| w.x.clone());
-            (x, 0.0, 0.0)
+            (self.warm.as_ref().map_or(&sol.x, |w| &w.x), 0.0, 0.0)
         };
-        let value = self.nlp.stabilizing_value(&point)?;
+        let value = self.nlp.stabilizing_value(point)?;
         Some((bound, value, slack, multiplier))
     }
 

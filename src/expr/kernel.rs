@@ -196,14 +196,6 @@ impl KernelSet {
     pub fn get(&self, id: KernelId) -> &Kernel {
         &self.kernels[id.index()]
     }
-
-    /// The first kernel of `kind`.
-    pub fn find(&self, kind: KernelKind) -> Option<KernelId> {
-        self.kernels
-            .iter()
-            .position(|k| k.kind == kind)
-            .map(|i| KernelId(i as u32))
-    }
 }
 
 /// Lower a flat expression into the graph (iteratively: expressions may be deep).

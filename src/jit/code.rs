@@ -52,8 +52,4 @@ impl ModelCode {
             None => Ok(self.clone()),
         }
     }
-
-    pub fn model(&self) -> &Model {
-        &self.model
-    }
 }

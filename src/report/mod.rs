@@ -905,17 +905,6 @@ pub fn scenario_solution_text(
     )
 }
 
-/// States over time as CSV: `time,STATE...`, one row per time.
-pub fn states_csv(names: &[String], rows: &[(f64, Vec<f64>)]) -> String {
-    let header: Vec<String> = names.iter().map(|n| csv_field(n)).collect();
-    let mut out = format!("time,{}\n", header.join(","));
-    for (t, x) in rows {
-        let values: Vec<String> = x.iter().map(|v| v.to_string()).collect();
-        let _ = writeln!(out, "{t},{}", values.join(","));
-    }
-    out
-}
-
 /// `nmpcc regularize`'s text: the weights per variable and a `cost` line to
 /// paste into the model (weights of the states and controls; algebraics, if
 /// any, are listed but left out of the line).

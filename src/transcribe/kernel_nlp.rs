@@ -17,6 +17,41 @@ use std::sync::Arc;
 /// it involves a fixed input.
 type HessianEntry = Option<(usize, usize)>;
 
+/// The `Problem` methods a wrapper of a [`KernelNlp`] in its field `kernels`
+/// passes on as they are: the evaluations and the sparsity patterns.
+macro_rules! delegate_to_kernels {
+    () => {
+        fn objective(&mut self, x: &[f64]) -> f64 {
+            self.kernels.objective(x)
+        }
+
+        fn gradient(&mut self, x: &[f64], g: &mut [f64]) {
+            self.kernels.gradient(x, g)
+        }
+
+        fn constraints(&mut self, x: &[f64], c: &mut [f64]) {
+            self.kernels.constraints(x, c)
+        }
+
+        fn jacobian_structure(&self) -> Vec<(usize, usize)> {
+            self.kernels.jacobian_structure()
+        }
+
+        fn jacobian(&mut self, x: &[f64], values: &mut [f64]) {
+            self.kernels.jacobian(x, values)
+        }
+
+        fn hessian_structure(&self) -> Vec<(usize, usize)> {
+            self.kernels.hessian_structure()
+        }
+
+        fn hessian(&mut self, x: &[f64], sigma: f64, lambda: &[f64], values: &mut [f64]) {
+            self.kernels.hessian(x, sigma, lambda, values)
+        }
+    };
+}
+pub(crate) use delegate_to_kernels;
+
 pub(crate) struct KernelNlp {
     pub set: Arc<KernelSet>,
     pub ev: Arc<Evaluator>,
@@ -49,15 +84,17 @@ impl KernelNlp {
         zero_slots: Vec<u32>,
     ) -> KernelNlp {
         let set = &code.set;
+        // Slot -> NLP variable, so that mapping every kernel column is one
+        // lookup (a search per column is quadratic on an .nl file of 20,000
+        // variables).
+        let mut var_of_slot = vec![None; set.layout.n_slots()];
+        for (j, &slot) in slots.iter().enumerate() {
+            var_of_slot[slot as usize] = Some(j);
+        }
         let col_var: Vec<Vec<Option<usize>>> = set
             .kernels
             .iter()
-            .map(|k| {
-                k.columns
-                    .iter()
-                    .map(|s| slots.iter().position(|t| t == s))
-                    .collect()
-            })
+            .map(|k| k.columns.iter().map(|&s| var_of_slot[s as usize]).collect())
             .collect();
         let used: Vec<usize> = objective.into_iter().chain(rows.iter().copied()).collect();
         let mapped = |k: usize| -> Vec<HessianEntry> {

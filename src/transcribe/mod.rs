@@ -883,16 +883,19 @@ impl Problem for CollocatedNlp {
         self.fixed_inputs();
         values.iter_mut().for_each(|v| *v = 0.0);
         let plan = std::mem::take(&mut self.jac_plan);
-        let mut current = usize::MAX;
+        let (mut current, mut skip) = (usize::MAX, false);
         for &(b, p, idx, a) in &plan {
-            if self.skipped(b) {
-                continue;
-            }
+            // Plans are grouped by block: decide and evaluate once per block.
             if b != current {
-                self.run_block(b, Part::Jac, x, &[]);
                 current = b;
+                skip = self.skipped(b);
+                if !skip {
+                    self.run_block(b, Part::Jac, x, &[]);
+                }
             }
-            values[idx] += a * self.buf[p];
+            if !skip {
+                values[idx] += a * self.buf[p];
+            }
         }
         self.jac_plan = plan;
         for &(idx, a) in &self.jac_const {
@@ -914,24 +917,28 @@ impl Problem for CollocatedNlp {
         self.fixed_inputs();
         values.iter_mut().for_each(|v| *v = 0.0);
         let plan = std::mem::take(&mut self.hess_plan);
-        let mut current = usize::MAX;
+        let (mut current, mut skip) = (usize::MAX, false);
         let mut lam: Vec<f64> = Vec::new();
         for &(b, p, idx, a) in &plan {
-            if self.skipped(b) {
-                continue;
-            }
             if b != current {
-                let blk = &self.blocks[b];
-                let rows = self.set.kernels[blk.kernel].rows.len();
-                lam.clear();
-                match blk.row0 {
-                    Some(r0) => lam.extend(lambda[r0..r0 + rows].iter().map(|l| l * blk.weight)),
-                    None => lam.push(sigma * blk.weight),
-                }
-                self.run_block(b, Part::Hess, x, &lam);
                 current = b;
+                skip = self.skipped(b);
+                if !skip {
+                    let blk = &self.blocks[b];
+                    let rows = self.set.kernels[blk.kernel].rows.len();
+                    lam.clear();
+                    match blk.row0 {
+                        Some(r0) => {
+                            lam.extend(lambda[r0..r0 + rows].iter().map(|l| l * blk.weight))
+                        }
+                        None => lam.push(sigma * blk.weight),
+                    }
+                    self.run_block(b, Part::Hess, x, &lam);
+                }
             }
-            values[idx] += a * self.buf[p];
+            if !skip {
+                values[idx] += a * self.buf[p];
+            }
         }
         self.hess_plan = plan;
         if let Some(ts) = self.spec.region() {

@@ -1,7 +1,7 @@
 //! The static NLPs of the language (`var`, `minimize`, `subject to`) as a
 //! [`Problem`], evaluated by their kernels.
 
-use super::kernel_nlp::KernelNlp;
+use super::kernel_nlp::{delegate_to_kernels, KernelNlp};
 use crate::expr::kernel::{KernelKind, KernelSet};
 use crate::jit::evaluator::Part;
 use crate::jit::ModelCode;
@@ -81,33 +81,7 @@ impl Problem for StaticNlp {
             .collect()
     }
 
-    fn objective(&mut self, x: &[f64]) -> f64 {
-        self.kernels.objective(x)
-    }
-
-    fn gradient(&mut self, x: &[f64], g: &mut [f64]) {
-        self.kernels.gradient(x, g)
-    }
-
-    fn constraints(&mut self, x: &[f64], c: &mut [f64]) {
-        self.kernels.constraints(x, c)
-    }
-
-    fn jacobian_structure(&self) -> Vec<(usize, usize)> {
-        self.kernels.jacobian_structure()
-    }
-
-    fn jacobian(&mut self, x: &[f64], values: &mut [f64]) {
-        self.kernels.jacobian(x, values)
-    }
-
-    fn hessian_structure(&self) -> Vec<(usize, usize)> {
-        self.kernels.hessian_structure()
-    }
-
-    fn hessian(&mut self, x: &[f64], sigma: f64, lambda: &[f64], values: &mut [f64]) {
-        self.kernels.hessian(x, sigma, lambda, values)
-    }
+    delegate_to_kernels!();
 
     fn n_params(&self) -> usize {
         self.model.params.len()

@@ -3,7 +3,7 @@
 //! over the model's states, algebraics and controls for the interior-point
 //! solver. With no cost it finds the equilibrium at the fixed values.
 
-use super::kernel_nlp::KernelNlp;
+use super::kernel_nlp::{delegate_to_kernels, KernelNlp};
 use crate::expr::kernel::{KernelId, KernelKind, KernelSet};
 use crate::jit::ModelCode;
 use crate::model::{Model, VarId, VarKind};
@@ -133,33 +133,7 @@ impl Problem for SteadyNlp {
         self.x0.clone()
     }
 
-    fn objective(&mut self, x: &[f64]) -> f64 {
-        self.kernels.objective(x)
-    }
-
-    fn gradient(&mut self, x: &[f64], g: &mut [f64]) {
-        self.kernels.gradient(x, g)
-    }
-
-    fn constraints(&mut self, x: &[f64], c: &mut [f64]) {
-        self.kernels.constraints(x, c)
-    }
-
-    fn jacobian_structure(&self) -> Vec<(usize, usize)> {
-        self.kernels.jacobian_structure()
-    }
-
-    fn jacobian(&mut self, x: &[f64], values: &mut [f64]) {
-        self.kernels.jacobian(x, values)
-    }
-
-    fn hessian_structure(&self) -> Vec<(usize, usize)> {
-        self.kernels.hessian_structure()
-    }
-
-    fn hessian(&mut self, x: &[f64], sigma: f64, lambda: &[f64], values: &mut [f64]) {
-        self.kernels.hessian(x, sigma, lambda, values)
-    }
+    delegate_to_kernels!();
 
     fn variable_name(&self, j: usize) -> String {
         self.model.var(self.vars[j]).name.clone()
