@@ -24,7 +24,9 @@ use super::plant::{ControlProfile, Plant, PlantOptions};
 use super::terminal::{self, TerminalRegion};
 use crate::expr::kernel::{KernelId, KernelSet};
 use crate::jit::evaluator::{Evaluator, Part};
-use crate::model::{Distribution, Guess, Model, PlantModel, Scenario, Start, VarId, VarKind};
+use crate::model::{
+    Distribution, Guess, Model, OnSetpointChange, PlantModel, Scenario, Start, VarId, VarKind,
+};
 use crate::solve::{self, Status, WarmStart};
 use crate::transcribe::scenario::{base_values, cost_kernel, point_values, stage_costs};
 use crate::transcribe::{CollocatedNlp, ModelCode, OcpSpec};
@@ -116,6 +118,8 @@ pub struct StepRecord {
     pub tracking_cost: f64,
     /// L_ec(x, u) - L_ec(setpoint), where the model has a cost `economic`.
     pub economic_cost: Option<f64>,
+    /// Σ of `economic_cost` over the run's steps so far, this one included.
+    pub economic_cost_running: Option<f64>,
     /// Squared distance of the state to the setpoint.
     pub distance: f64,
     pub solve_seconds: f64,
@@ -179,6 +183,9 @@ pub struct Summary {
     pub check_seconds: Stat,
     pub iterations: Stat,
     pub failures: usize,
+    /// eNMPC-sc: the largest slack ξ^S of the stabilizing row (0 in the
+    /// nominal case, Remark 38).
+    pub stabilizing_slack_max: Option<f64>,
     /// Of the failures, the plans that were solved but failed the one-step
     /// simulation check.
     pub rejected_plans: usize,
@@ -406,6 +413,11 @@ struct Loop<'a> {
     /// eNMPC-sc: V and L_tr of the last step (None: the row is left out at
     /// the next solve, as at k = 0 and after a setpoint change or reset).
     stabilizing_prev: Option<(f64, f64)>,
+    /// Σ of the recorded economic stage costs so far.
+    economic_running: f64,
+    /// eNMPC-sc with `on_change = recompute`: the next Δ_k is V of the
+    /// shifted previous plan against the new setpoint.
+    recompute_bound: bool,
     /// How the plant is simulated: the settings' integrator, or one element
     /// of the controller's collocation (`plant = collocation`).
     plant_options: PlantOptions,
@@ -480,6 +492,8 @@ impl<'a> Loop<'a> {
             plan: Vec::new(),
             warm: None,
             stabilizing_prev: None,
+            recompute_bound: false,
+            economic_running: 0.0,
             plant_options,
         })
     }
@@ -497,8 +511,7 @@ impl<'a> Loop<'a> {
         if let Some(s) = sc.setpoints.iter().find(|s| s.at == k) {
             self.setpoint = point_values(self.code, &s.value, &self.nominal)
                 .map_err(|e| e.context(format!("setpoint at step {k}")).at_step(k))?;
-            // V of the old setpoint means nothing at the new one.
-            self.stabilizing_prev = None;
+            self.forget_stabilizing_value();
             self.nlp.set_setpoint(self.setpoint.clone());
             if let Some(first) = self.first_region {
                 let region =
@@ -509,7 +522,7 @@ impl<'a> Loop<'a> {
             }
         }
         if let Some(r) = sc.resets.iter().find(|r| r.at == k) {
-            self.stabilizing_prev = None;
+            self.forget_stabilizing_value();
             for &(v, val) in &r.value {
                 if let Some(s) = self.states.iter().position(|w| *w == v) {
                     self.x[s] = val;
@@ -519,6 +532,31 @@ impl<'a> Loop<'a> {
         Ok(())
     }
 
+    /// V_{k-1} of the old setpoint (or before a reset) means nothing now: the
+    /// next stabilizing row is left out or recomputed, as the scenario says.
+    fn forget_stabilizing_value(&mut self) {
+        if let Some(st) = self.nlp.spec.stabilizing {
+            self.stabilizing_prev = None;
+            self.recompute_bound = st.on_change == OnSetpointChange::Recompute;
+        }
+    }
+
+    /// Δ_k of this step: V_{k-1} - δ l_{k-1}; after a setpoint change or
+    /// reset with `on_change = recompute`, V of the shifted previous plan
+    /// (its last element at the new setpoint) against the new setpoint, the
+    /// bound that plan meets (Lemma 36 with δ = 1); `None` leaves the row out.
+    fn stabilizing_bound(&mut self, delta: f64) -> Option<f64> {
+        if let Some((v, l)) = self.stabilizing_prev {
+            return Some(v - delta * l);
+        }
+        if !std::mem::take(&mut self.recompute_bound) {
+            return None;
+        }
+        let prev = self.warm.as_ref()?;
+        let shifted = self.nlp.shifted_to_setpoint(&prev.x, &self.x);
+        self.nlp.stabilizing_value(&shifted)
+    }
+
     /// Solve from the plant's state (warm from the shifted solution), check
     /// the plan, and choose the element's controls: the new plan's first, or
     /// the shifted previous plan's after a failure (the initial controls
@@ -526,7 +564,7 @@ impl<'a> Loop<'a> {
     fn decide(&mut self, k: usize) -> Decision {
         self.nlp.set_initial_state(&self.x);
         if let Some(st) = self.nlp.spec.stabilizing {
-            let bound = self.stabilizing_prev.map(|(v, l)| v - st.delta * l);
+            let bound = self.stabilizing_bound(st.delta);
             self.nlp.set_stabilizing_bound(bound);
         }
         let mut opts = self.settings.solver.clone();
@@ -736,6 +774,10 @@ impl<'a> Loop<'a> {
             setpoint_u: self.controls.iter().map(|v| setpoint[v.index()]).collect(),
             tracking_cost,
             economic_cost,
+            economic_cost_running: economic_cost.map(|l| {
+                self.economic_running += l;
+                self.economic_running
+            }),
             distance,
             solve_seconds: d.sol.seconds,
             check_seconds: d.check_seconds,
@@ -877,6 +919,11 @@ impl LoopRun {
             check_seconds: stat(&|r| r.check_seconds),
             iterations: stat(&|r| r.iterations as f64),
             failures: self.records.iter().filter(|r| r.fallback).count(),
+            stabilizing_slack_max: self
+                .records
+                .iter()
+                .filter_map(|r| r.stabilizing.map(|s| s.slack))
+                .reduce(f64::max),
             rejected_plans: self.records.iter().filter(|r| r.rejected.is_some()).count(),
             final_distance: self.records.last().map(|r| r.distance).unwrap_or(0.0),
             statuses: self

@@ -9,8 +9,8 @@ use crate::lang::ast::{
 use crate::lang::diag::{closest, Diagnostic};
 use crate::lang::resolve::{Reported, ScenarioCx};
 use crate::model::{
-    Adaptive, ControlHold, CostSampling, Distribution, Guess, Noise, PlantModel, Scenario,
-    Scheduled, SetpointSpec, SigmaRule, SolverSetting, Stabilizing, Terminal, VarId,
+    Adaptive, ControlHold, CostSampling, Distribution, Guess, Noise, OnSetpointChange, PlantModel,
+    Scenario, Scheduled, SetpointSpec, SigmaRule, SolverSetting, Stabilizing, Terminal, VarId,
 };
 use std::collections::HashMap;
 
@@ -26,7 +26,7 @@ pub(crate) const KEYS: &[(&str, &str)] = &[
     ("objective", "a weighted sum of costs, e.g. `objective = economic + 0.5*tracking`"),
     ("terminal", "`none`, `endpoint`, `soft_endpoint` or `qih(rho_x = 50, rho_u = 35, samples = 10000, sample_radius = 0.1, radius = 1)`"),
     ("penalty", "penalty rho on soft-constraint slacks, e.g. `penalty = 1e4`"),
-    ("stabilizing", "eNMPC stabilizing constraint, e.g. `stabilizing = sc(tracking, delta = 0.99)`"),
+    ("stabilizing", "eNMPC stabilizing constraint, e.g. `stabilizing = sc(tracking, delta = 0.99, terminal_cost = include, on_change = drop)`"),
     ("setpoint", "`steady(COST)` (optimum of COST at steady state), `steady(COST, {d = value})` (with values fixed), `steady({u = value})` (the equilibrium at fixed values) or `{x = value, ...}`; may be scheduled: `setpoint at 50 = ...`"),
     ("initial", "initial plant state: `{x = value, ...}` or `steady(COST, {d = value})`"),
     ("reset", "scheduled state reset: `reset at 50 = {x1 = 40, x2 = 0}`"),
@@ -652,7 +652,12 @@ fn stabilizing<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Stabilizi
         ));
     };
     let cost = cx.cost(cost_name)?;
-    let a = named_args(cx, name, &args[1..], &["delta"])?;
+    let a = named_args(
+        cx,
+        name,
+        &args[1..],
+        &["delta", "terminal_cost", "on_change"],
+    )?;
     let Some(d) = a.get("delta") else {
         return Err(cx.error(
             Diagnostic::error(e.span, "`sc` needs `delta = value` (thesis eq. 5.6g)")
@@ -669,7 +674,49 @@ fn stabilizing<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Stabilizi
                 ),
         ));
     }
-    Ok(Stabilizing { cost, delta })
+    if delta > 1.0 {
+        cx.warn(
+            Diagnostic::warning(d.span, format!("delta = {delta} > 1: the stabilizing row can then exclude the shifted plan, so recursive feasibility (Lemma 36) is not guaranteed"))
+                .with_label("above 1")
+                .with_hint("allowed (the thesis's Table 5.4 runs delta = 2.5); the row's slack keeps the NLP feasible"),
+        );
+    }
+    let terminal_cost = match a.get("terminal_cost") {
+        None => true,
+        Some(e) => match bare(e) {
+            Some("include") => true,
+            Some("drop") => false,
+            _ => {
+                return Err(shape(
+                    cx,
+                    e.span,
+                    "stabilizing",
+                    "`terminal_cost = include` (psi(z_N) in the row, 5.35f) or `drop` (5.37g as printed)",
+                ))
+            }
+        },
+    };
+    let on_change = match a.get("on_change") {
+        None => OnSetpointChange::Drop,
+        Some(e) => match bare(e) {
+            Some("drop") => OnSetpointChange::Drop,
+            Some("recompute") => OnSetpointChange::Recompute,
+            _ => {
+                return Err(shape(
+                    cx,
+                    e.span,
+                    "stabilizing",
+                    "`on_change = drop` (the row left out once) or `recompute` (Delta from the shifted plan against the new setpoint)",
+                ))
+            }
+        },
+    };
+    Ok(Stabilizing {
+        cost,
+        delta,
+        terminal_cost,
+        on_change,
+    })
 }
 
 fn adaptive<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Adaptive> {

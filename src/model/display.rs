@@ -296,9 +296,18 @@ impl Model {
             push(
                 "stabilizing",
                 format!(
-                    "sc({}, delta = {})",
+                    "sc({}, delta = {}{}{})",
                     fmt_name(&self.costs[st.cost.index()].name),
-                    fmt_num(st.delta)
+                    fmt_num(st.delta),
+                    if st.terminal_cost {
+                        ""
+                    } else {
+                        ", terminal_cost = drop"
+                    },
+                    match st.on_change {
+                        OnSetpointChange::Drop => "",
+                        OnSetpointChange::Recompute => ", on_change = recompute",
+                    }
                 ),
             );
         }

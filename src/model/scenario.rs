@@ -96,6 +96,21 @@ pub struct Noise {
 pub struct Stabilizing {
     pub cost: CostId,
     pub delta: f64,
+    /// With QIH terminal conditions, ψ(z_N) in the row and in V_k (5.35f,
+    /// 5.36); `false` follows (5.37g) as printed, which leaves it out.
+    pub terminal_cost: bool,
+    pub on_change: OnSetpointChange,
+}
+
+/// What the stabilizing row does at a setpoint change or state reset, where
+/// V_{k-1} was computed against the old setpoint (the thesis is silent).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OnSetpointChange {
+    /// Left out once, as at k = 0.
+    Drop,
+    /// Δ_k from the shifted previous plan evaluated against the new setpoint
+    /// (Lemma 36's shifted plan, with δ = 1 its own value).
+    Recompute,
 }
 
 /// Adaptive horizons (thesis Algorithm 48).

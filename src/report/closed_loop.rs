@@ -42,7 +42,7 @@ pub fn csv_header(state_names: &[String], control_names: &[String]) -> String {
         let _ = write!(out, ",{}", csv_field(&format!("ss({n})")));
     }
     out.push_str(
-        ",tracking_cost,economic_cost,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected\n",
+        ",tracking_cost,economic_cost,economic_cost_running,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected,start,sc_bound,sc_value,sc_stage_cost,sc_slack,sc_multiplier\n",
     );
     out
 }
@@ -58,14 +58,16 @@ pub fn csv_row(r: &StepRecord) -> String {
     {
         let _ = write!(out, ",{v}");
     }
-    let econ = r.economic_cost.map(|v| v.to_string()).unwrap_or_default();
+    let opt = |v: Option<f64>| v.map(|v| v.to_string()).unwrap_or_default();
+    let econ = opt(r.economic_cost);
+    let running = opt(r.economic_cost_running);
     let status = serde_json::to_value(r.status)
         .ok()
         .and_then(|v| v.as_str().map(str::to_string))
         .unwrap_or_default();
-    let _ = writeln!(
+    let _ = write!(
         out,
-        ",{},{econ},{},{},{},{},{},{status},{},{}",
+        ",{},{econ},{running},{},{},{},{},{},{status},{},{},{}",
         r.tracking_cost,
         r.distance,
         r.solve_seconds,
@@ -73,8 +75,23 @@ pub fn csv_row(r: &StepRecord) -> String {
         r.iterations,
         r.horizon,
         r.fallback,
-        r.rejected.is_some()
+        r.rejected.is_some(),
+        r.start
     );
+    // eNMPC-sc: Δ_k (empty while left out), V_k, L_tr(x_k, u_k), ξ^S, ω_k.
+    let sc = r.stabilizing.map_or([None; 5], |s| {
+        [
+            s.bound,
+            Some(s.value),
+            Some(s.stage_cost),
+            Some(s.slack),
+            Some(s.multiplier),
+        ]
+    });
+    for v in sc {
+        let _ = write!(out, ",{}", opt(v));
+    }
+    out.push('\n');
     out
 }
 

@@ -635,6 +635,8 @@ pub(super) struct Plans {
     pub hess_plan: Vec<(usize, usize, usize, f64)>,
     /// Jacobian entries of the terminal region's row, per state.
     pub terminal_jac: Vec<usize>,
+    /// Jacobian entries of ψ(z_N) in the stabilizing row, per state.
+    pub stabilizing_jac: Vec<usize>,
     /// Hessian entries (index, i, j) of the terminal cost and region.
     pub terminal_hess: Vec<(usize, usize, usize)>,
 }
@@ -656,14 +658,22 @@ impl PatternBuilder {
     }
 }
 
-/// The plans of `blocks` at `points`, then the terminal terms at `end_vars`
-/// (with the region's `terminal_row`), then the linear rows.
+/// The rows that hold QIH terminal terms of z_N (`end_vars`): the region's
+/// |z_N - x_ss|^2 and ψ(z_N) in the stabilizing row (5.35f).
+pub(super) struct TerminalRows<'a> {
+    pub end_vars: &'a [usize],
+    pub region: Option<usize>,
+    pub stabilizing: Option<usize>,
+}
+
+/// The plans of `blocks` at `points`, then the terminal terms, then the
+/// linear rows.
 pub(super) fn scatter_plans(
     set: &KernelSet,
     points: &[ColMap],
     blocks: &[Block],
     linear: &[LinearRow],
-    terminal: Option<(&[usize], Option<usize>)>,
+    terminal: Option<TerminalRows>,
 ) -> Plans {
     let mut jac = PatternBuilder::default();
     let mut hess = PatternBuilder::default();
@@ -706,11 +716,20 @@ pub(super) fn scatter_plans(
     }
     // Terminal terms: Jacobian entries of the region row, Hessian entries of
     // the cost's P and of the region's 2 I.
-    let (mut terminal_jac, mut terminal_hess) = (Vec::new(), Vec::new());
-    if let Some((end_vars, row)) = terminal {
+    let (mut terminal_jac, mut stabilizing_jac, mut terminal_hess) =
+        (Vec::new(), Vec::new(), Vec::new());
+    if let Some(TerminalRows {
+        end_vars,
+        region,
+        stabilizing,
+    }) = terminal
+    {
         for i in 0..end_vars.len() {
-            if let Some(row) = row {
+            if let Some(row) = region {
                 terminal_jac.push(jac.entry((row, end_vars[i])));
+            }
+            if let Some(row) = stabilizing {
+                stabilizing_jac.push(jac.entry((row, end_vars[i])));
             }
             for j in 0..=i {
                 terminal_hess.push((hess.entry((end_vars[i], end_vars[j])), i, j));
@@ -735,6 +754,7 @@ pub(super) fn scatter_plans(
         hess_struct: hess.entries,
         hess_plan,
         terminal_jac,
+        stabilizing_jac,
         terminal_hess,
     }
 }

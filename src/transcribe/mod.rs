@@ -35,7 +35,7 @@ pub mod steady;
 use crate::expr::kernel::{KernelId, KernelSet};
 use crate::jit::evaluator::{Evaluator, Part};
 pub use crate::model::Guess;
-use crate::model::{ControlHold, CostSampling, Model, VarId, VarKind};
+use crate::model::{ControlHold, CostSampling, Model, OnSetpointChange, VarId, VarKind};
 use crate::solve::Problem;
 use radau::Radau;
 use std::sync::Arc;
@@ -83,6 +83,10 @@ pub struct StabilizingSpec {
     pub kernel: KernelId,
     /// δ of Δ_k = V_{k-1} - δ L_tr(x_{k-1}, u_{k-1}).
     pub delta: f64,
+    /// With QIH terminal conditions, ψ(z_N) in the row and in V_k (5.35f).
+    pub terminal_cost: bool,
+    /// What Δ_k is after a setpoint change or state reset.
+    pub on_change: OnSetpointChange,
 }
 
 /// The conditions on the horizon's last state z_N.
@@ -335,6 +339,9 @@ pub struct CollocatedNlp {
     /// The stabilizing constraint's row and its slack ξ^S.
     stabilizing_row: Option<(usize, usize)>,
     terminal_jac: Vec<usize>,
+    /// Jacobian entries of ψ(z_N) in the stabilizing row, per state (empty
+    /// unless the row holds the QIH terminal cost, 5.35f).
+    stabilizing_jac: Vec<usize>,
     terminal_hess: Vec<(usize, usize, usize)>,
 }
 
@@ -411,10 +418,14 @@ impl CollocatedNlp {
         }
         let l = cx.layout;
         let end_vars: Vec<usize> = (0..l.nx).map(|s| l.xv(ne - 1, l.kk, s)).collect();
-        let terminal = spec
-            .region()
-            .is_some()
-            .then_some((&end_vars[..], terminal_row));
+        let psi_row = stabilizing_row
+            .filter(|_| spec.stabilizing.is_some_and(|st| st.terminal_cost))
+            .map(|(row, _)| row);
+        let terminal = spec.region().is_some().then_some(build::TerminalRows {
+            end_vars: &end_vars,
+            region: terminal_row,
+            stabilizing: psi_row,
+        });
         let plans = build::scatter_plans(set, &pts.points, &blocks, &rows.linear, terminal);
         let scaling = (vars.scale.iter().chain(&rows.scale).any(|&f| f != 1.0))
             .then(|| (vars.scale.clone(), rows.scale.clone()));
@@ -467,6 +478,7 @@ impl CollocatedNlp {
             terminal_row,
             stabilizing_row,
             terminal_jac: plans.terminal_jac,
+            stabilizing_jac: plans.stabilizing_jac,
             terminal_hess: plans.terminal_hess,
         })
     }
@@ -560,16 +572,31 @@ impl CollocatedNlp {
             .collect()
     }
 
-    /// The terminal cost d'Pd (0 without QIH terms).
+    /// The terminal cost ψ = d'Pd (0 without QIH terms).
     fn terminal_cost(&self, x: &[f64]) -> f64 {
-        let Some(ts) = self.spec.region() else {
-            return 0.0;
-        };
         let d = self.terminal_deviation(x);
+        self.terminal_gradient_half(&d)
+            .iter()
+            .zip(&d)
+            .map(|(pd, d)| pd * d)
+            .sum()
+    }
+
+    /// Pd at d = z_N - x_ss (half of ψ's gradient; empty without QIH terms).
+    fn terminal_gradient_half(&self, d: &[f64]) -> Vec<f64> {
+        let Some(ts) = self.spec.region() else {
+            return Vec::new();
+        };
         let nx = d.len();
         (0..nx)
-            .map(|i| d[i] * (0..nx).map(|j| ts.p[i * nx + j] * d[j]).sum::<f64>())
-            .sum()
+            .map(|i| (0..nx).map(|j| ts.p[i * nx + j] * d[j]).sum())
+            .collect()
+    }
+
+    /// ψ(z_N) is a term of the stabilizing row, and the row is in force.
+    fn psi_in_stabilizing_row(&self) -> Option<usize> {
+        let (row, _) = self.stabilizing_row?;
+        (!self.stabilizing_jac.is_empty() && self.gu[row] < f64::INFINITY).then_some(row)
     }
 
     /// New values of the fixed inputs (disturbances the controller knows).
@@ -588,11 +615,16 @@ impl CollocatedNlp {
         self.gu[row].is_finite().then_some(self.gu[row])
     }
 
-    /// V = Σ_{i<N} L_tr(z_i, v_i) at the point `x` (5.5), the slack left out.
+    /// V = Σ_{i<N} L_tr(z_i, v_i) at the point `x` (5.5), plus ψ(z_N) when
+    /// the row holds it (5.36), the slack left out.
     pub fn stabilizing_value(&mut self, x: &[f64]) -> Option<f64> {
         let (row, _) = self.stabilizing_row?;
         self.fixed_inputs();
-        let mut v = 0.0;
+        let mut v = if self.stabilizing_jac.is_empty() {
+            0.0
+        } else {
+            self.terminal_cost(x)
+        };
         for b in 0..self.blocks.len() {
             if self.blocks[b].row0 == Some(row) {
                 self.run_block(b, Part::Values, x, &[]);
@@ -641,6 +673,33 @@ impl CollocatedNlp {
     pub fn shifted(&self, prev: &[f64], x0: &[f64]) -> Vec<f64> {
         let mut out = self.shifted_vars(prev);
         out[..x0.len()].copy_from_slice(x0);
+        out
+    }
+
+    /// [`shifted`](Self::shifted) with the last element at the setpoint
+    /// (its states, algebraics and controls): the shifted plan of Lemma 36,
+    /// which with an endpoint z_N = x_ss is a feasible plan one step later.
+    /// Slacks keep their shifted values.
+    pub fn shifted_to_setpoint(&self, prev: &[f64], x0: &[f64]) -> Vec<f64> {
+        let mut out = self.shifted(prev, x0);
+        let (l, e) = (self.layout, self.spec.horizon - 1);
+        let sp = &self.spec.setpoint;
+        for (s, v) in self.states.iter().enumerate() {
+            for j in 1..=l.kk {
+                out[l.xv(e, j, s)] = sp[v.index()];
+            }
+        }
+        let algebraics = self.model.vars_of(VarKind::Algebraic).map(|(v, _)| v);
+        for (a, v) in algebraics.enumerate().take(l.nz) {
+            for k in 0..l.kk {
+                out[l.zv(e, k, a)] = sp[v.index()];
+            }
+        }
+        for (c, v) in self.controls.iter().enumerate() {
+            for k in 0..l.kk {
+                out[l.uv(e, k, c)] = sp[v.index()];
+            }
+        }
         out
     }
 
@@ -828,13 +887,9 @@ impl Problem for CollocatedNlp {
         for &(v, rho) in &self.linear_obj {
             g[v] += rho;
         }
-        if let Some(ts) = self.spec.region() {
-            let d = self.terminal_deviation(x);
-            let nx = d.len();
-            for i in 0..nx {
-                let pd: f64 = (0..nx).map(|j| ts.p[i * nx + j] * d[j]).sum();
-                g[self.end_vars[i]] += 2.0 * pd;
-            }
+        let d = self.terminal_deviation(x);
+        for (i, pd) in self.terminal_gradient_half(&d).iter().enumerate() {
+            g[self.end_vars[i]] += 2.0 * pd;
         }
         let plan = std::mem::take(&mut self.grad_plan);
         let mut current = usize::MAX;
@@ -873,6 +928,9 @@ impl Problem for CollocatedNlp {
                 .map(|d| d * d)
                 .sum::<f64>();
         }
+        if let Some(row) = self.psi_in_stabilizing_row() {
+            c[row] += self.terminal_cost(x);
+        }
     }
 
     fn jacobian_structure(&self) -> Vec<(usize, usize)> {
@@ -905,6 +963,12 @@ impl Problem for CollocatedNlp {
             let d = self.terminal_deviation(x);
             for (s, &idx) in self.terminal_jac.iter().enumerate() {
                 values[idx] += 2.0 * d[s];
+            }
+        }
+        if self.psi_in_stabilizing_row().is_some() {
+            let pd = self.terminal_gradient_half(&self.terminal_deviation(x));
+            for (s, &idx) in self.stabilizing_jac.iter().enumerate() {
+                values[idx] += 2.0 * pd[s];
             }
         }
     }
@@ -944,8 +1008,10 @@ impl Problem for CollocatedNlp {
         if let Some(ts) = self.spec.region() {
             let nx = self.states.len();
             let lam = self.terminal_row.map_or(0.0, |r| lambda[r]);
+            // ψ's weight: the objective's σ and, in the stabilizing row, its multiplier.
+            let psi = sigma + self.psi_in_stabilizing_row().map_or(0.0, |r| lambda[r]);
             for &(idx, i, j) in &self.terminal_hess {
-                values[idx] += 2.0 * sigma * ts.p[i * nx + j];
+                values[idx] += 2.0 * psi * ts.p[i * nx + j];
                 if i == j {
                     values[idx] += 2.0 * lam;
                 }

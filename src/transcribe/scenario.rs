@@ -162,16 +162,12 @@ fn spec_of(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, Error> {
     };
     let stabilizing = match &sc.stabilizing {
         None => None,
-        Some(_) if matches!(terminal, TerminalCondition::Qih { .. }) => {
-            return Err(format!(
-                "scenario `{}` combines the stabilizing constraint with QIH terminal conditions (5.37), which the transcription does not build yet: use `terminal = endpoint` or `soft_endpoint` (5.6)",
-                sc.name
-            )
-            .into())
-        }
         Some(st) => Some(StabilizingSpec {
             kernel: cost_kernel(model, set, st.cost).ok_or("unknown cost")?,
             delta: st.delta,
+            // Only QIH conditions have a terminal cost to put in the row.
+            terminal_cost: st.terminal_cost && matches!(terminal, TerminalCondition::Qih { .. }),
+            on_change: st.on_change,
         }),
     };
     if sc.adaptive.is_some() {

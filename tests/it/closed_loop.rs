@@ -336,3 +336,80 @@ fn starts_are_tried_and_the_kept_one_is_recorded() {
         assert!(shown.contains(says), "{list}: {shown}");
     }
 }
+
+/// Lemma 36: with δ = 1 and an endpoint, the previous plan shifted one step
+/// and padded with the setpoint meets the stabilizing row with equality in
+/// the nominal case (the plant is the controller's own collocation), so the
+/// stabilized NLP is feasible without its slack; and the loop's Δ_1 is
+/// V_0 - δ L_tr(x_0, u_0).
+#[test]
+fn the_shifted_plan_meets_the_stabilizing_row_with_equality_at_delta_1() {
+    let base = std::fs::read_to_string(common::root().join("models/cstr_periodic.nmpc")).unwrap();
+    let text = format!(
+        "{base}\nscenario lemma extends esc \"delta = 1\" {{ stabilizing = sc(tracking, delta = 1)\n starts = [shifted]\n steps = 2 }}\n"
+    );
+    let c = common::compile_at("models/cstr_periodic_lemma.nmpc", text, &Default::default());
+    let model = c.model.clone().expect("compiles");
+    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
+    let problem = ScenarioProblem::prepare(&compiled, "lemma", &Prepare::default()).unwrap();
+    let settings = LoopSettings::default();
+    let run = problem.closed_loop(&settings, &mut |_| {}).unwrap();
+    let (r0, r1) = (&run.records[0], &run.records[1]);
+    let (s0, s1) = (r0.stabilizing.unwrap(), r1.stabilizing.unwrap());
+    assert_eq!(s0.bound, None, "left out at k = 0");
+    let delta_1 = s0.value - s0.stage_cost;
+    assert_eq!(s1.bound, Some(delta_1));
+    // The first NLP again, on its own: the loop's step 0.
+    let mut nlp = problem.nlp().unwrap();
+    let first = nmpcc::solve::solve(&mut nlp, &settings.solver, None);
+    assert_eq!(first.status, Status::Optimal);
+    let v0 = nlp.stabilizing_value(&first.x).unwrap();
+    assert!((v0 - s0.value).abs() <= 1e-9 * v0, "{v0} vs {}", s0.value);
+    let (states, _) = nlp.trajectory(&first.x);
+    let drift: f64 = states[1]
+        .1
+        .iter()
+        .zip(&r1.x)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        drift <= 1e-7,
+        "the plant follows the plan's first element: {drift}"
+    );
+    let shifted = nlp.shifted_to_setpoint(&first.x, &r1.x);
+    let v_shifted = nlp.stabilizing_value(&shifted).unwrap();
+    assert!(
+        (v_shifted - delta_1).abs() <= 1e-6 * delta_1.abs().max(1.0),
+        "V of the shifted plan {v_shifted} against Δ_1 = {delta_1}"
+    );
+    assert!(
+        s1.slack <= 1e-6,
+        "feasible without the slack: ξ^S = {}",
+        s1.slack
+    );
+    // A setpoint change at k = 1 (to the same setpoint): by default the row
+    // is left out once; `on_change = recompute` takes V of the shifted plan,
+    // which at δ = 1 is the Δ_1 of the run without a change.
+    for (on_change, want) in [("drop", None), ("recompute", Some(delta_1))] {
+        let text = format!(
+            "{base}\nscenario change extends esc \"\" {{ stabilizing = sc(tracking, delta = 1, on_change = {on_change})\n starts = [shifted]\n steps = 2\n setpoint at 1 = {{cA = 0.5, cB = 0.5, q = 12}} }}\n"
+        );
+        let c = common::compile_at(
+            "models/cstr_periodic_change.nmpc",
+            text,
+            &Default::default(),
+        );
+        let model = c.model.clone().expect("compiles");
+        let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
+        let problem = ScenarioProblem::prepare(&compiled, "change", &Prepare::default()).unwrap();
+        let run = problem.closed_loop(&settings, &mut |_| {}).unwrap();
+        let got = run.records[1].stabilizing.unwrap().bound;
+        match (got, want) {
+            (None, None) => {}
+            (Some(g), Some(w)) => {
+                assert!((g - w).abs() <= 1e-6 * w.abs(), "{on_change}: {g} vs {w}")
+            }
+            _ => panic!("{on_change}: Δ_1 = {got:?}, expected {want:?}"),
+        }
+    }
+}

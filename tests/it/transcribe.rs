@@ -5,9 +5,12 @@ use crate::common;
 
 use nmpcc::expr::kernel::build;
 use nmpcc::lang::Options;
-use nmpcc::model::{ControlHold, CostSampling, Model, VarKind};
+use nmpcc::model::{ControlHold, CostSampling, Model, QihSettings, SigmaRule, VarKind};
 use nmpcc::solve::{Problem, Status};
-use nmpcc::transcribe::{controller_model, scenario::ocp_spec, CollocatedNlp, ModelCode, OcpSpec};
+use nmpcc::transcribe::{
+    controller_model, scenario::ocp_spec, CollocatedNlp, ModelCode, OcpSpec, TerminalCondition,
+    TerminalSpec,
+};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
@@ -917,6 +920,61 @@ fn the_scalar_lqr_nlp_is_the_discrete_problem_solved_in_closed_form() {
             assert!((states[i].1[0] - exact).abs() <= 1e-6, "K = {k}: x_{i}");
         }
     }
+}
+
+/// eNMPC-sc with QIH terminal conditions (5.35f, 5.36): ψ(z_N) = d'Pd is a
+/// term of the stabilizing row and of V, with exact derivatives there, and
+/// `terminal_cost = drop` (5.37g as printed) leaves it out.
+#[test]
+fn the_stabilizing_row_holds_the_terminal_cost_under_qih() {
+    fn qih(spec: &mut OcpSpec) {
+        spec.terminal = TerminalCondition::Qih {
+            settings: QihSettings {
+                rho_x: 0.0,
+                rho_u: 0.0,
+                samples: 1,
+                sample_radius: None,
+                radius: None,
+                sigma: SigmaRule::SingularValue,
+            },
+            region: Some(TerminalSpec {
+                p: vec![2.0, 0.3, 0.3, 1.5],
+                radius: 0.5,
+            }),
+        };
+        if let Some(st) = spec.stabilizing.as_mut() {
+            st.terminal_cost = true;
+        }
+    }
+    check_directions_with("models/cstr_periodic.nmpc", "esc", 4, qih, Some(1.0));
+    let model = common::compile_repo_file("models/cstr_periodic.nmpc", &Options::default())
+        .model
+        .unwrap();
+    let code = common::code(&model);
+    let mut spec = ocp_spec(&code, model.scenario_by_name("esc").unwrap()).unwrap();
+    spec.horizon = 4;
+    qih(&mut spec);
+    let mut with_psi = CollocatedNlp::new(&code, spec.clone()).unwrap();
+    spec.stabilizing.as_mut().unwrap().terminal_cost = false;
+    let mut without = CollocatedNlp::new(&code, spec).unwrap();
+    let x = with_psi.initial_point();
+    let (states, _) = with_psi.trajectory(&x);
+    let end = &states[4].1;
+    let d = [end[0] - 0.5, end[1] - 0.5];
+    let psi = 2.0 * d[0] * d[0] + 0.6 * d[0] * d[1] + 1.5 * d[1] * d[1];
+    assert!(psi > 1e-3, "the guess ends off the setpoint: {end:?}");
+    let (v1, v0) = (
+        with_psi.stabilizing_value(&x).unwrap(),
+        without.stabilizing_value(&x).unwrap(),
+    );
+    assert!(
+        (v1 - v0 - psi).abs() <= 1e-12 * v1.abs(),
+        "{v1} - {v0} against ψ = {psi}"
+    );
+    assert_eq!(
+        with_psi.jacobian_structure().len(),
+        without.jacobian_structure().len() + 2
+    );
 }
 
 /// eNMPC-sc's stabilizing row (5.6g): its derivatives, and its bound Δ as a
