@@ -1,6 +1,7 @@
 //! nmpcc: a modelling language, compiler, solver and controller for nonlinear
 //! model predictive control of process plants. See `ARCHITECTURE.md`.
 
+pub mod compare;
 pub mod control;
 pub mod error;
 pub use error::Error;

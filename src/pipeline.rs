@@ -141,6 +141,22 @@ impl ScenarioProblem {
     pub fn from_spec(
         plant: &ModelCode,
         scenario: Scenario,
+        spec: OcpSpec,
+        how: &Prepare,
+    ) -> Result<ScenarioProblem, Error> {
+        let controller = plant
+            .controller(how.keep_algebraics)
+            .map_err(|e| Error::new(e.to_string()))?;
+        Self::with_controller(plant, controller, scenario, spec, how)
+    }
+
+    /// As [`from_spec`](Self::from_spec) with the controller's code given
+    /// (`plant.controller(how.keep_algebraics)`): several scenarios of one
+    /// model share it instead of compiling it once each (seconds on the train).
+    pub fn with_controller(
+        plant: &ModelCode,
+        controller: ModelCode,
+        scenario: Scenario,
         mut spec: OcpSpec,
         how: &Prepare,
     ) -> Result<ScenarioProblem, Error> {
@@ -148,9 +164,6 @@ impl ScenarioProblem {
         if let Some(r) = &region {
             spec.set_region(r.spec());
         }
-        let controller = plant
-            .controller(how.keep_algebraics)
-            .map_err(|e| Error::new(e.to_string()))?;
         Ok(ScenarioProblem {
             scenario,
             spec,

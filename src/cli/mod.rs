@@ -5,6 +5,7 @@
 
 pub mod ampl;
 mod check;
+mod compare;
 mod compile;
 mod eval;
 mod inspect;
@@ -56,6 +57,10 @@ enum Command {
     /// Gershgorin bounds of the rotated stage cost's Hessian at the economic
     /// steady state, and a `cost` line to paste
     Regularize(regularize::Args),
+    /// Run several scenarios' closed loops, nominal and (with --uncertainty)
+    /// under one noise realization, and print the comparison table of their
+    /// sums (thesis Tables 5.2-5.4), with a figure of all trajectories
+    Compare(compare::Args),
     /// Evaluate residuals, Jacobians and Hessians at a point given by name (JSON)
     Eval(eval::Args),
 }
@@ -73,6 +78,7 @@ pub fn run(cli: Cli) -> Result<bool, String> {
         Command::Lqr(a) => lqr::run(a),
         Command::Steady(a) => steady::run(a),
         Command::Regularize(a) => regularize::run(a),
+        Command::Compare(a) => compare::run(a),
         Command::Eval(a) => eval::run(a),
     }
 }

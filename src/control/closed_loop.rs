@@ -149,6 +149,11 @@ pub struct StepRecord {
     pub stabilizing: Option<StabilizingRecord>,
     /// The start whose solution was kept (`starts`).
     pub start: &'static str,
+    /// The noise the plant got over this step (from x_k to x_{k+1}), as
+    /// drawn: the noisy disturbances in model order, then the state noise
+    /// per state (scaled if relative); empty without noise. Runs with one
+    /// seed draw the same values whatever their controllers do.
+    pub noise: Vec<f64>,
 }
 
 /// The stabilizing constraint at one step of an eNMPC-sc loop.
@@ -371,10 +376,10 @@ pub fn run(
             sweep = lp.sweep(&ds.deltas);
         }
         let mut decision = lp.decide(k);
-        let record = lp.record(k, &mut decision);
+        let mut record = lp.record(k, &mut decision);
+        record.noise = lp.advance_plant(k, &decision.u_elem)?;
         on_step(&record);
         records.push(record);
-        lp.advance_plant(k, &decision.u_elem)?;
     }
     let mut run = lp.finish(records);
     run.sweep = sweep;
@@ -790,21 +795,26 @@ impl<'a> Loop<'a> {
             log: std::mem::take(&mut d.sol.log),
             stabilizing,
             start: d.start.keyword(),
+            noise: Vec::new(),
         }
     }
 
     /// The plant over one step: the element's controls (with values at the
     /// collocation points it follows their polynomial), the disturbances
     /// with their noise, then the state noise.
-    fn advance_plant(&mut self, k: usize, u_elem: &[f64]) -> Result<(), LoopError> {
+    /// Returns the noise drawn ([`StepRecord::noise`]).
+    fn advance_plant(&mut self, k: usize, u_elem: &[f64]) -> Result<Vec<f64>, LoopError> {
         let (model, sc) = (&self.code.model, self.sc);
         let profile = control_profile(&self.nlp, u_elem, self.controls.len(), self.step_len);
         let mut disturbed = self.nominal.clone();
+        let mut drawn = Vec::new();
         for (i, var) in model.vars.iter().enumerate() {
             if var.kind == VarKind::Disturbance {
                 let v = VarId(i as u32);
                 if let Some(&(_, d)) = sc.disturbance_noise.iter().find(|(w, _)| *w == v) {
-                    disturbed[i] += draw(&mut self.rng, d);
+                    let w = draw(&mut self.rng, d);
+                    disturbed[i] += w;
+                    drawn.push(w);
                 }
             }
         }
@@ -829,10 +839,12 @@ impl<'a> Loop<'a> {
                 } else {
                     1.0
                 };
-                self.x[s] += scale * draw(&mut self.rng, noise.dist);
+                let w = scale * draw(&mut self.rng, noise.dist);
+                self.x[s] += w;
+                drawn.push(w);
             }
         }
-        Ok(())
+        Ok(drawn)
     }
 
     fn finish(self, records: Vec<StepRecord>) -> LoopRun {

@@ -2,6 +2,7 @@
 //! Functions here return text or serializable data; the CLI prints them.
 
 pub mod closed_loop;
+pub mod compare;
 pub mod eval;
 pub mod terminal;
 

@@ -972,3 +972,46 @@ fn sweep_delta_is_checked() {
         assert!(err.contains(says), "{err}");
     }
 }
+
+/// `compare` prints the table and writes its figure and JSON; a wrong case
+/// list or name is an error with exit code 1.
+#[test]
+fn compare_prints_the_table_and_refuses_unknown_cases() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_compare_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (svg, json) = (dir.join("c.svg"), dir.join("c.json"));
+    let (code, out, err) = nmpcc(&[
+        "compare",
+        "models/cstr_periodic.nmpc",
+        "--cases",
+        "tracking_colloc, economic",
+        "--uncertainty",
+        "noise",
+        "--steps",
+        "2",
+        "--quiet",
+        "--plot",
+        svg.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("| case | scenario | nominal | with uncertainty (`noise`) |"),
+        "{out}"
+    );
+    assert!(out.contains("| average |"), "{out}");
+    let svg = std::fs::read_to_string(svg).unwrap();
+    assert!(
+        svg.contains("with uncertainty: |x - x_ss|^2"),
+        "the figure's second column"
+    );
+    let table: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap();
+    assert_eq!(table["groups"][0].as_array().unwrap().len(), 2);
+    for (cases, says) in [(" ; ", "no cases"), ("trackin", "did you mean `tracking`")] {
+        let (code, _, err) = nmpcc(&["compare", "models/cstr_periodic.nmpc", "--cases", cases]);
+        assert_eq!(code, 1, "{err}");
+        assert!(err.contains(says), "{err}");
+    }
+}

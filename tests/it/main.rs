@@ -5,6 +5,7 @@ mod common;
 
 mod cli;
 mod closed_loop;
+mod compare;
 mod derivatives;
 mod diagnostics;
 mod external;

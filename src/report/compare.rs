@@ -1,0 +1,235 @@
+//! `nmpcc compare`'s outputs: the thesis-shaped table (rows = cases, columns
+//! = nominal / with uncertainty, an average row per group) as markdown, the
+//! solver's side of each run, and one figure with every case's trajectory.
+
+use crate::compare::{CaseRow, Comparison};
+use crate::control::closed_loop::{LoopRun, Summary};
+use plotters::prelude::*;
+use std::fmt::Write;
+
+/// The markdown table of the compared sums.
+pub fn markdown(c: &Comparison) -> String {
+    let mut out = String::new();
+    let uncertain = c.uncertainty.is_some();
+    let head = match &c.uncertainty {
+        Some(u) => format!(
+            "| case | scenario | nominal | with uncertainty (`{u}`) |\n| --- | --- | --- | --- |\n"
+        ),
+        None => "| case | scenario | nominal |\n| --- | --- | --- |\n".to_string(),
+    };
+    let _ = writeln!(out, "{}, per case:\n", c.metric);
+    out.push_str(&head);
+    for group in &c.groups {
+        for row in group {
+            let label = row.description.as_deref().unwrap_or(&row.scenario);
+            let _ = write!(
+                out,
+                "| {label} | `{}` | {}",
+                row.scenario,
+                cell(c, row.nominal.as_ref())
+            );
+            if uncertain {
+                let _ = write!(out, " | {}", cell(c, row.uncertain.as_ref()));
+            }
+            out.push_str(" |\n");
+        }
+        if group.len() > 1 {
+            let _ = write!(
+                out,
+                "| average | | {}",
+                average(c, group, |r| r.nominal.as_ref())
+            );
+            if uncertain {
+                let _ = write!(out, " | {}", average(c, group, |r| r.uncertain.as_ref()));
+            }
+            out.push_str(" |\n");
+        }
+    }
+    out
+}
+
+/// A run's value, with its failed steps named (a sum over a loop that fell
+/// back to shifted plans is not the controller's own).
+fn cell(c: &Comparison, s: Option<&Summary>) -> String {
+    let Some(s) = s else {
+        return "— (not run)".into();
+    };
+    let value = c.value(s).map_or("—".into(), |v| format!("{v:.4}"));
+    match s.failures {
+        0 => value,
+        n => format!("{value} ({n} failed)"),
+    }
+}
+
+fn average(
+    c: &Comparison,
+    group: &[CaseRow],
+    column: impl Fn(&CaseRow) -> Option<&Summary>,
+) -> String {
+    let values: Option<Vec<f64>> = group
+        .iter()
+        .map(|r| column(r).and_then(|s| c.value(s)))
+        .collect();
+    match values {
+        Some(v) if !v.is_empty() => format!("{:.4}", v.iter().sum::<f64>() / v.len() as f64),
+        _ => "—".into(),
+    }
+}
+
+/// How each run was solved: iterations and seconds per step, failures,
+/// statuses, the largest stabilizing slack; and why a run did not finish.
+pub fn details(c: &Comparison) -> String {
+    let mut out = String::from(
+        "| scenario | column | steps | iterations per step (mean / max) | solve s per step (mean / max) | failed | statuses | max ξ^S |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n",
+    );
+    for row in c.groups.iter().flatten() {
+        for (column, s) in [("nominal", &row.nominal), ("uncertain", &row.uncertain)] {
+            let Some(s) = s else { continue };
+            let statuses: Vec<String> =
+                s.statuses.iter().map(|(k, n)| format!("{k} {n}")).collect();
+            let _ = writeln!(
+                out,
+                "| `{}` | {column} | {} | {:.1} / {:.0} | {:.2} / {:.2} | {} | {} | {} |",
+                row.scenario,
+                s.steps,
+                s.iterations.mean,
+                s.iterations.max,
+                s.solve_seconds.mean,
+                s.solve_seconds.max,
+                s.failures,
+                statuses.join(", "),
+                s.stabilizing_slack_max
+                    .map_or("—".into(), |v| format!("{v:.2e}")),
+            );
+        }
+        for e in &row.errors {
+            let _ = writeln!(out, "\nnot run: {e}");
+        }
+    }
+    out
+}
+
+/// The figure: per column (nominal, with uncertainty), the distance to the
+/// setpoint of every case on one log axis, and for models of at most four
+/// states and controls each of them too (thesis Figures 5.1–5.4).
+pub fn plot(columns: &[(&str, Vec<(&str, &LoopRun)>)], path: &str) -> Result<(), String> {
+    let Some(first) = columns
+        .iter()
+        .find_map(|(_, runs)| runs.first().map(|r| r.1))
+    else {
+        return Err("no finished run to plot".into());
+    };
+    let names: Vec<String> = first
+        .state_names
+        .iter()
+        .chain(&first.control_names)
+        .cloned()
+        .collect();
+    let per_variable = names.len() <= 4;
+    let rows = 1 + if per_variable { names.len() } else { 0 };
+    let root =
+        SVGBackend::new(path, (700 * columns.len() as u32, 300 * rows as u32)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let panels = root.split_evenly((rows, columns.len()));
+    for (c, (title, runs)) in columns.iter().enumerate() {
+        let at = |r: usize| &panels[r * columns.len() + c];
+        let distance: Vec<Series> = runs
+            .iter()
+            .map(|(case, run)| Series {
+                name: case,
+                points: run
+                    .records
+                    .iter()
+                    .map(|r| (r.time, r.distance.max(1e-14)))
+                    .collect(),
+            })
+            .collect();
+        cases_panel(at(0), &format!("{title}: |x - x_ss|^2"), &distance, true)?;
+        if per_variable {
+            for (v, name) in names.iter().enumerate() {
+                let nx = first.state_names.len();
+                let series: Vec<Series> = runs
+                    .iter()
+                    .map(|(case, run)| Series {
+                        name: case,
+                        points: run
+                            .records
+                            .iter()
+                            .map(|r| (r.time, if v < nx { r.x[v] } else { r.u[v - nx] }))
+                            .collect(),
+                    })
+                    .collect();
+                cases_panel(at(1 + v), &format!("{title}: {name}"), &series, false)?;
+            }
+        }
+    }
+    root.present().map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+struct Series<'a> {
+    name: &'a str,
+    points: Vec<(f64, f64)>,
+}
+
+/// Every case's curve in one panel (a log axis for `log`).
+fn cases_panel(
+    area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+    title: &str,
+    series: &[Series],
+    log: bool,
+) -> Result<(), String> {
+    let (mut lo, mut hi, mut t_end) = (f64::INFINITY, f64::NEG_INFINITY, 1e-9f64);
+    for (t, v) in series
+        .iter()
+        .flat_map(|s| &s.points)
+        .filter(|p| p.1.is_finite())
+    {
+        (lo, hi, t_end) = (lo.min(*v), hi.max(*v), t_end.max(*t));
+    }
+    if !lo.is_finite() {
+        (lo, hi) = (0.0, 1.0);
+    }
+    let pad = ((hi - lo) * 0.05).max(1e-9 * (1.0 + hi.abs()));
+    let builder = &mut ChartBuilder::on(area);
+    builder
+        .caption(title, ("sans-serif", 16))
+        .margin(8)
+        .x_label_area_size(30)
+        .y_label_area_size(60);
+    macro_rules! draw {
+        ($chart:expr) => {{
+            let mut chart = $chart.map_err(|e| e.to_string())?;
+            chart
+                .configure_mesh()
+                .x_desc("time")
+                .light_line_style(WHITE.mix(0.0))
+                .draw()
+                .map_err(|e| e.to_string())?;
+            for (i, s) in series.iter().enumerate() {
+                let color = Palette99::pick(i).to_rgba();
+                chart
+                    .draw_series(LineSeries::new(
+                        s.points.iter().copied(),
+                        color.stroke_width(2),
+                    ))
+                    .map_err(|e| e.to_string())?
+                    .label(s.name.to_string())
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color));
+            }
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK.mix(0.3))
+                .position(SeriesLabelPosition::UpperRight)
+                .draw()
+                .map_err(|e| e.to_string())?;
+        }};
+    }
+    if log {
+        draw!(builder.build_cartesian_2d(0.0..t_end, ((lo / 2.0)..(hi * 2.0)).log_scale()));
+    } else {
+        draw!(builder.build_cartesian_2d(0.0..t_end, (lo - pad)..(hi + pad)));
+    }
+    Ok(())
+}
