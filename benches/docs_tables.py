@@ -22,7 +22,9 @@ import argparse
 import datetime
 import json
 import re
+import os
 import subprocess
+import tempfile
 import sys
 
 NMPCC = "target/release/nmpcc"
@@ -109,41 +111,91 @@ def quad_tank_loops():
     )
 
 
+TABLE_5_1 = [(0.99, -28.0709), (0.9, -28.4348), (0.7, -28.461), (0.5, -28.4872),
+             (0.3, -28.5134), (0.1, -28.5396), (0.01, -28.5514)]
+
+
+def table_5_1():
+    deltas = ",".join(str(d) for d, _ in TABLE_5_1)
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "run.json")
+        out = subprocess.run(
+            [NMPCC, "simulate", "models/cstr_periodic.nmpc", "--scenario", "esc", "--steps", "6",
+             "--sweep-delta", f"5:{deltas}", "--json", path, "--quiet"],
+            capture_output=True,
+            text=True,
+        )
+        if out.returncode != 0:
+            sys.exit(f"nmpcc simulate --sweep-delta failed:\n{out.stderr}")
+        sweep = json.load(open(path))["sweep"]
+    rows = []
+    for (delta, thesis), r in zip(TABLE_5_1, sweep):
+        rows.append([f"{delta}", f"{thesis}", f"{r['predicted_economic']:.4f}",
+                     f"{r['status']}, {r['iterations']} iterations"])
+    return table(["δ", "thesis, Σ_i (L_ec − L_ss) predicted", "nmpcc", "nmpcc's NLP"], rows)
+
+
+# (case, scenario, thesis nominal, thesis with uncertainty); None: the
+# average of the group above.
 TABLE_5_2 = [
-    ("Tracking (3.1)", "tracking_colloc", -14.0177),
-    ("eNMPC-reg 100 %", "reg_100", -14.3527),
-    ("75 %", "reg_075", -14.4694),
-    ("50 %", "reg_050", -14.7109),
-    ("25 %", "reg_025", -15.5087),
-    ("Average", None, -14.7604),
-    ("eNMPC-sc δ = 0.99", "esc", -20.8853),
-    ("0.9", "esc_090", -20.8774),
-    ("0.7", "esc_070", -20.9073),
-    ("0.5", "esc_050", -20.9122),
-    ("0.3", "esc_030", -20.9106),
-    ("0.1", "esc_010", -20.9116),
-    ("0.01", "esc_001", -20.9168),
-    ("Average", None, -20.9030),
-    ("Purely economic (5.2)", "economic", -21.7259),
+    ("Tracking (3.1)", "tracking_colloc", -14.0177, -12.689),
+    ("eNMPC-reg 100 %", "reg_100", -14.3527, -13.0301),
+    ("75 %", "reg_075", -14.4694, -13.1488),
+    ("50 %", "reg_050", -14.7109, -13.3944),
+    ("25 %", "reg_025", -15.5087, -14.2052),
+    ("Average", None, -14.7604, -13.4446),
+    ("eNMPC-sc δ = 0.99", "esc", -20.8853, -19.3943),
+    ("0.9", "esc_090", -20.8774, -19.3459),
+    ("0.7", "esc_070", -20.9073, -19.3292),
+    ("0.5", "esc_050", -20.9122, -19.3692),
+    ("0.3", "esc_030", -20.9106, -19.3529),
+    ("0.1", "esc_010", -20.9116, -19.389),
+    ("0.01", "esc_001", -20.9168, -19.4038),
+    ("Average", None, -20.9030, -19.3692),
+    ("Purely economic (5.2)", "economic", -21.7259, -20.2366),
 ]
 
 
+# `compare --cases`: the groups of Table 5.2 (each average row closes one).
+TABLE_5_2_CASES = (
+    "tracking_colloc; reg_100, reg_075, reg_050, reg_025; "
+    "esc, esc_090, esc_070, esc_050, esc_030, esc_010, esc_001; economic"
+)
+
+
+def compare(file, cases, uncertainty, figure):
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "table.json")
+        out = subprocess.run(
+            [NMPCC, "compare", file, "--cases", cases, "--uncertainty", uncertainty,
+             "--json", path, "--plot", figure, "--jobs", "1", "--quiet"],
+            capture_output=True,
+            text=True,
+        )
+        if out.returncode != 0:
+            sys.exit(f"nmpcc compare {file} failed:\n{out.stderr}")
+        return json.load(open(path))
+
+
 def table_5_2():
+    c = compare("models/cstr_periodic.nmpc", TABLE_5_2_CASES, "noise", "docs/figures/table_5_2.svg")
+    by_name = {r["scenario"]: r for g in c["groups"] for r in g}
     rows, group = [], []
-    for case, scenario, thesis in TABLE_5_2:
+    for case, scenario, thesis, thesis_noisy in TABLE_5_2:
         if scenario is None:
-            mean = sum(v for v, _ in group) / len(group)
-            rows.append([case, f"{thesis}", f"{mean:.4f}", "", ""])
+            mean = [sum(v[i] for v in group) / len(group) for i in (0, 1)]
+            rows.append([case, f"{thesis}", f"{mean[0]:.4f}", f"{thesis_noisy}", f"{mean[1]:.4f}", ""])
             group = []
             continue
-        s = closed_loop("models/cstr_periodic.nmpc", scenario)
-        v = s["economic_cost_sum"]
+        r = by_name[scenario]
+        v = (r["nominal"]["economic_cost_sum"], r["uncertain"]["economic_cost_sum"])
         if case != "Tracking (3.1)":
-            group.append((v, scenario))
-        statuses = ", ".join(f"{n} {k}" for k, n in sorted(s["statuses"].items()))
-        rows.append([case, f"{thesis}", f"{v:.4f}", f"{s['iterations']['mean']:.1f}", statuses])
+            group.append(v)
+        its = f"{r['nominal']['iterations']['mean']:.1f} / {r['uncertain']['iterations']['mean']:.1f}"
+        rows.append([case, f"{thesis}", f"{v[0]:.4f}", f"{thesis_noisy}", f"{v[1]:.4f}", its])
     return table(
-        ["Σ_{k=0}^{9} (L_ec(x_k, u_k) − L_ss), no uncertainty", "thesis", "nmpcc", "iterations per step", "NLPs ended"],
+        ["Σ_{k=0}^{9} (L_ec(x_k, u_k) − L_ss)", "thesis, nominal", "nmpcc, nominal",
+         "thesis, with uncertainty", "nmpcc, with uncertainty", "iterations per step (nominal / uncertain)"],
         rows,
     )
 
@@ -162,12 +214,13 @@ TABLES = {
     "table-6.1-quad-tank": quad_tank_region,
     "table-6.3-quad-tank": quad_tank_loops,
     "table-5.2-tracking": periodic_tracking,
+    "table-5.1": table_5_1,
     "table-5.2": table_5_2,
 }
 
 # Tables whose runs take a minute or depend on which local optimum a
 # nonconvex NLP ends at: not part of the test's --check --fast.
-SLOW = {"table-5.2"}
+SLOW = {"table-5.1", "table-5.2"}
 
 BLOCK = re.compile(r"<!-- generated: ([\w.-]+) -->\n(.*?)<!-- end generated -->", re.S)
 

@@ -62,6 +62,9 @@ pub fn run(args: Args) -> Result<bool, String> {
         Some(u) => Some(compiled.scenario(u).explain(&compiled)?.clone()),
         None => None,
     };
+    let threads = args
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let mut jobs = Vec::new();
     for name in groups.iter().flatten() {
         let sc = compiled.scenario(name).explain(&compiled)?;
@@ -75,6 +78,8 @@ pub fn run(args: Args) -> Result<bool, String> {
                 steps: args.steps,
                 ..Default::default()
             };
+            // Several loops at a time already use the cores.
+            settings.parallel_starts &= threads == 1;
             scenario_solver(&compiled.sources, &scenario, &mut settings.solver)?;
             args.solver.apply(&mut settings.solver)?;
             jobs.push(Job {
@@ -99,9 +104,6 @@ pub fn run(args: Args) -> Result<bool, String> {
         region: args.qih.source(None)?,
         on_sample: &|| {},
     };
-    let threads = args
-        .jobs
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let on_step = |job: usize, r: &nmpcc::control::closed_loop::StepRecord| {
         bar.set_message(format!("{} step {}", jobs[job].scenario.name, r.step));
         bar.inc(1);

@@ -13,9 +13,28 @@ pub struct Args {
     /// Added to every Gershgorin bound (the thesis's weights use 0.01)
     #[arg(long, default_value_t = 0.01)]
     margin: f64,
-    /// Print JSON: names, values, weights, hessian, margin
+    /// Print JSON: names, values, weights, hessian, margin, points, space
     #[arg(long)]
     json: bool,
+    /// `reduced` (default): the Hessian over states and controls with the
+    /// algebraic variables eliminated (Z'HZ), weights a stage cost at element
+    /// starts can carry; `full`: over states, algebraics and controls
+    #[arg(long, default_value = "reduced")]
+    space: String,
+    /// Also bound the Hessian at N random points around the steady state
+    /// (states and controls scaled by 1 + U(-r, r), algebraics solved); each
+    /// weight is the largest over all points
+    #[arg(long, default_value_t = 0)]
+    samples: usize,
+    /// r of --samples
+    #[arg(long, default_value_t = 0.1)]
+    sample_radius: f64,
+    /// Seed of --samples
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// The name of the cost in the printed `cost NAME = ...` line
+    #[arg(long, default_value = "tracking")]
+    name: String,
     #[command(flatten)]
     model: ModelArgs,
 }
@@ -36,12 +55,29 @@ pub fn run(args: Args) -> Result<bool, String> {
         .ok_or_else(|| format!("the model has no cost `{}`", args.cost))?;
     let kernel = nmpcc::transcribe::scenario::cost_kernel(m, &compiled.code.set, id)
         .ok_or("cost kernel missing")?;
-    let r = nmpcc::control::regularize::sufficient_weights(&compiled.code, kernel, args.margin)
+    use nmpcc::control::regularize::{sufficient_weights, Sampling, Space};
+    let space = match args.space.as_str() {
+        "reduced" => Space::Reduced,
+        "full" => Space::Full,
+        other => return Err(format!("--space is `reduced` or `full`, not `{other}`")),
+    };
+    if !(args.sample_radius > 0.0 && args.sample_radius < 1.0) {
+        return Err(format!(
+            "--sample-radius must be in (0, 1), not {}",
+            args.sample_radius
+        ));
+    }
+    let sampling = Sampling {
+        samples: args.samples,
+        radius: args.sample_radius,
+        seed: args.seed,
+    };
+    let r = sufficient_weights(&compiled.code, kernel, args.margin, space, sampling)
         .map_err(|e| e.render(&compiled.sources))?;
     if args.json {
         println!("{}", pretty(&r)?);
     } else {
-        print!("{}", report::regularization_text(m, &r));
+        print!("{}", report::regularization_text(m, &r, &args.name));
     }
     Ok(true)
 }

@@ -53,6 +53,9 @@ pub struct LoopSettings {
     /// Simulate each new plan's first move on the model before applying it
     /// (see the module's doc). Off only to measure what the check costs.
     pub check_plan: bool,
+    /// Solve a step's starts (`starts = [...]`) on separate threads, one
+    /// each (default: when the machine has more than one core).
+    pub parallel_starts: bool,
     /// eNMPC-sc: at one step, also solve the NLP for other δ with the run's
     /// V_{k-1}, l_{k-1} (thesis Table 5.1); the loop itself goes on with the
     /// scenario's δ.
@@ -98,6 +101,7 @@ impl Default for LoopSettings {
             seed: None,
             inject_failures: Vec::new(),
             warm_mu_init: 1e-3,
+            parallel_starts: std::thread::available_parallelism().is_ok_and(|n| n.get() > 1),
             check_plan: true,
             delta_sweep: None,
         }
@@ -275,6 +279,67 @@ fn shift(nlp: &CollocatedNlp, w: &WarmStart, x0: &[f64]) -> WarmStart {
         z_lower: nlp.shifted_vars(&w.z_lower),
         z_upper: nlp.shifted_vars(&w.z_upper),
     }
+}
+
+/// One start of a step's NLP (see [`Start`]).
+fn solve_from(
+    nlp: &mut CollocatedNlp,
+    start: Start,
+    opts: &solve::Options,
+    warm_mu: f64,
+    shifted: Option<&WarmStart>,
+) -> solve::Solution {
+    match start {
+        Start::Shifted => solve_step(nlp, opts, warm_mu, shifted),
+        Start::Economic => solve_from_economic_optimum(nlp, opts, warm_mu, shifted),
+        Start::Linear => {
+            let x = nlp.cold_point(Guess::Linear);
+            solve::solve(nlp, opts, Some(&WarmStart::cold(x)))
+        }
+    }
+}
+
+/// The stabilized NLP is nonconvex: from the shifted plan the solver can
+/// stop at a local optimum deep inside the trust region. This start: the
+/// NLP's economic optimum (the row left out), then the stabilized NLP from
+/// there (thesis 5.5 with the spec's remedy, docs/results.md).
+fn solve_from_economic_optimum(
+    nlp: &mut CollocatedNlp,
+    opts: &solve::Options,
+    warm_mu: f64,
+    shifted: Option<&WarmStart>,
+) -> solve::Solution {
+    let bound = nlp.stabilizing_bound();
+    nlp.set_stabilizing_bound(None);
+    let economic = solve_step(nlp, opts, warm_mu, shifted);
+    nlp.set_stabilizing_bound(bound);
+    if !economic.status.is_success() {
+        return economic;
+    }
+    let from = WarmStart::from_solution(&economic);
+    let mut sol = solve_step(nlp, opts, warm_mu, Some(&from));
+    sol.iterations += economic.iterations;
+    sol.seconds += economic.seconds;
+    sol
+}
+
+/// The best successful solution (the lowest objective; the first start's
+/// if none succeeded), its iterations and seconds the sums over all.
+fn best_of(solutions: Vec<(Start, solve::Solution)>) -> Option<(solve::Solution, Start)> {
+    let (iterations, seconds) = solutions.iter().fold((0, 0.0), |(i, s), (_, sol)| {
+        (i + sol.iterations, s + sol.seconds)
+    });
+    let mut all = solutions.into_iter();
+    let (mut start, mut best) = all.next()?;
+    for (other, sol) in all {
+        if sol.status.is_success() && (!best.status.is_success() || sol.objective < best.objective)
+        {
+            (start, best) = (other, sol);
+        }
+    }
+    best.iterations = iterations;
+    best.seconds = seconds;
+    Some((best, start))
 }
 
 /// The plant's input over one element: with a value per collocation point
@@ -619,62 +684,64 @@ impl<'a> Loop<'a> {
 
     /// The scenario's starts (default: shifted, and economic too while a
     /// stabilizing row is in force), the best successful solution kept; the
-    /// iterations and seconds of all of them counted.
+    /// iterations and seconds of all of them counted. With
+    /// `parallel_starts`, the starts after the first run at once on copies
+    /// of the NLP (the same solutions, sooner).
     fn solve_from_starts(
         &mut self,
         opts: &solve::Options,
         shifted: Option<&WarmStart>,
     ) -> (solve::Solution, Start) {
-        let mut best = solve_step(&mut self.nlp, opts, self.settings.warm_mu_init, shifted);
-        let mut kept = Start::Shifted;
         let default = [Start::Shifted, Start::Economic];
-        let starts = self.sc.starts.as_deref().unwrap_or(&default);
-        for &start in starts.iter().skip(1) {
-            let sol = match start {
-                Start::Economic if self.nlp.stabilizing_bound().is_some() => {
-                    self.solve_from_economic_optimum(opts, shifted)
-                }
-                Start::Linear => {
-                    let x = self.nlp.cold_point(Guess::Linear);
-                    solve::solve(&mut self.nlp, opts, Some(&WarmStart::cold(x)))
-                }
-                _ => continue,
-            };
-            let better = sol.status.is_success()
-                && (!best.status.is_success() || sol.objective < best.objective);
-            let (iterations, seconds) =
-                (best.iterations + sol.iterations, best.seconds + sol.seconds);
-            if better {
-                best = sol;
-                kept = start;
+        let row_in_force = self.nlp.stabilizing_bound().is_some();
+        let starts: Vec<Start> = self
+            .sc
+            .starts
+            .as_deref()
+            .unwrap_or(&default)
+            .iter()
+            .copied()
+            .filter(|&s| s != Start::Economic || row_in_force)
+            .collect();
+        let warm_mu = self.settings.warm_mu_init;
+        let mut solutions: Vec<(Start, solve::Solution)> = Vec::with_capacity(starts.len());
+        if self.settings.parallel_starts && starts.len() > 1 {
+            let mut copies: Vec<CollocatedNlp> =
+                starts[1..].iter().map(|_| self.nlp.clone()).collect();
+            let nlp = &mut self.nlp;
+            std::thread::scope(|scope| {
+                let others: Vec<_> = copies
+                    .iter_mut()
+                    .zip(&starts[1..])
+                    .map(|(copy, &start)| {
+                        scope
+                            .spawn(move || (start, solve_from(copy, start, opts, warm_mu, shifted)))
+                    })
+                    .collect();
+                solutions.push((
+                    starts[0],
+                    solve_from(nlp, starts[0], opts, warm_mu, shifted),
+                ));
+                // A start whose thread panicked is left out; the others stand.
+                solutions.extend(others.into_iter().filter_map(|h| h.join().ok()));
+            });
+        } else {
+            for &start in &starts {
+                solutions.push((
+                    start,
+                    solve_from(&mut self.nlp, start, opts, warm_mu, shifted),
+                ));
             }
-            best.iterations = iterations;
-            best.seconds = seconds;
         }
-        (best, kept)
-    }
-
-    /// The stabilized NLP is nonconvex: from the shifted plan the solver can
-    /// stop at a local optimum deep inside the trust region. This start: the
-    /// NLP's economic optimum (the row left out), then the stabilized NLP
-    /// from there (thesis 5.5 with the spec's remedy, docs/results.md).
-    fn solve_from_economic_optimum(
-        &mut self,
-        opts: &solve::Options,
-        shifted: Option<&WarmStart>,
-    ) -> solve::Solution {
-        let bound = self.nlp.stabilizing_bound();
-        self.nlp.set_stabilizing_bound(None);
-        let economic = solve_step(&mut self.nlp, opts, self.settings.warm_mu_init, shifted);
-        self.nlp.set_stabilizing_bound(bound);
-        if !economic.status.is_success() {
-            return economic;
+        match best_of(solutions) {
+            Some(best) => best,
+            // No start to solve from (the scenario's list is checked to
+            // begin with `shifted`): the shifted one.
+            None => (
+                solve_step(&mut self.nlp, opts, warm_mu, shifted),
+                Start::Shifted,
+            ),
         }
-        let from = WarmStart::from_solution(&economic);
-        let mut sol = solve_step(&mut self.nlp, opts, self.settings.warm_mu_init, Some(&from));
-        sol.iterations += economic.iterations;
-        sol.seconds += economic.seconds;
-        sol
     }
 
     /// eNMPC-sc after a solve: Δ_k, V_k (5.5) of the plan in force (the

@@ -912,26 +912,46 @@ pub fn scenario_solution_text(
 pub fn regularization_text(
     model: &Model,
     r: &crate::control::regularize::Regularization,
+    cost_name: &str,
 ) -> String {
     use crate::model::display::{fmt_name, fmt_num};
+    let space = match r.space {
+        crate::control::regularize::Space::Reduced => "states and controls, algebraics eliminated",
+        crate::control::regularize::Space::Full => "states, algebraics and controls",
+    };
     let mut out = format!(
-        "Gershgorin weights at the economic steady state (margin {}):\n",
+        "Gershgorin weights at the economic steady state{} ({space}; margin {}):\n",
+        if r.points > 1 {
+            format!(" and {} more points, the largest", r.points - 1)
+        } else {
+            String::new()
+        },
         fmt_num(r.margin)
     );
     // Six digits: the weights come from a solve at tolerance 1e-8.
     let short = |x: f64| fmt_num(format!("{x:.6}").parse().unwrap_or(x));
     let mut terms = Vec::new();
+    let mut algebraic = false;
     for ((name, w), x) in r.names.iter().zip(&r.weights).zip(&r.values) {
         let (w, x) = (short(*w), short(*x));
         let _ = writeln!(out, "  {name:<24} w = {w:<12} (steady state {x})");
-        let algebraic = model
+        algebraic |= model
             .var_by_name(name)
             .is_some_and(|v| model.var(v).kind == crate::model::VarKind::Algebraic);
-        if !algebraic {
-            let n = fmt_name(name);
-            terms.push(format!("{w}*({n} - ss({n}))^2"));
-        }
+        // The flat name is the variable's reference as written
+        // (`col1.x[1,A]`: instance, variable, indices), not a quoted name.
+        terms.push(format!("{w}*({name} - ss({name}))^2"));
     }
-    let _ = writeln!(out, "cost tracking = {}", terms.join(" + "));
+    if algebraic {
+        out.push_str("# with algebraic variables: use it with `stage_cost = quadrature`\n");
+    }
+    // Four terms a line: a train's 254 stay readable when pasted.
+    let lines: Vec<String> = terms.chunks(4).map(|c| c.join(" + ")).collect();
+    let _ = writeln!(
+        out,
+        "cost {} = {}",
+        fmt_name(cost_name),
+        lines.join(" +\n    ")
+    );
     out
 }

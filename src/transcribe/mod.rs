@@ -280,6 +280,9 @@ pub struct NlpSizes {
     pub collocation: usize,
 }
 
+/// Clone: a copy shares the code and has its own buffers, so that copies
+/// solve from several starts at once on separate threads.
+#[derive(Clone)]
 pub struct CollocatedNlp {
     model: Arc<Model>,
     set: Arc<KernelSet>,
@@ -296,7 +299,6 @@ pub struct CollocatedNlp {
     /// The element, collocation point and time of each point.
     point_where: Vec<PointWhere>,
     blocks: Vec<Block>,
-    /// NLP rows from a kernel block: (block, kernel row, nlp row).
     xl: Vec<f64>,
     xu: Vec<f64>,
     gl: Vec<f64>,

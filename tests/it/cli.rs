@@ -946,9 +946,54 @@ fn regularize_gives_the_periodic_cstrs_weights() {
         ),
         "{out}"
     );
+    // Its Hessian is constant: sampled points change nothing.
+    let (code, sampled, err) = nmpcc(&[
+        "regularize",
+        "models/cstr_periodic.nmpc",
+        "--samples",
+        "20",
+        "--name",
+        "regularization",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(sampled.contains("and 20 more points"), "{sampled}");
+    assert!(
+        sampled.contains("cost regularization = 1.01*(cA - ss(cA))^2 + 0.01*(cB"),
+        "{sampled}"
+    );
     let (code, _, err) = nmpcc(&["regularize", "models/cstr_periodic.nmpc", "--cost", "nope"]);
     assert_eq!(code, 1);
     assert!(err.contains("no cost `nope`"), "{err}");
+    let (code, _, err) = nmpcc(&["regularize", "models/cstr_periodic.nmpc", "--space", "half"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("`reduced` or `full`"), "{err}");
+}
+
+/// On the train (320 algebraic variables) the reduced space's weights are
+/// for the 254 states and controls, and they do what they are for: the
+/// rotated cost's reduced Hessian plus diag(w) is positive definite; the
+/// full space weighs all 574 variables and makes the full Hessian so.
+#[test]
+fn regularization_weights_make_the_trains_rotated_hessian_positive_definite() {
+    use nmpcc::control::regularize::{sufficient_weights, Sampling, Space};
+    let compiled = crate::common::compiled("models/distillation_train.nmpc");
+    let m = compiled.model();
+    let cost = m.cost_by_name("economic").unwrap();
+    let kernel = nmpcc::transcribe::scenario::cost_kernel(m, &compiled.code.set, cost).unwrap();
+    for (space, n) in [(Space::Reduced, 254), (Space::Full, 574)] {
+        let r =
+            sufficient_weights(&compiled.code, kernel, 0.01, space, Sampling::default()).unwrap();
+        assert_eq!(r.weights.len(), n);
+        let h = nalgebra::DMatrix::from_fn(n, n, |i, j| {
+            r.hessian[i][j] + if i == j { r.weights[i] } else { 0.0 }
+        });
+        let smallest = h.symmetric_eigenvalues().min();
+        assert!(smallest > 0.0, "{space:?}: smallest eigenvalue {smallest}");
+        assert!(
+            r.weights.iter().any(|&w| w > 0.5),
+            "{space:?}: the bounds are not all the margin"
+        );
+    }
 }
 
 /// `--sweep-delta` is checked before anything runs, and only eNMPC-sc
