@@ -413,3 +413,29 @@ fn the_shifted_plan_meets_the_stabilizing_row_with_equality_at_delta_1() {
         }
     }
 }
+
+/// Starts solved on separate threads give the sequential run's steps: the
+/// same kept start, the same controls and the same iteration counts.
+#[test]
+fn parallel_starts_give_the_sequential_result() {
+    let compiled = common::compiled("models/cstr_periodic.nmpc");
+    let problem = ScenarioProblem::prepare(&compiled, "esc", &Prepare::default()).unwrap();
+    let run = |parallel_starts| {
+        let settings = LoopSettings {
+            steps: Some(3),
+            parallel_starts,
+            ..Default::default()
+        };
+        problem.closed_loop(&settings, &mut |_| {}).unwrap()
+    };
+    let (parallel, sequential) = (run(true), run(false));
+    for (p, s) in parallel.records.iter().zip(&sequential.records) {
+        assert_eq!(
+            (p.start, p.iterations, &p.u),
+            (s.start, s.iterations, &s.u),
+            "step {}",
+            p.step
+        );
+    }
+    assert_eq!(parallel.records.len(), 3);
+}
