@@ -3,7 +3,7 @@
 //! solver's side of each run, and one figure with every case's trajectory.
 
 use crate::compare::{CaseRow, Comparison};
-use crate::control::closed_loop::{LoopRun, Summary};
+use crate::control::closed_loop::{LoopRun, StepRecord, Summary};
 use plotters::prelude::*;
 use std::fmt::Write;
 
@@ -133,32 +133,20 @@ pub fn plot(columns: &[(&str, Vec<(&str, &LoopRun)>)], path: &str) -> Result<(),
     let panels = root.split_evenly((rows, columns.len()));
     for (c, (title, runs)) in columns.iter().enumerate() {
         let at = |r: usize| &panels[r * columns.len() + c];
-        let distance: Vec<Series> = runs
-            .iter()
-            .map(|(case, run)| Series {
-                name: case,
-                points: run
-                    .records
-                    .iter()
-                    .map(|r| (r.time, r.distance.max(1e-14)))
-                    .collect(),
-            })
-            .collect();
+        let series = |value: &dyn Fn(&StepRecord) -> f64| -> Vec<Series> {
+            runs.iter()
+                .map(|(case, run)| Series {
+                    name: case,
+                    points: run.records.iter().map(|r| (r.time, value(r))).collect(),
+                })
+                .collect()
+        };
+        let distance = series(&|r| r.distance.max(1e-14));
         cases_panel(at(0), &format!("{title}: |x - x_ss|^2"), &distance, true)?;
         if per_variable {
+            let nx = first.state_names.len();
             for (v, name) in names.iter().enumerate() {
-                let nx = first.state_names.len();
-                let series: Vec<Series> = runs
-                    .iter()
-                    .map(|(case, run)| Series {
-                        name: case,
-                        points: run
-                            .records
-                            .iter()
-                            .map(|r| (r.time, if v < nx { r.x[v] } else { r.u[v - nx] }))
-                            .collect(),
-                    })
-                    .collect();
+                let series = series(&|r| if v < nx { r.x[v] } else { r.u[v - nx] });
                 cases_panel(at(1 + v), &format!("{title}: {name}"), &series, false)?;
             }
         }
@@ -198,12 +186,14 @@ fn cases_panel(
         .x_label_area_size(30)
         .y_label_area_size(60);
     macro_rules! draw {
-        ($chart:expr) => {{
+        ($chart:expr, $ticks:expr) => {{
             let mut chart = $chart.map_err(|e| e.to_string())?;
             chart
                 .configure_mesh()
                 .x_desc("time")
                 .light_line_style(WHITE.mix(0.0))
+                .y_labels(6)
+                .y_label_formatter($ticks)
                 .draw()
                 .map_err(|e| e.to_string())?;
             for (i, s) in series.iter().enumerate() {
@@ -227,9 +217,18 @@ fn cases_panel(
         }};
     }
     if log {
-        draw!(builder.build_cartesian_2d(0.0..t_end, ((lo / 2.0)..(hi * 2.0)).log_scale()));
+        draw!(
+            builder.build_cartesian_2d(0.0..t_end, ((lo / 2.0)..(hi * 2.0)).log_scale()),
+            &|v: &f64| format!("{v:.0e}")
+        );
     } else {
-        draw!(builder.build_cartesian_2d(0.0..t_end, (lo - pad)..(hi + pad)));
+        draw!(
+            builder.build_cartesian_2d(0.0..t_end, (lo - pad)..(hi + pad)),
+            &|v: &f64| format!("{:.4}", v)
+                .trim_end_matches('0')
+                .trim_end_matches('.')
+                .to_string()
+        );
     }
     Ok(())
 }
