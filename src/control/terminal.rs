@@ -500,7 +500,7 @@ pub(crate) fn lqr_at(
 /// otherwise (`nmpcc lqr`).
 pub fn lqr_for_scenario(code: &ModelCode, spec: &OcpSpec) -> Result<Lqr, String> {
     let rho = qih_settings(spec).map_or((0.0, 0.0), |q| (q.rho_x, q.rho_u));
-    lqr_at(code, &spec.objective, &spec.setpoint, spec.step, rho)
+    lqr_at(code, &spec.terminal_costs(), &spec.setpoint, spec.step, rho)
 }
 
 /// The whole construction at one setpoint.
@@ -629,7 +629,7 @@ pub fn for_scenario(
     };
     construct(
         code,
-        &spec.objective,
+        &spec.terminal_costs(),
         &spec.setpoint,
         spec.step,
         (qih.rho_x, qih.rho_u),

@@ -372,8 +372,13 @@ fn word<'a, T: Copy>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, choices: &[(&s
 }
 
 fn bare(e: &ast::Expr) -> Option<&str> {
+    bare_ident(e).map(|n| n.name.as_str())
+}
+
+/// A name without indices or instance (`tracking`), as written.
+fn bare_ident(e: &ast::Expr) -> Option<&ast::Ident> {
     match &e.kind {
-        ExprKind::Ref(r) => r.bare_name().map(|n| n.name.as_str()),
+        ExprKind::Ref(r) => r.bare_name(),
         _ => None,
     }
 }
@@ -547,6 +552,7 @@ fn terminal<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Terminal> {
                     "sample_radius",
                     "radius",
                     "sigma",
+                    "cost",
                 ],
             )?;
             let rho_x = match a.get("rho_x") {
@@ -578,6 +584,20 @@ fn terminal<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Terminal> {
                 .get("radius")
                 .map(|e| nonneg(cx, e, "radius"))
                 .transpose()?;
+            let cost = match a.get("cost") {
+                None => None,
+                Some(e) => match bare_ident(e) {
+                    Some(name) => Some(cx.cost(name)?),
+                    None => {
+                        return Err(shape(
+                            cx,
+                            e.span,
+                            "terminal",
+                            "`qih(..., cost = NAME)` with a cost's name",
+                        ))
+                    }
+                },
+            };
             let sigma = match a.get("sigma") {
                 None => SigmaRule::SingularValue,
                 Some(e) => match bare(e) {
@@ -604,6 +624,7 @@ fn terminal<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Terminal> {
                 sample_radius,
                 radius,
                 sigma,
+                cost,
             }))
         }
         _ => Err(shape(
@@ -640,10 +661,7 @@ fn stabilizing<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Stabilizi
             "`sc(COST, delta = value)`",
         ));
     };
-    let Some(cost_name) = (match &cost_e.kind {
-        ExprKind::Ref(r) => r.bare_name(),
-        _ => None,
-    }) else {
+    let Some(cost_name) = bare_ident(cost_e) else {
         return Err(shape(
             cx,
             cost_e.span,

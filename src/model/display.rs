@@ -268,6 +268,7 @@ impl Model {
                         sample_radius,
                         radius,
                         sigma,
+                        cost,
                     }) => {
                         let mut a = format!(
                             "qih(rho_x = {}, rho_u = {}, samples = {samples}",
@@ -282,6 +283,9 @@ impl Model {
                         }
                         if *sigma != SigmaRule::SingularValue {
                             let _ = write!(a, ", sigma = {}", sigma.keyword());
+                        }
+                        if let Some(c) = cost {
+                            let _ = write!(a, ", cost = {}", fmt_name(&self.costs[c.index()].name));
                         }
                         a.push(')');
                         a

@@ -53,6 +53,9 @@ pub struct QihSettings {
     pub radius: Option<f64>,
     /// Which norm of A_K enters eq. 4.16.
     pub sigma: SigmaRule,
+    /// The cost Q and R come from (`qih(cost = tracking)`); default: the
+    /// stabilizing constraint's, else the objective's.
+    pub cost: Option<CostId>,
 }
 
 /// The contraction factor of A_K = A - BK in eq. 4.16 (`qih(sigma = ...)`).

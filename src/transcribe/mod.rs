@@ -76,6 +76,23 @@ pub struct OcpSpec {
     pub stabilizing: Option<StabilizingSpec>,
 }
 
+impl OcpSpec {
+    /// The costs the QIH terminal conditions (P, K and the region) are built
+    /// from: the stabilizing constraint's where there is one, the objective's
+    /// otherwise, unless `qih(cost = ...)` names one. eNMPC's terminal conditions are the tracking controller's
+    /// (thesis 5.35, 5.6.1 with Table 4.7); an economic objective, linear in
+    /// the controls, has no curvature to build an LQR from.
+    pub fn terminal_costs(&self) -> Vec<(f64, KernelId)> {
+        if let TerminalCondition::Qih { cost: Some(k), .. } = self.terminal {
+            return vec![(1.0, k)];
+        }
+        match self.stabilizing {
+            Some(st) => vec![(1.0, st.kernel)],
+            None => self.objective.clone(),
+        }
+    }
+}
+
 /// The stabilizing constraint of eNMPC-sc (thesis 5.4f, 5.6g).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StabilizingSpec {
@@ -104,6 +121,8 @@ pub enum TerminalCondition {
     Qih {
         settings: QihSettings,
         region: Option<TerminalSpec>,
+        /// The kernel of `settings.cost`, where the scenario names one.
+        cost: Option<KernelId>,
     },
 }
 

@@ -158,6 +158,10 @@ fn spec_of(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, Error> {
         Some(Terminal::Qih(settings)) => TerminalCondition::Qih {
             settings: *settings,
             region: None,
+            cost: match settings.cost {
+                Some(c) => Some(cost_kernel(model, set, c).ok_or("unknown cost")?),
+                None => None,
+            },
         },
     };
     let stabilizing = match &sc.stabilizing {

@@ -439,3 +439,50 @@ fn parallel_starts_give_the_sequential_result() {
     }
     assert_eq!(parallel.records.len(), 3);
 }
+
+/// eNMPC-sc with QIH terminal conditions (5.37) in the closed loop: a
+/// "economic" cost u (so the stabilizing row does the stabilizing), ψ(z_N)
+/// in the row and in V_k (5.36), the terminal region built from the
+/// stabilizing cost (the objective has no curvature); every step's V_k is
+/// within its Δ_k plus the slack, V falls, and the state approaches the
+/// setpoint.
+#[test]
+fn enmpc_sc_with_a_terminal_region_converges() {
+    let base = std::fs::read_to_string(common::root().join("models/chen_allgower.nmpc")).unwrap();
+    let text = format!(
+        "{base}\ncost economic = u\nscenario sc_qih extends qih \"\" {{ objective = economic\n stabilizing = sc(tracking, delta = 0.5)\n steps = 15\n terminal = qih(rho_x = 1.1, rho_u = 1, samples = 200, sample_radius = 0.5) }}\n"
+    );
+    let c = common::compile_at("models/chen_allgower_sc.nmpc", text, &Default::default());
+    let model = c.model.clone().expect("compiles");
+    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
+    let problem = ScenarioProblem::prepare(&compiled, "sc_qih", &Prepare::default()).unwrap();
+    assert!(problem.spec.stabilizing.unwrap().terminal_cost);
+    let run = problem
+        .closed_loop(&LoopSettings::default(), &mut |_| {})
+        .unwrap();
+    for r in &run.records {
+        let s = r.stabilizing.unwrap();
+        assert!(!r.fallback, "step {}: {:?}", r.step, r.status);
+        if let Some(bound) = s.bound {
+            assert!(
+                s.value <= bound + s.slack + 1e-6,
+                "step {}: V {} > Δ {bound}",
+                r.step,
+                s.value
+            );
+        }
+    }
+    let values: Vec<f64> = run
+        .records
+        .iter()
+        .map(|r| r.stabilizing.unwrap().value)
+        .collect();
+    assert!(values[14] < 0.1 * values[0], "V falls: {values:?}");
+    let d: Vec<f64> = run.records.iter().map(|r| r.distance).collect();
+    assert!(d[14] < 0.1 * d[0], "{d:?}");
+    // V_k <= Δ_k = V_{k-1} - δ l_{k-1}: V falls at every step with the row.
+    assert!(
+        values.windows(2).skip(1).all(|w| w[1] <= w[0] + 1e-9),
+        "{values:?}"
+    );
+}

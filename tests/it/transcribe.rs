@@ -936,11 +936,13 @@ fn the_stabilizing_row_holds_the_terminal_cost_under_qih() {
                 sample_radius: None,
                 radius: None,
                 sigma: SigmaRule::SingularValue,
+                cost: None,
             },
             region: Some(TerminalSpec {
                 p: vec![2.0, 0.3, 0.3, 1.5],
                 radius: 0.5,
             }),
+            cost: None,
         };
         if let Some(st) = spec.stabilizing.as_mut() {
             st.terminal_cost = true;

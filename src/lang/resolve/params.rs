@@ -154,6 +154,21 @@ impl<'a> Resolver<'a> {
             ));
         }
         let depth = prefix.len();
+        if depth >= shape.dims {
+            // A table for a name without (more) indices: `state x init [1, 2]`.
+            return Err(self.err(
+                Diagnostic::error(
+                    span,
+                    format!(
+                        "a table for `{}{}`, which has no index to give values for",
+                        shape.name.name,
+                        fmt_index(prefix)
+                    ),
+                )
+                .with_label("not indexed")
+                .with_hint("give one number, or declare the indices: `x[i in 1..3]`"),
+            ));
+        }
         // A flat list of every value of a several-index declaration, in the
         // order of its domain (row-major).
         let flat = depth == 0
