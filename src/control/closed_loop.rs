@@ -29,7 +29,7 @@ use crate::model::{
 };
 use crate::solve::{self, Status, WarmStart};
 use crate::transcribe::scenario::{base_values, cost_kernel, point_values, stage_costs};
-use crate::transcribe::{CollocatedNlp, ModelCode, OcpSpec};
+use crate::transcribe::{CollocatedNlp, ModelCode, OcpSpec, SlackSums};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
@@ -124,6 +124,11 @@ pub struct StepRecord {
     pub economic_cost: Option<f64>,
     /// Σ of `economic_cost` over the run's steps so far, this one included.
     pub economic_cost_running: Option<f64>,
+    /// Its parts: L_ec(x_k, u_k) and L_ss, L_ec at the setpoint in force.
+    pub economic_stage: Option<f64>,
+    pub economic_setpoint: Option<f64>,
+    /// The slacks of the solution applied, by kind (zero after a fallback).
+    pub slacks: SlackSums,
     /// Squared distance of the state to the setpoint.
     pub distance: f64,
     pub solve_seconds: f64,
@@ -506,6 +511,7 @@ struct Decision {
     stabilizing: Option<(Option<f64>, f64, f64, f64)>,
     /// The start whose solution was kept.
     start: Start,
+    slacks: SlackSums,
 }
 
 impl<'a> Loop<'a> {
@@ -671,7 +677,13 @@ impl<'a> Loop<'a> {
             }
         };
         let stabilizing = self.stabilizing_after(&sol, ok);
+        let slacks = if ok {
+            self.nlp.slack_sums(&sol.x)
+        } else {
+            SlackSums::default()
+        };
         Decision {
+            slacks,
             u_elem,
             sol,
             ok,
@@ -814,9 +826,13 @@ impl<'a> Loop<'a> {
             .iter()
             .map(|&(w, kern)| w * costs.eval(kern, &values, setpoint))
             .sum();
-        let economic_cost = self
-            .economic
-            .map(|kern| costs.eval(kern, &values, setpoint) - costs.eval(kern, setpoint, setpoint));
+        let economic_parts = self.economic.map(|kern| {
+            (
+                costs.eval(kern, &values, setpoint),
+                costs.eval(kern, setpoint, setpoint),
+            )
+        });
+        let economic_cost = economic_parts.map(|(l, l_ss)| l - l_ss);
         let stabilizing = match (d.stabilizing, self.nlp.spec.stabilizing) {
             (Some((bound, value, slack, multiplier)), Some(st)) => {
                 let stage_cost = costs.eval(st.kernel, &values, setpoint);
@@ -850,6 +866,9 @@ impl<'a> Loop<'a> {
                 self.economic_running += l;
                 self.economic_running
             }),
+            economic_stage: economic_parts.map(|p| p.0),
+            economic_setpoint: economic_parts.map(|p| p.1),
+            slacks: d.slacks,
             distance,
             solve_seconds: d.sol.seconds,
             check_seconds: d.check_seconds,

@@ -42,7 +42,7 @@ pub fn csv_header(state_names: &[String], control_names: &[String]) -> String {
         let _ = write!(out, ",{}", csv_field(&format!("ss({n})")));
     }
     out.push_str(
-        ",tracking_cost,economic_cost,economic_cost_running,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected,start,sc_bound,sc_value,sc_stage_cost,sc_slack,sc_multiplier\n",
+        ",tracking_cost,economic_cost,economic_cost_running,economic_stage,economic_setpoint,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected,start,slack_constraints,slack_terminal,sc_bound,sc_value,sc_stage_cost,sc_slack,sc_multiplier\n",
     );
     out
 }
@@ -61,13 +61,14 @@ pub fn csv_row(r: &StepRecord) -> String {
     let opt = |v: Option<f64>| v.map(|v| v.to_string()).unwrap_or_default();
     let econ = opt(r.economic_cost);
     let running = opt(r.economic_cost_running);
+    let (stage, l_ss) = (opt(r.economic_stage), opt(r.economic_setpoint));
     let status = serde_json::to_value(r.status)
         .ok()
         .and_then(|v| v.as_str().map(str::to_string))
         .unwrap_or_default();
     let _ = write!(
         out,
-        ",{},{econ},{running},{},{},{},{},{},{status},{},{},{}",
+        ",{},{econ},{running},{stage},{l_ss},{},{},{},{},{},{status},{},{},{},{},{}",
         r.tracking_cost,
         r.distance,
         r.solve_seconds,
@@ -76,7 +77,9 @@ pub fn csv_row(r: &StepRecord) -> String {
         r.horizon,
         r.fallback,
         r.rejected.is_some(),
-        r.start
+        r.start,
+        r.slacks.constraints,
+        r.slacks.terminal
     );
     // eNMPC-sc: Δ_k (empty while left out), V_k, L_tr(x_k, u_k), ξ^S, ω_k.
     let sc = r.stabilizing.map_or([None; 5], |s| {

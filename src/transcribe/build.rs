@@ -202,6 +202,9 @@ pub(super) struct Vars {
     pub init: Vec<f64>,
     /// Linear objective terms (slack penalties).
     pub penalties: Vec<(usize, f64)>,
+    /// The slacks of the endpoint or terminal region (ξ^ss, ξ^N), apart
+    /// from those of soft bounds and constraints (ξ^x), for the records.
+    pub terminal_slacks: Vec<usize>,
 }
 
 impl Vars {
@@ -239,6 +242,7 @@ pub(super) fn element_vars(cx: &Context) -> Vars {
         elem: (0..n).map(|j| l.element_of(j)).collect(),
         init: vec![0.0; n],
         penalties: Vec::new(),
+        terminal_slacks: Vec::new(),
     };
     let scale_of = |v: VarId| model.var(v).scale.unwrap_or(1.0);
     for s in 0..nx {
@@ -504,7 +508,9 @@ pub(super) fn endpoint_rows(cx: &Context, vars: &mut Vars, rows: &mut Rows) -> V
         if soft {
             for (sign, side) in [(-1.0, "hi"), (1.0, "lo")] {
                 let name = format!("slack endpoint {side} {}", var.name);
-                terms.push((vars.slack(name, scale, None, cx.spec.penalty), sign));
+                let j = vars.slack(name, scale, None, cx.spec.penalty);
+                vars.terminal_slacks.push(j);
+                terms.push((j, sign));
             }
         }
         let i = rows.push(
@@ -527,6 +533,7 @@ pub(super) fn terminal_region_row(cx: &Context, vars: &mut Vars, rows: &mut Rows
     let ts = cx.spec.region()?;
     let row = rows.len();
     let j = vars.slack("slack terminal region".into(), 1.0, None, cx.spec.penalty);
+    vars.terminal_slacks.push(j);
     rows.linear.push((row, vec![(j, -1.0)], 0.0));
     rows.push(
         f64::NEG_INFINITY,

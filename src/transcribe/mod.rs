@@ -93,6 +93,15 @@ impl OcpSpec {
     }
 }
 
+/// A solution's slacks by kind: soft bounds and constraints (Σξ^x), the
+/// endpoint or terminal region (ξ^ss, ξ^N), the stabilizing row (ξ^S).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct SlackSums {
+    pub constraints: f64,
+    pub terminal: f64,
+    pub stabilizing: f64,
+}
+
 /// The stabilizing constraint of eNMPC-sc (thesis 5.4f, 5.6g).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StabilizingSpec {
@@ -359,6 +368,8 @@ pub struct CollocatedNlp {
     terminal_row: Option<usize>,
     /// The stabilizing constraint's row and its slack ξ^S.
     stabilizing_row: Option<(usize, usize)>,
+    /// The endpoint's or terminal region's slacks.
+    terminal_slacks: Vec<usize>,
     terminal_jac: Vec<usize>,
     /// Jacobian entries of ψ(z_N) in the stabilizing row, per state (empty
     /// unless the row holds the QIH terminal cost, 5.35f).
@@ -498,6 +509,7 @@ impl CollocatedNlp {
             end_vars,
             terminal_row,
             stabilizing_row,
+            terminal_slacks: vars.terminal_slacks,
             terminal_jac: plans.terminal_jac,
             stabilizing_jac: plans.stabilizing_jac,
             terminal_hess: plans.terminal_hess,
@@ -664,6 +676,19 @@ impl CollocatedNlp {
     ) -> Option<(f64, f64)> {
         let (row, slack) = self.stabilizing_row?;
         Some((x[slack], lambda[row]))
+    }
+
+    /// The slacks of a point, summed by kind (thesis 5.6: Σξ^x, ξ^ss or
+    /// ξ^N, ξ^S), unscaled as the variables are.
+    pub fn slack_sums(&self, x: &[f64]) -> SlackSums {
+        let terminal: f64 = self.terminal_slacks.iter().map(|&j| x[j]).sum();
+        let stabilizing = self.stabilizing_row.map_or(0.0, |(_, j)| x[j]);
+        let all: f64 = x[self.first_slack..self.n].iter().sum();
+        SlackSums {
+            constraints: all - terminal - stabilizing,
+            terminal,
+            stabilizing,
+        }
     }
 
     pub(crate) fn set_fixed(&mut self, fixed: Vec<f64>) {

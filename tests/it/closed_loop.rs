@@ -359,6 +359,13 @@ fn the_shifted_plan_meets_the_stabilizing_row_with_equality_at_delta_1() {
     assert_eq!(s0.bound, None, "left out at k = 0");
     let delta_1 = s0.value - s0.stage_cost;
     assert_eq!(s1.bound, Some(delta_1));
+    // The record's parts: L_ec − L_ss from its two terms, ξ^S among the slacks.
+    for r in &run.records {
+        let (l, l_ss) = (r.economic_stage.unwrap(), r.economic_setpoint.unwrap());
+        assert_eq!(r.economic_cost, Some(l - l_ss));
+        assert_eq!(l_ss, -6.0, "L_ss of the periodic CSTR's steady state");
+        assert_eq!(r.slacks.stabilizing, r.stabilizing.unwrap().slack);
+    }
     // The first NLP again, on its own: the loop's step 0.
     let mut nlp = problem.nlp().unwrap();
     let first = nmpcc::solve::solve(&mut nlp, &settings.solver, None);
