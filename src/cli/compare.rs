@@ -8,7 +8,9 @@ use super::{
 };
 use nmpcc::compare::{self, Job};
 use nmpcc::control::closed_loop::LoopSettings;
+use nmpcc::model::VarKind;
 use nmpcc::report;
+use std::io::Write;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -37,7 +39,8 @@ pub struct Args {
     /// models, each state and control), nominal and uncertain side by side (SVG)
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<String>,
-    /// Write each run's steps as CSV into this folder (`SCENARIO.csv`)
+    /// Write each run's steps as CSV into this folder (`SCENARIO.csv`), as
+    /// the runs go
     #[arg(long, value_name = "DIR")]
     csv_dir: Option<String>,
     #[command(flatten)]
@@ -104,7 +107,20 @@ pub fn run(args: Args) -> Result<bool, String> {
         region: args.qih.source(None)?,
         on_sample: &|| {},
     };
+    // A table of the train's runs takes hours: each run's CSV is written as
+    // it goes, so that a stopped table leaves its steps so far.
+    let csv_files = match &args.csv_dir {
+        Some(dir) => run_csv_files(&compiled, dir, &jobs)?,
+        None => Vec::new(),
+    };
+    let csv_files: Vec<std::sync::Mutex<std::io::BufWriter<std::fs::File>>> =
+        csv_files.into_iter().map(std::sync::Mutex::new).collect();
     let on_step = |job: usize, r: &nmpcc::control::closed_loop::StepRecord| {
+        if let Some(Ok(mut f)) = csv_files.get(job).map(|f| f.lock()) {
+            // A full disk loses the file's rest, not the table.
+            let row = report::closed_loop::csv_row(r);
+            let _ = f.write_all(row.as_bytes()).and_then(|_| f.flush());
+        }
         bar.set_message(format!("{} step {}", jobs[job].scenario.name, r.step));
         bar.inc(1);
     };
@@ -117,19 +133,6 @@ pub fn run(args: Args) -> Result<bool, String> {
         &runs,
         args.uncertainty.as_deref(),
     );
-    if let Some(dir) = &args.csv_dir {
-        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create `{dir}`: {e}"))?;
-        for (job, run) in jobs.iter().zip(&runs) {
-            if let Ok(run) = run {
-                let mut text =
-                    report::closed_loop::csv_header(&run.state_names, &run.control_names);
-                run.records
-                    .iter()
-                    .for_each(|r| text.push_str(&report::closed_loop::csv_row(r)));
-                write(&format!("{dir}/{}.csv", job.scenario.name), text)?;
-            }
-        }
-    }
     if let Some(p) = &args.json {
         write(p, super::pretty(&table)?)?;
     }
@@ -143,4 +146,31 @@ pub fn run(args: Args) -> Result<bool, String> {
     println!("{}", report::compare::markdown(&table));
     println!("{}", report::compare::details(&table));
     Ok(runs.iter().all(Result::is_ok))
+}
+
+/// `DIR/SCENARIO.csv` for every job, each with its header.
+fn run_csv_files(
+    compiled: &nmpcc::pipeline::CompiledModel,
+    dir: &str,
+    jobs: &[Job],
+) -> Result<Vec<std::io::BufWriter<std::fs::File>>, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create `{dir}`: {e}"))?;
+    let m = compiled.model();
+    let names = |kind| {
+        m.vars_of(kind)
+            .map(|(_, v)| v.name.clone())
+            .collect::<Vec<_>>()
+    };
+    let header = report::closed_loop::csv_header(&names(VarKind::State), &names(VarKind::Control));
+    jobs.iter()
+        .map(|job| {
+            let path = format!("{dir}/{}.csv", job.scenario.name);
+            let mut f = std::fs::File::create(&path)
+                .map(std::io::BufWriter::new)
+                .map_err(|e| format!("cannot write `{path}`: {e}"))?;
+            f.write_all(header.as_bytes())
+                .map_err(|e| format!("cannot write `{path}`: {e}"))?;
+            Ok(f)
+        })
+        .collect()
 }

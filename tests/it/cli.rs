@@ -1039,8 +1039,12 @@ fn compare_prints_the_table_and_refuses_unknown_cases() {
         svg.to_str().unwrap(),
         "--json",
         json.to_str().unwrap(),
+        "--csv-dir",
+        dir.to_str().unwrap(),
     ]);
     assert_eq!(code, 0, "{err}");
+    let csv = std::fs::read_to_string(dir.join("economic+noise.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 3, "a header and two steps:\n{csv}");
     assert!(
         out.contains("| case | scenario | nominal | with uncertainty (`noise`) |"),
         "{out}"
