@@ -250,6 +250,29 @@ pub fn setpoint_diagnostics(model: &Model) -> Result<Vec<Diagnostic>, JitError> 
 
 /// Every scenario's `solver` settings checked against the solver's options,
 /// as diagnostics for `check`.
+/// `check`'s warnings on eNMPC-sc settings: δ > 1 is allowed (the thesis's
+/// Table 5.4 runs 2.5) but the shifted plan may then violate the row.
+/// `check` only: every command compiles the whole file, and a scenario not
+/// being run should not speak up.
+pub fn stabilizing_diagnostics(model: &Model) -> Vec<Diagnostic> {
+    model
+        .scenarios
+        .iter()
+        .filter_map(|sc| sc.stabilizing.as_ref())
+        .filter(|st| st.delta > 1.0)
+        .map(|st| {
+            Diagnostic::warning(st.delta_span, delta_note(st.delta))
+                .with_label("above 1")
+                .with_hint("allowed (the thesis's Table 5.4 runs delta = 2.5); the row's slack keeps the NLP feasible")
+        })
+        .collect()
+}
+
+/// What δ > 1 costs, in words (`check`'s warning, the run's note).
+pub fn delta_note(delta: f64) -> String {
+    format!("delta = {delta} > 1: the stabilizing row can then exclude the shifted plan, so recursive feasibility (Lemma 36) is not guaranteed")
+}
+
 pub fn solver_setting_diagnostics(model: &Model) -> Vec<Diagnostic> {
     model
         .scenarios

@@ -45,6 +45,9 @@ fn check_model(path: &str, opts: &nmpcc::lang::Options, json: bool) -> Result<bo
         compiled
             .diags
             .extend(nmpcc::pipeline::setpoint_diagnostics(m).map_err(|e| e.to_string())?);
+        compiled
+            .diags
+            .extend(nmpcc::pipeline::stabilizing_diagnostics(m));
     }
     print_diags(&compiled);
     let errors = compiled.diags.iter().filter(|d| d.is_error()).count();

@@ -71,6 +71,9 @@ pub fn run(args: Args) -> Result<bool, String> {
     let mut jobs = Vec::new();
     for name in groups.iter().flatten() {
         let sc = compiled.scenario(name).explain(&compiled)?;
+        if let Some(st) = sc.stabilizing.as_ref().filter(|st| st.delta > 1.0) {
+            eprintln!("note: `{name}`: {}", nmpcc::pipeline::delta_note(st.delta));
+        }
         let variants = std::iter::once((sc.clone(), false)).chain(
             uncertainty
                 .iter()

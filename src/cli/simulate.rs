@@ -149,6 +149,9 @@ fn run_closed_loop(args: &Args, scenario: &str) -> Result<bool, String> {
         &compiled, scenario, &args.qih, args.seed, args.nlp, args.quiet,
     )?;
     let sc = &problem.scenario;
+    if let Some(st) = sc.stabilizing.as_ref().filter(|st| st.delta > 1.0) {
+        eprintln!("note: {}", nmpcc::pipeline::delta_note(st.delta));
+    }
     let mut settings = LoopSettings {
         steps: args.steps,
         seed: args.seed,

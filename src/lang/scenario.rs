@@ -692,13 +692,6 @@ fn stabilizing<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Stabilizi
                 ),
         ));
     }
-    if delta > 1.0 {
-        cx.warn(
-            Diagnostic::warning(d.span, format!("delta = {delta} > 1: the stabilizing row can then exclude the shifted plan, so recursive feasibility (Lemma 36) is not guaranteed"))
-                .with_label("above 1")
-                .with_hint("allowed (the thesis's Table 5.4 runs delta = 2.5); the row's slack keeps the NLP feasible"),
-        );
-    }
     let terminal_cost = match a.get("terminal_cost") {
         None => true,
         Some(e) => match bare(e) {
@@ -732,6 +725,7 @@ fn stabilizing<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Stabilizi
     Ok(Stabilizing {
         cost,
         delta,
+        delta_span: d.span,
         terminal_cost,
         on_change,
     })

@@ -99,6 +99,8 @@ pub struct Noise {
 pub struct Stabilizing {
     pub cost: CostId,
     pub delta: f64,
+    /// Where δ is written (`check` warns about δ > 1 there).
+    pub delta_span: Span,
     /// With QIH terminal conditions, ψ(z_N) in the row and in V_k (5.35f,
     /// 5.36); `false` follows (5.37g) as printed, which leaves it out.
     pub terminal_cost: bool,

@@ -1064,3 +1064,20 @@ fn compare_prints_the_table_and_refuses_unknown_cases() {
         assert!(err.contains(says), "{err}");
     }
 }
+
+/// δ > 1 (the thesis's Table 5.4 runs 2.5) is allowed: `check` warns at its
+/// place, and a run of that scenario notes it; other commands stay quiet.
+#[test]
+fn check_warns_about_delta_above_1() {
+    let (code, out, err) = nmpcc(&["check", "models/distillation_train.nmpc"]);
+    assert_eq!(code, 0, "{err}");
+    let shown = format!("{out}{err}");
+    assert!(shown.contains("delta = 2.5 > 1"), "{shown}");
+    assert!(
+        shown.contains("models/distillation_train.nmpc:"),
+        "located: {shown}"
+    );
+    let (code, _, err) = nmpcc(&["regularize", "models/cstr_periodic.nmpc"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!err.contains("warning"), "{err}");
+}

@@ -20,15 +20,8 @@ fn every_model_and_library_file_checks_cleanly() {
                 && !d.is_error()
                 && d.message.contains("outside its bounds")
         };
-        // The thesis runs eNMPC-sc with δ = 2.5 (Table 5.4), which `check`
-        // warns about.
-        let thesis_delta = |d: &nmpcc::lang::diag::Diagnostic| {
-            !d.is_error() && d.message.contains("recursive feasibility")
-        };
         assert!(
-            c.diags
-                .iter()
-                .all(|d| published_start(d) || thesis_delta(d)),
+            c.diags.iter().all(published_start),
             "{rel}:\n{}",
             common::rendered(&c)
         );
