@@ -166,7 +166,7 @@ pub struct StepRecord {
 }
 
 /// The stabilizing constraint at one step of an eNMPC-sc loop.
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Copy, Default, Serialize)]
 pub struct StabilizingRecord {
     pub bound: Option<f64>,
     pub value: f64,

@@ -259,7 +259,10 @@ fn log_panel(
 
 /// The figure: states, controls, distance to the setpoint, solve times.
 pub fn plot(run: &LoopRun, path: &str) -> Result<(), String> {
-    let root = SVGBackend::new(path, (1100, 1300)).into_drawing_area();
+    // eNMPC-sc runs get two more panels: V_k against Δ_k, and ω_k.
+    let stabilized = run.records.iter().any(|r| r.stabilizing.is_some());
+    let rows = if stabilized { 6 } else { 4 };
+    let root = SVGBackend::new(path, (1100, 325 * rows as u32)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
     let root = root
         .titled(
@@ -267,7 +270,7 @@ pub fn plot(run: &LoopRun, path: &str) -> Result<(), String> {
             ("sans-serif", 22),
         )
         .map_err(|e| e.to_string())?;
-    let panels = root.split_evenly((4, 1));
+    let panels = root.split_evenly((rows, 1));
     let times: Vec<f64> = run.records.iter().map(|r| r.time).collect();
     let xs: Vec<Vec<f64>> = run.records.iter().map(|r| r.x.clone()).collect();
     let xss: Vec<Vec<f64>> = run.records.iter().map(|r| r.setpoint_x.clone()).collect();
@@ -308,8 +311,45 @@ pub fn plot(run: &LoopRun, path: &str) -> Result<(), String> {
     )?;
     let secs: Vec<f64> = run.records.iter().map(|r| r.solve_seconds).collect();
     log_panel(&panels[3], "solve time [s]", &times, &secs, &failed)?;
+    if stabilized {
+        stabilizing_panels(&panels[4], &panels[5], run, &times, &failed)?;
+    }
     root.present().map_err(|e| e.to_string())?;
     Ok(())
+}
+
+/// eNMPC-sc: V_k of the plan in force against its bound Δ_k (dashed; on V_k
+/// where the row is left out), and the row's multiplier ω_k, the "price of
+/// stability" (thesis 5.4).
+fn stabilizing_panels(
+    values_area: &Area<'_>,
+    price_area: &Area<'_>,
+    run: &LoopRun,
+    times: &[f64],
+    failed: &[bool],
+) -> Result<(), String> {
+    let (mut v, mut bound, mut price) = (Vec::new(), Vec::new(), Vec::new());
+    for r in &run.records {
+        let s = r.stabilizing.unwrap_or_default();
+        v.push(vec![s.value]);
+        bound.push(vec![s.bound.unwrap_or(s.value)]);
+        price.push(s.multiplier);
+    }
+    curves_panel(
+        values_area,
+        "stabilizing row: V_k (dashed: its bound Δ_k where the row is in force)",
+        times,
+        &v,
+        &bound,
+        &["V_k".to_string()],
+    )?;
+    log_panel(
+        price_area,
+        "ω_k, the stabilizing row's multiplier (the price of stability)",
+        times,
+        &price,
+        failed,
+    )
 }
 
 /// The line printed when a step fell back to the shifted previous plan.

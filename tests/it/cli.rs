@@ -1081,3 +1081,25 @@ fn check_warns_about_delta_above_1() {
     assert_eq!(code, 0, "{err}");
     assert!(!err.contains("warning"), "{err}");
 }
+
+/// An eNMPC-sc run's figure has its stabilizing row: V_k against Δ_k, and ω_k.
+#[test]
+fn an_enmpc_sc_figure_shows_the_stabilizing_row() {
+    let svg = std::env::temp_dir().join(format!("nmpcc_esc_{}.svg", std::process::id()));
+    let (code, _, err) = nmpcc(&[
+        "simulate",
+        "models/cstr_periodic.nmpc",
+        "--scenario",
+        "esc",
+        "--steps",
+        "2",
+        "--quiet",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("stabilizing row: V_k"), "V_k panel");
+    assert!(text.contains("price of stability"), "ω_k panel");
+    let _ = std::fs::remove_file(svg);
+}
