@@ -76,6 +76,16 @@ fn tracking_nmpc_reaches_the_setpoint_and_reproduces_table_5_2() {
     assert!(run.records.iter().all(|r| r.tracking_cost >= 0.0));
 }
 
+/// Scenario `name` of the model file `rel` with `extra` text appended (a
+/// scenario written for the test), prepared as the command line prepares it.
+fn with_scenario(rel: &str, extra: &str, name: &str) -> ScenarioProblem {
+    let base = std::fs::read_to_string(common::root().join(rel)).unwrap();
+    let c = common::compile_at(rel, format!("{base}\n{extra}\n"), &Default::default());
+    let model = c.model.clone().expect("compiles");
+    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
+    ScenarioProblem::prepare(&compiled, name, &Prepare::default()).unwrap()
+}
+
 fn noisy(seed: u64) -> LoopRun {
     simulate(
         "models/cstr_abcd.nmpc",
@@ -303,17 +313,11 @@ fn the_tracking_cost_is_the_stage_cost_without_terminal_costs() {
 #[test]
 fn starts_are_tried_and_the_kept_one_is_recorded() {
     let base = std::fs::read_to_string(common::root().join("models/cstr_periodic.nmpc")).unwrap();
-    let text = format!(
-        "{base}\nscenario both extends tracking_colloc \"two starts\" {{ starts = [shifted, linear] }}\n"
+    let problem = with_scenario(
+        "models/cstr_periodic.nmpc",
+        "scenario both extends tracking_colloc \"two starts\" { starts = [shifted, linear] }",
+        "both",
     );
-    let c = common::compile_at(
-        "models/cstr_periodic_starts.nmpc",
-        text,
-        &Default::default(),
-    );
-    let model = c.model.clone().expect("compiles");
-    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
-    let problem = ScenarioProblem::prepare(&compiled, "both", &Prepare::default()).unwrap();
     let run = problem
         .closed_loop(&LoopSettings::default(), &mut |_| {})
         .unwrap();
@@ -344,14 +348,11 @@ fn starts_are_tried_and_the_kept_one_is_recorded() {
 /// V_0 - δ L_tr(x_0, u_0).
 #[test]
 fn the_shifted_plan_meets_the_stabilizing_row_with_equality_at_delta_1() {
-    let base = std::fs::read_to_string(common::root().join("models/cstr_periodic.nmpc")).unwrap();
-    let text = format!(
-        "{base}\nscenario lemma extends esc \"delta = 1\" {{ stabilizing = sc(tracking, delta = 1)\n starts = [shifted]\n steps = 2 }}\n"
+    let problem = with_scenario(
+        "models/cstr_periodic.nmpc",
+        "scenario lemma extends esc \"delta = 1\" { stabilizing = sc(tracking, delta = 1)\n starts = [shifted]\n steps = 2 }",
+        "lemma",
     );
-    let c = common::compile_at("models/cstr_periodic_lemma.nmpc", text, &Default::default());
-    let model = c.model.clone().expect("compiles");
-    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
-    let problem = ScenarioProblem::prepare(&compiled, "lemma", &Prepare::default()).unwrap();
     let settings = LoopSettings::default();
     let run = problem.closed_loop(&settings, &mut |_| {}).unwrap();
     let (r0, r1) = (&run.records[0], &run.records[1]);
@@ -398,17 +399,10 @@ fn the_shifted_plan_meets_the_stabilizing_row_with_equality_at_delta_1() {
     // is left out once; `on_change = recompute` takes V of the shifted plan,
     // which at δ = 1 is the Δ_1 of the run without a change.
     for (on_change, want) in [("drop", None), ("recompute", Some(delta_1))] {
-        let text = format!(
-            "{base}\nscenario change extends esc \"\" {{ stabilizing = sc(tracking, delta = 1, on_change = {on_change})\n starts = [shifted]\n steps = 2\n setpoint at 1 = {{cA = 0.5, cB = 0.5, q = 12}} }}\n"
+        let extra = format!(
+            "scenario change extends esc \"\" {{ stabilizing = sc(tracking, delta = 1, on_change = {on_change})\n starts = [shifted]\n steps = 2\n setpoint at 1 = {{cA = 0.5, cB = 0.5, q = 12}} }}"
         );
-        let c = common::compile_at(
-            "models/cstr_periodic_change.nmpc",
-            text,
-            &Default::default(),
-        );
-        let model = c.model.clone().expect("compiles");
-        let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
-        let problem = ScenarioProblem::prepare(&compiled, "change", &Prepare::default()).unwrap();
+        let problem = with_scenario("models/cstr_periodic.nmpc", &extra, "change");
         let run = problem.closed_loop(&settings, &mut |_| {}).unwrap();
         let got = run.records[1].stabilizing.unwrap().bound;
         match (got, want) {
@@ -455,14 +449,11 @@ fn parallel_starts_give_the_sequential_result() {
 /// setpoint.
 #[test]
 fn enmpc_sc_with_a_terminal_region_converges() {
-    let base = std::fs::read_to_string(common::root().join("models/chen_allgower.nmpc")).unwrap();
-    let text = format!(
-        "{base}\ncost economic = u\nscenario sc_qih extends qih \"\" {{ objective = economic\n stabilizing = sc(tracking, delta = 0.5)\n steps = 15\n terminal = qih(rho_x = 1.1, rho_u = 1, samples = 200, sample_radius = 0.5) }}\n"
+    let problem = with_scenario(
+        "models/chen_allgower.nmpc",
+        "cost economic = u\nscenario sc_qih extends qih \"\" { objective = economic\n stabilizing = sc(tracking, delta = 0.5)\n steps = 15\n terminal = qih(rho_x = 1.1, rho_u = 1, samples = 200, sample_radius = 0.5) }",
+        "sc_qih",
     );
-    let c = common::compile_at("models/chen_allgower_sc.nmpc", text, &Default::default());
-    let model = c.model.clone().expect("compiles");
-    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
-    let problem = ScenarioProblem::prepare(&compiled, "sc_qih", &Prepare::default()).unwrap();
     assert!(problem.spec.stabilizing.unwrap().terminal_cost);
     let run = problem
         .closed_loop(&LoopSettings::default(), &mut |_| {})
