@@ -8,7 +8,6 @@ use super::{
 };
 use nmpcc::compare::{self, Job};
 use nmpcc::control::closed_loop::LoopSettings;
-use nmpcc::model::VarKind;
 use nmpcc::report;
 use std::io::Write;
 
@@ -158,13 +157,7 @@ fn run_csv_files(
     jobs: &[Job],
 ) -> Result<Vec<std::io::BufWriter<std::fs::File>>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create `{dir}`: {e}"))?;
-    let m = compiled.model();
-    let names = |kind| {
-        m.vars_of(kind)
-            .map(|(_, v)| v.name.clone())
-            .collect::<Vec<_>>()
-    };
-    let header = report::closed_loop::csv_header(&names(VarKind::State), &names(VarKind::Control));
+    let header = report::closed_loop::csv_header_of(compiled.model());
     jobs.iter()
         .map(|job| {
             let path = format!("{dir}/{}.csv", job.scenario.name);

@@ -183,14 +183,7 @@ fn run_closed_loop(args: &Args, scenario: &str) -> Result<bool, String> {
     let mut log = args.solver_log.as_deref().map(create).transpose()?;
     let mut rows = args.csv.as_deref().map(create).transpose()?;
     if let Some(f) = &mut rows {
-        let m = compiled.model();
-        let names = |kind| {
-            m.vars_of(kind)
-                .map(|(_, v)| v.name.clone())
-                .collect::<Vec<_>>()
-        };
-        let header =
-            report::closed_loop::csv_header(&names(VarKind::State), &names(VarKind::Control));
+        let header = report::closed_loop::csv_header_of(compiled.model());
         f.write_all(header.as_bytes())
             .map_err(|e| format!("cannot write the CSV: {e}"))?;
     }

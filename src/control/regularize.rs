@@ -217,9 +217,13 @@ impl Split {
         let pattern = nlp.jacobian_structure();
         let mut values = vec![0.0; pattern.len()];
         nlp.jacobian(x, &mut values);
+        let mut at = vec![None; nlp.m()];
+        for (i, &r) in self.algebraic_rows.iter().enumerate() {
+            at[r] = Some(i);
+        }
         let mut j = DMatrix::zeros(self.algebraic_rows.len(), nlp.n());
         for (&(r, c), v) in pattern.iter().zip(&values) {
-            if let Some(i) = self.algebraic_rows.iter().position(|&a| a == r) {
+            if let Some(i) = at[r] {
                 j[(i, c)] += v;
             }
         }

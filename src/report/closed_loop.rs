@@ -47,6 +47,18 @@ pub fn csv_header(state_names: &[String], control_names: &[String]) -> String {
     out
 }
 
+/// [`csv_header`] with the names of `model`'s states and controls.
+pub fn csv_header_of(model: &crate::model::Model) -> String {
+    use crate::model::VarKind;
+    let names = |kind| {
+        model
+            .vars_of(kind)
+            .map(|(_, v)| v.name.clone())
+            .collect::<Vec<_>>()
+    };
+    csv_header(&names(VarKind::State), &names(VarKind::Control))
+}
+
 /// One step's CSV line.
 pub fn csv_row(r: &StepRecord) -> String {
     let mut out = format!("{},{}", r.step, r.time);

@@ -1103,3 +1103,40 @@ fn an_enmpc_sc_figure_shows_the_stabilizing_row() {
     assert!(text.contains("price of stability"), "ω_k panel");
     let _ = std::fs::remove_file(svg);
 }
+
+/// On a model written elsewhere, do-mpc's CSTR (models/external, with its
+/// three Arrhenius rates as algebraic variables), given an economic cost
+/// (−F C_b, the production rate of B): the rotated cost's reduced Hessian
+/// is indefinite at the economic steady state, and the weights, over 50
+/// sampled points too, make it positive definite.
+#[test]
+fn regularization_weights_on_do_mpcs_cstr() {
+    use nmpcc::control::regularize::{sufficient_weights, Sampling, Space};
+    let rel = "models/external/dompc_cstr.nmpc";
+    let base = std::fs::read_to_string(crate::common::root().join(rel)).unwrap();
+    let c = crate::common::compile_at(
+        rel,
+        format!("{base}\ncost econ = -F*C_b\n"),
+        &Default::default(),
+    );
+    let model = c.model.clone().expect("compiles");
+    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
+    let m = compiled.model();
+    let cost = m.cost_by_name("econ").unwrap();
+    let kernel = nmpcc::transcribe::scenario::cost_kernel(m, &compiled.code.set, cost).unwrap();
+    let sampling = Sampling {
+        samples: 50,
+        ..Default::default()
+    };
+    let r = sufficient_weights(&compiled.code, kernel, 0.01, Space::Reduced, sampling).unwrap();
+    assert_eq!(r.names, ["C_a", "C_b", "T_R", "T_K", "F", "Q_dot"]);
+    assert_eq!(r.points, 51, "every sampled point's algebraics solved");
+    let n = r.weights.len();
+    let h = nalgebra::DMatrix::from_fn(n, n, |i, j| r.hessian[i][j]);
+    assert!(
+        h.clone().symmetric_eigenvalues().min() < -1.0,
+        "indefinite without weights"
+    );
+    let w = nalgebra::DMatrix::from_diagonal(&nalgebra::DVector::from_vec(r.weights.clone()));
+    assert!((h + w).symmetric_eigenvalues().min() > 0.0);
+}
