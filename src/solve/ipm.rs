@@ -16,17 +16,19 @@
 // paper writes it.
 #![allow(clippy::needless_range_loop)]
 use super::linsys::{Inertia, InertiaChecks};
-use super::problem::Problem;
+use super::problem::{ParamDerivatives, Problem};
 use kkt::Kkt;
 
 mod kkt;
 mod line_search;
 mod newton;
 mod options;
+mod parametric;
 mod restoration;
 mod start;
 mod termination;
 pub use options::{OnIteration, OptionNote, Options, ScalingMethod, NAMES as OPTION_NAMES};
+pub use parametric::{ParametricChange, ParametricStep};
 use serde::Serialize;
 use std::time::Instant;
 
@@ -118,6 +120,10 @@ pub struct Solution {
     pub message: String,
     /// First-order sensitivity of the solution, when asked for and successful.
     pub sensitivity: Option<Sensitivity>,
+    /// With `Options::keep_factorization` and a successful solve: the KKT
+    /// matrix at the solution, factored, for sensitivity steps later (shared,
+    /// so that a solution stays cheap to clone).
+    pub parametric: Option<std::sync::Arc<std::sync::Mutex<ParametricStep>>>,
     /// With `Options::check_inertia`: every factorization's inertia against
     /// the eigenvalues.
     pub inertia_checks: Option<InertiaChecks>,
@@ -235,6 +241,10 @@ struct Ipm<'p, P: Problem + ?Sized> {
     /// Time spent in the problem's functions (and, for the restoration phase's
     /// inner solve, its factorizations are added to `kkt.seconds`).
     eval_seconds: f64,
+    /// Set by `finish` when `kkt` holds the factorization at the solution
+    /// (`Options::keep_factorization`): the parameter derivatives there and
+    /// the factorization's seconds.
+    kept: Option<(ParamDerivatives, f64)>,
 }
 
 impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
@@ -696,6 +706,7 @@ fn solve_unscaled<P: Problem + ?Sized>(
         log: Vec::new(),
         message,
         sensitivity: None,
+        parametric: None,
         inertia_checks: None,
         delayed_pivots: 0,
         objective_scaling: 1.0,
@@ -794,12 +805,28 @@ fn solve_unscaled<P: Problem + ?Sized>(
         gbuf: Vec::new(),
         start: t0,
         eval_seconds: 0.0,
+        kept: None,
     };
-    run(
+    let mut sol = run(
         &mut ipm,
         x0,
         start.filter(|ws| ws.x.len() == n && ws.lambda.len() == m),
-    )
+    );
+    if let Some((derivatives, factor_seconds)) = ipm.kept.take() {
+        let step = ParametricStep::new(parametric::Parts {
+            n_params: ipm.p.n_params(),
+            kkt: ipm.kkt,
+            n,
+            nw: ipm.nw,
+            m,
+            con_scale: ipm.con_scale,
+            obj_scale: ipm.obj_scale,
+            derivatives,
+            factor_seconds,
+        });
+        sol.parametric = Some(std::sync::Arc::new(std::sync::Mutex::new(step)));
+    }
+    sol
 }
 
 fn push_into_bounds(v: f64, lo: f64, hi: f64, has_l: bool, has_u: bool, kappa: f64) -> f64 {
@@ -1353,11 +1380,20 @@ fn finish<P: Problem + ?Sized>(
         .map(|i| y.get(i).copied().unwrap_or(0.0) * ipm.con_scale[i] / ipm.obj_scale)
         .collect();
     let dual = log.last().map_or(f64::NAN, |l| l.inf_du);
-    let sensitivity = if ipm.opts.sensitivity && status.is_success() {
-        sensitivities(ipm, w, y, zl, zu)
-    } else {
-        None
+    let seconds = ipm.start.elapsed().as_secs_f64();
+    let at_solution =
+        if (ipm.opts.sensitivity || ipm.opts.keep_factorization) && status.is_success() {
+            factor_at_solution(ipm, w, y, zl, zu)
+        } else {
+            None
+        };
+    let sensitivity = match &at_solution {
+        Some((pd, _)) if ipm.opts.sensitivity => Some(sensitivities(ipm, pd)),
+        _ => None,
     };
+    if ipm.opts.keep_factorization {
+        ipm.kept = at_solution;
+    }
     Solution {
         status,
         x,
@@ -1374,12 +1410,13 @@ fn finish<P: Problem + ?Sized>(
         iterations,
         constraint_violation: viol,
         dual_infeasibility: dual,
-        seconds: ipm.start.elapsed().as_secs_f64(),
+        seconds,
         eval_seconds: ipm.eval_seconds,
         linear_solver_seconds: ipm.kkt.seconds,
         log,
         message,
         sensitivity,
+        parametric: None,
         inertia_checks: ipm
             .opts
             .check_inertia
@@ -1390,24 +1427,18 @@ fn finish<P: Problem + ?Sized>(
     }
 }
 
-/// Solve the KKT system at the solution once per parameter: K ds = -d(KKT)/dp.
-/// The bound multipliers enter through Σ (at convergence, z/s is large on active
-/// bounds, which fixes those variables to first order).
-fn sensitivities<P: Problem + ?Sized>(
+/// The KKT matrix at the solution, factored (the last iteration's was at the
+/// iterate before), and the parameter derivatives there; with the seconds
+/// the factorization took. None if no regularization gives the inertia.
+fn factor_at_solution<P: Problem + ?Sized>(
     ipm: &mut Ipm<'_, P>,
     w: &[f64],
     y: &[f64],
     zl: &[f64],
     zu: &[f64],
-) -> Option<Sensitivity> {
-    let (n, m, nw) = (ipm.n, ipm.m, ipm.nw);
-    let np = ipm.p.n_params();
-    if np == 0 {
-        return Some(Sensitivity {
-            dx_dp: Vec::new(),
-            dlambda_dp: Vec::new(),
-        });
-    }
+) -> Option<(ParamDerivatives, f64)> {
+    let clock = Instant::now();
+    let (n, m) = (ipm.n, ipm.m);
     let (sl, su) = ipm.slacks(w);
     let sigma = ipm.sigma(&sl, &su, zl, zu);
     ipm.jac(w);
@@ -1416,6 +1447,15 @@ fn sensitivities<P: Problem + ?Sized>(
     let x = w[..n].to_vec();
     let lam: Vec<f64> = (0..m).map(|i| y[i] * ipm.con_scale[i]).collect();
     let pd = ipm.p.parameter_derivatives(&x, ipm.obj_scale, &lam);
+    Some((pd, clock.elapsed().as_secs_f64()))
+}
+
+/// Solve the factored KKT system at the solution once per parameter: K ds =
+/// -d(KKT)/dp. The bound multipliers enter through Σ (at convergence, z/s is
+/// large on active bounds, which fixes those variables to first order).
+fn sensitivities<P: Problem + ?Sized>(ipm: &mut Ipm<'_, P>, pd: &ParamDerivatives) -> Sensitivity {
+    let (n, m, nw) = (ipm.n, ipm.m, ipm.nw);
+    let np = ipm.p.n_params();
     let mut dx_dp = Vec::with_capacity(np);
     let mut dlambda_dp = Vec::with_capacity(np);
     for k in 0..np {
@@ -1438,5 +1478,5 @@ fn sensitivities<P: Problem + ?Sized>(
                 .collect(),
         );
     }
-    Some(Sensitivity { dx_dp, dlambda_dp })
+    Sensitivity { dx_dp, dlambda_dp }
 }

@@ -86,6 +86,11 @@ impl<'p, P: Problem + ?Sized> UserScaled<'p, P> {
                 }
             }
         }
+        if let Some(step) = &sol.parametric {
+            if let Ok(mut step) = step.lock() {
+                step.set_user_scaling(self.dx.clone(), self.dg.clone());
+            }
+        }
         let (xl, xu, gl, gu) = self.inner.bounds();
         let mut g = vec![0.0; self.inner.m()];
         self.inner.constraints(&sol.x, &mut g);

@@ -74,6 +74,12 @@ pub struct Options {
     /// After a successful solve, compute the sensitivity of the solution to every
     /// parameter of the problem (one more factorization, one solve per parameter).
     pub sensitivity: bool,
+    /// After a successful solve, keep the KKT matrix at the solution factored
+    /// in [`super::Solution::parametric`], for sensitivity steps in a
+    /// direction known only later (adaptive horizons, thesis 6.9: Δp is the
+    /// plant's next state). One more factorization, not counted in the
+    /// solve's seconds.
+    pub keep_factorization: bool,
     /// Use the feasibility restoration phase when the line search fails (off
     /// inside the restoration phase itself, which must not recurse).
     pub restoration: bool,
@@ -127,6 +133,7 @@ impl Default for Options {
             scaling_min_value: 1e-8,
             obj_scaling_factor: 1.0,
             sensitivity: false,
+            keep_factorization: false,
             restoration: true,
             on_iteration: None,
             print_level: 0,

@@ -275,6 +275,7 @@ pub(super) fn restore<P: Problem + ?Sized>(ipm: &mut Ipm<'_, P>, start: Start<'_
             .min(Options::default().acceptable_tol),
         restoration: false,
         sensitivity: false,
+        keep_factorization: false,
         // Its iterations count from 0 on another objective; the regular
         // phase's log goes on after it.
         on_iteration: None,

@@ -1,0 +1,127 @@
+//! The KKT matrix at a solution, factored and kept after the solve: the
+//! sensitivity step of sIPOPT (thesis 6.6-6.9) for a parameter change known
+//! only later. Adaptive horizons need it so: the direction Δp = x_{k+1} − x_k
+//! is the plant's next state, measured after the control is applied, while
+//! the factorization is the solve's.
+//!
+//! Invariant: the factorization, the scaling and the parameter derivatives
+//! are those of one solution; nothing here evaluates the problem again.
+
+use super::kkt::Kkt;
+use crate::solve::problem::ParamDerivatives;
+use std::time::Instant;
+
+/// The factored KKT system at a solution and the parameter derivatives there.
+pub struct ParametricStep {
+    kkt: Kkt,
+    n: usize,
+    nw: usize,
+    m: usize,
+    n_params: usize,
+    con_scale: Vec<f64>,
+    obj_scale: f64,
+    /// d(∇L)/dp and dg/dp at the solution, in the solver's units (user
+    /// scale factors applied).
+    derivatives: ParamDerivatives,
+    /// The user scale factors D_x, D_g, when the solver saw the problem
+    /// through them: steps are turned back into the problem's units.
+    user_scaling: Option<(Vec<f64>, Vec<f64>)>,
+    /// The factorization at the solution (it is not the last iteration's,
+    /// whose matrix was at the previous iterate).
+    pub factor_seconds: f64,
+}
+
+/// The first-order change of a solution for a change of its parameters.
+#[derive(Debug, Clone)]
+pub struct ParametricChange {
+    pub dx: Vec<f64>,
+    pub dlambda: Vec<f64>,
+    /// The backsolve (and its refinement).
+    pub seconds: f64,
+}
+
+impl std::fmt::Debug for ParametricStep {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ParametricStep")
+            .field("n", &self.n)
+            .field("m", &self.m)
+            .field("n_params", &self.n_params)
+            .field("factor_seconds", &self.factor_seconds)
+            .finish()
+    }
+}
+
+pub(super) struct Parts {
+    pub kkt: Kkt,
+    pub n: usize,
+    pub nw: usize,
+    pub m: usize,
+    pub n_params: usize,
+    pub con_scale: Vec<f64>,
+    pub obj_scale: f64,
+    pub derivatives: ParamDerivatives,
+    pub factor_seconds: f64,
+}
+
+impl ParametricStep {
+    pub(super) fn new(p: Parts) -> ParametricStep {
+        ParametricStep {
+            kkt: p.kkt,
+            n: p.n,
+            nw: p.nw,
+            m: p.m,
+            n_params: p.n_params,
+            con_scale: p.con_scale,
+            obj_scale: p.obj_scale,
+            derivatives: p.derivatives,
+            user_scaling: None,
+            factor_seconds: p.factor_seconds,
+        }
+    }
+
+    pub fn n_params(&self) -> usize {
+        self.n_params
+    }
+
+    pub(crate) fn set_user_scaling(&mut self, dx: Vec<f64>, dg: Vec<f64>) {
+        self.user_scaling = Some((dx, dg));
+    }
+
+    /// K ds = −(∂φ/∂p) dp, one backsolve: the solution's first-order change
+    /// (primal variables and constraint multipliers) for the parameter
+    /// change `dp`. Bound multipliers enter through Σ, which at convergence
+    /// holds active bounds fixed to first order (no active-set change, as
+    /// sIPOPT). None when `dp` has the wrong length.
+    pub fn step(&mut self, dp: &[f64]) -> Option<ParametricChange> {
+        if dp.len() != self.n_params {
+            return None;
+        }
+        let clock = Instant::now();
+        let (n, nw, m) = (self.n, self.nw, self.m);
+        let mut rhs = vec![0.0; nw + m];
+        for &(j, k, v) in &self.derivatives.mixed {
+            rhs[j] -= v * dp[k];
+        }
+        for &(i, k, v) in &self.derivatives.jacobian {
+            rhs[nw + i] -= self.con_scale[i] * v * dp[k];
+        }
+        self.kkt.ldlt.solve(&mut rhs, 3);
+        let mut dx = rhs[..n].to_vec();
+        let mut dlambda: Vec<f64> = (0..m)
+            .map(|i| rhs[nw + i] * self.con_scale[i] / self.obj_scale)
+            .collect();
+        if let Some((sx, sg)) = &self.user_scaling {
+            for (v, d) in dx.iter_mut().zip(sx) {
+                *v /= d;
+            }
+            for (v, d) in dlambda.iter_mut().zip(sg) {
+                *v *= d;
+            }
+        }
+        Some(ParametricChange {
+            dx,
+            dlambda,
+            seconds: clock.elapsed().as_secs_f64(),
+        })
+    }
+}
