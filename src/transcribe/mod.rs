@@ -24,6 +24,7 @@
 #![allow(clippy::needless_range_loop)]
 
 mod build;
+mod horizon;
 mod kernel_nlp;
 pub mod nl;
 pub mod radau;
@@ -36,7 +37,7 @@ use crate::expr::kernel::{KernelId, KernelSet};
 use crate::jit::evaluator::{Evaluator, Part};
 pub use crate::model::Guess;
 use crate::model::{ControlHold, CostSampling, Model, OnSetpointChange, VarId, VarKind};
-use crate::solve::Problem;
+use crate::solve::{ParamDerivatives, Problem};
 use radau::Radau;
 use std::sync::Arc;
 
@@ -362,6 +363,10 @@ pub struct CollocatedNlp {
     /// the same quantity one element later.
     shift_var: Vec<usize>,
     shift_row: Vec<usize>,
+    /// The element of each variable and row (None: x_0, the initial rows
+    /// and the terminal parts), for warm starts across horizons.
+    var_elem: Vec<Option<usize>>,
+    row_elem: Vec<Option<usize>>,
     /// z_N, per state; the terminal region's row; Jacobian entries of that row
     /// per state; Hessian entries (index, i, j) of the terminal terms.
     end_vars: Vec<usize>,
@@ -506,6 +511,8 @@ impl CollocatedNlp {
             elastic_rows,
             shift_var,
             shift_row,
+            var_elem: vars.elem,
+            row_elem: rows.elem,
             end_vars,
             terminal_row,
             stabilizing_row,
@@ -520,7 +527,7 @@ impl CollocatedNlp {
     ///
     /// The cold initial guess follows: states as [`Guess`] says from the new
     /// initial state (controls and algebraics keep theirs).
-    pub(crate) fn set_initial_state(&mut self, x0: &[f64]) {
+    pub fn set_initial_state(&mut self, x0: &[f64]) {
         let (nx, kk) = (self.states.len(), self.radau.k);
         for (s, &v) in x0.iter().enumerate().take(nx) {
             self.gl[s] = v;
@@ -1067,6 +1074,28 @@ impl Problem for CollocatedNlp {
 
     fn variable_name(&self, j: usize) -> String {
         self.var_names[j].clone()
+    }
+
+    /// The initial state x_0 = p: the parameters of the NLP's sensitivity
+    /// (thesis 6.3-6.9), the first rows, each `x_0[s] = p_s`.
+    fn n_params(&self) -> usize {
+        self.states.len()
+    }
+
+    fn parameter_derivatives(
+        &mut self,
+        _x: &[f64],
+        _sigma: f64,
+        _lambda: &[f64],
+    ) -> ParamDerivatives {
+        ParamDerivatives {
+            mixed: Vec::new(),
+            jacobian: (0..self.states.len()).map(|s| (s, s, -1.0)).collect(),
+        }
+    }
+
+    fn param_name(&self, k: usize) -> String {
+        format!("initial {}", self.model.var(self.states[k]).name)
     }
 
     fn user_scaling(&self) -> Option<(Vec<f64>, Vec<f64>)> {

@@ -174,11 +174,24 @@ fn spec_of(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, Error> {
             on_change: st.on_change,
         }),
     };
-    if sc.adaptive.is_some() {
-        return Err(format!(
-            "scenario `{}` asks for adaptive horizons (Algorithm 48), which the controller does not run yet",
-            sc.name
-        ).into());
+    // The horizon of the first NLP: N_0 = N_max (Algorithm 48, step 2).
+    let mut horizon = horizon;
+    if let Some(a) = sc.adaptive {
+        if !matches!(terminal, TerminalCondition::Qih { .. }) {
+            return Err(format!(
+                "scenario `{}` asks for adaptive horizons, which cut the horizon where the prediction enters the terminal region: give it `terminal = qih(...)`",
+                sc.name
+            )
+            .into());
+        }
+        if stabilizing.is_some() {
+            return Err(format!(
+                "scenario `{}` combines adaptive horizons with a stabilizing constraint, whose bound V_(k-1) is a sum over a fixed horizon: use one or the other",
+                sc.name
+            )
+            .into());
+        }
+        horizon = a.n_max;
     }
     if sc.objective.is_empty() {
         return Err(format!("scenario `{}` gives no `objective`", sc.name).into());
