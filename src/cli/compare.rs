@@ -35,7 +35,10 @@ pub struct Args {
     #[arg(long, value_name = "FILE")]
     json: Option<String>,
     /// Write the figure: every case's distance to the setpoint (and, for small
-    /// models, each state and control), nominal and uncertain side by side (SVG)
+    /// models, each state and control), nominal and uncertain side by side
+    /// (SVG); with adaptive horizons among the cases, the thesis's four panels
+    /// (Figures 6.4-6.7: distance with the terminal region's radius,
+    /// controls, horizon, solve time)
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<String>,
     /// Write each run's steps as CSV into this folder (`SCENARIO.csv`), as
@@ -143,10 +146,21 @@ pub fn run(args: Args) -> Result<bool, String> {
         if uncertainty.is_some() {
             columns.push(("with uncertainty", compare::runs_of(&jobs, &runs, true)));
         }
-        report::compare::plot(&columns, p).map_err(|e| format!("cannot plot to `{p}`: {e}"))?;
+        let all = columns
+            .iter()
+            .flat_map(|(_, runs)| runs.iter().map(|r| r.1));
+        let drawn = if report::horizon::any_adaptive(all) {
+            report::horizon::plot(&columns, p)
+        } else {
+            report::compare::plot(&columns, p)
+        };
+        drawn.map_err(|e| format!("cannot plot to `{p}`: {e}"))?;
     }
     println!("{}", report::compare::markdown(&table));
     println!("{}", report::compare::details(&table));
+    if let Some(lines) = report::compare::solve_time_savings(&table) {
+        println!("{lines}");
+    }
     Ok(runs.iter().all(Result::is_ok))
 }
 

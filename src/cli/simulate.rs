@@ -216,7 +216,13 @@ fn run_closed_loop(args: &Args, scenario: &str) -> Result<bool, String> {
         write(p, report::closed_loop::run_json(&run)?)?;
     }
     if let Some(p) = &args.plot {
-        report::closed_loop::plot(&run, p).map_err(|e| format!("cannot plot to `{p}`: {e}"))?;
+        // Adaptive horizons: the thesis's four panels (Figures 6.4-6.7).
+        let drawn = if report::horizon::any_adaptive(std::iter::once(&run)) {
+            report::horizon::plot(&[("", vec![(run.scenario.as_str(), &run)])], p)
+        } else {
+            report::closed_loop::plot(&run, p)
+        };
+        drawn.map_err(|e| format!("cannot plot to `{p}`: {e}"))?;
     }
     println!("{}", super::pretty(&summary)?);
     if let Some(ds) = &settings.delta_sweep {

@@ -20,6 +20,10 @@
 //! the plant left its model's domain. A plan whose simulation fails is
 //! rejected like a failed NLP: the shifted previous plan is applied.
 
+mod adaptive;
+
+pub use adaptive::{choose_horizon, HorizonChoice, HorizonRecord};
+
 use super::plant::{ControlProfile, Plant, PlantOptions};
 use super::terminal::{self, TerminalRegion};
 use crate::expr::kernel::{KernelId, KernelSet};
@@ -27,7 +31,7 @@ use crate::jit::evaluator::{Evaluator, Part};
 use crate::model::{
     Distribution, Guess, Model, OnSetpointChange, PlantModel, Scenario, Start, VarId, VarKind,
 };
-use crate::solve::{self, Status, WarmStart};
+use crate::solve::{self, Problem, Status, WarmStart};
 use crate::transcribe::scenario::{base_values, cost_kernel, point_values, stage_costs};
 use crate::transcribe::{CollocatedNlp, ModelCode, OcpSpec, SlackSums};
 use rand::{Rng, SeedableRng};
@@ -137,6 +141,11 @@ pub struct StepRecord {
     pub check_seconds: f64,
     pub iterations: usize,
     pub horizon: usize,
+    /// The NLP's size at this step (it changes with adaptive horizons).
+    pub nlp_variables: usize,
+    pub nlp_constraints: usize,
+    /// Adaptive horizons: how `horizon` was chosen.
+    pub adaptive: Option<HorizonRecord>,
     pub status: Status,
     /// The control came from the shifted previous plan (the NLP failed, or
     /// its plan was rejected).
@@ -182,6 +191,13 @@ pub struct Stat {
 }
 
 #[derive(Debug, Clone, Serialize)]
+pub struct HorizonStat {
+    pub mean: f64,
+    pub min: usize,
+    pub max: usize,
+}
+
+#[derive(Debug, Clone, Serialize)]
 pub struct Summary {
     pub scenario: String,
     pub steps: usize,
@@ -196,6 +212,13 @@ pub struct Summary {
     pub solve_seconds: Stat,
     pub check_seconds: Stat,
     pub iterations: Stat,
+    /// The horizons N_k used (constant without adaptive horizons).
+    pub horizon: HorizonStat,
+    /// Adaptive horizons: the sensitivity steps (factorization at the
+    /// solution and backsolve), on top of `solve_seconds`; the retries at
+    /// N_max after a failure at a shorter horizon.
+    pub sensitivity_seconds: Option<Stat>,
+    pub retries: Option<usize>,
     pub failures: usize,
     /// eNMPC-sc: the largest slack ξ^S of the stabilizing row (0 in the
     /// nominal case, Remark 38).
@@ -445,7 +468,10 @@ pub fn run(
         if let Some(ds) = settings.delta_sweep.as_ref().filter(|ds| ds.at == k) {
             sweep = lp.sweep(&ds.deltas);
         }
-        let mut decision = lp.decide(k);
+        if k > 0 {
+            lp.adapt_horizon()?;
+        }
+        let mut decision = lp.decide(k)?;
         let mut record = lp.record(k, &mut decision);
         record.noise = lp.advance_plant(k, &decision.u_elem)?;
         on_step(&record);
@@ -496,6 +522,11 @@ struct Loop<'a> {
     /// How the plant is simulated: the settings' integrator, or one element
     /// of the controller's collocation (`plant = collocation`).
     plant_options: PlantOptions,
+    /// The QIH terminal region in force (its LQR gain starts the tails of
+    /// growing horizons).
+    region: Option<TerminalRegion>,
+    /// Adaptive horizons (Algorithm 48), when the scenario asks for them.
+    adaptive: Option<adaptive::AdaptiveState>,
 }
 
 /// What the controller did at one step.
@@ -512,6 +543,19 @@ struct Decision {
     /// The start whose solution was kept.
     start: Start,
     slacks: SlackSums,
+}
+
+/// One solve and its plan check.
+struct Attempt {
+    sol: solve::Solution,
+    /// The start it solved from (the fallback's warm start).
+    start: Option<WarmStart>,
+    start_kept: Start,
+    /// Solved, and its plan passed the check.
+    ok: bool,
+    solved_plan: Option<Vec<Vec<f64>>>,
+    rejected: Option<String>,
+    check_seconds: f64,
 }
 
 impl<'a> Loop<'a> {
@@ -571,6 +615,11 @@ impl<'a> Loop<'a> {
             recompute_bound: false,
             economic_running: 0.0,
             plant_options,
+            region: first_region.cloned(),
+            adaptive: sc.adaptive.map(|a| {
+                let radius = first_region.map_or(0.0, |r| r.radius);
+                adaptive::AdaptiveState::new(a, radius)
+            }),
         })
     }
 
@@ -595,6 +644,7 @@ impl<'a> Loop<'a> {
                         crate::Error::new(format!("terminal region at step {k}: {e}")).at_step(k)
                     })?;
                 self.nlp.set_terminal(region.spec());
+                self.region = Some(region);
             }
         }
         if let Some(r) = sc.resets.iter().find(|r| r.at == k) {
@@ -636,26 +686,45 @@ impl<'a> Loop<'a> {
     /// Solve from the plant's state (warm from the shifted solution), check
     /// the plan, and choose the element's controls: the new plan's first, or
     /// the shifted previous plan's after a failure (the initial controls
-    /// while there is none).
-    fn decide(&mut self, k: usize) -> Decision {
-        self.nlp.set_initial_state(&self.x);
-        if let Some(st) = self.nlp.spec.stabilizing {
-            let bound = self.stabilizing_bound(st.delta);
-            self.nlp.set_stabilizing_bound(bound);
-        }
+    /// while there is none). With adaptive horizons, a failure at N_k <
+    /// N_max is first solved again at N_max (Assumption 51).
+    fn decide(&mut self, k: usize) -> Result<Decision, LoopError> {
         let mut opts = self.settings.solver.clone();
+        opts.keep_factorization = self.adaptive.is_some();
+        let retry_opts = opts.clone();
         if self.settings.inject_failures.contains(&k) {
             opts.max_iter = 0;
         }
-        let start = self.warm.as_ref().map(|w| shift(&self.nlp, w, &self.x));
-        let (sol, start_kept) = self.solve_from_starts(&opts, start.as_ref());
-        let mut ok = sol.status.is_success();
-        let solved_plan = ok.then(|| self.nlp.trajectory(&sol.x).1);
-        let (mut rejected, mut check_seconds) = (None, 0.0);
-        if let Some(candidate) = solved_plan.as_ref().filter(|_| self.settings.check_plan) {
-            (rejected, check_seconds) = self.check_plan(&candidate[0]);
-            ok &= rejected.is_none();
+        let mut attempt = self.attempt(&opts);
+        if !attempt.ok {
+            if let Some(n_max) = self
+                .adaptive
+                .as_ref()
+                .map(|a| a.settings.n_max)
+                .filter(|&n| n > self.nlp.spec.horizon)
+            {
+                let failed = attempt.sol.status;
+                self.switch_horizon(n_max)?;
+                let mut retry = self.attempt(&retry_opts);
+                retry.sol.iterations += attempt.sol.iterations;
+                retry.sol.seconds += attempt.sol.seconds;
+                retry.sol.log = [std::mem::take(&mut attempt.sol.log), retry.sol.log].concat();
+                attempt = retry;
+                if let Some(ad) = self.adaptive.as_mut() {
+                    ad.record.reason = "retry";
+                    ad.record.retried_after = Some(failed);
+                }
+            }
         }
+        let Attempt {
+            sol,
+            start,
+            start_kept,
+            ok,
+            solved_plan,
+            rejected,
+            check_seconds,
+        } = attempt;
         let u_elem: Vec<f64> = match solved_plan.filter(|_| ok) {
             Some(us) => {
                 self.plan = us;
@@ -676,13 +745,14 @@ impl<'a> Loop<'a> {
                 }
             }
         };
+        self.keep_for_prediction(&sol, ok);
         let stabilizing = self.stabilizing_after(&sol, ok);
         let slacks = if ok {
             self.nlp.slack_sums(&sol.x)
         } else {
             SlackSums::default()
         };
-        Decision {
+        Ok(Decision {
             slacks,
             u_elem,
             sol,
@@ -691,6 +761,36 @@ impl<'a> Loop<'a> {
             check_seconds,
             stabilizing,
             start: start_kept,
+        })
+    }
+
+    /// One solve of the NLP in use from the plant's state (from the start
+    /// moved across horizons, or the shifted previous solution) and the
+    /// check of its plan.
+    fn attempt(&mut self, opts: &solve::Options) -> Attempt {
+        self.nlp.set_initial_state(&self.x);
+        if let Some(st) = self.nlp.spec.stabilizing {
+            let bound = self.stabilizing_bound(st.delta);
+            self.nlp.set_stabilizing_bound(bound);
+        }
+        let across = self.adaptive.as_mut().and_then(|a| a.start.take());
+        let start = across.or_else(|| self.warm.as_ref().map(|w| shift(&self.nlp, w, &self.x)));
+        let (sol, start_kept) = self.solve_from_starts(opts, start.as_ref());
+        let mut ok = sol.status.is_success();
+        let solved_plan = ok.then(|| self.nlp.trajectory(&sol.x).1);
+        let (mut rejected, mut check_seconds) = (None, 0.0);
+        if let Some(candidate) = solved_plan.as_ref().filter(|_| self.settings.check_plan) {
+            (rejected, check_seconds) = self.check_plan(&candidate[0]);
+            ok &= rejected.is_none();
+        }
+        Attempt {
+            sol,
+            start,
+            start_kept,
+            ok,
+            solved_plan,
+            rejected,
+            check_seconds,
         }
     }
 
@@ -874,6 +974,9 @@ impl<'a> Loop<'a> {
             check_seconds: d.check_seconds,
             iterations: d.sol.iterations,
             horizon: self.nlp.spec.horizon,
+            nlp_variables: self.nlp.n(),
+            nlp_constraints: self.nlp.m(),
+            adaptive: self.adaptive.as_ref().map(|a| a.record.clone()),
             status: d.sol.status,
             fallback: !d.ok,
             rejected: d.rejected.take(),
@@ -1002,6 +1105,7 @@ impl LoopRun {
             .map(|r| r.economic_cost)
             .collect::<Option<Vec<f64>>>()
             .map(|v| v.iter().sum());
+        let adaptive = self.records.iter().any(|r| r.adaptive.is_some());
         Summary {
             scenario: self.scenario.clone(),
             steps: self.records.len(),
@@ -1016,6 +1120,23 @@ impl LoopRun {
             solve_seconds: stat(&|r| r.solve_seconds),
             check_seconds: stat(&|r| r.check_seconds),
             iterations: stat(&|r| r.iterations as f64),
+            horizon: HorizonStat {
+                mean: stat(&|r| r.horizon as f64).mean,
+                min: self.records.iter().map(|r| r.horizon).min().unwrap_or(0),
+                max: self.records.iter().map(|r| r.horizon).max().unwrap_or(0),
+            },
+            sensitivity_seconds: adaptive
+                .then(|| stat(&|r| r.adaptive.as_ref().map_or(0.0, |a| a.sensitivity_seconds))),
+            retries: adaptive.then(|| {
+                self.records
+                    .iter()
+                    .filter(|r| {
+                        r.adaptive
+                            .as_ref()
+                            .is_some_and(|a| a.retried_after.is_some())
+                    })
+                    .count()
+            }),
             failures: self.records.iter().filter(|r| r.fallback).count(),
             stabilizing_slack_max: self
                 .records

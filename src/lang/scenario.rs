@@ -9,8 +9,9 @@ use crate::lang::ast::{
 use crate::lang::diag::{closest, Diagnostic};
 use crate::lang::resolve::{Reported, ScenarioCx};
 use crate::model::{
-    Adaptive, ControlHold, CostSampling, Distribution, Guess, Noise, OnSetpointChange, PlantModel,
-    Scenario, Scheduled, SetpointSpec, SigmaRule, SolverSetting, Stabilizing, Terminal, VarId,
+    Adaptive, ControlHold, CostSampling, Distribution, Guess, HorizonEntry, HorizonTest, Noise,
+    OnSetpointChange, PlantModel, Scenario, Scheduled, SetpointSpec, SigmaRule, SolverSetting,
+    Stabilizing, Terminal, VarId,
 };
 use std::collections::HashMap;
 
@@ -33,7 +34,7 @@ pub(crate) const KEYS: &[(&str, &str)] = &[
     ("noise", "additive state noise: `normal(mean, sd)` or `uniform(lo, hi)`, optionally `relative = 1`"),
     ("disturbance", "scheduled disturbance values: `disturbance at 20 = {F = 1.5}`"),
     ("disturbance_noise", "random additive disturbance at every step: `{F = normal(0, 0.1)}`"),
-    ("adaptive", "adaptive horizon (Algorithm 48): `horizon(n_max = 25, n_safety = 5)`"),
+    ("adaptive", "adaptive horizon (Algorithm 48): `horizon(n_max = 25, n_safety = 5, test = endpoint|any, entry = first|last)`"),
     ("stage_cost", "`quadrature` or `element_start` (as the thesis's AMPL models)"),
     ("controls", "`element` (one value per element, held; the default) or `points` (one value per collocation point)"),
     ("guess", "cold initial guess: `constant` (states at the initial state; the default) or `linear` (states linear in time to the setpoint, thesis 3.5.2)"),
@@ -748,7 +749,7 @@ fn adaptive<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Adaptive> {
             "`horizon(n_max = N, n_safety = N)`",
         ));
     }
-    let a = named_args(cx, name, args, &["n_max", "n_safety"])?;
+    let a = named_args(cx, name, args, &["n_max", "n_safety", "test", "entry"])?;
     let (Some(nm), Some(ns)) = (a.get("n_max"), a.get("n_safety")) else {
         return Err(cx.error(
             Diagnostic::error(e.span, "`horizon` needs both `n_max` and `n_safety`")
@@ -771,9 +772,37 @@ fn adaptive<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Adaptive> {
             .with_label("out of range"),
         ));
     }
+    let test = match a.get("test").map(|e| (e, bare(e))) {
+        None => HorizonTest::Endpoint,
+        Some((_, Some("endpoint"))) => HorizonTest::Endpoint,
+        Some((_, Some("any"))) => HorizonTest::Any,
+        Some((e, _)) => {
+            return Err(shape(
+                cx,
+                e.span,
+                "adaptive",
+                "`test = endpoint` (the predicted z_N in X_f, Algorithm 48) or `any` (any predicted state in X_f)",
+            ))
+        }
+    };
+    let entry = match a.get("entry").map(|e| (e, bare(e))) {
+        None => HorizonEntry::First,
+        Some((_, Some("first"))) => HorizonEntry::First,
+        Some((_, Some("last"))) => HorizonEntry::Last,
+        Some((e, _)) => {
+            return Err(shape(
+                cx,
+                e.span,
+                "adaptive",
+                "`entry = first` (the first predicted state in X_f) or `last` (from where the prediction stays in X_f)",
+            ))
+        }
+    };
     Ok(Adaptive {
         n_max: n_max as usize,
         n_safety: n_safety as usize,
+        test,
+        entry,
     })
 }
 

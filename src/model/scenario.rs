@@ -118,11 +118,33 @@ pub enum OnSetpointChange {
     Recompute,
 }
 
-/// Adaptive horizons (thesis Algorithm 48).
+/// Adaptive horizons (thesis Algorithm 48): N_{k+1} = S_T + N_s, clamped to
+/// [N_s, N_max], where S_T is where the predicted states enter X_f.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Adaptive {
     pub n_max: usize,
     pub n_safety: usize,
+    pub test: HorizonTest,
+    pub entry: HorizonEntry,
+}
+
+/// When the prediction counts as reaching the terminal region.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HorizonTest {
+    /// Its endpoint z̃_N is in X_f (Algorithm 48, step 5).
+    Endpoint,
+    /// Any of its states is (the thesis's body text; a soft terminal
+    /// constraint can leave the endpoint slightly outside).
+    Any,
+}
+
+/// Which step of the prediction is S_T.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HorizonEntry {
+    /// The first state in X_f (Algorithm 48, step 6).
+    First,
+    /// The first from which every later state stays in X_f.
+    Last,
 }
 
 /// How a stage cost enters the collocated NLP.

@@ -80,7 +80,7 @@ fn average(
 /// statuses, the largest stabilizing slack; and why a run did not finish.
 pub fn details(c: &Comparison) -> String {
     let mut out = String::from(
-        "| scenario | column | steps | iterations per step (mean / max) | solve s per step (mean / max) | failed | statuses | max ξ^S |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n",
+        "| scenario | column | steps | iterations per step (mean / max) | solve s per step (mean / max) | horizon (mean, min–max) | failed | statuses | max ξ^S |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",
     );
     for row in c.groups.iter().flatten() {
         for (column, s) in [("nominal", &row.nominal), ("uncertain", &row.uncertain)] {
@@ -89,13 +89,16 @@ pub fn details(c: &Comparison) -> String {
                 s.statuses.iter().map(|(k, n)| format!("{k} {n}")).collect();
             let _ = writeln!(
                 out,
-                "| `{}` | {column} | {} | {:.1} / {:.0} | {:.2} / {:.2} | {} | {} | {} |",
+                "| `{}` | {column} | {} | {:.1} / {:.0} | {} / {} | {:.1}, {}–{} | {} | {} | {} |",
                 row.scenario,
                 s.steps,
                 s.iterations.mean,
                 s.iterations.max,
-                s.solve_seconds.mean,
-                s.solve_seconds.max,
+                seconds(s.solve_seconds.mean),
+                seconds(s.solve_seconds.max),
+                s.horizon.mean,
+                s.horizon.min,
+                s.horizon.max,
                 s.failures,
                 statuses.join(", "),
                 s.stabilizing_slack_max
@@ -107,6 +110,62 @@ pub fn details(c: &Comparison) -> String {
         }
     }
     out
+}
+
+/// Seconds to three digits, however small (a quad tank's NLP takes 1 ms).
+fn seconds(v: f64) -> String {
+    if v >= 0.1 {
+        format!("{v:.2}")
+    } else {
+        format!("{v:.2e}")
+    }
+}
+
+/// Where a group compares horizons (any run chose them adaptively): each
+/// later case's mean solve time against the group's first, per column, the
+/// saving in percent (thesis 6.5: 46 % and 33 %), and the horizons used.
+pub fn solve_time_savings(c: &Comparison) -> Option<String> {
+    let mut out = String::new();
+    for group in &c.groups {
+        if !group.iter().any(|r| {
+            [&r.nominal, &r.uncertain]
+                .iter()
+                .any(|s| s.as_ref().is_some_and(|s| s.sensitivity_seconds.is_some()))
+        }) {
+            continue;
+        }
+        let Some(base) = group.first() else { continue };
+        for row in &group[1..] {
+            for (column, ours, theirs) in [
+                ("nominal", &row.nominal, &base.nominal),
+                ("with uncertainty", &row.uncertain, &base.uncertain),
+            ] {
+                let (Some(a), Some(b)) = (ours, theirs) else {
+                    continue;
+                };
+                let with_sens = |s: &Summary| {
+                    s.solve_seconds.mean + s.sensitivity_seconds.as_ref().map_or(0.0, |x| x.mean)
+                };
+                let _ = writeln!(
+                    out,
+                    "{column}: `{}` {:.4} s per NLP (N {:.1} on average, {}-{}) against `{}` {:.4} s (N {:.1}): {:.0} % less; with the sensitivity steps {:.4} s against {:.4} s, {:.0} % less",
+                    row.scenario,
+                    a.solve_seconds.mean,
+                    a.horizon.mean,
+                    a.horizon.min,
+                    a.horizon.max,
+                    base.scenario,
+                    b.solve_seconds.mean,
+                    b.horizon.mean,
+                    100.0 * (1.0 - a.solve_seconds.mean / b.solve_seconds.mean),
+                    with_sens(a),
+                    with_sens(b),
+                    100.0 * (1.0 - with_sens(a) / with_sens(b)),
+                );
+            }
+        }
+    }
+    (!out.is_empty()).then_some(out)
 }
 
 /// The figure: per column (nominal, with uncertainty), the distance to the
@@ -155,13 +214,13 @@ pub fn plot(columns: &[(&str, Vec<(&str, &LoopRun)>)], path: &str) -> Result<(),
     Ok(())
 }
 
-struct Series<'a> {
-    name: &'a str,
-    points: Vec<(f64, f64)>,
+pub(super) struct Series<'a> {
+    pub name: &'a str,
+    pub points: Vec<(f64, f64)>,
 }
 
 /// Every case's curve in one panel (a log axis for `log`).
-fn cases_panel(
+pub(super) fn cases_panel(
     area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
     title: &str,
     series: &[Series],

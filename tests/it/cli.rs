@@ -907,12 +907,14 @@ fn simulate_says_when_nlps_end_acceptable_rather_than_optimal() {
 /// every other bad input is.
 #[test]
 fn a_refused_scenario_is_named_by_file_line_and_column() {
-    let (code, _, err) = nmpcc(&["solve", "models/quad_tank.nmpc", "--scenario", "ahnmpc"]);
+    let file = "tests/data/adaptive_refused.nmpc";
+    let (code, _, err) = nmpcc(&["solve", file, "--scenario", "endpoint_only"]);
     assert_eq!(code, 1);
     assert!(
-        err.contains("error: models/quad_tank.nmpc:62:1: scenario `ahnmpc`"),
+        err.contains(&format!("error: {file}:11:1: scenario `endpoint_only`")),
         "{err}"
     );
+    assert!(err.contains("terminal = qih"), "{err}");
 }
 
 /// The tables of docs/results.md that benches/docs_tables.py generates are
@@ -1139,4 +1141,61 @@ fn regularization_weights_on_do_mpcs_cstr() {
     );
     let w = nalgebra::DMatrix::from_diagonal(&nalgebra::DVector::from_vec(r.weights.clone()));
     assert!((h + w).symmetric_eigenvalues().min() > 0.0);
+}
+
+/// `simulate --scenario ahnmpc` writes the horizon decisions in its CSV and
+/// JSON and draws the four panels; `compare` of the fixed and the adaptive
+/// horizon prints the saving in solve time.
+#[test]
+fn adaptive_horizons_from_the_command_line() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_ah_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (csv, json, svg) = (dir.join("a.csv"), dir.join("a.json"), dir.join("a.svg"));
+    let (code, _, err) = nmpcc(&[
+        "simulate",
+        "models/quad_tank.nmpc",
+        "--scenario",
+        "ahnmpc",
+        "--bound",
+        "0.00351,1.98",
+        "--steps",
+        "20",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let header: Vec<&str> = table.lines().next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let row20: Vec<&str> = table.lines().last().unwrap().split(',').collect();
+    assert_eq!(row20[column("horizon_reason")], "prediction");
+    assert_eq!(row20[column("horizon")], "5");
+    assert_eq!(row20[column("in_region")], "true");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(summary["horizon"]["max"], 25);
+    assert_eq!(summary["horizon"]["min"], 5);
+    assert!(summary["sensitivity_seconds"]["mean"].as_f64().unwrap() > 0.0);
+    assert!(std::fs::read_to_string(&svg)
+        .unwrap()
+        .contains("horizon N_k"));
+    let (code, out, err) = nmpcc(&[
+        "compare",
+        "models/quad_tank.nmpc",
+        "--cases",
+        "nmpc, ahnmpc",
+        "--bound",
+        "0.00351,1.98",
+        "--steps",
+        "20",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("nominal: `ahnmpc`") && out.contains("% less"),
+        "{out}"
+    );
 }

@@ -3,6 +3,7 @@
 
 mod common;
 
+mod adaptive;
 mod cli;
 mod closed_loop;
 mod compare;

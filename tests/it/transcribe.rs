@@ -318,15 +318,15 @@ fn the_abcd_cstr_problem_solves() {
 }
 
 #[test]
-fn scenarios_with_features_not_built_yet_are_refused() {
-    let (rel, scenario) = ("models/quad_tank.nmpc", "ahnmpc");
+fn scenarios_the_controller_cannot_run_are_refused() {
+    let (rel, scenario) = ("tests/data/adaptive_refused.nmpc", "endpoint_only");
     let model = common::compile_repo_file(rel, &Options::default())
         .model
         .unwrap();
     let code = common::code(&model);
     let sc = model.scenario_by_name(scenario).unwrap();
     let err = ocp_spec(&code, sc).unwrap_err();
-    assert!(err.message.contains("yet"), "{err}");
+    assert!(err.message.contains("terminal region"), "{err}");
     assert_eq!(err.span, Some(sc.span), "the error points at the scenario");
 }
 
