@@ -28,6 +28,8 @@ import tempfile
 import sys
 
 NMPCC = "target/release/nmpcc"
+# --check: figures go to a temporary folder, not into docs/.
+CHECK = False
 
 
 def run_json(*args):
@@ -103,11 +105,21 @@ def closed_loop(file, scenario):
 
 
 def quad_tank_loops():
-    nominal = closed_loop("models/quad_tank.nmpc", "nmpc")["tracking_cost_sum"]
-    noise = closed_loop("models/quad_tank.nmpc", "nmpc_noise")["tracking_cost_sum"]
+    # The same noise realization for both controllers (`compare`): Table 6.3.
+    figure = "docs/figures/quad_tank_ahnmpc.svg"
+    if CHECK:
+        figure = os.path.join(tempfile.gettempdir(), "quad_tank_ahnmpc.svg")
+    c = compare("models/quad_tank.nmpc", "nmpc, ahnmpc", "nmpc_noise", figure)
+    by_name = {r["scenario"]: r for g in c["groups"] for r in g}
+    ours = lambda s: [f"{by_name[s][col]['tracking_cost_sum']:.4f}" for col in ("nominal", "uncertain")]
     return table(
-        ["Σ x'Qx + u'Ru", "nominal", "with noise"],
-        [["thesis, NMPC", "5.468e4", "5.9644e4"], ["nmpcc", sci(nominal, 4), sci(noise, 4)]],
+        ["Σ_{k=0}^{149} x'Qx + u'Ru", "nominal", "with noise"],
+        [
+            ["thesis, NMPC", "5.468e4", "5.9644e4"],
+            ["thesis, AH-NMPC", "5.468e4", "5.9645e4"],
+            ["nmpcc, NMPC (`nmpc`)", *ours("nmpc")],
+            ["nmpcc, AH-NMPC (`ahnmpc`)", *ours("ahnmpc")],
+        ],
     )
 
 
@@ -232,7 +244,7 @@ def stamp():
 
 
 def main():
-    global NMPCC
+    global NMPCC, CHECK
     ap = argparse.ArgumentParser()
     ap.add_argument("--nmpcc", default=NMPCC)
     ap.add_argument("--doc", default="docs/results.md")
@@ -241,6 +253,7 @@ def main():
     ap.add_argument("--fast", action="store_true", help="leave out the tables in SLOW")
     a = ap.parse_args()
     NMPCC = a.nmpcc
+    CHECK = a.check
     text = open(a.doc).read()
     when = stamp()
     changed = []

@@ -42,7 +42,7 @@ pub fn csv_header(state_names: &[String], control_names: &[String]) -> String {
         let _ = write!(out, ",{}", csv_field(&format!("ss({n})")));
     }
     out.push_str(
-        ",tracking_cost,economic_cost,economic_cost_running,economic_stage,economic_setpoint,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected,start,slack_constraints,slack_terminal,sc_bound,sc_value,sc_stage_cost,sc_slack,sc_multiplier,nlp_variables,nlp_constraints,horizon_reason,entry,predicted_end_distance,region_radius,in_region,sensitivity_seconds,prediction_error,retried_after\n",
+        ",tracking_cost,economic_cost,economic_cost_running,economic_stage,economic_setpoint,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected,start,slack_constraints,slack_terminal,sc_bound,sc_value,sc_stage_cost,sc_slack,sc_multiplier,nlp_variables,nlp_constraints,horizon_reason,entry,predicted_end_distance,region_radius,in_region,sensitivity_seconds,prediction_error,retried_after,switch_seconds\n",
     );
     out
 }
@@ -112,7 +112,7 @@ pub fn csv_row(r: &StepRecord) -> String {
         Some(a) => {
             let _ = write!(
                 out,
-                ",{},{},{},{},{},{},{},{}",
+                ",{},{},{},{},{},{},{},{},{}",
                 a.reason,
                 a.entry.map(|e| e.to_string()).unwrap_or_default(),
                 opt(a.predicted_end_distance),
@@ -120,10 +120,11 @@ pub fn csv_row(r: &StepRecord) -> String {
                 a.in_region,
                 a.sensitivity_seconds,
                 opt(a.prediction_error),
-                a.retried_after.map(|s| s.name()).unwrap_or_default()
+                a.retried_after.map(|s| s.name()).unwrap_or_default(),
+                a.switch_seconds
             );
         }
-        None => out.push_str(",,,,,,,,"),
+        None => out.push_str(",,,,,,,,,"),
     }
     out.push('\n');
     out

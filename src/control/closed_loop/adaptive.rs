@@ -40,6 +40,9 @@ pub struct HorizonRecord {
     /// The NLP at the chosen horizon failed with this status before the
     /// retry at N_max.
     pub retried_after: Option<Status>,
+    /// Switching to this horizon: the NLP built (first use) or taken from
+    /// the ones kept, and the warm start moved across (0: no switch).
+    pub switch_seconds: f64,
 }
 
 /// What the prediction for the next step starts from.
@@ -218,6 +221,7 @@ impl Loop<'_> {
         if n == current {
             return Ok(());
         }
+        let clock = std::time::Instant::now();
         let ad = self
             .adaptive
             .as_mut()
@@ -258,6 +262,7 @@ impl Loop<'_> {
             .expect("adaptive state checked above");
         ad.nlps[current] = Some(previous);
         ad.start = start;
+        ad.record.switch_seconds += clock.elapsed().as_secs_f64();
         Ok(())
     }
 
