@@ -527,6 +527,9 @@ struct Loop<'a> {
     region: Option<TerminalRegion>,
     /// Adaptive horizons (Algorithm 48), when the scenario asks for them.
     adaptive: Option<adaptive::AdaptiveState>,
+    /// A setpoint change or state reset at this step (`setpoint`, `reset`):
+    /// the next horizon is N_max whatever the prediction says.
+    schedule_event: Option<&'static str>,
 }
 
 /// What the controller did at one step.
@@ -620,6 +623,7 @@ impl<'a> Loop<'a> {
                 let radius = first_region.map_or(0.0, |r| r.radius);
                 adaptive::AdaptiveState::new(a, radius)
             }),
+            schedule_event: None,
         })
     }
 
@@ -637,6 +641,7 @@ impl<'a> Loop<'a> {
             self.setpoint = point_values(self.code, &s.value, &self.nominal)
                 .map_err(|e| e.context(format!("setpoint at step {k}")).at_step(k))?;
             self.forget_stabilizing_value();
+            self.schedule_event = Some("setpoint");
             self.nlp.set_setpoint(self.setpoint.clone());
             if let Some(first) = self.first_region {
                 let region =
@@ -649,6 +654,7 @@ impl<'a> Loop<'a> {
         }
         if let Some(r) = sc.resets.iter().find(|r| r.at == k) {
             self.forget_stabilizing_value();
+            self.schedule_event = Some("reset");
             for &(v, val) in &r.value {
                 if let Some(s) = self.states.iter().position(|w| *w == v) {
                     self.x[s] = val;

@@ -113,7 +113,11 @@ fn a_reset_sends_the_horizon_back_to_n_max_and_it_stays_in_range() {
         "{horizons:?}"
     );
     assert_eq!((horizons[0], horizons[50]), (25, 25), "{horizons:?}");
-    assert_eq!(r.records[50].adaptive.as_ref().unwrap().reason, "outside");
+    let at_reset = r.records[50].adaptive.as_ref().unwrap();
+    assert_eq!(at_reset.reason, "reset");
+    // The prediction itself (made before the reset was known to it, from the
+    // reset state) ends far outside X_f too.
+    assert!(!at_reset.in_region && at_reset.predicted_end_distance.unwrap() > 1.0);
     assert_eq!(horizons[49], 5, "{horizons:?}");
     assert!(horizons[51] < 25, "{horizons:?}");
     // Where the horizon stays, the prediction is measured against the

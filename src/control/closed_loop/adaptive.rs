@@ -21,9 +21,11 @@ use std::sync::{Arc, Mutex};
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct HorizonRecord {
     /// Why N_k is what it is: `start` (k = 0), `prediction` (S_T + N_s),
-    /// `outside` (the prediction does not reach X_f), `no_prediction` (the
-    /// last step applied a fallback, or the sensitivity step failed),
-    /// `retry` (the NLP at N_k failed and was solved at N_max).
+    /// `outside` (the prediction does not reach X_f), `setpoint` or
+    /// `reset` (N_max after a setpoint change or state reset at this step),
+    /// `no_prediction` (the last step applied a fallback, or the
+    /// sensitivity step failed), `retry` (the NLP at N_k failed and was
+    /// solved at N_max).
     pub reason: &'static str,
     /// S_T: where the prediction enters X_f (None: it does not).
     pub entry: Option<usize>,
@@ -176,9 +178,10 @@ impl Loop<'_> {
             let predicted: Vec<f64> = x.iter().zip(&change.dx).map(|(a, b)| a + b).collect();
             Some(self.nlp.state_profile(&predicted))
         });
+        let event = self.schedule_event.take();
         let next = match &prediction {
             None => {
-                record.reason = "no_prediction";
+                record.reason = event.unwrap_or("no_prediction");
                 settings.n_max
             }
             Some(profile) => {
@@ -193,7 +196,15 @@ impl Loop<'_> {
                 record.entry = choice.entry;
                 record.predicted_end_distance = Some(choice.end_distance);
                 record.in_region = choice.in_region;
-                choice.next
+                match event {
+                    // After a setpoint change or reset, back to N_max (the
+                    // prediction is recorded, not used).
+                    Some(why) => {
+                        record.reason = why;
+                        settings.n_max
+                    }
+                    None => choice.next,
+                }
             }
         };
         let ad = self
