@@ -192,14 +192,7 @@ pub fn plot(columns: &[(&str, Vec<(&str, &LoopRun)>)], path: &str) -> Result<(),
     let panels = root.split_evenly((rows, columns.len()));
     for (c, (title, runs)) in columns.iter().enumerate() {
         let at = |r: usize| &panels[r * columns.len() + c];
-        let series = |value: &dyn Fn(&StepRecord) -> f64| -> Vec<Series> {
-            runs.iter()
-                .map(|(case, run)| Series {
-                    name: case,
-                    points: run.records.iter().map(|r| (r.time, value(r))).collect(),
-                })
-                .collect()
-        };
+        let series = |value: &dyn Fn(&StepRecord) -> f64| series_of(runs, value);
         let distance = series(&|r| r.distance.max(1e-14));
         cases_panel(at(0), &format!("{title}: |x - x_ss|^2"), &distance, true)?;
         if per_variable {
@@ -212,6 +205,19 @@ pub fn plot(columns: &[(&str, Vec<(&str, &LoopRun)>)], path: &str) -> Result<(),
     }
     root.present().map_err(|e| e.to_string())?;
     Ok(())
+}
+
+/// One curve per run: `value` of each step against time.
+pub(super) fn series_of<'a>(
+    runs: &[(&'a str, &LoopRun)],
+    value: &dyn Fn(&StepRecord) -> f64,
+) -> Vec<Series<'a>> {
+    runs.iter()
+        .map(|(case, run)| Series {
+            name: case,
+            points: run.records.iter().map(|r| (r.time, value(r))).collect(),
+        })
+        .collect()
 }
 
 pub(super) struct Series<'a> {

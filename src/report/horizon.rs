@@ -3,7 +3,7 @@
 //! the distance to the setpoint with the terminal region's radius, the
 //! controls' distance to theirs, the horizon N_k and the solve time.
 
-use super::compare::{cases_panel, Series};
+use super::compare::{cases_panel, series_of, Series};
 use crate::control::closed_loop::{LoopRun, StepRecord};
 use plotters::prelude::*;
 
@@ -31,14 +31,7 @@ pub fn plot(columns: &[(&str, Vec<(&str, &LoopRun)>)], path: &str) -> Result<(),
     let panels = root.split_evenly((4, columns.len()));
     for (c, (title, runs)) in columns.iter().enumerate() {
         let at = |r: usize| &panels[r * columns.len() + c];
-        let series = |value: &dyn Fn(&StepRecord) -> f64| -> Vec<Series> {
-            runs.iter()
-                .map(|(case, run)| Series {
-                    name: case,
-                    points: run.records.iter().map(|r| (r.time, value(r))).collect(),
-                })
-                .collect()
-        };
+        let series = |value: &dyn Fn(&StepRecord) -> f64| series_of(runs, value);
         let mut distance = series(&|r| norm(&r.x, &r.setpoint_x).max(1e-12));
         // The radius of X_f in force (from the first adaptive run, or the
         // terminal region of none: then no line).
