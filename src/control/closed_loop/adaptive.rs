@@ -278,10 +278,10 @@ impl Loop<'_> {
     }
 
     /// Elements `old_horizon − 1 ..` of the new NLP's start: from the old
-    /// plan's z_N, the LQR law u = u_ss − K(z − x_ss) (clamped to the
-    /// control bounds) simulated element by element on the model at the
-    /// nominal disturbances. Where the simulation fails, the elements keep
-    /// the repeated last element.
+    /// plan's z_N, if it is in X_f, the LQR law u = u_ss − K(z − x_ss)
+    /// (clamped to the control bounds) simulated element by element on the
+    /// model at the nominal disturbances. Where z_N is outside or the
+    /// simulation fails, the elements keep the repeated last element.
     fn lqr_tail(&mut self, next: &CollocatedNlp, old: &[f64], old_horizon: usize, x: &mut [f64]) {
         let Some(region) = self.region.clone() else {
             return;
@@ -291,6 +291,14 @@ impl Loop<'_> {
             return;
         };
         let target = self.setpoint_states();
+        // The LQR law is the controller inside X_f (6.16-6.19 assume the
+        // old plan ends there). After a setpoint change the old plan ends
+        // in the old region, far from the new one, where the clamped law
+        // drives the simulation anywhere: the repeated last element then.
+        let radius = self.nlp.spec.region().map_or(0.0, |r| r.radius);
+        if distance(&z, &target) > radius {
+            return;
+        }
         let model = &self.code.model;
         let controller_algebraics: Vec<usize> = next
             .code()
