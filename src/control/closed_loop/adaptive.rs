@@ -280,7 +280,7 @@ impl Loop<'_> {
     /// Elements `old_horizon − 1 ..` of the new NLP's start: from the old
     /// plan's z_N, if it is in X_f, the LQR law u = u_ss − K(z − x_ss)
     /// (clamped to the control bounds) simulated element by element on the
-    /// model at the nominal disturbances. Where z_N is outside or the
+    /// model (one collocation element each) at the nominal disturbances. Where z_N is outside or the
     /// simulation fails, the elements keep the repeated last element.
     fn lqr_tail(&mut self, next: &CollocatedNlp, old: &[f64], old_horizon: usize, x: &mut [f64]) {
         let Some(region) = self.region.clone() else {
@@ -306,6 +306,14 @@ impl Loop<'_> {
             .vars_of(VarKind::Algebraic)
             .filter_map(|(v, _)| self.algebraics.iter().position(|w| *w == v))
             .collect();
+        // One element of the controller's own collocation per step: a warm
+        // start needs no error control, and the plant's integrator at 1e-10
+        // took 7.7 s for the train's 20-element tail, as long as the solve.
+        let options = super::PlantOptions {
+            collocation: next.spec.collocation,
+            fixed_step: Some(self.step_len),
+            ..self.plant_options.clone()
+        };
         let mut alg = self.z.clone();
         for e in old_horizon.saturating_sub(1)..next.spec.horizon {
             let u: Vec<f64> = self
@@ -330,7 +338,7 @@ impl Loop<'_> {
             );
             let Ok(step) = self
                 .plant
-                .integrate(&z, &alg, self.step_len, &self.plant_options)
+                .integrate(&z, &alg, self.step_len, &options)
             else {
                 return;
             };
