@@ -1024,7 +1024,20 @@ impl<'a> Loop<'a> {
         let next = self
             .plant
             .integrate(&self.x, &self.z, self.step_len, &self.plant_options)
-            .map_err(|e| crate::Error::new(format!("step {k}: {e}")).at_step(k))?;
+            .map_err(|e| {
+                // A noisy disturbance is the first suspect: say what it was.
+                let noisy: Vec<String> = sc
+                    .disturbance_noise
+                    .iter()
+                    .map(|(v, _)| format!("{} = {:.4}", model.var(*v).name, disturbed[v.index()]))
+                    .collect();
+                let with = if noisy.is_empty() {
+                    String::new()
+                } else {
+                    format!(" (noisy disturbances this step: {})", noisy.join(", "))
+                };
+                crate::Error::new(format!("step {k}: {e}{with}")).at_step(k)
+            })?;
         self.x = next.x;
         self.z = next.z;
         if let Some(noise) = sc.noise {

@@ -336,10 +336,7 @@ impl Loop<'_> {
                 None,
                 &self.nominal,
             );
-            let Ok(step) = self
-                .plant
-                .integrate(&z, &alg, self.step_len, &options)
-            else {
+            let Ok(step) = self.plant.integrate(&z, &alg, self.step_len, &options) else {
                 return;
             };
             let algebraics: Vec<f64> = controller_algebraics.iter().map(|&a| step.z[a]).collect();
