@@ -280,8 +280,9 @@ impl Loop<'_> {
     /// Elements `old_horizon − 1 ..` of the new NLP's start: from the old
     /// plan's z_N, if it is in X_f, the LQR law u = u_ss − K(z − x_ss)
     /// (clamped to the control bounds) simulated element by element on the
-    /// model (one collocation element each) at the nominal disturbances. Where z_N is outside or the
-    /// simulation fails, the elements keep the repeated last element.
+    /// model (one collocation element each) at the nominal disturbances.
+    /// Where z_N is outside or the simulation fails, the elements keep the
+    /// repeated last element.
     fn lqr_tail(&mut self, next: &CollocatedNlp, old: &[f64], old_horizon: usize, x: &mut [f64]) {
         let Some(region) = self.region.clone() else {
             return;
@@ -307,8 +308,9 @@ impl Loop<'_> {
             .filter_map(|(v, _)| self.algebraics.iter().position(|w| *w == v))
             .collect();
         // One element of the controller's own collocation per step: a warm
-        // start needs no error control, and the plant's integrator at 1e-10
-        // took 7.7 s for the train's 20-element tail, as long as the solve.
+        // start needs no error control, and on the train the plant's
+        // integrator at 1e-10 took as long as the solve the tail starts
+        // (docs/performance.md).
         let options = super::PlantOptions {
             collocation: next.spec.collocation,
             fixed_step: Some(self.step_len),
