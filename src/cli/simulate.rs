@@ -218,7 +218,8 @@ fn run_closed_loop(args: &Args, scenario: &str) -> Result<bool, String> {
     if let Some(p) = &args.plot {
         // Adaptive horizons: the thesis's four panels (Figures 6.4-6.7).
         let drawn = if report::horizon::any_adaptive(std::iter::once(&run)) {
-            report::horizon::plot(&[("", vec![(run.scenario.as_str(), &run)])], p)
+            let name = run.scenario.as_str();
+            report::horizon::plot(&[(name, vec![(name, &run)])], p)
         } else {
             report::closed_loop::plot(&run, p)
         };
