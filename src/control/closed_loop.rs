@@ -290,6 +290,16 @@ impl<'a> CostEval<'a> {
     }
 }
 
+/// |a − b|, Euclidean: the thesis's norm of a deviation (all states, or all
+/// controls).
+pub(crate) fn distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(p, q)| (p - q).powi(2))
+        .sum::<f64>()
+        .sqrt()
+}
+
 fn draw(rng: &mut ChaCha8Rng, d: Distribution) -> f64 {
     match d {
         Distribution::Uniform { lo, hi } => lo + (hi - lo) * rng.gen::<f64>(),

@@ -4,20 +4,12 @@
 //! controls' distance to theirs, the horizon N_k and the solve time.
 
 use super::compare::{cases_panel, series_of, Series};
-use crate::control::closed_loop::{LoopRun, StepRecord};
+use crate::control::closed_loop::{distance, LoopRun, StepRecord};
 use plotters::prelude::*;
 
 /// Whether any run chose its horizons (then the figure is this one).
 pub fn any_adaptive<'a>(mut runs: impl Iterator<Item = &'a LoopRun>) -> bool {
     runs.any(|r| r.records.iter().any(|s| s.adaptive.is_some()))
-}
-
-fn norm(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(p, q)| (p - q).powi(2))
-        .sum::<f64>()
-        .sqrt()
 }
 
 /// The figure, a column per entry of `columns` (its title and its runs by
@@ -32,14 +24,15 @@ pub fn plot(columns: &[(&str, Vec<(&str, &LoopRun)>)], path: &str) -> Result<(),
     for (c, (title, runs)) in columns.iter().enumerate() {
         let at = |r: usize| &panels[r * columns.len() + c];
         let series = |value: &dyn Fn(&StepRecord) -> f64| series_of(runs, value);
-        let mut distance = series(&|r| norm(&r.x, &r.setpoint_x).max(1e-12));
+        // The record's distance is |x − x_ss|².
+        let mut states = series(&|r| r.distance.sqrt().max(1e-12));
         // The radius of X_f in force (from the first adaptive run, or the
         // terminal region of none: then no line).
         if let Some((_, run)) = runs
             .iter()
             .find(|(_, r)| r.records.iter().any(|s| s.adaptive.is_some()))
         {
-            distance.push(Series {
+            states.push(Series {
                 name: "X_f radius",
                 points: run
                     .records
@@ -48,8 +41,8 @@ pub fn plot(columns: &[(&str, Vec<(&str, &LoopRun)>)], path: &str) -> Result<(),
                     .collect(),
             });
         }
-        cases_panel(at(0), &format!("{title}: |x - x_ss|"), &distance, true)?;
-        let controls = series(&|r| norm(&r.u, &r.setpoint_u));
+        cases_panel(at(0), &format!("{title}: |x - x_ss|"), &states, true)?;
+        let controls = series(&|r| distance(&r.u, &r.setpoint_u));
         cases_panel(at(1), &format!("{title}: |u - u_ss|"), &controls, false)?;
         let horizons = series(&|r| r.horizon as f64);
         cases_panel(at(2), &format!("{title}: horizon N_k"), &horizons, false)?;

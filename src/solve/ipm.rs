@@ -813,7 +813,7 @@ fn solve_unscaled<P: Problem + ?Sized>(
         start.filter(|ws| ws.x.len() == n && ws.lambda.len() == m),
     );
     if let Some((derivatives, factor_seconds)) = ipm.kept.take() {
-        let step = ParametricStep::new(parametric::Parts {
+        let step = ParametricStep {
             n_params: ipm.p.n_params(),
             kkt: ipm.kkt,
             n,
@@ -822,8 +822,9 @@ fn solve_unscaled<P: Problem + ?Sized>(
             con_scale: ipm.con_scale,
             obj_scale: ipm.obj_scale,
             derivatives,
+            user_scaling: None,
             factor_seconds,
-        });
+        };
         sol.parametric = Some(std::sync::Arc::new(std::sync::Mutex::new(step)));
     }
     sol

@@ -36,8 +36,9 @@ impl Members {
 
 /// For each item of `to`: the item of `from` one element later (element e
 /// takes `from`'s e + 1, past its end its last element's), items of no
-/// element by their order; None where `from` has no such item.
-fn transfer_map(
+/// element by their order; None where `from` has no such item. With `to`
+/// and `from` the same NLP, the receding-horizon shift (`shift_map`).
+pub(super) fn transfer_map(
     to: &[Option<usize>],
     to_horizon: usize,
     from: &[Option<usize>],

@@ -389,19 +389,11 @@ pub struct CollocatedNlp {
 /// condition, and those are created last), so the common prefix is what
 /// corresponds.
 fn shift_map(elem_of: &[Option<usize>], ne: usize) -> Vec<usize> {
-    let mut members: Vec<Vec<usize>> = vec![Vec::new(); ne];
-    for (i, e) in elem_of.iter().enumerate() {
-        if let Some(e) = e {
-            members[*e].push(i);
-        }
-    }
-    let mut map: Vec<usize> = (0..elem_of.len()).collect();
-    for e in 0..ne.saturating_sub(1) {
-        for (&to, &from) in members[e].iter().zip(&members[e + 1]) {
-            map[to] = from;
-        }
-    }
-    map
+    horizon::transfer_map(elem_of, ne, elem_of, ne)
+        .into_iter()
+        .enumerate()
+        .map(|(i, from)| from.unwrap_or(i))
+        .collect()
 }
 
 /// Errors building the NLP (a scenario that asks for what the model cannot do).

@@ -5,8 +5,9 @@
 use crate::common;
 
 use nmpcc::control::closed_loop::{LoopRun, LoopSettings};
-use nmpcc::pipeline::{Prepare, RegionSource, ScenarioProblem};
+use nmpcc::pipeline::{CompiledModel, Prepare, RegionSource, ScenarioProblem};
 use nmpcc::solve::{self, Problem, WarmStart};
+use nmpcc::transcribe::CollocatedNlp;
 
 /// Our fit of the quad tank's nonlinearity bound (docs/results.md, Table
 /// 6.1), so that the tests do not sample it again; the scenario reduces the
@@ -38,25 +39,21 @@ fn run(problem: &ScenarioProblem, steps: usize, inject: &[usize]) -> LoopRun {
     problem.closed_loop(&settings, &mut |_| {}).unwrap()
 }
 
-/// The predicted solution s* + (ds/dp)Δp against the NLP solved at p + Δp:
-/// the error of a first-order prediction falls with |Δp|² (thesis 6.9).
-#[test]
-fn the_sensitivity_prediction_is_exact_to_first_order() {
-    let problem = quad_tank("", "nmpc");
-    let mut nlp = problem.nlp().unwrap();
-    // Near the setpoint, so that no bound becomes active or inactive.
-    let x0 = [15.0, 13.0, 15.0, 20.0];
-    nlp.set_initial_state(&x0);
+/// The predicted solution s* + (ds/dp)Δp against the NLP solved at p + Δp
+/// for Δp = h·direction, h = 0.1 and 0.01: the prediction's largest error
+/// against the re-solve, per h, each asserted far below how far the
+/// solution moved.
+fn prediction_errors(nlp: &mut CollocatedNlp, x0: &[f64], direction: &[f64], tol: f64) -> Vec<f64> {
+    nlp.set_initial_state(x0);
     let opts = solve::Options {
-        tol: 1e-11,
+        tol,
         keep_factorization: true,
         ..Default::default()
     };
-    let base = solve::solve(&mut nlp, &opts, None);
+    let base = solve::solve(nlp, &opts, None);
     assert!(base.status.is_success(), "{:?}", base.status);
     let step = base.parametric.clone().expect("factorization kept");
-    assert_eq!(step.lock().unwrap().n_params(), 4);
-    let direction = [1.0, -0.5, 0.3, 0.8];
+    assert_eq!(step.lock().unwrap().n_params(), x0.len());
     let mut errors = Vec::new();
     for h in [0.1, 0.01] {
         let dp: Vec<f64> = direction.iter().map(|d| h * d).collect();
@@ -64,7 +61,7 @@ fn the_sensitivity_prediction_is_exact_to_first_order() {
         let predicted: Vec<f64> = base.x.iter().zip(&change.dx).map(|(a, b)| a + b).collect();
         let moved: Vec<f64> = x0.iter().zip(&dp).map(|(a, b)| a + b).collect();
         nlp.set_initial_state(&moved);
-        let resolved = solve::solve(&mut nlp, &opts, Some(&WarmStart::from_solution(&base)));
+        let resolved = solve::solve(nlp, &opts, Some(&WarmStart::from_solution(&base)));
         assert!(resolved.status.is_success());
         let n = nlp.n();
         let error = (0..n)
@@ -77,7 +74,61 @@ fn the_sensitivity_prediction_is_exact_to_first_order() {
         assert!(error < 0.05 * moved_by, "h = {h}: {error} vs {moved_by}");
         errors.push(error);
     }
+    errors
+}
+
+/// The error of a first-order prediction falls with |Δp|² (thesis 6.9).
+#[test]
+fn the_sensitivity_prediction_is_exact_to_first_order() {
+    let problem = quad_tank("", "nmpc");
+    let mut nlp = problem.nlp().unwrap();
+    // Near the setpoint, so that no bound becomes active or inactive.
+    let x0 = [15.0, 13.0, 15.0, 20.0];
+    let errors = prediction_errors(&mut nlp, &x0, &[1.0, -0.5, 0.3, 0.8], 1e-11);
     // ... and its error is second order: a tenth of Δp, a hundredth of it.
+    assert!(
+        errors[1] < 0.02 * errors[0],
+        "errors {errors:?} do not fall quadratically"
+    );
+}
+
+/// do-mpc's MPC penalizes input moves (`set_rterm(F = 0.1, Q_dot = 1e-3)`,
+/// template_mpc.py line 70), which nmpcc's model leaves out; without any
+/// input weight the optimum is flat along the heat duty (its cost moves by
+/// 1e-3 for 10 kJ/h), and a re-solve does not fix it well enough to compare
+/// a prediction with. An input penalty of that order makes it unique.
+const EFFORT: &str = "
+cost effort = 1e-3*(Q_dot - ss(Q_dot))^2/100 + 0.1*(F - ss(F))^2/100
+scenario with_effort extends nominal {
+  objective = tracking + mterm + effort
+}
+";
+
+/// The same on a model written elsewhere: do-mpc's CSTR (algebraic rates,
+/// a soft temperature bound, units from kJ/h to mol/l), here with scale
+/// factors on the heat duty and the temperatures, so that the step is
+/// taken in the solver's scaled units and turned back into the model's.
+#[test]
+fn the_sensitivity_prediction_is_second_order_on_do_mpcs_cstr_with_scale_factors() {
+    let rel = "models/external/dompc_cstr.nmpc";
+    let text = std::fs::read_to_string(common::root().join(rel))
+        .unwrap()
+        .replace("init -4495.7 unit", "init -4495.7 scale 1e-3 unit")
+        .replace("init 134.14 unit", "init 134.14 scale 0.01 unit")
+        .replace("init 130.0 unit", "init 130.0 scale 0.01 unit")
+        + EFFORT;
+    assert_eq!(
+        text.matches(" scale ").count(),
+        3,
+        "the three declarations changed"
+    );
+    let c = common::compile_at(rel, text, &Default::default());
+    let compiled = CompiledModel::new(c.model.clone().expect("compiles"), c.sources, true).unwrap();
+    let problem = ScenarioProblem::prepare(&compiled, "with_effort", &Prepare::default()).unwrap();
+    let mut nlp = problem.nlp().unwrap();
+    // do-mpc's initial state (main.py); a direction in every state.
+    let x0 = [0.8, 0.5, 134.14, 130.0];
+    let errors = prediction_errors(&mut nlp, &x0, &[0.1, -0.05, 1.0, -0.5], 1e-10);
     assert!(
         errors[1] < 0.02 * errors[0],
         "errors {errors:?} do not fall quadratically"

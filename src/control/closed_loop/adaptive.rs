@@ -9,7 +9,7 @@
 //! start moved across (6.16-6.19), the tail from the LQR law simulated on
 //! the model when the horizon grows.
 
-use super::{apply_inputs, Loop};
+use super::{apply_inputs, distance, Loop};
 use crate::model::{Adaptive, HorizonEntry, HorizonTest, VarKind};
 use crate::solve::{ParametricStep, Status, WarmStart};
 use crate::transcribe::CollocatedNlp;
@@ -47,21 +47,15 @@ pub struct HorizonRecord {
     pub switch_seconds: f64,
 }
 
-/// What the prediction for the next step starts from.
-struct LastSolve {
-    step: Arc<Mutex<ParametricStep>>,
-    x: Vec<f64>,
-    from: Vec<f64>,
-}
-
 /// The adaptive controller's state between steps.
 pub(super) struct AdaptiveState {
     pub settings: Adaptive,
     /// NLPs built so far, by horizon (the one in use is `Loop::nlp`).
     nlps: Vec<Option<CollocatedNlp>>,
-    /// The last solve's factorization, solution and initial state; None
-    /// after a fallback.
-    last: Option<LastSolve>,
+    /// The last solve's factorization; None after a fallback. Its solution
+    /// is `Loop::warm` and its initial state the NLP's `spec.x0` until the
+    /// next solve.
+    last: Option<Arc<Mutex<ParametricStep>>>,
     /// The prediction for this step: the horizon it was made at and z̃.
     predicted: Option<(usize, Vec<Vec<f64>>)>,
     /// The record of the step being solved.
@@ -134,27 +128,19 @@ impl Loop<'_> {
     /// prediction (None after a fallback: the next horizon is N_max), and
     /// measure the prediction made for this step against its solution.
     pub(super) fn keep_for_prediction(&mut self, sol: &crate::solve::Solution, ok: bool) {
-        let x_from = self.x.clone();
         let Some(ad) = self.adaptive.as_mut() else {
             return;
         };
-        let profile = ok.then(|| self.nlp.state_profile(&sol.x));
-        ad.record.prediction_error = match (&ad.predicted, &profile) {
-            (Some((n, predicted)), Some(actual)) if *n == self.nlp.spec.horizon => predicted
+        let horizon = self.nlp.spec.horizon;
+        ad.record.prediction_error = match &ad.predicted {
+            Some((n, predicted)) if ok && *n == horizon => predicted
                 .iter()
-                .zip(actual)
-                .map(|(p, a)| distance(p, a))
+                .zip(self.nlp.state_profile(&sol.x))
+                .map(|(p, a)| distance(p, &a))
                 .reduce(f64::max),
             _ => None,
         };
-        ad.last = match (&sol.parametric, ok) {
-            (Some(step), true) => Some(LastSolve {
-                step: step.clone(),
-                x: sol.x.clone(),
-                from: x_from,
-            }),
-            _ => None,
-        };
+        ad.last = sol.parametric.clone().filter(|_| ok);
     }
 
     /// Before step k's solve (its schedule applied): predict the NLP's
@@ -170,13 +156,20 @@ impl Loop<'_> {
             region_radius: radius,
             ..Default::default()
         };
-        let prediction = ad.last.take().and_then(|LastSolve { step, x, from }| {
+        let (nlp, warm) = (&self.nlp, self.warm.as_ref());
+        let prediction = ad.last.take().and_then(|step| {
             let mut step = step.lock().ok()?;
-            let dp: Vec<f64> = self.x.iter().zip(&from).map(|(a, b)| a - b).collect();
+            let from = &nlp.spec.x0;
+            let dp: Vec<f64> = self.x.iter().zip(from).map(|(a, b)| a - b).collect();
             let change = step.step(&dp)?;
             record.sensitivity_seconds = step.factor_seconds + change.seconds;
-            let predicted: Vec<f64> = x.iter().zip(&change.dx).map(|(a, b)| a + b).collect();
-            Some(self.nlp.state_profile(&predicted))
+            let solution = &warm?.x;
+            let predicted: Vec<f64> = solution
+                .iter()
+                .zip(&change.dx)
+                .map(|(a, b)| a + b)
+                .collect();
+            Some(nlp.state_profile(&predicted))
         });
         let event = self.schedule_event.take();
         let next = match &prediction {
@@ -347,14 +340,6 @@ impl Loop<'_> {
             alg = step.z;
         }
     }
-}
-
-fn distance(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(p, q)| (p - q).powi(2))
-        .sum::<f64>()
-        .sqrt()
 }
 
 #[cfg(test)]

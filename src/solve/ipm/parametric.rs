@@ -13,19 +13,19 @@ use std::time::Instant;
 
 /// The factored KKT system at a solution and the parameter derivatives there.
 pub struct ParametricStep {
-    kkt: Kkt,
-    n: usize,
-    nw: usize,
-    m: usize,
-    n_params: usize,
-    con_scale: Vec<f64>,
-    obj_scale: f64,
+    pub(super) kkt: Kkt,
+    pub(super) n: usize,
+    pub(super) nw: usize,
+    pub(super) m: usize,
+    pub(super) n_params: usize,
+    pub(super) con_scale: Vec<f64>,
+    pub(super) obj_scale: f64,
     /// d(∇L)/dp and dg/dp at the solution, in the solver's units (user
     /// scale factors applied).
-    derivatives: ParamDerivatives,
+    pub(super) derivatives: ParamDerivatives,
     /// The user scale factors D_x, D_g, when the solver saw the problem
     /// through them: steps are turned back into the problem's units.
-    user_scaling: Option<(Vec<f64>, Vec<f64>)>,
+    pub(super) user_scaling: Option<(Vec<f64>, Vec<f64>)>,
     /// The factorization at the solution (it is not the last iteration's,
     /// whose matrix was at the previous iterate).
     pub factor_seconds: f64,
@@ -51,34 +51,7 @@ impl std::fmt::Debug for ParametricStep {
     }
 }
 
-pub(super) struct Parts {
-    pub kkt: Kkt,
-    pub n: usize,
-    pub nw: usize,
-    pub m: usize,
-    pub n_params: usize,
-    pub con_scale: Vec<f64>,
-    pub obj_scale: f64,
-    pub derivatives: ParamDerivatives,
-    pub factor_seconds: f64,
-}
-
 impl ParametricStep {
-    pub(super) fn new(p: Parts) -> ParametricStep {
-        ParametricStep {
-            kkt: p.kkt,
-            n: p.n,
-            nw: p.nw,
-            m: p.m,
-            n_params: p.n_params,
-            con_scale: p.con_scale,
-            obj_scale: p.obj_scale,
-            derivatives: p.derivatives,
-            user_scaling: None,
-            factor_seconds: p.factor_seconds,
-        }
-    }
-
     pub fn n_params(&self) -> usize {
         self.n_params
     }
