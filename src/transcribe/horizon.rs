@@ -131,6 +131,21 @@ impl CollocatedNlp {
         self.trajectory(x).0.into_iter().map(|(_, s)| s).collect()
     }
 
+    /// Where stage j sits in a point: the variables of its state z_j (the
+    /// initial state for j = 0, element j − 1's end after) and of element
+    /// j's control values. None past the horizon.
+    pub fn stage_indices(&self, j: usize) -> Option<(Vec<usize>, std::ops::Range<usize>)> {
+        if j >= self.spec.horizon {
+            return None;
+        }
+        let (nx, kk) = (self.layout.nx, self.radau.k);
+        let states = match j {
+            0 => (0..nx).collect(),
+            _ => (0..nx).map(|s| self.layout.xv(j - 1, kk, s)).collect(),
+        };
+        Some((states, self.layout.controls(j)))
+    }
+
     /// The same scenario's NLP at horizon `n`: the same setpoint, terminal
     /// conditions, fixed inputs and initial state (they live in the spec),
     /// the kernels shared; only the scatter plans are made anew.

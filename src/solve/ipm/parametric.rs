@@ -66,6 +66,15 @@ impl ParametricStep {
     /// holds active bounds fixed to first order (no active-set change, as
     /// sIPOPT). None when `dp` has the wrong length.
     pub fn step(&mut self, dp: &[f64]) -> Option<ParametricChange> {
+        self.step_refined(dp, 3)
+    }
+
+    /// [`step`](Self::step) with at most `refine` steps of iterative
+    /// refinement after the backsolve (0: one backsolve and one residual).
+    /// A first-order correction applied within the sampling instant needs no
+    /// more accuracy than its own O(|dp|²) error, and on a large KKT matrix
+    /// each refinement step costs another backsolve.
+    pub fn step_refined(&mut self, dp: &[f64], refine: usize) -> Option<ParametricChange> {
         if dp.len() != self.n_params {
             return None;
         }
@@ -78,7 +87,7 @@ impl ParametricStep {
         for &(i, k, v) in &self.derivatives.jacobian {
             rhs[nw + i] -= self.con_scale[i] * v * dp[k];
         }
-        self.kkt.ldlt.solve(&mut rhs, 3);
+        self.kkt.ldlt.solve(&mut rhs, refine);
         let mut dx = rhs[..n].to_vec();
         let mut dlambda: Vec<f64> = (0..m)
             .map(|i| rhs[nw + i] * self.con_scale[i] / self.obj_scale)
@@ -97,4 +106,53 @@ impl ParametricStep {
             seconds: clock.elapsed().as_secs_f64(),
         })
     }
+
+    /// The first-order feedback of the variables `out` on the variables
+    /// `fixed` at this solution: the constraint x_F = x*_F + Δ added to the
+    /// NLP moves x_out by G Δ, with G = C_out S⁻¹, C = K⁻¹ E_Fᵀ and S = E_F C
+    /// (the Schur complement of the bordered KKT system; one backsolve per
+    /// fixed variable). Serial amsNMPC's stage correction (Yang & Biegler
+    /// 2013): the state of stage j measured, the controls of stage j
+    /// corrected for it, the solution's earlier stages free to move as they
+    /// must. None when an index is out of range or S is singular.
+    pub fn feedback(&mut self, fixed: &[usize], out: &[usize]) -> Option<Feedback> {
+        let (n, nw, m) = (self.n, self.nw, self.m);
+        if fixed.iter().chain(out).any(|&i| i >= n) {
+            return None;
+        }
+        let clock = Instant::now();
+        let mut columns = Vec::with_capacity(fixed.len());
+        for &f in fixed {
+            let mut rhs = vec![0.0; nw + m];
+            rhs[f] = 1.0;
+            self.kkt.ldlt.solve(&mut rhs, 3);
+            columns.push(rhs);
+        }
+        let schur =
+            nalgebra::DMatrix::from_fn(fixed.len(), fixed.len(), |r, c| columns[c][fixed[r]]);
+        let c_out = nalgebra::DMatrix::from_fn(out.len(), fixed.len(), |r, c| columns[c][out[r]]);
+        let inverse = schur.try_inverse()?;
+        let mut gain = c_out * inverse;
+        // Solver units are x·D_x: Δ enters as D_F Δ, the change leaves as
+        // the out variables' change over D_out.
+        if let Some((sx, _)) = &self.user_scaling {
+            for r in 0..out.len() {
+                for c in 0..fixed.len() {
+                    gain[(r, c)] *= sx[fixed[c]] / sx[out[r]];
+                }
+            }
+        }
+        gain.iter().all(|v| v.is_finite()).then(|| Feedback {
+            gain,
+            seconds: clock.elapsed().as_secs_f64(),
+        })
+    }
+}
+
+/// dx_out = gain · Δx_fixed, in the problem's units.
+#[derive(Debug, Clone)]
+pub struct Feedback {
+    pub gain: nalgebra::DMatrix<f64>,
+    /// The backsolves and the small dense inverse.
+    pub seconds: f64,
 }
