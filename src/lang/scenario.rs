@@ -9,9 +9,9 @@ use crate::lang::ast::{
 use crate::lang::diag::{closest, Diagnostic};
 use crate::lang::resolve::{Reported, ScenarioCx};
 use crate::model::{
-    Adaptive, ControlHold, CostSampling, Distribution, Guess, HorizonEntry, HorizonTest, Noise,
-    OnSetpointChange, PlantModel, Scenario, Scheduled, SetpointSpec, SigmaRule, SolverSetting,
-    Stabilizing, Terminal, VarId,
+    Adaptive, ControlHold, CostSampling, Distribution, Guess, HorizonEntry, HorizonTest, MultiStep,
+    MultiStepVariant, Noise, OnSetpointChange, PlantModel, Realtime, RealtimeMode, Scenario,
+    Scheduled, SetpointSpec, SigmaRule, SolveClock, SolverSetting, Stabilizing, Terminal, VarId,
 };
 use std::collections::HashMap;
 
@@ -35,6 +35,9 @@ pub(crate) const KEYS: &[(&str, &str)] = &[
     ("disturbance", "scheduled disturbance values: `disturbance at 20 = {F = 1.5}`"),
     ("disturbance_noise", "random additive disturbance at every step: `{F = normal(0, 0.1)}`"),
     ("adaptive", "adaptive horizon (Algorithm 48): `horizon(n_max = 25, n_safety = 5, test = endpoint|any, entry = first|last)`"),
+    ("realtime", "when moves reach the plant: `ideal` (no computational delay; the default), `delayed`, `asnmpc`, `amsnmpc(variant = serial|parallel, max_background = 2)` or `fast(threshold = 0.05, max_delay = 0.05, max_background = 2, variant = serial|parallel)`"),
+    ("clock", "what a solve's time is taken to be: `wall` (measured; the default), `fixed(seconds = 2)` or `iterations(per_iter = 0.1, per_element = 0.01)` (deterministic)"),
+    ("period", "wall seconds of one sampling step for `realtime` (default: the step length read as seconds), e.g. `period = 60`"),
     ("stage_cost", "`quadrature` or `element_start` (as the thesis's AMPL models)"),
     ("controls", "`element` (one value per element, held; the default) or `points` (one value per collocation point)"),
     ("guess", "cold initial guess: `constant` (states at the initial state; the default) or `linear` (states linear in time to the setpoint, thesis 3.5.2)"),
@@ -72,6 +75,7 @@ pub(crate) fn scenario<'a>(
         disturbance_noise: Vec::new(),
         disturbance_steps: Vec::new(),
         adaptive: None,
+        realtime: None,
         stage_cost: None,
         controls: None,
         guess: None,
@@ -245,6 +249,15 @@ fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) 
             let e = expr(cx, s)?;
             out.adaptive = Some(adaptive(cx, e)?);
         }
+        "realtime" => {
+            let e = expr(cx, s)?;
+            realtime_of(out).mode = realtime_mode(cx, e)?;
+        }
+        "clock" => {
+            let e = expr(cx, s)?;
+            realtime_of(out).clock = solve_clock(cx, e)?;
+        }
+        "period" => realtime_of(out).period = Some(positive(cx, s)?),
         "stage_cost" => {
             out.stage_cost = Some(word(
                 cx,
@@ -804,6 +817,151 @@ fn adaptive<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Adaptive> {
         test,
         entry,
     })
+}
+
+/// `realtime`, `clock` and `period` fill one [`Realtime`], in any order.
+fn realtime_of(out: &mut Scenario) -> &mut Realtime {
+    out.realtime.get_or_insert(Realtime {
+        mode: RealtimeMode::Ideal,
+        clock: SolveClock::Wall,
+        period: None,
+    })
+}
+
+const REALTIME_SHAPE: &str = "`ideal`, `delayed`, `asnmpc`, `amsnmpc(variant = serial, max_background = 2)` or `fast(threshold = 0.05, max_delay = 0.05, max_background = 2)`";
+
+fn realtime_mode<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<RealtimeMode> {
+    let default_multi = MultiStep {
+        variant: MultiStepVariant::Serial,
+        max_background: 2,
+    };
+    match (bare(e), &e.kind) {
+        (Some("ideal"), _) => Ok(RealtimeMode::Ideal),
+        (Some("delayed"), _) => Ok(RealtimeMode::Delayed),
+        (Some("asnmpc"), _) => Ok(RealtimeMode::Advanced),
+        (Some("amsnmpc"), _) => Ok(RealtimeMode::MultiStep(default_multi)),
+        (_, ExprKind::Call { name, args }) if name.name == "amsnmpc" => {
+            let a = named_args(cx, name, args, &["variant", "max_background"])?;
+            Ok(RealtimeMode::MultiStep(multi_step(cx, &a, default_multi)?))
+        }
+        (_, ExprKind::Call { name, args }) if name.name == "fast" => {
+            let a = named_args(
+                cx,
+                name,
+                args,
+                &["threshold", "max_delay", "max_background", "variant"],
+            )?;
+            let threshold = match a.get("threshold") {
+                Some(t) => nonneg(cx, t, "threshold")?,
+                None => 0.0,
+            };
+            let max_delay = match a.get("max_delay") {
+                Some(d) => nonneg(cx, d, "max_delay")?,
+                None => threshold,
+            };
+            if threshold > max_delay {
+                return Err(cx.error(
+                    Diagnostic::error(
+                        e.span,
+                        format!("`threshold` ({threshold}) is above `max_delay` ({max_delay})"),
+                    )
+                    .with_label("out of range")
+                    .with_hint("a solve that may take `threshold` seconds delays its move that long: keep threshold <= max_delay"),
+                ));
+            }
+            Ok(RealtimeMode::Fast {
+                threshold,
+                max_delay,
+                multi: multi_step(cx, &a, default_multi)?,
+            })
+        }
+        _ => Err(shape(cx, e.span, "realtime", REALTIME_SHAPE)),
+    }
+}
+
+fn multi_step<'a>(
+    cx: &mut ScenarioCx<'_, 'a>,
+    a: &HashMap<&'a str, &'a ast::Expr>,
+    default: MultiStep,
+) -> R<MultiStep> {
+    let variant = match a.get("variant").map(|e| (e, bare(e))) {
+        None => default.variant,
+        Some((_, Some("serial"))) => MultiStepVariant::Serial,
+        Some((_, Some("parallel"))) => MultiStepVariant::Parallel,
+        Some((e, _)) => {
+            return Err(shape(
+                cx,
+                e.span,
+                "realtime",
+                "`variant = serial` (one background solve at a time) or `parallel` (one started every period)",
+            ))
+        }
+    };
+    let max_background = match a.get("max_background") {
+        None => default.max_background,
+        Some(m) => {
+            let v = nonneg(cx, m, "max_background")?;
+            if v.fract() != 0.0 || v < 1.0 {
+                return Err(cx.error(
+                    Diagnostic::error(m.span, "`max_background` is a whole number >= 1")
+                        .with_label("out of range"),
+                ));
+            }
+            v as usize
+        }
+    };
+    Ok(MultiStep {
+        variant,
+        max_background,
+    })
+}
+
+const CLOCK_SHAPE: &str =
+    "`wall`, `fixed(seconds = 2)` or `iterations(per_iter = 0.1, per_element = 0.01)`";
+
+fn solve_clock<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<SolveClock> {
+    if bare(e) == Some("wall") {
+        return Ok(SolveClock::Wall);
+    }
+    let ExprKind::Call { name, args } = &e.kind else {
+        return Err(shape(cx, e.span, "clock", CLOCK_SHAPE));
+    };
+    match name.name.as_str() {
+        "fixed" => {
+            let a = named_args(cx, name, args, &["seconds"])?;
+            let Some(seconds) = a.get("seconds") else {
+                return Err(cx.error(
+                    Diagnostic::error(e.span, "`fixed` needs `seconds`: `fixed(seconds = 2)`")
+                        .with_label("missing argument"),
+                ));
+            };
+            Ok(SolveClock::Fixed {
+                seconds: nonneg(cx, seconds, "seconds")?,
+            })
+        }
+        "iterations" => {
+            let a = named_args(cx, name, args, &["per_iter", "per_element"])?;
+            let Some(per_iter) = a.get("per_iter") else {
+                return Err(cx.error(
+                    Diagnostic::error(
+                        e.span,
+                        "`iterations` needs `per_iter`: `iterations(per_iter = 0.1)`",
+                    )
+                    .with_label("missing argument"),
+                ));
+            };
+            let per_iter = nonneg(cx, per_iter, "per_iter")?;
+            let per_element = match a.get("per_element") {
+                Some(p) => nonneg(cx, p, "per_element")?,
+                None => 0.0,
+            };
+            Ok(SolveClock::Iterations {
+                per_iter,
+                per_element,
+            })
+        }
+        _ => Err(shape(cx, e.span, "clock", CLOCK_SHAPE)),
+    }
 }
 
 /// `normal(mean, sd)` or `uniform(lo, hi)`, with an optional `relative = 0|1`.

@@ -128,6 +128,74 @@ pub struct Adaptive {
     pub entry: HorizonEntry,
 }
 
+/// How the closed loop meets the sampling instant (`realtime`, `clock`,
+/// `period`). The thesis's section 7.2.1 proposes FASt-NMPC as a concept
+/// without equations; these semantics are the project's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Realtime {
+    pub mode: RealtimeMode,
+    pub clock: SolveClock,
+    /// Wall seconds of one sampling step (None: the step length, read as
+    /// seconds).
+    pub period: Option<f64>,
+}
+
+/// Where a step's move comes from and when it reaches the plant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RealtimeMode {
+    /// Solved from the measured state and applied at the sampling instant:
+    /// computation takes no time (every closed loop of the thesis).
+    Ideal,
+    /// Solved from the measured state; the previous move is held until the
+    /// solve ends, and for the whole step if it takes a period or longer.
+    Delayed,
+    /// Advanced-step NMPC (Zavala & Biegler 2009): the NLP for the predicted
+    /// next state solved during the step, corrected at the sampling instant
+    /// by one backsolve.
+    Advanced,
+    /// Advanced-multi-step NMPC (Yang & Biegler 2013): an NLP that takes n_s
+    /// periods is solved for the state predicted n_s steps ahead.
+    MultiStep(MultiStep),
+    /// FASt-NMPC: per step, by the predicted solve time: delayed NMPC below
+    /// `threshold` seconds, else advanced-step, else multi-step.
+    Fast {
+        threshold: f64,
+        max_delay: f64,
+        multi: MultiStep,
+    },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MultiStep {
+    pub variant: MultiStepVariant,
+    /// The most background solves a step may wait for: periods one solve
+    /// may span (serial), or solves in flight at once (parallel).
+    pub max_background: usize,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MultiStepVariant {
+    /// One solve in the background at a time; between its results, the
+    /// moves of the last solution stage by stage, each corrected for the
+    /// measured state at its stage.
+    Serial,
+    /// A solve started every period, each for the state n_s steps ahead: one
+    /// finishes every period.
+    Parallel,
+}
+
+/// What a solve's time is taken to be, for the delay and the mode decisions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SolveClock {
+    /// Measured (solve, plan check and factorization at the solution).
+    Wall,
+    /// Every solve takes these seconds: runs that are the same on any machine.
+    Fixed { seconds: f64 },
+    /// iterations × (per_iter + per_element × N): deterministic, and growing
+    /// with the horizon as real solve times do.
+    Iterations { per_iter: f64, per_element: f64 },
+}
+
 /// When the prediction counts as reaching the terminal region.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum HorizonTest {
@@ -249,6 +317,8 @@ pub struct Scenario {
     /// Scheduled disturbance values.
     pub disturbance_steps: Vec<Scheduled<Vec<(VarId, f64)>>>,
     pub adaptive: Option<Adaptive>,
+    /// How moves meet the sampling instant (None: ideal).
+    pub realtime: Option<Realtime>,
     pub stage_cost: Option<CostSampling>,
     pub controls: Option<ControlHold>,
     pub guess: Option<Guess>,
