@@ -10,6 +10,7 @@ mod compile;
 mod eval;
 mod inspect;
 mod lqr;
+mod realtime;
 mod regularize;
 mod simulate;
 mod solve;
@@ -43,7 +44,7 @@ enum Command {
     /// Run a scenario's closed loop: NMPC against the plant simulator. With
     /// --open-loop --controls FILE.csv, apply the controls of the CSV file
     /// (`time,CONTROL...`, each row holding until the next) to the plant alone
-    Simulate(simulate::Args),
+    Simulate(Box<simulate::Args>),
     /// Compute a scenario's QIH terminal region (thesis 4.2.1, 6.2.1): LQR at the
     /// setpoint, one-step simulations from sampled states, the fitted bound
     /// |phi| <= M |x|^q, c_f (eq. 4.16 or 6.2), c_u and the radius
@@ -73,7 +74,7 @@ pub fn run(cli: Cli) -> Result<bool, String> {
         Command::Compile(a) => compile::run(a),
         Command::Inspect(a) => inspect::run(a),
         Command::Solve(a) => solve::run(a),
-        Command::Simulate(a) => simulate::run(a),
+        Command::Simulate(a) => simulate::run(*a),
         Command::Terminal(a) => terminal::run(a),
         Command::Lqr(a) => lqr::run(a),
         Command::Steady(a) => steady::run(a),

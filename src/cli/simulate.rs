@@ -54,6 +54,8 @@ pub struct Args {
     sweep_delta: Option<String>,
     #[command(flatten)]
     qih: QihArgs,
+    #[command(flatten)]
+    realtime: super::realtime::RealtimeArgs,
     /// Write every step's solver iteration log to FILE (as it runs)
     #[arg(long, value_name = "FILE")]
     solver_log: Option<String>,
@@ -158,6 +160,7 @@ fn run_closed_loop(args: &Args, scenario: &str) -> Result<bool, String> {
         inject_failures: args.inject_failure.clone(),
         check_plan: !args.no_plan_check,
         delta_sweep: args.sweep_delta.as_deref().map(parse_sweep).transpose()?,
+        realtime: args.realtime.apply(sc.realtime)?,
         ..Default::default()
     };
     if settings.delta_sweep.is_some() && sc.stabilizing.is_none() {

@@ -21,15 +21,18 @@
 //! rejected like a failed NLP: the shifted previous plan is applied.
 
 mod adaptive;
+mod realtime;
 
 pub use adaptive::{choose_horizon, HorizonChoice, HorizonRecord};
+pub use realtime::{RealtimeRecord, CORRECTION_REFINEMENT};
 
 use super::plant::{ControlProfile, Plant, PlantOptions};
 use super::terminal::{self, TerminalRegion};
 use crate::expr::kernel::{KernelId, KernelSet};
 use crate::jit::evaluator::{Evaluator, Part};
 use crate::model::{
-    Distribution, Guess, Model, OnSetpointChange, PlantModel, Scenario, Start, VarId, VarKind,
+    Distribution, Guess, Model, OnSetpointChange, PlantModel, Realtime, Scenario, Start, VarId,
+    VarKind,
 };
 use crate::solve::{self, Problem, Status, WarmStart};
 use crate::transcribe::scenario::{base_values, cost_kernel, point_values, stage_costs};
@@ -64,6 +67,8 @@ pub struct LoopSettings {
     /// V_{k-1}, l_{k-1} (thesis Table 5.1); the loop itself goes on with the
     /// scenario's δ.
     pub delta_sweep: Option<DeltaSweep>,
+    /// Replaces the scenario's `realtime`, `clock` and `period`.
+    pub realtime: Option<Realtime>,
 }
 
 /// The δ of a Table 5.1 sweep and the step at which it is made.
@@ -108,6 +113,7 @@ impl Default for LoopSettings {
             parallel_starts: std::thread::available_parallelism().is_ok_and(|n| n.get() > 1),
             check_plan: true,
             delta_sweep: None,
+            realtime: None,
         }
     }
 }
@@ -146,6 +152,8 @@ pub struct StepRecord {
     pub nlp_constraints: usize,
     /// Adaptive horizons: how `horizon` was chosen.
     pub adaptive: Option<HorizonRecord>,
+    /// `realtime`: how the move was made and when it reached the plant.
+    pub realtime: Option<RealtimeRecord>,
     pub status: Status,
     /// The control came from the shifted previous plan (the NLP failed, or
     /// its plan was rejected).
@@ -219,6 +227,8 @@ pub struct Summary {
     /// N_max after a failure at a shorter horizon.
     pub sensitivity_seconds: Option<Stat>,
     pub retries: Option<usize>,
+    /// `realtime`: steps by mode, delays, late solves.
+    pub realtime: Option<RealtimeSummary>,
     pub failures: usize,
     /// eNMPC-sc: the largest slack ξ^S of the stabilizing row (0 in the
     /// nominal case, Remark 38).
@@ -231,6 +241,18 @@ pub struct Summary {
     /// loop of NLPs that only ever end `acceptable` has no failures and is
     /// not converging either.
     pub statuses: std::collections::BTreeMap<String, usize>,
+}
+
+/// A realtime run's steps by mode and its delays from measurement to move.
+#[derive(Debug, Clone, Serialize)]
+pub struct RealtimeSummary {
+    pub steps_by_mode: std::collections::BTreeMap<String, usize>,
+    /// By the clock, and the corrections' measured seconds.
+    pub delay_seconds: Stat,
+    pub correction_seconds: Stat,
+    pub late: usize,
+    pub bound_exceeded: usize,
+    pub clipped: usize,
 }
 
 #[derive(Debug, Clone)]
@@ -298,6 +320,13 @@ pub(crate) fn distance(a: &[f64], b: &[f64]) -> f64 {
         .map(|(p, q)| (p - q).powi(2))
         .sum::<f64>()
         .sqrt()
+}
+
+/// A plant state: its states and algebraics.
+#[derive(Debug, Clone)]
+pub(crate) struct State {
+    pub x: Vec<f64>,
+    pub z: Vec<f64>,
 }
 
 fn draw(rng: &mut ChaCha8Rng, d: Distribution) -> f64 {
@@ -478,12 +507,11 @@ pub fn run(
         if let Some(ds) = settings.delta_sweep.as_ref().filter(|ds| ds.at == k) {
             sweep = lp.sweep(&ds.deltas);
         }
-        if k > 0 {
-            lp.adapt_horizon()?;
-        }
-        let mut decision = lp.decide(k)?;
+        let mut decision = lp.realtime_decision(k)?;
+        lp.start_background(k, &decision);
+        lp.note_background(&mut decision);
         let mut record = lp.record(k, &mut decision);
-        record.noise = lp.advance_plant(k, &decision.u_elem)?;
+        record.noise = lp.advance_plant(k, &decision)?;
         on_step(&record);
         records.push(record);
     }
@@ -537,6 +565,8 @@ struct Loop<'a> {
     region: Option<TerminalRegion>,
     /// Adaptive horizons (Algorithm 48), when the scenario asks for them.
     adaptive: Option<adaptive::AdaptiveState>,
+    /// Moves that meet the sampling instant (`realtime`), when asked for.
+    realtime: Option<realtime::RealtimeState>,
     /// A setpoint change or state reset at this step (`setpoint`, `reset`):
     /// the next horizon is N_max whatever the prediction says.
     schedule_event: Option<&'static str>,
@@ -556,6 +586,10 @@ struct Decision {
     /// The start whose solution was kept.
     start: Start,
     slacks: SlackSums,
+    /// The previous move, held for this fraction of the step before
+    /// `u_elem` reaches the plant (delayed NMPC).
+    held: Option<(Vec<f64>, f64)>,
+    realtime: Option<RealtimeRecord>,
 }
 
 /// One solve and its plan check.
@@ -593,6 +627,8 @@ impl<'a> Loop<'a> {
                 ..settings.plant.clone()
             },
         };
+        let realtime = settings.realtime.or(sc.realtime);
+        realtime::refuse_unsupported(realtime.as_ref(), sc)?;
         let nlp = CollocatedNlp::new(controller, spec).map_err(|e| e.0)?;
         let plant = Plant::new(code).map_err(|e| e.0)?;
         let ids = |kind| model.vars_of(kind).map(|(v, _)| v).collect::<Vec<VarId>>();
@@ -634,6 +670,7 @@ impl<'a> Loop<'a> {
                 adaptive::AdaptiveState::new(a, radius)
             }),
             schedule_event: None,
+            realtime: realtime.map(|rt| realtime::RealtimeState::new(rt, step_len)),
         })
     }
 
@@ -704,14 +741,14 @@ impl<'a> Loop<'a> {
     /// the shifted previous plan's after a failure (the initial controls
     /// while there is none). With adaptive horizons, a failure at N_k <
     /// N_max is first solved again at N_max (Assumption 51).
-    fn decide(&mut self, k: usize) -> Result<Decision, LoopError> {
+    fn decide(&mut self, k: usize, from: &State) -> Result<Decision, LoopError> {
         let mut opts = self.settings.solver.clone();
-        opts.keep_factorization = self.adaptive.is_some();
+        opts.keep_factorization = self.adaptive.is_some() || self.realtime.is_some();
         let retry_opts = opts.clone();
         if self.settings.inject_failures.contains(&k) {
             opts.max_iter = 0;
         }
-        let mut attempt = self.attempt(&opts);
+        let mut attempt = self.attempt(&opts, from);
         if !attempt.ok {
             if let Some(n_max) = self
                 .adaptive
@@ -720,8 +757,8 @@ impl<'a> Loop<'a> {
                 .filter(|&n| n > self.nlp.spec.horizon)
             {
                 let failed = attempt.sol.status;
-                self.switch_horizon(n_max)?;
-                let mut retry = self.attempt(&retry_opts);
+                self.switch_horizon(n_max, &from.x)?;
+                let mut retry = self.attempt(&retry_opts, from);
                 retry.sol.iterations += attempt.sol.iterations;
                 retry.sol.seconds += attempt.sol.seconds;
                 retry.sol.log = [std::mem::take(&mut attempt.sol.log), retry.sol.log].concat();
@@ -777,26 +814,28 @@ impl<'a> Loop<'a> {
             check_seconds,
             stabilizing,
             start: start_kept,
+            held: None,
+            realtime: None,
         })
     }
 
     /// One solve of the NLP in use from the plant's state (from the start
     /// moved across horizons, or the shifted previous solution) and the
     /// check of its plan.
-    fn attempt(&mut self, opts: &solve::Options) -> Attempt {
-        self.nlp.set_initial_state(&self.x);
+    fn attempt(&mut self, opts: &solve::Options, from: &State) -> Attempt {
+        self.nlp.set_initial_state(&from.x);
         if let Some(st) = self.nlp.spec.stabilizing {
             let bound = self.stabilizing_bound(st.delta);
             self.nlp.set_stabilizing_bound(bound);
         }
         let across = self.adaptive.as_mut().and_then(|a| a.start.take());
-        let start = across.or_else(|| self.warm.as_ref().map(|w| shift(&self.nlp, w, &self.x)));
+        let start = across.or_else(|| self.warm.as_ref().map(|w| shift(&self.nlp, w, &from.x)));
         let (sol, start_kept) = self.solve_from_starts(opts, start.as_ref());
         let mut ok = sol.status.is_success();
         let solved_plan = ok.then(|| self.nlp.trajectory(&sol.x).1);
         let (mut rejected, mut check_seconds) = (None, 0.0);
         if let Some(candidate) = solved_plan.as_ref().filter(|_| self.settings.check_plan) {
-            (rejected, check_seconds) = self.check_plan(&candidate[0]);
+            (rejected, check_seconds) = self.check_plan(&candidate[0], from);
             ok &= rejected.is_none();
         }
         Attempt {
@@ -898,7 +937,7 @@ impl<'a> Loop<'a> {
     /// disturbances, at the plant's own tolerance (at 1e-6 the train's step
     /// 101, module doc, stepped over the dry tray and passed): why it fails,
     /// if it does, and the seconds it took.
-    fn check_plan(&mut self, first_move: &[f64]) -> (Option<String>, f64) {
+    fn check_plan(&mut self, first_move: &[f64], from: &State) -> (Option<String>, f64) {
         let clock = std::time::Instant::now();
         let nu = self.controls.len();
         let profile = control_profile(&self.nlp, first_move, nu, self.step_len);
@@ -913,7 +952,7 @@ impl<'a> Loop<'a> {
         );
         let rejected = self
             .plant
-            .integrate(&self.x, &self.z, self.step_len, &self.plant_options)
+            .integrate(&from.x, &from.z, self.step_len, &self.plant_options)
             .err()
             .map(|e| e.0);
         (rejected, clock.elapsed().as_secs_f64())
@@ -993,6 +1032,7 @@ impl<'a> Loop<'a> {
             nlp_variables: self.nlp.n(),
             nlp_constraints: self.nlp.m(),
             adaptive: self.adaptive.as_ref().map(|a| a.record.clone()),
+            realtime: d.realtime.take(),
             status: d.sol.status,
             fallback: !d.ok,
             rejected: d.rejected.take(),
@@ -1005,12 +1045,12 @@ impl<'a> Loop<'a> {
     }
 
     /// The plant over one step: the element's controls (with values at the
-    /// collocation points it follows their polynomial), the disturbances
-    /// with their noise, then the state noise.
+    /// collocation points it follows their polynomial; after a held move,
+    /// see [`Self::integrate_step`]), the disturbances with their noise,
+    /// then the state noise.
     /// Returns the noise drawn ([`StepRecord::noise`]).
-    fn advance_plant(&mut self, k: usize, u_elem: &[f64]) -> Result<Vec<f64>, LoopError> {
+    fn advance_plant(&mut self, k: usize, d: &Decision) -> Result<Vec<f64>, LoopError> {
         let (model, sc) = (&self.code.model, self.sc);
-        let profile = control_profile(&self.nlp, u_elem, self.controls.len(), self.step_len);
         let mut disturbed = self.nominal.clone();
         let mut drawn = Vec::new();
         for (i, var) in model.vars.iter().enumerate() {
@@ -1023,17 +1063,12 @@ impl<'a> Loop<'a> {
                 }
             }
         }
-        apply_inputs(
-            &mut self.plant,
-            model,
-            &self.controls,
-            u_elem,
-            profile,
-            &disturbed,
-        );
+        let from = State {
+            x: std::mem::take(&mut self.x),
+            z: std::mem::take(&mut self.z),
+        };
         let next = self
-            .plant
-            .integrate(&self.x, &self.z, self.step_len, &self.plant_options)
+            .integrate_step(&from, d.held.as_ref(), &d.u_elem, &disturbed)
             .map_err(|e| {
                 // A noisy disturbance is the first suspect: say what it was.
                 let noisy: Vec<String> = sc
@@ -1063,6 +1098,61 @@ impl<'a> Loop<'a> {
             }
         }
         Ok(drawn)
+    }
+
+    /// The plant (or the model, for predictions) over one step from `from`
+    /// under the element's controls at the given disturbances. With a held
+    /// move, that move first for its fraction of the step, then the new
+    /// one held for the rest (a move with values per collocation point
+    /// keeps its first values there: its polynomial is the element's, not
+    /// the remainder's).
+    fn integrate_step(
+        &mut self,
+        from: &State,
+        held: Option<&(Vec<f64>, f64)>,
+        u_elem: &[f64],
+        disturbances: &[f64],
+    ) -> Result<State, String> {
+        let model = &self.code.model;
+        let h = self.step_len;
+        let mut segments: Vec<(&[f64], f64, bool)> = Vec::with_capacity(2);
+        match held {
+            Some((u_old, fraction)) if *fraction >= 1.0 => segments.push((u_old, h, false)),
+            Some((u_old, fraction)) if *fraction > 0.0 => {
+                segments.push((u_old, fraction * h, false));
+                segments.push((u_elem, (1.0 - fraction) * h, false));
+            }
+            _ => segments.push((u_elem, h, true)),
+        }
+        let mut state = from.clone();
+        for (u, length, whole) in segments {
+            let profile = if whole {
+                control_profile(&self.nlp, u, self.controls.len(), h)
+            } else {
+                None
+            };
+            apply_inputs(
+                &mut self.plant,
+                model,
+                &self.controls,
+                u,
+                profile,
+                disturbances,
+            );
+            let options = PlantOptions {
+                fixed_step: self.plant_options.fixed_step.map(|_| length),
+                ..self.plant_options.clone()
+            };
+            let next = self
+                .plant
+                .integrate(&state.x, &state.z, length, &options)
+                .map_err(|e| e.0)?;
+            state = State {
+                x: next.x,
+                z: next.z,
+            };
+        }
+        Ok(state)
     }
 
     fn finish(self, records: Vec<StepRecord>) -> LoopRun {
@@ -1166,6 +1256,7 @@ impl LoopRun {
                     })
                     .count()
             }),
+            realtime: self.realtime_summary(),
             failures: self.records.iter().filter(|r| r.fallback).count(),
             stabilizing_slack_max: self
                 .records
@@ -1182,5 +1273,33 @@ impl LoopRun {
                     counts
                 }),
         }
+    }
+
+    fn realtime_summary(&self) -> Option<RealtimeSummary> {
+        let records: Vec<&RealtimeRecord> = self
+            .records
+            .iter()
+            .filter_map(|r| r.realtime.as_ref())
+            .collect();
+        if records.is_empty() {
+            return None;
+        }
+        let n = records.len() as f64;
+        let stat = |f: &dyn Fn(&RealtimeRecord) -> f64| Stat {
+            mean: records.iter().map(|r| f(r)).sum::<f64>() / n,
+            max: records.iter().map(|r| f(r)).fold(0.0, f64::max),
+        };
+        let count = |f: &dyn Fn(&RealtimeRecord) -> bool| records.iter().filter(|r| f(r)).count();
+        Some(RealtimeSummary {
+            steps_by_mode: records.iter().fold(Default::default(), |mut m, r| {
+                *m.entry(r.mode.to_string()).or_insert(0) += 1;
+                m
+            }),
+            delay_seconds: stat(&|r| r.delay_seconds),
+            correction_seconds: stat(&|r| r.correction_seconds),
+            late: count(&|r| r.late),
+            bound_exceeded: count(&|r| r.bound_exceeded),
+            clipped: count(&|r| r.clipped),
+        })
     }
 }

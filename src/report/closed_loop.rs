@@ -42,7 +42,7 @@ pub fn csv_header(state_names: &[String], control_names: &[String]) -> String {
         let _ = write!(out, ",{}", csv_field(&format!("ss({n})")));
     }
     out.push_str(
-        ",tracking_cost,economic_cost,economic_cost_running,economic_stage,economic_setpoint,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected,start,slack_constraints,slack_terminal,sc_bound,sc_value,sc_stage_cost,sc_slack,sc_multiplier,nlp_variables,nlp_constraints,horizon_reason,entry,predicted_end_distance,region_radius,in_region,sensitivity_seconds,prediction_error,retried_after,switch_seconds\n",
+        ",tracking_cost,economic_cost,economic_cost_running,economic_stage,economic_setpoint,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected,start,slack_constraints,slack_terminal,sc_bound,sc_value,sc_stage_cost,sc_slack,sc_multiplier,nlp_variables,nlp_constraints,horizon_reason,entry,predicted_end_distance,region_radius,in_region,sensitivity_seconds,prediction_error,retried_after,switch_seconds,mode,stage,periods,predicted_seconds,clock_seconds,delay_seconds,correction_seconds,state_error,correction,clipped,late,bound_exceeded,background\n",
     );
     out
 }
@@ -125,6 +125,29 @@ pub fn csv_row(r: &StepRecord) -> String {
             );
         }
         None => out.push_str(",,,,,,,,,"),
+    }
+    // Realtime modes: where the move came from and when it arrived.
+    match &r.realtime {
+        Some(t) => {
+            let _ = write!(
+                out,
+                ",{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                t.mode,
+                t.stage,
+                t.periods,
+                opt(t.predicted_seconds),
+                t.clock_seconds,
+                t.delay_seconds,
+                t.correction_seconds,
+                opt(t.state_error),
+                opt(t.correction),
+                t.clipped,
+                t.late,
+                t.bound_exceeded,
+                t.background
+            );
+        }
+        None => out.push_str(",,,,,,,,,,,,,"),
     }
     out.push('\n');
     out
@@ -293,7 +316,10 @@ fn log_panel(
 pub fn plot(run: &LoopRun, path: &str) -> Result<(), String> {
     // eNMPC-sc runs get two more panels: V_k against Δ_k, and ω_k.
     let stabilized = run.records.iter().any(|r| r.stabilizing.is_some());
-    let rows = if stabilized { 6 } else { 4 };
+    // Realtime runs get one more: the delay from measurement to move, under
+    // a ribbon of the mode each step used.
+    let realtime = run.records.iter().any(|r| r.realtime.is_some());
+    let rows = 4 + 2 * usize::from(stabilized) + usize::from(realtime);
     let root = SVGBackend::new(path, (1100, 325 * rows as u32)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
     let root = root
@@ -346,6 +372,9 @@ pub fn plot(run: &LoopRun, path: &str) -> Result<(), String> {
     if stabilized {
         stabilizing_panels(&panels[4], &panels[5], run, &times, &failed)?;
     }
+    if realtime {
+        realtime_panel(&panels[rows - 1], run, &times)?;
+    }
     root.present().map_err(|e| e.to_string())?;
     Ok(())
 }
@@ -382,6 +411,97 @@ fn stabilizing_panels(
         &price,
         failed,
     )
+}
+
+/// The colour of each realtime mode in the ribbon.
+const MODE_COLOURS: [(&str, RGBColor); 5] = [
+    ("ideal", RGBColor(150, 150, 150)),
+    ("delayed", RGBColor(230, 140, 20)),
+    ("asnmpc", RGBColor(40, 160, 60)),
+    ("amsnmpc", RGBColor(40, 90, 200)),
+    ("none", RGBColor(210, 30, 30)),
+];
+
+/// The delay from measurement to move and the solve time by the clock
+/// (dashed), on a log axis, under a ribbon with each step's mode.
+fn realtime_panel(area: &Area<'_>, run: &LoopRun, times: &[f64]) -> Result<(), String> {
+    let floor = 1e-6;
+    let records: Vec<_> = run
+        .records
+        .iter()
+        .map(|r| r.realtime.clone().unwrap_or_default())
+        .collect();
+    let delays: Vec<f64> = records.iter().map(|r| r.delay_seconds.max(floor)).collect();
+    let clocks: Vec<f64> = records.iter().map(|r| r.clock_seconds.max(floor)).collect();
+    let hi = delays.iter().chain(&clocks).fold(floor, |a, &b| a.max(b)) * 20.0;
+    let lo = delays
+        .iter()
+        .chain(&clocks)
+        .fold(f64::INFINITY, |a, &b| a.min(b))
+        / 2.0;
+    let step = run.step.max(1e-9);
+    let t_end = times.last().copied().unwrap_or(0.0) + step;
+    let mut chart = ChartBuilder::on(area)
+        .caption(
+            "delay from measurement to move [s] (dashed: solve time by the clock); ribbon: mode",
+            ("sans-serif", 18),
+        )
+        .margin(8)
+        .x_label_area_size(30)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..t_end, (lo..hi).log_scale())
+        .map_err(|e| e.to_string())?;
+    chart
+        .configure_mesh()
+        .x_desc("time")
+        .light_line_style(WHITE.mix(0.0))
+        .y_labels(6)
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .draw()
+        .map_err(|e| e.to_string())?;
+    let band = (hi / 4.0, hi);
+    for (name, colour) in MODE_COLOURS {
+        let steps: Vec<f64> = times
+            .iter()
+            .zip(&records)
+            .filter(|(_, r)| r.mode == name)
+            .map(|(t, _)| *t)
+            .collect();
+        if steps.is_empty() {
+            continue;
+        }
+        chart
+            .draw_series(
+                steps
+                    .iter()
+                    .map(|t| Rectangle::new([(*t, band.0), (t + step, band.1)], colour.filled())),
+            )
+            .map_err(|e| e.to_string())?
+            .label(name)
+            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 14, y + 5)], colour.filled()));
+    }
+    chart
+        .draw_series(LineSeries::new(
+            times.iter().zip(&delays).map(|(t, v)| (*t, *v)),
+            BLACK.stroke_width(2),
+        ))
+        .map_err(|e| e.to_string())?;
+    chart
+        .draw_series(DashedLineSeries::new(
+            times.iter().zip(&clocks).map(|(t, v)| (*t, *v)),
+            4,
+            3,
+            BLUE.stroke_width(1),
+        ))
+        .map_err(|e| e.to_string())?;
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK.mix(0.3))
+        .position(SeriesLabelPosition::LowerRight)
+        .draw()
+        .map_err(|e| e.to_string())?;
+    Ok(())
 }
 
 /// The line printed when a step fell back to the shifted previous plan.

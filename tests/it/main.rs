@@ -17,6 +17,7 @@ mod nl;
 mod nl_mutation;
 mod plant;
 mod pyomo;
+mod realtime;
 mod solver;
 mod terminal;
 mod transcribe;

@@ -146,7 +146,7 @@ impl Loop<'_> {
     /// Before step k's solve (its schedule applied): predict the NLP's
     /// states from the plant's state by the last solution's sensitivity,
     /// choose N_k against the terminal region in force, and switch to it.
-    pub(super) fn adapt_horizon(&mut self) -> Result<(), crate::Error> {
+    pub(super) fn adapt_horizon(&mut self, from: &[f64]) -> Result<(), crate::Error> {
         let Some(ad) = self.adaptive.as_mut() else {
             return Ok(());
         };
@@ -159,8 +159,8 @@ impl Loop<'_> {
         let (nlp, warm) = (&self.nlp, self.warm.as_ref());
         let prediction = ad.last.take().and_then(|step| {
             let mut step = step.lock().ok()?;
-            let from = &nlp.spec.x0;
-            let dp: Vec<f64> = self.x.iter().zip(from).map(|(a, b)| a - b).collect();
+            let start = &nlp.spec.x0;
+            let dp: Vec<f64> = from.iter().zip(start).map(|(a, b)| a - b).collect();
             let change = step.step(&dp)?;
             record.sensitivity_seconds = step.factor_seconds + change.seconds;
             let solution = &warm?.x;
@@ -206,7 +206,7 @@ impl Loop<'_> {
             .expect("adaptive state checked above");
         ad.predicted = prediction.map(|p| (self.nlp.spec.horizon, p));
         ad.record = record;
-        self.switch_horizon(next)
+        self.switch_horizon(next, from)
     }
 
     /// The setpoint's states, in state order.
@@ -220,7 +220,7 @@ impl Loop<'_> {
     /// Make the NLP at horizon `n` the one in use (built on first use), the
     /// warm start moved across from the plan in force; growing, the new
     /// tail from the LQR law simulated on the model (6.16-6.19).
-    pub(super) fn switch_horizon(&mut self, n: usize) -> Result<(), crate::Error> {
+    pub(super) fn switch_horizon(&mut self, n: usize, from: &[f64]) -> Result<(), crate::Error> {
         let current = self.nlp.spec.horizon;
         if n == current {
             return Ok(());
@@ -247,10 +247,10 @@ impl Loop<'_> {
                 .with_horizon(n)
                 .map_err(|e| crate::Error::new(e.0))?,
         };
-        next.set_initial_state(&self.x);
+        next.set_initial_state(from);
         let start = match self.warm.take() {
             Some(w) => {
-                let mut start = next.shifted_from(&self.nlp, &w, &self.x);
+                let mut start = next.shifted_from(&self.nlp, &w, from);
                 if n > current {
                     self.lqr_tail(&next, &w.x, current, &mut start.x);
                 }

@@ -1,0 +1,680 @@
+//! Moves that meet the sampling instant (`realtime`): delayed NMPC,
+//! advanced-step NMPC (asNMPC, Zavala & Biegler 2009), advanced-multi-step
+//! NMPC (amsNMPC, Yang & Biegler 2013, serial and parallel) and FASt-NMPC,
+//! which chooses among them by the predicted solve time. The thesis (7.2.1)
+//! proposes FASt-NMPC without equations; the timing semantics, the switching
+//! rule and the serial stage correction here are the project's design.
+//!
+//! The simulation runs in program order: a background solve that in a real
+//! controller runs during the periods before step t is computed when step t
+//! is reached, from only what was known when it started (the predicted
+//! state x̄_t, the warm start then, the schedule, which is known ahead). Its
+//! time is taken from the clock and compared with the periods it had; a
+//! solve that would not have finished in time is not used at t (`late`).
+//! The correction at t (one backsolve) is measured on the wall clock: that
+//! is the delay from measurement to move.
+//!
+//! Invariant: a deterministic clock makes the trajectory independent of the
+//! machine (only the measured correction seconds differ between runs).
+
+use super::{distance, Decision, Loop, State};
+use crate::model::{MultiStepVariant, Realtime, RealtimeMode, SolveClock};
+use crate::solve::{self, ParametricStep, WarmStart};
+use serde::Serialize;
+use std::collections::{BTreeMap, VecDeque};
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
+
+/// How one step's move was made and when it reached the plant.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct RealtimeRecord {
+    /// `ideal` (no delay), `delayed` (solved from this step's measurement,
+    /// applied when the solve ends), `asnmpc` (a background solve for the
+    /// predicted state, corrected), `amsnmpc` (the same, n_s periods ahead,
+    /// or a stage of its solution: `stage`), `none` (no solution ready: the
+    /// shifted plan).
+    pub mode: &'static str,
+    /// The stage of the serving solution this move comes from (0: its
+    /// first move; serial amsNMPC: j periods after it).
+    pub stage: usize,
+    /// n_s: the periods the serving background solve had.
+    pub periods: usize,
+    /// The solve time predicted when the serving solve was started, and
+    /// its time by the clock.
+    pub predicted_seconds: Option<f64>,
+    pub clock_seconds: f64,
+    /// From measurement to move, by the clock (the correction's measured
+    /// seconds with `clock = wall`, 0 with a deterministic clock).
+    pub delay_seconds: f64,
+    /// The correction's backsolve (or stage feedback) and clipping, measured.
+    pub correction_seconds: f64,
+    /// |x − x̄|: the measured state against the state the move was solved
+    /// for (None where it was solved from the measurement).
+    pub state_error: Option<f64>,
+    /// |ũ − v̄|: the correction's size, and whether the control bounds cut it.
+    pub correction: Option<f64>,
+    pub clipped: bool,
+    /// The solve's result was not ready in time (its solve time above the
+    /// periods it had, or above `max_delay`): this step applied the held or
+    /// shifted move instead.
+    pub late: bool,
+    /// n_s exceeded `max_background`.
+    pub bound_exceeded: bool,
+    /// Background solves in flight after this step.
+    pub background: usize,
+}
+
+/// The realtime controller's state between steps.
+pub(super) struct RealtimeState {
+    pub settings: Realtime,
+    /// Wall seconds of one sampling period.
+    pub period: f64,
+    /// Background solves started and not yet due, by due step.
+    pending: VecDeque<Pending>,
+    /// Serial amsNMPC: the solution whose later stages serve the steps
+    /// until the next background solve is due.
+    serving: Option<Serving>,
+    /// The last solve time (by the clock) at each horizon, and the mean of
+    /// all: t̂.
+    times: BTreeMap<usize, f64>,
+    total: (f64, usize),
+    /// The factorization of the last solution used, for the corrections
+    /// and the serial stage gains.
+    last: Option<Arc<Mutex<ParametricStep>>>,
+    /// The last move applied: the one held while a delayed solve runs.
+    pub applied: Option<Vec<f64>>,
+    /// The status of the solve whose plan is in force (for the steps that
+    /// solve nothing).
+    status: solve::Status,
+}
+
+/// A background solve: started after step `started`'s move, due at `due`.
+struct Pending {
+    due: usize,
+    periods: usize,
+    predicted: State,
+    /// The warm start known when it started (parallel solves cannot see
+    /// each other's results).
+    warm: Option<WarmStart>,
+    predicted_seconds: Option<f64>,
+    bound_exceeded: bool,
+    /// Serial: the seconds spent on the stage gains before the solve.
+    extra_seconds: f64,
+}
+
+/// A solution applied stage by stage (serial amsNMPC): its states z̄_j,
+/// its moves v̄_j and the feedback gains G_j (None: the stage's move
+/// uncorrected), from step `first`.
+struct Serving {
+    first: usize,
+    states: Vec<Vec<f64>>,
+    moves: Vec<Vec<f64>>,
+    gains: Vec<Option<nalgebra::DMatrix<f64>>>,
+    status: solve::Status,
+}
+
+impl RealtimeState {
+    pub fn new(settings: Realtime, step_len: f64) -> RealtimeState {
+        RealtimeState {
+            settings,
+            period: settings.period.unwrap_or(step_len),
+            pending: VecDeque::new(),
+            serving: None,
+            times: BTreeMap::new(),
+            total: (0.0, 0),
+            last: None,
+            applied: None,
+            status: solve::Status::Optimal,
+        }
+    }
+
+    /// A solve's time by the clock: measured (the solve, its plan check
+    /// and its factorization at the solution), fixed, or from its iterations.
+    fn seconds_of(&self, sol: &solve::Solution, check: f64, horizon: usize) -> f64 {
+        match self.settings.clock {
+            SolveClock::Wall => {
+                let factor = sol
+                    .parametric
+                    .as_ref()
+                    .and_then(|p| p.lock().ok().map(|p| p.factor_seconds))
+                    .unwrap_or(0.0);
+                sol.seconds + check + factor
+            }
+            SolveClock::Fixed { seconds } => seconds,
+            SolveClock::Iterations {
+                per_iter,
+                per_element,
+            } => sol.iterations as f64 * (per_iter + per_element * horizon as f64),
+        }
+    }
+
+    fn remember(&mut self, horizon: usize, seconds: f64) {
+        self.times.insert(horizon, seconds);
+        self.total.0 += seconds;
+        self.total.1 += 1;
+    }
+
+    /// t̂ at a horizon: the last solve time there, else the mean of all,
+    /// else unknown.
+    fn predicted(&self, horizon: usize) -> Option<f64> {
+        self.times
+            .get(&horizon)
+            .copied()
+            .or_else(|| (self.total.1 > 0).then(|| self.total.0 / self.total.1 as f64))
+    }
+
+    /// Deterministic clocks count no time for the correction.
+    fn delay_of_correction(&self, measured: f64) -> f64 {
+        match self.settings.clock {
+            SolveClock::Wall => measured,
+            _ => 0.0,
+        }
+    }
+
+    /// The longest a move may wait after its measurement in the short
+    /// branch of FASt (a period for plain delayed NMPC).
+    fn max_delay(&self) -> f64 {
+        match self.settings.mode {
+            RealtimeMode::Fast { max_delay, .. } => max_delay,
+            _ => self.period,
+        }
+    }
+}
+
+/// Parallel background solves each start from what was known when they
+/// started; an adaptive horizon is chosen from the last solution's
+/// factorization, which they do not share: the two are not combined.
+pub(super) fn refuse_unsupported(
+    rt: Option<&Realtime>,
+    sc: &crate::model::Scenario,
+) -> Result<(), crate::Error> {
+    let parallel = match rt.map(|r| r.mode) {
+        Some(RealtimeMode::MultiStep(m)) | Some(RealtimeMode::Fast { multi: m, .. }) => {
+            m.variant == MultiStepVariant::Parallel
+        }
+        _ => false,
+    };
+    if parallel && sc.adaptive.is_some() {
+        return Err(crate::Error::new(format!(
+            "scenario `{}` combines adaptive horizons with parallel amsNMPC, whose background solves cannot share the horizon prediction: use `variant = serial`",
+            sc.name
+        )));
+    }
+    Ok(())
+}
+
+/// Refinement steps of the correction's backsolve: none beyond the
+/// residual check (the correction is first-order anyway; each step is
+/// another backsolve, on the train a large part of the delay).
+pub const CORRECTION_REFINEMENT: usize = 0;
+
+/// Each value clamped to its control's bounds (pieces in control order);
+/// whether any was cut.
+fn clip(values: &mut [f64], bounds: &[(f64, f64)]) -> bool {
+    let mut clipped = false;
+    for (i, v) in values.iter_mut().enumerate() {
+        let (lo, hi) = bounds[i % bounds.len()];
+        let c = v.clamp(lo, hi);
+        clipped |= c != *v;
+        *v = c;
+    }
+    clipped
+}
+
+impl Loop<'_> {
+    /// Step k's move under the realtime mode: the background solve due now
+    /// corrected for the measurement, a stage of the serving solution, a
+    /// solve from the measurement (ideal, delayed, and the first step of
+    /// the advanced modes: the controller's start-up), or the shifted plan
+    /// when nothing is ready.
+    pub(super) fn realtime_decision(&mut self, k: usize) -> Result<Decision, crate::Error> {
+        let Some(rt) = self.realtime.as_mut() else {
+            return self.solve_now(k);
+        };
+        let mode = rt.settings.mode;
+        if rt.pending.front().is_some_and(|p| p.due == k) {
+            let p = rt.pending.pop_front().expect("front checked");
+            return self.advanced(k, p);
+        }
+        if let Some(j) = rt
+            .serving
+            .as_ref()
+            .map(|s| k - s.first)
+            .filter(|&j| j > 0 && rt.pending.front().is_some_and(|p| p.due > k))
+        {
+            return Ok(self.stage(j));
+        }
+        match mode {
+            RealtimeMode::Ideal => self.measured(k, "ideal"),
+            RealtimeMode::Delayed | RealtimeMode::Fast { .. } if k > 0 => {
+                self.measured(k, "delayed")
+            }
+            _ if k == 0 => self.measured(k, "ideal"),
+            _ => Ok(self.nothing_ready()),
+        }
+    }
+
+    /// Ideal NMPC's step: predict the horizon (adaptive) and solve from the
+    /// measured state.
+    pub(super) fn solve_now(&mut self, k: usize) -> Result<Decision, crate::Error> {
+        let from = State {
+            x: self.x.clone(),
+            z: self.z.clone(),
+        };
+        if k > 0 {
+            self.adapt_horizon(&from.x)?;
+        }
+        self.decide(k, &from)
+    }
+
+    /// Solved from the measurement: with no delay (`ideal`, and the first
+    /// step of the advanced modes), or applied when the solve ends
+    /// (`delayed`), the previous move held until then.
+    fn measured(&mut self, k: usize, mode: &'static str) -> Result<Decision, crate::Error> {
+        let previous_plan = self.plan.clone();
+        let serial = self.multi_variant() == Some(MultiStepVariant::Serial);
+        let mut d = self.solve_now(k)?;
+        let horizon = self.nlp.spec.horizon;
+        let rt = self.realtime.as_mut().expect("realtime state");
+        let seconds = rt.seconds_of(&d.sol, d.check_seconds, horizon);
+        rt.remember(horizon, seconds);
+        rt.last = d.sol.parametric.clone().filter(|_| d.ok);
+        let mut record = RealtimeRecord {
+            mode,
+            predicted_seconds: rt.predicted(horizon),
+            clock_seconds: seconds,
+            ..Default::default()
+        };
+        if mode == "delayed" {
+            let max_delay = rt.max_delay();
+            let held = rt.applied.clone();
+            let fast = matches!(rt.settings.mode, RealtimeMode::Fast { .. });
+            if seconds == 0.0 || (seconds <= max_delay && seconds < rt.period) {
+                record.delay_seconds = seconds;
+                d.held = held
+                    .map(|u| (u, seconds / rt.period))
+                    .filter(|(_, f)| *f > 0.0);
+            } else {
+                // Not in time: plain delayed NMPC holds the previous move
+                // over the step; FASt applies the shifted previous plan at
+                // its delay bound. The solution arrives during the step and
+                // is the plan (and warm start) from the next step on.
+                record.late = true;
+                let shifted = previous_plan.get(1).or(previous_plan.first()).cloned();
+                let fallback = if fast {
+                    shifted.or(held.clone())
+                } else {
+                    held.clone()
+                };
+                if let Some(u) = fallback {
+                    if fast {
+                        record.delay_seconds = max_delay;
+                        d.held = held
+                            .map(|h| (h, max_delay / rt.period))
+                            .filter(|(_, f)| *f > 0.0);
+                    } else {
+                        record.delay_seconds = rt.period;
+                    }
+                    d.u_elem = u;
+                }
+            }
+        }
+        rt.serving = (d.ok && !record.late && serial).then(|| Serving {
+            first: k,
+            states: self.nlp.state_profile(&d.sol.x),
+            moves: self.plan.clone(),
+            gains: Vec::new(),
+            status: d.sol.status,
+        });
+        rt.status = d.sol.status;
+        d.realtime = Some(record);
+        Ok(d)
+    }
+
+    /// A background solve due now: solved from the predicted state with the
+    /// warm start it had, its first move corrected for the measured state by
+    /// one backsolve and clipped to the control bounds.
+    fn advanced(&mut self, k: usize, p: Pending) -> Result<Decision, crate::Error> {
+        let previous_plan = self.plan.clone();
+        let parallel = self.multi_variant() == Some(MultiStepVariant::Parallel);
+        let own_warm = if parallel {
+            Some(std::mem::replace(&mut self.warm, p.warm.clone()))
+        } else {
+            None
+        };
+        // The warm start moves on n_s elements: n_s − 1 here, one in the solve.
+        if let Some(w) = self.warm.take() {
+            let mut w = w;
+            for _ in 1..p.periods {
+                w = super::shift(&self.nlp, &w, &p.predicted.x);
+            }
+            self.warm = Some(w);
+        }
+        if self.adaptive.is_some() {
+            self.adapt_horizon(&p.predicted.x)?;
+        }
+        let mut d = self.decide(k, &p.predicted)?;
+        if let (Some(own), false) = (own_warm, d.ok) {
+            // A failed parallel solve leaves the warm start the loop had.
+            self.warm = own;
+        }
+        let horizon = self.nlp.spec.horizon;
+        let bounds = self.control_bounds();
+        let rt = self.realtime.as_mut().expect("realtime state");
+        let seconds = rt.seconds_of(&d.sol, d.check_seconds, horizon) + p.extra_seconds;
+        rt.remember(horizon, seconds);
+        let mode = if p.periods > 1 { "amsnmpc" } else { "asnmpc" };
+        let mut record = RealtimeRecord {
+            mode,
+            periods: p.periods,
+            predicted_seconds: p.predicted_seconds,
+            clock_seconds: seconds,
+            bound_exceeded: p.bound_exceeded,
+            state_error: Some(distance(&self.x, &p.predicted.x)),
+            ..Default::default()
+        };
+        if seconds > p.periods as f64 * rt.period {
+            // Not ready at t_k: the shifted previous plan now; the solution
+            // is the plan from the next step on.
+            record.late = true;
+            if let Some(u) = previous_plan.get(1).or(previous_plan.first()) {
+                d.u_elem = u.clone();
+            }
+            rt.last = d.sol.parametric.clone().filter(|_| d.ok);
+            rt.serving = None;
+            d.realtime = Some(record);
+            return Ok(d);
+        }
+        rt.last = d.sol.parametric.clone().filter(|_| d.ok);
+        if d.ok {
+            let clock = Instant::now();
+            let dp: Vec<f64> = self
+                .x
+                .iter()
+                .zip(&p.predicted.x)
+                .map(|(a, b)| a - b)
+                .collect();
+            let controls = self.nlp.stage_indices(0).map(|(_, c)| c);
+            let change = rt
+                .last
+                .as_ref()
+                .and_then(|step| step.lock().ok()?.step_refined(&dp, CORRECTION_REFINEMENT));
+            if let (Some(change), Some(range)) = (change, controls) {
+                let planned = d.u_elem.clone();
+                for (u, du) in d.u_elem.iter_mut().zip(&change.dx[range]) {
+                    *u += du;
+                }
+                record.clipped = clip(&mut d.u_elem, &bounds);
+                record.correction = Some(distance(&d.u_elem, &planned));
+                if let Some(first) = self.plan.first_mut() {
+                    first.clone_from(&d.u_elem);
+                }
+            }
+            record.correction_seconds = clock.elapsed().as_secs_f64();
+            record.delay_seconds = rt.delay_of_correction(record.correction_seconds);
+            rt.serving = (!parallel).then(|| Serving {
+                first: k,
+                states: self.nlp.state_profile(&d.sol.x),
+                moves: self.plan.clone(),
+                gains: Vec::new(),
+                status: d.sol.status,
+            });
+        } else {
+            rt.serving = None;
+        }
+        rt.status = d.sol.status;
+        d.realtime = Some(record);
+        Ok(d)
+    }
+
+    /// Serial amsNMPC between background results: stage j of the serving
+    /// solution, its move corrected by the stage gain for the measured
+    /// state against z̄_j.
+    fn stage(&mut self, j: usize) -> Decision {
+        let bounds = self.control_bounds();
+        let rt = self.realtime.as_mut().expect("realtime state");
+        let s = rt.serving.as_ref().expect("serving checked");
+        let clock = Instant::now();
+        let last = s.moves.len().saturating_sub(1);
+        let planned = s.moves[j.min(last)].clone();
+        let reference = &s.states[j.min(s.states.len() - 1)];
+        let mut u = planned.clone();
+        let gain = s.gains.get(j - 1).and_then(Option::as_ref);
+        if let Some(g) = gain {
+            let dx: Vec<f64> = self.x.iter().zip(reference).map(|(a, b)| a - b).collect();
+            for (r, value) in u.iter_mut().enumerate() {
+                *value += (0..dx.len()).map(|c| g[(r, c)] * dx[c]).sum::<f64>();
+            }
+        }
+        let clipped = clip(&mut u, &bounds);
+        let correction_seconds = clock.elapsed().as_secs_f64();
+        let record = RealtimeRecord {
+            mode: "amsnmpc",
+            stage: j,
+            periods: rt.pending.front().map_or(0, |p| p.periods),
+            state_error: Some(distance(&self.x, reference)),
+            correction: gain.map(|_| distance(&u, &planned)),
+            clipped,
+            correction_seconds,
+            delay_seconds: rt.delay_of_correction(correction_seconds),
+            ..Default::default()
+        };
+        let status = s.status;
+        if self.plan.len() > 1 {
+            self.plan.remove(0);
+        }
+        if let Some(first) = self.plan.first_mut() {
+            first.clone_from(&u);
+        }
+        self.no_solve_decision(u, status, true, record)
+    }
+
+    /// No solution is ready (a parallel solve not yet due): the shifted plan.
+    fn nothing_ready(&mut self) -> Decision {
+        if self.plan.len() > 1 {
+            self.plan.remove(0);
+        }
+        let u = self
+            .plan
+            .first()
+            .cloned()
+            .unwrap_or_else(|| self.nlp.spec.u0.clone());
+        let record = RealtimeRecord {
+            mode: "none",
+            ..Default::default()
+        };
+        let status = self
+            .realtime
+            .as_ref()
+            .map_or(solve::Status::Optimal, |rt| rt.status);
+        self.no_solve_decision(u, status, false, record)
+    }
+
+    fn no_solve_decision(
+        &self,
+        u: Vec<f64>,
+        status: solve::Status,
+        ok: bool,
+        record: RealtimeRecord,
+    ) -> Decision {
+        Decision {
+            u_elem: u,
+            sol: solve::Solution::not_solved(status),
+            ok,
+            rejected: None,
+            check_seconds: 0.0,
+            stabilizing: None,
+            start: crate::model::Start::Shifted,
+            slacks: Default::default(),
+            held: None,
+            realtime: Some(record),
+        }
+    }
+
+    /// The serial or parallel variant of the multi-step modes.
+    fn multi_variant(&self) -> Option<MultiStepVariant> {
+        match self.realtime.as_ref()?.settings.mode {
+            RealtimeMode::MultiStep(m) | RealtimeMode::Fast { multi: m, .. } => Some(m.variant),
+            _ => None,
+        }
+    }
+
+    /// Each control's bounds, in control order.
+    fn control_bounds(&self) -> Vec<(f64, f64)> {
+        let model = &self.code.model;
+        self.controls
+            .iter()
+            .map(|v| (model.var(*v).lo, model.var(*v).hi))
+            .collect()
+    }
+
+    /// After step k's move (before the plant moves on): start the
+    /// background solve the mode calls for, for the state predicted n_s
+    /// steps ahead from the measured state, the move applied and the plan's
+    /// next moves at the nominal disturbances.
+    pub(super) fn start_background(&mut self, k: usize, d: &Decision) {
+        let Some(rt) = self.realtime.as_mut() else {
+            return;
+        };
+        rt.applied = Some(d.u_elem.clone());
+        let horizon = self.nlp.spec.horizon;
+        let predicted_seconds = rt.predicted(horizon);
+        let t_hat = predicted_seconds.unwrap_or(0.0);
+        let (multi, threshold) = match rt.settings.mode {
+            RealtimeMode::Ideal | RealtimeMode::Delayed => return,
+            RealtimeMode::Advanced => (None, None),
+            RealtimeMode::MultiStep(m) => (Some(m), None),
+            RealtimeMode::Fast {
+                threshold, multi, ..
+            } => (Some(multi), Some(threshold)),
+        };
+        if threshold.is_some_and(|tau| t_hat <= tau) && rt.pending.is_empty() {
+            rt.serving = None;
+            return;
+        }
+        let periods = match multi {
+            None => 1,
+            Some(_) => ((t_hat / rt.period).ceil() as usize).max(1),
+        };
+        let max_background = multi.map_or(1, |m| m.max_background);
+        let parallel = multi.is_some_and(|m| m.variant == MultiStepVariant::Parallel);
+        let due = k + periods;
+        let free = if parallel {
+            rt.pending.len() < max_background && rt.pending.back().is_none_or(|p| p.due < due)
+        } else {
+            rt.pending.is_empty()
+        };
+        if !free {
+            return;
+        }
+        let extra_seconds = if parallel || periods == 1 {
+            0.0
+        } else {
+            self.stage_gains(periods)
+        };
+        let moves: Vec<Vec<f64>> = (0..periods)
+            .map(|j| match j {
+                0 => d.u_elem.clone(),
+                _ => self
+                    .plan
+                    .get(j)
+                    .or(self.plan.last())
+                    .cloned()
+                    .unwrap_or_default(),
+            })
+            .collect();
+        let Some(predicted) = self.predict(&d.held, &moves) else {
+            return;
+        };
+        let rt = self.realtime.as_mut().expect("realtime state");
+        rt.pending.push_back(Pending {
+            due,
+            periods,
+            predicted,
+            warm: parallel.then(|| self.warm.clone()).flatten(),
+            predicted_seconds,
+            bound_exceeded: periods > max_background,
+            extra_seconds,
+        });
+    }
+
+    /// The background solves in flight, into the step's record.
+    pub(super) fn note_background(&self, d: &mut Decision) {
+        if let (Some(rt), Some(record)) = (self.realtime.as_ref(), d.realtime.as_mut()) {
+            record.background = rt.pending.len();
+        }
+    }
+
+    /// Serial amsNMPC: the gains of stages 1..periods − 1 of the solution
+    /// just applied (the background's first work in the coming periods);
+    /// their seconds by the clock (wall only).
+    fn stage_gains(&mut self, periods: usize) -> f64 {
+        let rt = self.realtime.as_mut().expect("realtime state");
+        let (Some(step), Some(serving)) = (rt.last.clone(), rt.serving.as_mut()) else {
+            return 0.0;
+        };
+        let Ok(mut step) = step.lock() else {
+            return 0.0;
+        };
+        let mut seconds = 0.0;
+        serving.gains = (1..periods)
+            .map(|j| {
+                let (states, controls) = self.nlp.stage_indices(j)?;
+                let out: Vec<usize> = controls.collect();
+                let f = step.feedback(&states, &out)?;
+                seconds += f.seconds;
+                Some(f.gain)
+            })
+            .collect();
+        match rt.settings.clock {
+            SolveClock::Wall => seconds,
+            _ => 0.0,
+        }
+    }
+
+    /// The model from the measured state under `moves` (one per step; the
+    /// first after `held` for its fraction of the step), at the nominal
+    /// disturbances. None when the simulation fails (no background solve
+    /// is started: the next step falls back).
+    fn predict(&mut self, held: &Option<(Vec<f64>, f64)>, moves: &[Vec<f64>]) -> Option<State> {
+        let mut state = State {
+            x: self.x.clone(),
+            z: self.z.clone(),
+        };
+        let nominal = self.nominal.clone();
+        for (j, u) in moves.iter().enumerate() {
+            let held = if j == 0 { held.as_ref() } else { None };
+            state = self.integrate_step(&state, held, u, &nominal).ok()?;
+        }
+        Some(state)
+    }
+}
+
+impl solve::Solution {
+    /// A step whose move came from no solve of its own (a stage of an
+    /// earlier solution, or the shifted plan).
+    pub(crate) fn not_solved(status: solve::Status) -> solve::Solution {
+        solve::Solution {
+            status,
+            x: Vec::new(),
+            lambda: Vec::new(),
+            z_lower: Vec::new(),
+            z_upper: Vec::new(),
+            objective: f64::NAN,
+            iterations: 0,
+            constraint_violation: 0.0,
+            dual_infeasibility: 0.0,
+            seconds: 0.0,
+            eval_seconds: 0.0,
+            linear_solver_seconds: 0.0,
+            log: Vec::new(),
+            message: String::new(),
+            sensitivity: None,
+            parametric: None,
+            inertia_checks: None,
+            delayed_pivots: 0,
+            objective_scaling: 1.0,
+            row_scaling: Vec::new(),
+        }
+    }
+}
