@@ -220,6 +220,41 @@ def periodic_tracking():
     )
 
 
+# Solve times modelled by a deterministic clock, as fractions of each
+# model's sampling period (its step read as seconds): the same run on any
+# machine. (file, scenario, period, label)
+REALTIME_MODELS = [
+    ("models/quad_tank.nmpc", "nmpc_noise", 10.0, "quad tank, state noise"),
+    ("models/cstr_abcd.nmpc", "iss_noise", 0.1, "ABCD CSTR, relative state noise"),
+    ("models/cstr_periodic.nmpc", "noise", 1.0, "periodic CSTR, state noise"),
+]
+REALTIME_MODES = [
+    ("ideal (no delay)", ["--realtime", "ideal"], None),
+    ("delayed, solve = 0.5 period", ["--realtime", "delayed"], 0.5),
+    ("asNMPC, solve = 0.5 period", ["--realtime", "asnmpc"], 0.5),
+    ("amsNMPC serial, solve = 2.5 periods", ["--realtime", "amsnmpc"], 2.5),
+    ("amsNMPC parallel, solve = 2.5 periods", ["--realtime", "amsnmpc", "--variant", "parallel", "--max-background", "3"], 2.5),
+    ("delayed, solve = 2.5 periods (held)", ["--realtime", "delayed"], 2.5),
+]
+
+
+def realtime_small():
+    header = ["Σ_k x'Qx + u'Ru (tracking cost)"] + [label for *_, label in REALTIME_MODELS]
+    rows = []
+    for name, flags, fraction in REALTIME_MODES:
+        row = [name]
+        for file, scenario, period, _ in REALTIME_MODELS:
+            clock = ["--clock", f"fixed:{fraction * period}"] if fraction else []
+            extra = ["--bound", "0.00351,1.98"] if "quad_tank" in file else []
+            s = run_json("simulate", file, "--scenario", scenario, "--quiet", *flags, *clock, *extra)
+            # The periodic CSTR's control barely moves (q = 12.0009 to
+            # 12.00001): its differences are in the fifth digit.
+            digits = 6 if "periodic" in file else 4
+            row.append(f"{s['tracking_cost_sum']:.{digits}f}")
+        rows.append(row)
+    return table(header, rows)
+
+
 TABLES = {
     "table-3.2": steady_abcd,
     "table-4.1-entry": chen_allgower,
@@ -228,6 +263,7 @@ TABLES = {
     "table-5.2-tracking": periodic_tracking,
     "table-5.1": table_5_1,
     "table-5.2": table_5_2,
+    "realtime-small": realtime_small,
 }
 
 # Tables whose runs take a minute or depend on which local optimum a

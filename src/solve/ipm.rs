@@ -28,7 +28,7 @@ mod restoration;
 mod start;
 mod termination;
 pub use options::{OnIteration, OptionNote, Options, ScalingMethod, NAMES as OPTION_NAMES};
-pub use parametric::{Feedback, ParametricChange, ParametricStep};
+pub use parametric::{ParametricChange, ParametricStep};
 use serde::Serialize;
 use std::time::Instant;
 

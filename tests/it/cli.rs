@@ -1199,3 +1199,84 @@ fn adaptive_horizons_from_the_command_line() {
         "{out}"
     );
 }
+
+/// Any scenario in any realtime mode from the command line: the CSV's
+/// realtime columns, the summary by mode, the ribbon in the figure; bad
+/// flags are errors with exit code 1 that say what they take.
+#[test]
+fn realtime_modes_from_the_command_line() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_rt_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (csv, svg) = (dir.join("r.csv"), dir.join("r.svg"));
+    let (code, out, err) = nmpcc(&[
+        "simulate",
+        "models/quad_tank.nmpc",
+        "--scenario",
+        "nmpc_noise",
+        "--bound",
+        "0.00351,1.98",
+        "--steps",
+        "8",
+        "--realtime",
+        "amsnmpc",
+        "--clock",
+        "fixed:15",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let summary: serde_json::Value = serde_json::from_str(&out).unwrap();
+    // Step 0 starts up; solves of 1.5 periods are due two steps ahead.
+    assert_eq!(summary["realtime"]["steps_by_mode"]["ideal"], 1);
+    assert_eq!(summary["realtime"]["steps_by_mode"]["amsnmpc"], 7);
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let header: Vec<&str> = table.lines().next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let rows: Vec<Vec<&str>> = table
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    let periods: Vec<&str> = rows.iter().map(|r| r[column("periods")]).collect();
+    assert_eq!(&periods[2..], &["2"; 6]);
+    let stages: Vec<&str> = rows.iter().map(|r| r[column("stage")]).collect();
+    assert_eq!(stages, ["0", "1", "0", "1", "0", "1", "0", "1"]);
+    assert!(std::fs::read_to_string(&svg)
+        .unwrap()
+        .contains("ribbon: mode"));
+    for (flags, says) in [
+        (
+            vec!["--realtime", "soon"],
+            "--realtime takes ideal, delayed",
+        ),
+        (
+            vec!["--realtime", "fast", "--clock", "fixed"],
+            "--clock takes `wall`",
+        ),
+        (
+            vec!["--realtime", "fast", "--threshold", "2", "--max-delay", "1"],
+            "is above --max-delay",
+        ),
+        (
+            vec!["--realtime", "amsnmpc", "--variant", "both"],
+            "--variant takes",
+        ),
+    ] {
+        let mut all = vec![
+            "simulate",
+            "models/quad_tank.nmpc",
+            "--scenario",
+            "nmpc",
+            "--bound",
+            "0.00351,1.98",
+            "--quiet",
+        ];
+        all.extend(flags);
+        let (code, _, err) = nmpcc(&all);
+        assert_eq!(code, 1, "{err}");
+        assert!(err.contains(says), "{err}");
+    }
+}

@@ -269,13 +269,14 @@ fn the_advanced_step_correction_is_exact_to_first_order() {
     assert!(errors[1] < 0.03 * errors[0], "{errors:?}");
 }
 
-/// Serial amsNMPC's stage correction: with z_j fixed at z̄_j + Δ, the
-/// solution's stage-j controls move by G_j Δ. By the principle of
-/// optimality the rest of the solution from z_j is the NLP at horizon
-/// N − j from z_j: G_j Δ against that NLP re-solved from z̄_j + Δ, an error
-/// that falls with |Δ|².
+/// Serial amsNMPC's stage correction: stage j's planned move plus the
+/// solution's first-stage sensitivity applied to the deviation Δ of z_j.
+/// By the principle of optimality the solution from z_j is the NLP at
+/// horizon N − j from z_j; against that NLP re-solved from z̄_j + Δ the
+/// correction removes nearly all of the move's change (the two horizons'
+/// feedbacks differ by the j elements the tail lacks).
 #[test]
-fn the_stage_gain_is_the_shrinking_horizon_sensitivity() {
+fn the_stage_correction_follows_the_shrinking_horizon_solution() {
     let problem = quad_tank("nmpc");
     let mut nlp = problem.nlp().unwrap();
     let opts = solve::Options {
@@ -286,50 +287,37 @@ fn the_stage_gain_is_the_shrinking_horizon_sensitivity() {
     nlp.set_initial_state(&[15.0, 13.0, 15.0, 20.0]);
     let base = solve::solve(&mut nlp, &opts, None);
     assert!(base.status.is_success());
-    let j = 2;
-    let (states, controls) = nlp.stage_indices(j).unwrap();
-    let out: Vec<usize> = controls.clone().collect();
-    let gain = base
-        .parametric
-        .clone()
-        .unwrap()
-        .lock()
-        .unwrap()
-        .feedback(&states, &out)
-        .unwrap()
-        .gain;
-    let z_j: Vec<f64> = states.iter().map(|&i| base.x[i]).collect();
-    let v_j: Vec<f64> = out.iter().map(|&i| base.x[i]).collect();
-    let mut tail = nlp.with_horizon(nlp.spec.horizon - j).unwrap();
-    let (_, tail_controls) = tail.stage_indices(0).unwrap();
+    let step = base.parametric.clone().unwrap();
+    let (_, first) = nlp.stage_indices(0).unwrap();
     let direction = [0.5, -0.4, 0.3, 0.6];
-    let mut errors = Vec::new();
-    for h in [0.2, 0.02] {
-        let delta: Vec<f64> = direction.iter().map(|d| h * d).collect();
+    for j in [1, 2, 5] {
+        let (states, controls) = nlp.stage_indices(j).unwrap();
+        let z_j: Vec<f64> = states.iter().map(|&i| base.x[i]).collect();
+        let mut tail = nlp.with_horizon(nlp.spec.horizon - j).unwrap();
+        let (_, tail_controls) = tail.stage_indices(0).unwrap();
+        let delta: Vec<f64> = direction.iter().map(|d| 0.5 * d).collect();
+        let du = step
+            .lock()
+            .unwrap()
+            .step_refined(&delta, CORRECTION_REFINEMENT)
+            .unwrap()
+            .dx[first.clone()]
+        .to_vec();
         let x: Vec<f64> = z_j.iter().zip(&delta).map(|(a, b)| a + b).collect();
         tail.set_initial_state(&x);
         let exact = solve::solve(&mut tail, &opts, None);
         assert!(exact.status.is_success());
-        let error = tail_controls
-            .clone()
-            .enumerate()
-            .map(|(r, i)| {
-                let predicted = v_j[r]
-                    + (0..delta.len())
-                        .map(|c| gain[(r, c)] * delta[c])
-                        .sum::<f64>();
-                (predicted - exact.x[i]).abs()
-            })
-            .fold(0.0, f64::max);
-        let moved = tail_controls
-            .clone()
-            .enumerate()
-            .map(|(r, i)| (v_j[r] - exact.x[i]).abs())
-            .fold(0.0, f64::max);
-        assert!(error < 0.1 * moved, "h = {h}: error {error}, moved {moved}");
-        errors.push(error);
+        let (mut error, mut moved) = (0.0f64, 0.0f64);
+        for ((planned, corrected), resolved) in controls.clone().zip(&du).zip(tail_controls.clone())
+        {
+            error = error.max((base.x[planned] + corrected - exact.x[resolved]).abs());
+            moved = moved.max((base.x[planned] - exact.x[resolved]).abs());
+        }
+        assert!(
+            error < 0.05 * moved,
+            "j = {j}: error {error}, moved {moved}"
+        );
     }
-    assert!(errors[1] < 0.03 * errors[0], "{errors:?}");
 }
 
 fn with_scenario(extra: &str) -> nmpcc::lang::Compiled {

@@ -46,7 +46,8 @@ pub struct RealtimeRecord {
     /// From measurement to move, by the clock (the correction's measured
     /// seconds with `clock = wall`, 0 with a deterministic clock).
     pub delay_seconds: f64,
-    /// The correction's backsolve (or stage feedback) and clipping, measured.
+    /// The correction's backsolve and clipping (and the model check of a
+    /// clipped one), measured.
     pub correction_seconds: f64,
     /// |x − x̄|: the measured state against the state the move was solved
     /// for (None where it was solved from the measurement).
@@ -60,6 +61,9 @@ pub struct RealtimeRecord {
     pub late: bool,
     /// n_s exceeded `max_background`.
     pub bound_exceeded: bool,
+    /// A clipped correction failed the one-step model check from the
+    /// measured state: the planned move was applied.
+    pub rejected_correction: bool,
     /// Background solves in flight after this step.
     pub background: usize,
 }
@@ -79,7 +83,7 @@ pub(super) struct RealtimeState {
     times: BTreeMap<usize, f64>,
     total: (f64, usize),
     /// The factorization of the last solution used, for the corrections
-    /// and the serial stage gains.
+    /// of the serving solution's stages.
     last: Option<Arc<Mutex<ParametricStep>>>,
     /// The last move applied: the one held while a delayed solve runs.
     pub applied: Option<Vec<f64>>,
@@ -98,18 +102,14 @@ struct Pending {
     warm: Option<WarmStart>,
     predicted_seconds: Option<f64>,
     bound_exceeded: bool,
-    /// Serial: the seconds spent on the stage gains before the solve.
-    extra_seconds: f64,
 }
 
-/// A solution applied stage by stage (serial amsNMPC): its states z̄_j,
-/// its moves v̄_j and the feedback gains G_j (None: the stage's move
-/// uncorrected), from step `first`.
+/// A solution applied stage by stage (serial amsNMPC): its states z̄_j and
+/// its moves v̄_j, from step `first`.
 struct Serving {
     first: usize,
     states: Vec<Vec<f64>>,
     moves: Vec<Vec<f64>>,
-    gains: Vec<Option<nalgebra::DMatrix<f64>>>,
     status: solve::Status,
 }
 
@@ -161,6 +161,43 @@ impl RealtimeState {
             .get(&horizon)
             .copied()
             .or_else(|| (self.total.1 > 0).then(|| self.total.0 / self.total.1 as f64))
+    }
+
+    /// A move solved from the measurement arrives `clock_seconds` after it,
+    /// the previous move held until then. Not in time (a period or longer,
+    /// or above FASt's `max_delay`): plain delayed NMPC holds the previous
+    /// move over the step; FASt applies the shifted previous plan at its
+    /// delay bound. The late solution arrives during the step and is the
+    /// plan (and warm start) from the next step on.
+    fn delay(&self, d: &mut Decision, record: &mut RealtimeRecord, previous_plan: &[Vec<f64>]) {
+        let seconds = record.clock_seconds;
+        let held = self.applied.clone();
+        let max_delay = self.max_delay();
+        if seconds == 0.0 || (seconds <= max_delay && seconds < self.period) {
+            record.delay_seconds = seconds;
+            d.held = held
+                .map(|u| (u, seconds / self.period))
+                .filter(|(_, f)| *f > 0.0);
+            return;
+        }
+        record.late = true;
+        let fast = matches!(self.settings.mode, RealtimeMode::Fast { .. });
+        let shifted = previous_plan.get(1).or(previous_plan.first()).cloned();
+        match (fast, shifted, held) {
+            (true, Some(u), held) => {
+                record.delay_seconds = max_delay;
+                d.held = held
+                    .map(|h| (h, max_delay / self.period))
+                    .filter(|(_, f)| *f > 0.0);
+                d.u_elem = u;
+            }
+            (_, _, Some(held)) => {
+                record.delay_seconds = self.period;
+                d.u_elem = held;
+            }
+            // No move before this one (the first step): it is applied.
+            _ => record.delay_seconds = seconds,
+        }
     }
 
     /// Deterministic clocks count no time for the correction.
@@ -276,54 +313,23 @@ impl Loop<'_> {
         let mut d = self.solve_now(k)?;
         let horizon = self.nlp.spec.horizon;
         let rt = self.realtime.as_mut().expect("realtime state");
+        let predicted_seconds = rt.predicted(horizon);
         let seconds = rt.seconds_of(&d.sol, d.check_seconds, horizon);
         rt.remember(horizon, seconds);
         rt.last = d.sol.parametric.clone().filter(|_| d.ok);
         let mut record = RealtimeRecord {
             mode,
-            predicted_seconds: rt.predicted(horizon),
+            predicted_seconds,
             clock_seconds: seconds,
             ..Default::default()
         };
         if mode == "delayed" {
-            let max_delay = rt.max_delay();
-            let held = rt.applied.clone();
-            let fast = matches!(rt.settings.mode, RealtimeMode::Fast { .. });
-            if seconds == 0.0 || (seconds <= max_delay && seconds < rt.period) {
-                record.delay_seconds = seconds;
-                d.held = held
-                    .map(|u| (u, seconds / rt.period))
-                    .filter(|(_, f)| *f > 0.0);
-            } else {
-                // Not in time: plain delayed NMPC holds the previous move
-                // over the step; FASt applies the shifted previous plan at
-                // its delay bound. The solution arrives during the step and
-                // is the plan (and warm start) from the next step on.
-                record.late = true;
-                let shifted = previous_plan.get(1).or(previous_plan.first()).cloned();
-                let fallback = if fast {
-                    shifted.or(held.clone())
-                } else {
-                    held.clone()
-                };
-                if let Some(u) = fallback {
-                    if fast {
-                        record.delay_seconds = max_delay;
-                        d.held = held
-                            .map(|h| (h, max_delay / rt.period))
-                            .filter(|(_, f)| *f > 0.0);
-                    } else {
-                        record.delay_seconds = rt.period;
-                    }
-                    d.u_elem = u;
-                }
-            }
+            rt.delay(&mut d, &mut record, &previous_plan);
         }
         rt.serving = (d.ok && !record.late && serial).then(|| Serving {
             first: k,
             states: self.nlp.state_profile(&d.sol.x),
             moves: self.plan.clone(),
-            gains: Vec::new(),
             status: d.sol.status,
         });
         rt.status = d.sol.status;
@@ -337,14 +343,9 @@ impl Loop<'_> {
     fn advanced(&mut self, k: usize, p: Pending) -> Result<Decision, crate::Error> {
         let previous_plan = self.plan.clone();
         let parallel = self.multi_variant() == Some(MultiStepVariant::Parallel);
-        let own_warm = if parallel {
-            Some(std::mem::replace(&mut self.warm, p.warm.clone()))
-        } else {
-            None
-        };
+        let own_warm = parallel.then(|| std::mem::replace(&mut self.warm, p.warm.clone()));
         // The warm start moves on n_s elements: n_s − 1 here, one in the solve.
-        if let Some(w) = self.warm.take() {
-            let mut w = w;
+        if let Some(mut w) = self.warm.take() {
             for _ in 1..p.periods {
                 w = super::shift(&self.nlp, &w, &p.predicted.x);
             }
@@ -359,13 +360,13 @@ impl Loop<'_> {
             self.warm = own;
         }
         let horizon = self.nlp.spec.horizon;
-        let bounds = self.control_bounds();
         let rt = self.realtime.as_mut().expect("realtime state");
-        let seconds = rt.seconds_of(&d.sol, d.check_seconds, horizon) + p.extra_seconds;
+        let seconds = rt.seconds_of(&d.sol, d.check_seconds, horizon);
         rt.remember(horizon, seconds);
-        let mode = if p.periods > 1 { "amsnmpc" } else { "asnmpc" };
+        rt.last = d.sol.parametric.clone().filter(|_| d.ok);
+        rt.status = d.sol.status;
         let mut record = RealtimeRecord {
-            mode,
+            mode: if p.periods > 1 { "amsnmpc" } else { "asnmpc" },
             periods: p.periods,
             predicted_seconds: p.predicted_seconds,
             clock_seconds: seconds,
@@ -373,93 +374,121 @@ impl Loop<'_> {
             state_error: Some(distance(&self.x, &p.predicted.x)),
             ..Default::default()
         };
-        if seconds > p.periods as f64 * rt.period {
+        let late = seconds > p.periods as f64 * rt.period;
+        rt.serving = None;
+        if late {
             // Not ready at t_k: the shifted previous plan now; the solution
             // is the plan from the next step on.
             record.late = true;
             if let Some(u) = previous_plan.get(1).or(previous_plan.first()) {
                 d.u_elem = u.clone();
             }
-            rt.last = d.sol.parametric.clone().filter(|_| d.ok);
-            rt.serving = None;
-            d.realtime = Some(record);
-            return Ok(d);
-        }
-        rt.last = d.sol.parametric.clone().filter(|_| d.ok);
-        if d.ok {
-            let clock = Instant::now();
-            let dp: Vec<f64> = self
-                .x
-                .iter()
-                .zip(&p.predicted.x)
-                .map(|(a, b)| a - b)
-                .collect();
-            let controls = self.nlp.stage_indices(0).map(|(_, c)| c);
-            let change = rt
-                .last
-                .as_ref()
-                .and_then(|step| step.lock().ok()?.step_refined(&dp, CORRECTION_REFINEMENT));
-            if let (Some(change), Some(range)) = (change, controls) {
-                let planned = d.u_elem.clone();
-                for (u, du) in d.u_elem.iter_mut().zip(&change.dx[range]) {
-                    *u += du;
-                }
-                record.clipped = clip(&mut d.u_elem, &bounds);
-                record.correction = Some(distance(&d.u_elem, &planned));
-                if let Some(first) = self.plan.first_mut() {
-                    first.clone_from(&d.u_elem);
-                }
-            }
-            record.correction_seconds = clock.elapsed().as_secs_f64();
-            record.delay_seconds = rt.delay_of_correction(record.correction_seconds);
+        } else if d.ok {
+            self.correct_first_move(&mut d, &p.predicted.x, &mut record);
+            let rt = self.realtime.as_mut().expect("realtime state");
             rt.serving = (!parallel).then(|| Serving {
                 first: k,
                 states: self.nlp.state_profile(&d.sol.x),
                 moves: self.plan.clone(),
-                gains: Vec::new(),
                 status: d.sol.status,
             });
-        } else {
-            rt.serving = None;
         }
-        rt.status = d.sol.status;
         d.realtime = Some(record);
         Ok(d)
     }
 
-    /// Serial amsNMPC between background results: stage j of the serving
-    /// solution, its move corrected by the stage gain for the measured
-    /// state against z̄_j.
-    fn stage(&mut self, j: usize) -> Decision {
-        let bounds = self.control_bounds();
-        let rt = self.realtime.as_mut().expect("realtime state");
-        let s = rt.serving.as_ref().expect("serving checked");
+    /// ũ_0 = v̄_0 + du_0 for Δp = x − x̄ (one backsolve on the kept
+    /// factorization), clipped; the plan's first move becomes it.
+    fn correct_first_move(
+        &mut self,
+        d: &mut Decision,
+        predicted: &[f64],
+        record: &mut RealtimeRecord,
+    ) {
         let clock = Instant::now();
-        let last = s.moves.len().saturating_sub(1);
-        let planned = s.moves[j.min(last)].clone();
-        let reference = &s.states[j.min(s.states.len() - 1)];
-        let mut u = planned.clone();
-        let gain = s.gains.get(j - 1).and_then(Option::as_ref);
-        if let Some(g) = gain {
-            let dx: Vec<f64> = self.x.iter().zip(reference).map(|(a, b)| a - b).collect();
-            for (r, value) in u.iter_mut().enumerate() {
-                *value += (0..dx.len()).map(|c| g[(r, c)] * dx[c]).sum::<f64>();
+        let dp: Vec<f64> = self.x.iter().zip(predicted).map(|(a, b)| a - b).collect();
+        let controls = self.nlp.stage_indices(0).map(|(_, c)| c);
+        let last = self.realtime.as_ref().and_then(|rt| rt.last.clone());
+        let change =
+            last.and_then(|step| step.lock().ok()?.step_refined(&dp, CORRECTION_REFINEMENT));
+        if let (Some(change), Some(range)) = (change, controls) {
+            let planned = d.u_elem.clone();
+            for (u, du) in d.u_elem.iter_mut().zip(&change.dx[range]) {
+                *u += du;
+            }
+            self.finish_correction(&mut d.u_elem, &planned, record);
+            if let Some(first) = self.plan.first_mut() {
+                first.clone_from(&d.u_elem);
             }
         }
-        let clipped = clip(&mut u, &bounds);
-        let correction_seconds = clock.elapsed().as_secs_f64();
-        let record = RealtimeRecord {
+        record.correction_seconds = clock.elapsed().as_secs_f64();
+        record.delay_seconds = self.correction_delay(record.correction_seconds);
+    }
+
+    /// Clip a corrected move, guard it (see [`Self::guard_clipped`]), and
+    /// record how far it moved.
+    fn finish_correction(
+        &mut self,
+        u: &mut Vec<f64>,
+        planned: &[f64],
+        record: &mut RealtimeRecord,
+    ) {
+        let bounds = self.control_bounds();
+        record.clipped = clip(u, &bounds);
+        if record.clipped {
+            self.guard_clipped(u, planned, record);
+        }
+        record.correction = Some(distance(u, planned));
+    }
+
+    fn correction_delay(&self, measured: f64) -> f64 {
+        self.realtime
+            .as_ref()
+            .map_or(measured, |rt| rt.delay_of_correction(measured))
+    }
+
+    /// Serial amsNMPC between background results: stage j of the serving
+    /// solution, its move corrected for the measured state against z̄_j by
+    /// the solution's own first-stage sensitivity (one backsolve, as asNMPC:
+    /// the feedback of the tail from z_j is that of the whole horizon up to
+    /// the j elements it lacks). The exact shrinking-horizon correction, the
+    /// KKT system bordered by z_j = x, is not defined until j·n_u ≥ n_x
+    /// (the first j moves cannot place z_j): never on the train.
+    fn stage(&mut self, j: usize) -> Decision {
+        let clock = Instant::now();
+        let rt = self.realtime.as_ref().expect("realtime state");
+        let s = rt.serving.as_ref().expect("serving checked");
+        let planned = s.moves[j.min(s.moves.len() - 1)].clone();
+        let reference = s.states[j.min(s.states.len() - 1)].clone();
+        let (status, periods) = (s.status, rt.pending.front().map_or(0, |p| p.periods));
+        let last = rt.last.clone();
+        let dx: Vec<f64> = self.x.iter().zip(&reference).map(|(a, b)| a - b).collect();
+        let controls = self.nlp.stage_indices(0).map(|(_, c)| c);
+        let change =
+            last.and_then(|step| step.lock().ok()?.step_refined(&dx, CORRECTION_REFINEMENT));
+        let mut u = planned.clone();
+        let corrected = match (change, controls) {
+            (Some(change), Some(range)) => {
+                for (value, du) in u.iter_mut().zip(&change.dx[range]) {
+                    *value += du;
+                }
+                true
+            }
+            _ => false,
+        };
+        let mut record = RealtimeRecord {
             mode: "amsnmpc",
             stage: j,
-            periods: rt.pending.front().map_or(0, |p| p.periods),
-            state_error: Some(distance(&self.x, reference)),
-            correction: gain.map(|_| distance(&u, &planned)),
-            clipped,
-            correction_seconds,
-            delay_seconds: rt.delay_of_correction(correction_seconds),
+            periods,
+            state_error: Some(distance(&self.x, &reference)),
             ..Default::default()
         };
-        let status = s.status;
+        self.finish_correction(&mut u, &planned, &mut record);
+        if !corrected {
+            record.correction = None;
+        }
+        record.correction_seconds = clock.elapsed().as_secs_f64();
+        record.delay_seconds = self.correction_delay(record.correction_seconds);
         if self.plan.len() > 1 {
             self.plan.remove(0);
         }
@@ -467,6 +496,26 @@ impl Loop<'_> {
             first.clone_from(&u);
         }
         self.no_solve_decision(u, status, true, record)
+    }
+
+    /// A correction the control bounds cut is a linearization used beyond
+    /// its reach (a state reset, a large disturbance): with the plan check
+    /// on, it is simulated on the model from the measured state first, and
+    /// where that fails the planned move is applied instead. Its seconds are
+    /// part of the delay.
+    fn guard_clipped(&mut self, u: &mut Vec<f64>, planned: &[f64], record: &mut RealtimeRecord) {
+        if !self.settings.check_plan {
+            return;
+        }
+        let from = State {
+            x: self.x.clone(),
+            z: self.z.clone(),
+        };
+        let (rejected, _) = self.check_plan(u, &from);
+        if rejected.is_some() {
+            u.copy_from_slice(planned);
+            record.rejected_correction = true;
+        }
     }
 
     /// No solution is ready (a parallel solve not yet due): the shifted plan.
@@ -567,11 +616,6 @@ impl Loop<'_> {
         if !free {
             return;
         }
-        let extra_seconds = if parallel || periods == 1 {
-            0.0
-        } else {
-            self.stage_gains(periods)
-        };
         let moves: Vec<Vec<f64>> = (0..periods)
             .map(|j| match j {
                 0 => d.u_elem.clone(),
@@ -594,7 +638,6 @@ impl Loop<'_> {
             warm: parallel.then(|| self.warm.clone()).flatten(),
             predicted_seconds,
             bound_exceeded: periods > max_background,
-            extra_seconds,
         });
     }
 
@@ -602,33 +645,6 @@ impl Loop<'_> {
     pub(super) fn note_background(&self, d: &mut Decision) {
         if let (Some(rt), Some(record)) = (self.realtime.as_ref(), d.realtime.as_mut()) {
             record.background = rt.pending.len();
-        }
-    }
-
-    /// Serial amsNMPC: the gains of stages 1..periods − 1 of the solution
-    /// just applied (the background's first work in the coming periods);
-    /// their seconds by the clock (wall only).
-    fn stage_gains(&mut self, periods: usize) -> f64 {
-        let rt = self.realtime.as_mut().expect("realtime state");
-        let (Some(step), Some(serving)) = (rt.last.clone(), rt.serving.as_mut()) else {
-            return 0.0;
-        };
-        let Ok(mut step) = step.lock() else {
-            return 0.0;
-        };
-        let mut seconds = 0.0;
-        serving.gains = (1..periods)
-            .map(|j| {
-                let (states, controls) = self.nlp.stage_indices(j)?;
-                let out: Vec<usize> = controls.collect();
-                let f = step.feedback(&states, &out)?;
-                seconds += f.seconds;
-                Some(f.gain)
-            })
-            .collect();
-        match rt.settings.clock {
-            SolveClock::Wall => seconds,
-            _ => 0.0,
         }
     }
 
