@@ -429,7 +429,7 @@ impl Loop<'_> {
     /// record how far it moved.
     fn finish_correction(
         &mut self,
-        u: &mut Vec<f64>,
+        u: &mut [f64],
         planned: &[f64],
         record: &mut RealtimeRecord,
     ) {
@@ -503,7 +503,7 @@ impl Loop<'_> {
     /// on, it is simulated on the model from the measured state first, and
     /// where that fails the planned move is applied instead. Its seconds are
     /// part of the delay.
-    fn guard_clipped(&mut self, u: &mut Vec<f64>, planned: &[f64], record: &mut RealtimeRecord) {
+    fn guard_clipped(&mut self, u: &mut [f64], planned: &[f64], record: &mut RealtimeRecord) {
         if !self.settings.check_plan {
             return;
         }
