@@ -253,6 +253,9 @@ pub struct RealtimeSummary {
     pub late: usize,
     pub bound_exceeded: usize,
     pub clipped: usize,
+    /// Clipped corrections that failed the model check (the planned move
+    /// was applied).
+    pub rejected_corrections: usize,
 }
 
 #[derive(Debug, Clone)]
@@ -1300,6 +1303,7 @@ impl LoopRun {
             late: count(&|r| r.late),
             bound_exceeded: count(&|r| r.bound_exceeded),
             clipped: count(&|r| r.clipped),
+            rejected_corrections: count(&|r| r.rejected_correction),
         })
     }
 }

@@ -42,7 +42,7 @@ pub fn csv_header(state_names: &[String], control_names: &[String]) -> String {
         let _ = write!(out, ",{}", csv_field(&format!("ss({n})")));
     }
     out.push_str(
-        ",tracking_cost,economic_cost,economic_cost_running,economic_stage,economic_setpoint,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected,start,slack_constraints,slack_terminal,sc_bound,sc_value,sc_stage_cost,sc_slack,sc_multiplier,nlp_variables,nlp_constraints,horizon_reason,entry,predicted_end_distance,region_radius,in_region,sensitivity_seconds,prediction_error,retried_after,switch_seconds,mode,stage,periods,predicted_seconds,clock_seconds,delay_seconds,correction_seconds,state_error,correction,clipped,late,bound_exceeded,background\n",
+        ",tracking_cost,economic_cost,economic_cost_running,economic_stage,economic_setpoint,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected,start,slack_constraints,slack_terminal,sc_bound,sc_value,sc_stage_cost,sc_slack,sc_multiplier,nlp_variables,nlp_constraints,horizon_reason,entry,predicted_end_distance,region_radius,in_region,sensitivity_seconds,prediction_error,retried_after,switch_seconds,mode,stage,periods,predicted_seconds,clock_seconds,delay_seconds,correction_seconds,state_error,correction,clipped,rejected_correction,late,bound_exceeded,background\n",
     );
     out
 }
@@ -131,7 +131,7 @@ pub fn csv_row(r: &StepRecord) -> String {
         Some(t) => {
             let _ = write!(
                 out,
-                ",{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                ",{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 t.mode,
                 t.stage,
                 t.periods,
@@ -142,12 +142,13 @@ pub fn csv_row(r: &StepRecord) -> String {
                 opt(t.state_error),
                 opt(t.correction),
                 t.clipped,
+                t.rejected_correction,
                 t.late,
                 t.bound_exceeded,
                 t.background
             );
         }
-        None => out.push_str(",,,,,,,,,,,,,"),
+        None => out.push_str(",,,,,,,,,,,,,,"),
     }
     out.push('\n');
     out
