@@ -257,6 +257,40 @@ fn curves_panel(
     Ok(())
 }
 
+type LogChart<'a, 'b> = ChartContext<
+    'a,
+    SVGBackend<'b>,
+    Cartesian2d<
+        plotters::coord::types::RangedCoordf64,
+        plotters::coord::combinators::LogCoord<f64>,
+    >,
+>;
+
+/// A panel with time on x and a log axis [lo, hi] on y.
+fn log_chart<'a, 'b>(
+    area: &'a Area<'b>,
+    title: &str,
+    t_end: f64,
+    (lo, hi): (f64, f64),
+) -> Result<LogChart<'a, 'b>, String> {
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 18))
+        .margin(8)
+        .x_label_area_size(30)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..t_end, (lo..hi).log_scale())
+        .map_err(|e| e.to_string())?;
+    chart
+        .configure_mesh()
+        .x_desc("time")
+        .light_line_style(WHITE.mix(0.0))
+        .y_labels(6)
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .draw()
+        .map_err(|e| e.to_string())?;
+    Ok(chart)
+}
+
 /// One series on a log axis (distance to setpoint, solve time), with the steps
 /// whose NLP failed marked in red.
 fn log_panel(
@@ -279,21 +313,7 @@ fn log_panel(
         (floor, 1.0)
     };
     let t_end = times.last().copied().unwrap_or(1.0).max(1e-9);
-    let mut chart = ChartBuilder::on(area)
-        .caption(title, ("sans-serif", 18))
-        .margin(8)
-        .x_label_area_size(30)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0.0..t_end, (lo..hi).log_scale())
-        .map_err(|e| e.to_string())?;
-    chart
-        .configure_mesh()
-        .x_desc("time")
-        .light_line_style(WHITE.mix(0.0))
-        .y_labels(6)
-        .y_label_formatter(&|v| format!("{v:.0e}"))
-        .draw()
-        .map_err(|e| e.to_string())?;
+    let mut chart = log_chart(area, title, t_end, (lo, hi))?;
     chart
         .draw_series(LineSeries::new(
             times.iter().zip(&clamped).map(|(t, v)| (*t, *v)),
@@ -442,24 +462,9 @@ fn realtime_panel(area: &Area<'_>, run: &LoopRun, times: &[f64]) -> Result<(), S
         / 2.0;
     let step = run.step.max(1e-9);
     let t_end = times.last().copied().unwrap_or(0.0) + step;
-    let mut chart = ChartBuilder::on(area)
-        .caption(
-            "delay from measurement to move [s] (dashed: solve time by the clock); ribbon: mode",
-            ("sans-serif", 18),
-        )
-        .margin(8)
-        .x_label_area_size(30)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0.0..t_end, (lo..hi).log_scale())
-        .map_err(|e| e.to_string())?;
-    chart
-        .configure_mesh()
-        .x_desc("time")
-        .light_line_style(WHITE.mix(0.0))
-        .y_labels(6)
-        .y_label_formatter(&|v| format!("{v:.0e}"))
-        .draw()
-        .map_err(|e| e.to_string())?;
+    let title =
+        "delay from measurement to move [s] (dashed: solve time by the clock); ribbon: mode";
+    let mut chart = log_chart(area, title, t_end, (lo, hi))?;
     let band = (hi / 4.0, hi);
     for (name, colour) in MODE_COLOURS {
         let steps: Vec<f64> = times

@@ -427,12 +427,7 @@ impl Loop<'_> {
 
     /// Clip a corrected move, guard it (see [`Self::guard_clipped`]), and
     /// record how far it moved.
-    fn finish_correction(
-        &mut self,
-        u: &mut [f64],
-        planned: &[f64],
-        record: &mut RealtimeRecord,
-    ) {
+    fn finish_correction(&mut self, u: &mut [f64], planned: &[f64], record: &mut RealtimeRecord) {
         let bounds = self.control_bounds();
         record.clipped = clip(u, &bounds);
         if record.clipped {
