@@ -47,6 +47,10 @@ pub struct Args {
     /// model (to measure what the check costs)
     #[arg(long)]
     no_plan_check: bool,
+    /// Realtime modes: apply a correction the control bounds clipped without
+    /// first simulating it on the model (the delay stays one backsolve)
+    #[arg(long)]
+    no_correction_check: bool,
     /// eNMPC-sc (thesis Table 5.1): at step K, also solve the NLP for each δ
     /// with the run's V and L_tr, and print the predicted Σ (L_ec - L_ss) and
     /// first move of each: `--sweep-delta 5:0.99,0.9,0.7,0.5,0.3,0.1,0.01`
@@ -161,6 +165,7 @@ fn run_closed_loop(args: &Args, scenario: &str) -> Result<bool, String> {
         check_plan: !args.no_plan_check,
         delta_sweep: args.sweep_delta.as_deref().map(parse_sweep).transpose()?,
         realtime: args.realtime.apply(sc.realtime)?,
+        check_clipped_corrections: !args.no_correction_check,
         ..Default::default()
     };
     if settings.delta_sweep.is_some() && sc.stabilizing.is_none() {

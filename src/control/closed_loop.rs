@@ -69,6 +69,10 @@ pub struct LoopSettings {
     pub delta_sweep: Option<DeltaSweep>,
     /// Replaces the scenario's `realtime`, `clock` and `period`.
     pub realtime: Option<Realtime>,
+    /// Simulate a correction the control bounds clipped on the model before
+    /// applying it (with `check_plan`): safe, but on a large model the
+    /// simulation is most of that step's delay.
+    pub check_clipped_corrections: bool,
 }
 
 /// The δ of a Table 5.1 sweep and the step at which it is made.
@@ -114,6 +118,7 @@ impl Default for LoopSettings {
             check_plan: true,
             delta_sweep: None,
             realtime: None,
+            check_clipped_corrections: true,
         }
     }
 }

@@ -281,11 +281,14 @@ impl Loop<'_> {
         {
             return Ok(self.stage(j));
         }
+        // FASt solves from the measurement when it chose its short branch
+        // (nothing in the background); with a solve pending and nothing to
+        // serve (a late one), its core is busy: the shifted plan.
+        let busy = !rt.pending.is_empty();
         match mode {
             RealtimeMode::Ideal => self.measured(k, "ideal"),
-            RealtimeMode::Delayed | RealtimeMode::Fast { .. } if k > 0 => {
-                self.measured(k, "delayed")
-            }
+            RealtimeMode::Delayed if k > 0 => self.measured(k, "delayed"),
+            RealtimeMode::Fast { .. } if k > 0 && !busy => self.measured(k, "delayed"),
             _ if k == 0 => self.measured(k, "ideal"),
             _ => Ok(self.nothing_ready()),
         }
@@ -375,7 +378,9 @@ impl Loop<'_> {
             ..Default::default()
         };
         let late = seconds > p.periods as f64 * rt.period;
-        rt.serving = None;
+        // A solution late by less than a period is there at the next step:
+        // from then on it serves its stages (serial).
+        let serves = d.ok && !parallel && seconds <= (p.periods + 1) as f64 * rt.period;
         if late {
             // Not ready at t_k: the shifted previous plan now; the solution
             // is the plan from the next step on.
@@ -385,14 +390,14 @@ impl Loop<'_> {
             }
         } else if d.ok {
             self.correct_first_move(&mut d, &p.predicted.x, &mut record);
-            let rt = self.realtime.as_mut().expect("realtime state");
-            rt.serving = (!parallel).then(|| Serving {
-                first: k,
-                states: self.nlp.state_profile(&d.sol.x),
-                moves: self.plan.clone(),
-                status: d.sol.status,
-            });
         }
+        let rt = self.realtime.as_mut().expect("realtime state");
+        rt.serving = serves.then(|| Serving {
+            first: k,
+            states: self.nlp.state_profile(&d.sol.x),
+            moves: self.plan.clone(),
+            status: d.sol.status,
+        });
         d.realtime = Some(record);
         Ok(d)
     }
@@ -499,7 +504,7 @@ impl Loop<'_> {
     /// where that fails the planned move is applied instead. Its seconds are
     /// part of the delay.
     fn guard_clipped(&mut self, u: &mut [f64], planned: &[f64], record: &mut RealtimeRecord) {
-        if !self.settings.check_plan {
+        if !self.settings.check_plan || !self.settings.check_clipped_corrections {
             return;
         }
         let from = State {
