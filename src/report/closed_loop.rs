@@ -193,7 +193,7 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
+pub(crate) type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
 
 /// Curves (solid) with their setpoints (dashed), in one panel.
 fn curves_panel(
@@ -445,7 +445,7 @@ const MODE_COLOURS: [(&str, RGBColor); 5] = [
 
 /// The delay from measurement to move and the solve time by the clock
 /// (dashed), on a log axis, under a ribbon with each step's mode.
-fn realtime_panel(area: &Area<'_>, run: &LoopRun, times: &[f64]) -> Result<(), String> {
+pub(crate) fn realtime_panel(area: &Area<'_>, run: &LoopRun, times: &[f64]) -> Result<(), String> {
     let floor = 1e-6;
     let records: Vec<_> = run
         .records

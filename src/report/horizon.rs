@@ -18,9 +18,20 @@ pub fn plot(columns: &[(&str, Vec<(&str, &LoopRun)>)], path: &str) -> Result<(),
     if columns.iter().all(|(_, runs)| runs.is_empty()) {
         return Err("no finished run to plot".into());
     }
-    let root = SVGBackend::new(path, (700 * columns.len() as u32, 4 * 300)).into_drawing_area();
+    // Realtime runs: a fifth row, the delay and each step's mode.
+    fn realtime<'r>(runs: &[(&str, &'r LoopRun)]) -> Option<&'r LoopRun> {
+        runs.iter()
+            .find(|(_, r)| r.records.iter().any(|s| s.realtime.is_some()))
+            .map(|(_, r)| *r)
+    }
+    let rows = if columns.iter().any(|(_, runs)| realtime(runs).is_some()) {
+        5
+    } else {
+        4
+    };
+    let root = SVGBackend::new(path, (700 * columns.len() as u32, rows * 300)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let panels = root.split_evenly((4, columns.len()));
+    let panels = root.split_evenly((rows as usize, columns.len()));
     for (c, (title, runs)) in columns.iter().enumerate() {
         let at = |r: usize| &panels[r * columns.len() + c];
         let series = |value: &dyn Fn(&StepRecord) -> f64| series_of(runs, value);
@@ -48,6 +59,10 @@ pub fn plot(columns: &[(&str, Vec<(&str, &LoopRun)>)], path: &str) -> Result<(),
         cases_panel(at(2), &format!("{title}: horizon N_k"), &horizons, false)?;
         let seconds = series(&|r| r.solve_seconds.max(1e-9));
         cases_panel(at(3), &format!("{title}: solve time [s]"), &seconds, true)?;
+        if let Some(run) = realtime(runs) {
+            let times: Vec<f64> = run.records.iter().map(|r| r.time).collect();
+            super::closed_loop::realtime_panel(at(4), run, &times)?;
+        }
     }
     root.present().map_err(|e| e.to_string())?;
     Ok(())
