@@ -587,7 +587,17 @@ impl Loop<'_> {
         };
         rt.applied = Some(d.u_elem.clone());
         let horizon = self.nlp.spec.horizon;
-        let predicted_seconds = rt.predicted(horizon);
+        // With adaptive horizons the background NLP's horizon is chosen when
+        // it starts solving, from the prediction for x̄, and may be N_max:
+        // t̂ is the larger of the two horizons' times, so that a solve sent
+        // to the background is not late for having grown (at thesis-scale
+        // solve times a t̂ of the short horizon let every N_max solve run
+        // past its periods, and the plant went open loop).
+        let n_max = self.adaptive.as_ref().map(|a| a.settings.n_max);
+        let predicted_seconds = match n_max.and_then(|n| rt.times.get(&n).copied()) {
+            Some(at_max) => Some(rt.predicted(horizon).map_or(at_max, |t| t.max(at_max))),
+            None => rt.predicted(horizon),
+        };
         let t_hat = predicted_seconds.unwrap_or(0.0);
         let (multi, threshold) = match rt.settings.mode {
             RealtimeMode::Ideal | RealtimeMode::Delayed => return,
