@@ -165,6 +165,16 @@ pub enum RealtimeMode {
     },
 }
 
+impl RealtimeMode {
+    /// The multi-step settings of the modes that have them.
+    pub fn multi(&self) -> Option<MultiStep> {
+        match *self {
+            RealtimeMode::MultiStep(m) | RealtimeMode::Fast { multi: m, .. } => Some(m),
+            _ => None,
+        }
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct MultiStep {
     pub variant: MultiStepVariant,

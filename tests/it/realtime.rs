@@ -200,8 +200,10 @@ fn fast_keeps_every_delay_within_its_bound() {
         delayed > 0 && advanced > 0,
         "{delayed} delayed, {advanced} advanced"
     );
+    // A delayed move in time arrives when its solve ends, within the bound.
     for r in rs.iter().filter(|r| r.mode == "delayed" && !r.late) {
-        assert!(r.delay_seconds <= threshold.max(r.clock_seconds));
+        assert_eq!(r.delay_seconds, r.clock_seconds);
+        assert!(r.clock_seconds <= max_delay);
     }
 }
 

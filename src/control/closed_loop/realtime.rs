@@ -225,12 +225,9 @@ pub(super) fn refuse_unsupported(
     rt: Option<&Realtime>,
     sc: &crate::model::Scenario,
 ) -> Result<(), crate::Error> {
-    let parallel = match rt.map(|r| r.mode) {
-        Some(RealtimeMode::MultiStep(m)) | Some(RealtimeMode::Fast { multi: m, .. }) => {
-            m.variant == MultiStepVariant::Parallel
-        }
-        _ => false,
-    };
+    let parallel = rt
+        .and_then(|r| r.mode.multi())
+        .is_some_and(|m| m.variant == MultiStepVariant::Parallel);
     if parallel && sc.adaptive.is_some() {
         return Err(crate::Error::new(format!(
             "scenario `{}` combines adaptive horizons with parallel amsNMPC, whose background solves cannot share the horizon prediction: use `variant = serial`",
@@ -411,14 +408,9 @@ impl Loop<'_> {
         record: &mut RealtimeRecord,
     ) {
         let clock = Instant::now();
-        let dp: Vec<f64> = self.x.iter().zip(predicted).map(|(a, b)| a - b).collect();
-        let controls = self.nlp.stage_indices(0).map(|(_, c)| c);
-        let last = self.realtime.as_ref().and_then(|rt| rt.last.clone());
-        let change =
-            last.and_then(|step| step.lock().ok()?.step_refined(&dp, CORRECTION_REFINEMENT));
-        if let (Some(change), Some(range)) = (change, controls) {
+        if let Some(du) = self.first_move_change(predicted) {
             let planned = d.u_elem.clone();
-            for (u, du) in d.u_elem.iter_mut().zip(&change.dx[range]) {
+            for (u, du) in d.u_elem.iter_mut().zip(&du) {
                 *u += du;
             }
             self.finish_correction(&mut d.u_elem, &planned, record);
@@ -428,6 +420,17 @@ impl Loop<'_> {
         }
         record.correction_seconds = clock.elapsed().as_secs_f64();
         record.delay_seconds = self.correction_delay(record.correction_seconds);
+    }
+
+    /// The first move's first-order change for the measured state against
+    /// `reference` (the state the serving solution assumed there): one
+    /// backsolve on the last solution's kept factorization. None without one.
+    fn first_move_change(&self, reference: &[f64]) -> Option<Vec<f64>> {
+        let dp: Vec<f64> = self.x.iter().zip(reference).map(|(a, b)| a - b).collect();
+        let (_, controls) = self.nlp.stage_indices(0)?;
+        let last = self.realtime.as_ref()?.last.clone()?;
+        let change = last.lock().ok()?.step_refined(&dp, CORRECTION_REFINEMENT)?;
+        Some(change.dx[controls].to_vec())
     }
 
     /// Clip a corrected move, guard it (see [`Self::guard_clipped`]), and
@@ -461,21 +464,13 @@ impl Loop<'_> {
         let planned = s.moves[j.min(s.moves.len() - 1)].clone();
         let reference = s.states[j.min(s.states.len() - 1)].clone();
         let (status, periods) = (s.status, rt.pending.front().map_or(0, |p| p.periods));
-        let last = rt.last.clone();
-        let dx: Vec<f64> = self.x.iter().zip(&reference).map(|(a, b)| a - b).collect();
-        let controls = self.nlp.stage_indices(0).map(|(_, c)| c);
-        let change =
-            last.and_then(|step| step.lock().ok()?.step_refined(&dx, CORRECTION_REFINEMENT));
         let mut u = planned.clone();
-        let corrected = match (change, controls) {
-            (Some(change), Some(range)) => {
-                for (value, du) in u.iter_mut().zip(&change.dx[range]) {
-                    *value += du;
-                }
-                true
+        let change = self.first_move_change(&reference);
+        if let Some(du) = &change {
+            for (value, du) in u.iter_mut().zip(du) {
+                *value += du;
             }
-            _ => false,
-        };
+        }
         let mut record = RealtimeRecord {
             mode: "amsnmpc",
             stage: j,
@@ -484,7 +479,7 @@ impl Loop<'_> {
             ..Default::default()
         };
         self.finish_correction(&mut u, &planned, &mut record);
-        if !corrected {
+        if change.is_none() {
             record.correction = None;
         }
         record.correction_seconds = clock.elapsed().as_secs_f64();
@@ -562,10 +557,7 @@ impl Loop<'_> {
 
     /// The serial or parallel variant of the multi-step modes.
     fn multi_variant(&self) -> Option<MultiStepVariant> {
-        match self.realtime.as_ref()?.settings.mode {
-            RealtimeMode::MultiStep(m) | RealtimeMode::Fast { multi: m, .. } => Some(m.variant),
-            _ => None,
-        }
+        Some(self.realtime.as_ref()?.settings.mode.multi()?.variant)
     }
 
     /// Each control's bounds, in control order.
