@@ -299,13 +299,27 @@ impl<'a> CostEval<'a> {
         }
     }
 
-    /// `values`: every model variable; `setpoint`: every model variable.
+    /// `values`: every model variable; `setpoint`: every model variable;
+    /// no move (`delta()` = 0).
     fn eval(&mut self, kernel: KernelId, values: &[f64], setpoint: &[f64]) -> f64 {
+        self.eval_moved(kernel, values, values, setpoint)
+    }
+
+    /// [`eval`](Self::eval) after a move from `previous` (every model
+    /// variable; `delta(u)` = u − previous(u)).
+    fn eval_moved(
+        &mut self,
+        kernel: KernelId,
+        values: &[f64],
+        previous: &[f64],
+        setpoint: &[f64],
+    ) -> f64 {
         let layout = &self.set.layout;
         for i in 0..self.model.vars.len() {
             let v = VarId(i as u32);
             self.inputs[layout.var(v) as usize] = values[i];
             self.inputs[layout.setpoint(v) as usize] = setpoint[i];
+            self.inputs[layout.previous(v) as usize] = previous[i];
         }
         let mut out = [0.0];
         self.ev.eval(
@@ -330,11 +344,14 @@ pub(crate) fn distance(a: &[f64], b: &[f64]) -> f64 {
         .sqrt()
 }
 
-/// A plant state: its states and algebraics.
+/// A plant state: its states and algebraics, and the control in force as
+/// it is reached (the last piece of the move that led there): what
+/// `delta()` of the next move is measured from.
 #[derive(Debug, Clone)]
 pub(crate) struct State {
     pub x: Vec<f64>,
     pub z: Vec<f64>,
+    pub u: Vec<f64>,
 }
 
 fn draw(rng: &mut ChaCha8Rng, d: Distribution) -> f64 {
@@ -550,9 +567,10 @@ struct Loop<'a> {
     /// setpoint in force.
     nominal: Vec<f64>,
     setpoint: Vec<f64>,
-    /// The plant's states and algebraics.
+    /// The plant's states and algebraics, and the control in force.
     x: Vec<f64>,
     z: Vec<f64>,
+    u: Vec<f64>,
     /// The plan in force (element control values) and the warm start for the
     /// next solve.
     plan: Vec<Vec<f64>>,
@@ -652,6 +670,7 @@ impl<'a> Loop<'a> {
             first_region,
             x: nlp.spec.x0.clone(),
             z,
+            u: nlp.spec.previous.clone(),
             nlp,
             plant,
             costs: CostEval::new(code),
@@ -765,7 +784,7 @@ impl<'a> Loop<'a> {
                 .filter(|&n| n > self.nlp.spec.horizon)
             {
                 let failed = attempt.sol.status;
-                self.switch_horizon(n_max, &from.x)?;
+                self.switch_horizon(n_max, from)?;
                 let mut retry = self.attempt(&retry_opts, from);
                 retry.sol.iterations += attempt.sol.iterations;
                 retry.sol.seconds += attempt.sol.seconds;
@@ -832,6 +851,7 @@ impl<'a> Loop<'a> {
     /// check of its plan.
     fn attempt(&mut self, opts: &solve::Options, from: &State) -> Attempt {
         self.nlp.set_initial_state(&from.x);
+        self.nlp.set_previous_control(&from.u);
         if let Some(st) = self.nlp.spec.stabilizing {
             let bound = self.stabilizing_bound(st.delta);
             self.nlp.set_stabilizing_bound(bound);
@@ -982,12 +1002,16 @@ impl<'a> Loop<'a> {
         for (c, v) in self.controls.iter().enumerate() {
             values[v.index()] = u[c];
         }
+        let mut before = values.clone();
+        for (c, v) in self.controls.iter().enumerate() {
+            before[v.index()] = self.u[c];
+        }
         let setpoint = &self.setpoint;
         let costs = &mut self.costs;
         let tracking_cost: f64 = self
             .stage_objective
             .iter()
-            .map(|&(w, kern)| w * costs.eval(kern, &values, setpoint))
+            .map(|&(w, kern)| w * costs.eval_moved(kern, &values, &before, setpoint))
             .sum();
         let economic_parts = self.economic.map(|kern| {
             (
@@ -998,7 +1022,7 @@ impl<'a> Loop<'a> {
         let economic_cost = economic_parts.map(|(l, l_ss)| l - l_ss);
         let stabilizing = match (d.stabilizing, self.nlp.spec.stabilizing) {
             (Some((bound, value, slack, multiplier)), Some(st)) => {
-                let stage_cost = costs.eval(st.kernel, &values, setpoint);
+                let stage_cost = costs.eval_moved(st.kernel, &values, &before, setpoint);
                 self.stabilizing_prev = Some((value, stage_cost));
                 Some(StabilizingRecord {
                     bound,
@@ -1074,6 +1098,7 @@ impl<'a> Loop<'a> {
         let from = State {
             x: std::mem::take(&mut self.x),
             z: std::mem::take(&mut self.z),
+            u: std::mem::take(&mut self.u),
         };
         let next = self
             .integrate_step(&from, d.held.as_ref(), &d.u_elem, &disturbed)
@@ -1093,6 +1118,7 @@ impl<'a> Loop<'a> {
             })?;
         self.x = next.x;
         self.z = next.z;
+        self.u = next.u;
         if let Some(noise) = sc.noise {
             for (s, v) in self.states.iter().enumerate() {
                 let scale = if noise.relative {
@@ -1106,6 +1132,15 @@ impl<'a> Loop<'a> {
             }
         }
         Ok(drawn)
+    }
+
+    /// The plant's state now (a copy).
+    fn measured_state(&self) -> State {
+        State {
+            x: self.x.clone(),
+            z: self.z.clone(),
+            u: self.u.clone(),
+        }
     }
 
     /// The plant (or the model, for predictions) over one step from `from`
@@ -1155,9 +1190,11 @@ impl<'a> Loop<'a> {
                 .plant
                 .integrate(&state.x, &state.z, length, &options)
                 .map_err(|e| e.0)?;
+            let nu = self.controls.len();
             state = State {
                 x: next.x,
                 z: next.z,
+                u: u[u.len() - nu..].to_vec(),
             };
         }
         Ok(state)

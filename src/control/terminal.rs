@@ -198,7 +198,9 @@ pub struct Linearization {
 
 /// Q and R from the Hessian of the objective's stage costs at the setpoint
 /// (L = dx'Q dx + du'R du, so the Hessian is 2Q, 2R); terminal costs are not
-/// part of L and are left out.
+/// part of L and are left out. A move `delta(u)` is zero at steady state
+/// and along the LQR's constant-gain tail it is not: the weights take it as
+/// zero (previous(u) = u), so a move penalty does not enter P or the region.
 pub fn weights(
     code: &ModelCode,
     objective: &[(f64, KernelId)],
@@ -215,6 +217,7 @@ pub fn weights(
         let v = VarId(i as u32);
         inputs[set.layout.var(v) as usize] = value;
         inputs[set.layout.setpoint(v) as usize] = value;
+        inputs[set.layout.previous(v) as usize] = value;
     }
     let mut scratch = Vec::new();
     for (w, kern) in stage_costs(model, set, objective) {
@@ -230,7 +233,7 @@ pub fn weights(
         );
         let place = |c: u32| -> Option<(bool, usize)> {
             match set.layout.slot(kernel.columns[c as usize]) {
-                Slot::Var(v) => {
+                Slot::Var(v) | Slot::Previous(v) => {
                     if let Some(i) = states.iter().position(|s| *s == v) {
                         Some((true, i))
                     } else {
@@ -249,7 +252,9 @@ pub fn weights(
                     }
                 }
                 (Some((false, i)), Some((false, j))) => {
-                    r[(i, j)] += 0.5 * h[e];
+                    // An entry of u and previous(u) folds onto the diagonal twice.
+                    let times = if rr != cc && i == j { 2.0 } else { 1.0 };
+                    r[(i, j)] += times * 0.5 * h[e];
                     if i != j {
                         r[(j, i)] += 0.5 * h[e];
                     }

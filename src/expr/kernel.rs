@@ -37,6 +37,8 @@ pub enum Slot {
     Der(VarId),
     Param(usize),
     Setpoint(VarId),
+    /// A control's previous value (`delta()`, [`crate::model::Expr::Previous`]).
+    Previous(VarId),
 }
 
 impl Layout {
@@ -57,7 +59,7 @@ impl Layout {
     }
 
     pub fn n_slots(&self) -> usize {
-        2 * self.n_vars + self.n_states + self.n_params
+        3 * self.n_vars + self.n_states + self.n_params
     }
 
     pub fn var(&self, v: VarId) -> u32 {
@@ -76,8 +78,19 @@ impl Layout {
         (self.n_vars + self.n_states + self.n_params + v.index()) as u32
     }
 
+    /// The slot of a control's previous value; every variable has one, so
+    /// that slots follow from variable ids alone.
+    pub fn previous(&self, v: VarId) -> u32 {
+        (2 * self.n_vars + self.n_states + self.n_params + v.index()) as u32
+    }
+
     pub fn slot(&self, s: u32) -> Slot {
         let s = s as usize;
+        if s >= 2 * self.n_vars + self.n_states + self.n_params {
+            return Slot::Previous(VarId(
+                (s - 2 * self.n_vars - self.n_states - self.n_params) as u32,
+            ));
+        }
         if s < self.n_vars {
             Slot::Var(VarId(s as u32))
         } else if s < self.n_vars + self.n_states {
@@ -98,17 +111,20 @@ impl Layout {
             Slot::Der(v) => format!("der({})", model.var(v).name),
             Slot::Param(p) => model.params[p].name.clone(),
             Slot::Setpoint(v) => format!("ss({})", model.var(v).name),
+            Slot::Previous(v) => format!("previous({})", model.var(v).name),
         }
     }
 
     /// An input vector with every variable at its initial value (0 without one),
-    /// derivatives 0, parameters at their values and setpoints at the initial values.
+    /// derivatives 0, parameters at their values, setpoints and previous
+    /// values at the initial values.
     pub fn default_inputs(&self, model: &Model) -> Vec<f64> {
         let mut x = vec![0.0; self.n_slots()];
         for (i, v) in model.vars.iter().enumerate() {
             let init = v.init.unwrap_or(0.0);
             x[i] = init;
             x[self.setpoint(VarId(i as u32)) as usize] = init;
+            x[self.previous(VarId(i as u32)) as usize] = init;
         }
         for (p, param) in model.params.iter().enumerate() {
             x[self.param(p) as usize] = param.value;
@@ -252,6 +268,7 @@ pub(crate) fn lower_shared(
                     },
                     Expr::Param(p) => g.input(layout.param(p.index())),
                     Expr::Setpoint(v) => g.input(layout.setpoint(*v)),
+                    Expr::Previous(v) => g.input(layout.previous(*v)),
                     Expr::Shared(a) => {
                         let id = *values.last().expect("operand");
                         shared.insert(std::sync::Arc::as_ptr(a), id);
@@ -471,8 +488,10 @@ pub fn build(model: &Model) -> KernelSet {
     }
 }
 
-/// Differentiation columns: `(xdot, x, z, u)` for a DAE, the `var`s of an NLP;
-/// parameter columns: disturbances and parameters.
+/// Differentiation columns: `(xdot, x, z, u, previous(u))` for a DAE (the
+/// previous controls are the NLP's variables too: the last element's, or
+/// the row-fixed applied move), the `var`s of an NLP; parameter columns:
+/// disturbances and parameters.
 fn columns(model: &Model, layout: &Layout) -> (Vec<u32>, Vec<u32>) {
     let mut cols = Vec::new();
     if model.is_static_nlp() {
@@ -486,6 +505,11 @@ fn columns(model: &Model, layout: &Layout) -> (Vec<u32>, Vec<u32>) {
         for kind in [VarKind::State, VarKind::Algebraic, VarKind::Control] {
             cols.extend(model.vars_of(kind).map(|(v, _)| layout.var(v)));
         }
+        cols.extend(
+            model
+                .vars_of(VarKind::Control)
+                .map(|(v, _)| layout.previous(v)),
+        );
     }
     let mut pcols: Vec<u32> = model
         .vars_of(VarKind::Disturbance)

@@ -56,6 +56,7 @@ pub fn check(model: &Model) -> Vec<Diagnostic> {
         );
     }
     check_equations(model, &mut diags);
+    check_moves(model, &mut diags);
     check_scenarios(model, &mut diags);
     for v in model.vars.iter().filter(|v| v.kind == VarKind::Control) {
         if v.lo == f64::NEG_INFINITY && v.hi == f64::INFINITY {
@@ -194,6 +195,37 @@ fn check_static(model: &Model, diags: &mut Vec<Diagnostic>) {
             )
             .with_label("bare equation")
             .with_hint("write it as a constraint: `subject to NAME: lhs = rhs`"),
+        );
+    }
+}
+
+/// `delta(u)` is a move between elements of a horizon: stage costs and
+/// path constraints have one, the model's equations (which the plant
+/// integrates too) and terminal costs (at the horizon's end) do not.
+fn check_moves(model: &Model, diags: &mut Vec<Diagnostic>) {
+    for eq in model
+        .equations
+        .iter()
+        .filter(|eq| eq.lhs.uses_previous() || eq.rhs.uses_previous())
+    {
+        diags.push(
+            Diagnostic::error(eq.span, "`delta()` in a model equation")
+                .with_label("move of a control in the dynamics")
+                .with_hint("delta(u) belongs in a stage cost or a path constraint (`-r <= delta(u) <= r`); to model a rate-limited actuator, make the actuator a state"),
+        );
+    }
+    for c in model
+        .costs
+        .iter()
+        .filter(|c| c.terminal && c.expr.uses_previous())
+    {
+        diags.push(
+            Diagnostic::error(
+                c.span,
+                format!("`delta()` in the terminal cost `{}`", c.name),
+            )
+            .with_label("a terminal cost has no move")
+            .with_hint("penalize moves in a stage cost: `cost moves = r*delta(u)^2`"),
         );
     }
 }

@@ -31,6 +31,7 @@ pub(crate) const KEYS: &[(&str, &str)] = &[
     ("setpoint", "`steady(COST)` (optimum of COST at steady state), `steady(COST, {d = value})` (with values fixed), `steady({u = value})` (the equilibrium at fixed values) or `{x = value, ...}`; may be scheduled: `setpoint at 50 = ...`"),
     ("initial", "initial plant state: `{x = value, ...}` or `steady(COST, {d = value})`"),
     ("reset", "scheduled state reset: `reset at 50 = {x1 = 40, x2 = 0}`"),
+    ("previous", "controls in force before the first step, what `delta()` of the first move is measured from (default: the initial point's): `{F = 0, Q_dot = 0}`"),
     ("noise", "additive state noise: `normal(mean, sd)` or `uniform(lo, hi)`, optionally `relative = 1`"),
     ("disturbance", "scheduled disturbance values: `disturbance at 20 = {F = 1.5}`"),
     ("disturbance_noise", "random additive disturbance at every step: `{F = normal(0, 0.1)}`"),
@@ -71,6 +72,7 @@ pub(crate) fn scenario<'a>(
         initial: None,
         initial_span: None,
         resets: Vec::new(),
+        previous: Vec::new(),
         noise: None,
         disturbance_noise: Vec::new(),
         disturbance_steps: Vec::new(),
@@ -172,6 +174,9 @@ fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) 
         "initial" => {
             out.initial = Some(point_spec(cx, &s.value, key)?);
             out.initial_span = Some(s.span);
+        }
+        "previous" => {
+            out.previous = values_map(cx, &s.value, Some(VarKind::Control), "previous")?;
         }
         "reset" => {
             let Some(at) = &s.at else {

@@ -86,7 +86,21 @@ pub(crate) fn fmt_name(name: &str) -> String {
     }
 }
 
+/// The control of `u − Previous(u)`, which the language writes `delta(u)`.
+fn delta_of(e: &Expr) -> Option<VarId> {
+    match e {
+        Expr::Binary(BinOp::Sub, a, b) => match (&**a, &**b) {
+            (Expr::Var(u), Expr::Previous(p)) if u == p => Some(*u),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
 fn prec(e: &Expr) -> u8 {
+    if delta_of(e).is_some() {
+        return 5;
+    }
     match e {
         Expr::Shared(a) => prec(a),
         Expr::Binary(BinOp::Add | BinOp::Sub, ..) => 1,
@@ -108,6 +122,10 @@ fn is_negative(e: &Expr) -> bool {
 impl Model {
     /// Write an expression with the fewest parentheses that keep its meaning.
     pub(crate) fn write_expr(&self, out: &mut String, e: &Expr) {
+        if let Some(u) = delta_of(e) {
+            let _ = write!(out, "delta({})", fmt_name(&self.vars[u.index()].name));
+            return;
+        }
         match e {
             Expr::Const(c) => out.push_str(&fmt_num(*c)),
             Expr::Var(v) => out.push_str(&fmt_name(&self.vars[v.index()].name)),
@@ -117,6 +135,12 @@ impl Model {
             Expr::Param(p) => out.push_str(&fmt_name(&self.params[p.index()].name)),
             Expr::Setpoint(v) => {
                 let _ = write!(out, "ss({})", fmt_name(&self.vars[v.index()].name));
+            }
+            // Alone only where an expression was rearranged; the language
+            // has `delta()`, so it reads back as u − delta(u).
+            Expr::Previous(v) => {
+                let name = fmt_name(&self.vars[v.index()].name);
+                let _ = write!(out, "({name} - delta({name}))");
             }
             Expr::Neg(a) => {
                 out.push('-');
@@ -329,6 +353,11 @@ impl Model {
             let mut v = String::new();
             self.write_values(&mut v, &r.value);
             parts.push(format!("reset at {} = {v}", r.at));
+        }
+        if !s.previous.is_empty() {
+            let mut v = String::new();
+            self.write_values(&mut v, &s.previous);
+            parts.push(format!("previous = {v}"));
         }
         if let Some(n) = &s.noise {
             let mut v = fmt_dist(&n.dist);

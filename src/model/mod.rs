@@ -217,6 +217,11 @@ pub enum Expr {
     Param(ParamId),
     /// The setpoint value of a variable, `ss(x)`, supplied by the controller.
     Setpoint(VarId),
+    /// A control's value before the current one: in the previous element
+    /// (point) of a horizon, and at the first element the control applied
+    /// at the last sampling instant, a parameter of the NLP. `delta(u)` is
+    /// `u − Previous(u)`: move suppression and rate limits.
+    Previous(VarId),
     Neg(Box<Expr>),
     Binary(BinOp, Box<Expr>, Box<Expr>),
     Call(Func, Box<Expr>),
@@ -240,6 +245,13 @@ impl Expr {
             }
             _ => {}
         }
+    }
+
+    /// Whether `delta()` appears anywhere in the expression.
+    pub fn uses_previous(&self) -> bool {
+        let mut found = false;
+        self.visit(&mut |e| found |= matches!(e, Expr::Previous(_)));
+        found
     }
 
     pub(crate) fn as_const(&self) -> Option<f64> {
@@ -347,6 +359,13 @@ impl Model {
             .iter()
             .position(|c| c.name == name)
             .map(|i| CostId(i as u32))
+    }
+
+    /// Whether a cost or constraint uses `delta()`: its NLPs then carry the
+    /// control applied at the last sampling instant.
+    pub fn uses_moves(&self) -> bool {
+        self.costs.iter().any(|c| c.expr.uses_previous())
+            || self.constraints.iter().any(|c| c.expr.uses_previous())
     }
 
     /// A model with decision variables (`var`) and no dynamics is a plain NLP.

@@ -321,6 +321,9 @@ pub struct Scenario {
     /// Where `initial` is written (for messages about it).
     pub initial_span: Option<Span>,
     pub resets: Vec<Scheduled<Vec<(VarId, f64)>>>,
+    /// Controls in force before the first step, where not the initial
+    /// point's: what `delta()` of the first move is measured from.
+    pub previous: Vec<(VarId, f64)>,
     pub noise: Option<Noise>,
     /// Random additive changes of disturbances at every step.
     pub disturbance_noise: Vec<(VarId, Distribution)>,

@@ -32,6 +32,9 @@ pub(super) struct Context<'a> {
     pub controls: Vec<VarId>,
     pub layout: Layout,
     pub radau: Radau,
+    /// Whether a cost or constraint moves a control (`delta()`): the NLP
+    /// then has variables for the previous controls, fixed by rows.
+    pub moves: bool,
 }
 
 impl<'a> Context<'a> {
@@ -79,6 +82,7 @@ impl<'a> Context<'a> {
             controls,
             layout,
             radau: Radau::new(kk),
+            moves: model.uses_moves(),
         })
     }
 
@@ -88,6 +92,30 @@ impl<'a> Context<'a> {
 
     fn elements(&self) -> usize {
         self.spec.horizon
+    }
+
+    /// The NLP variable of control c applied at the last sampling instant
+    /// (after the element variables; only with `moves`).
+    pub fn applied_control(&self, c: usize) -> usize {
+        self.layout.base(self.elements()) + c
+    }
+
+    /// Where `previous(u_c)` at control piece k of element e comes from:
+    /// the piece before it in time, across the element boundary, and at
+    /// the horizon's first piece the applied control. Empty without
+    /// `moves` (no kernel reads it then).
+    fn previous_control(&self, e: usize, k: usize, c: usize) -> Vec<(usize, f64)> {
+        if !self.moves {
+            return Vec::new();
+        }
+        let l = self.layout;
+        let piece = if l.ku == 1 { 0 } else { k };
+        let j = match (e, piece) {
+            (0, 0) => self.applied_control(c),
+            (_, 0) => l.uv(e - 1, l.kk - 1, c),
+            _ => l.uv(e, piece - 1, c),
+        };
+        vec![(j, 1.0)]
     }
 
     /// Time of collocation point k of element e, in elements.
@@ -109,7 +137,8 @@ pub(super) struct KernelPoints {
     pub end: usize,
 }
 
-/// Column maps: the kernel columns are [der(states), states, algebraics, controls].
+/// Column maps: the kernel columns are [der(states), states, algebraics,
+/// controls, previous controls].
 pub(super) fn kernel_points(cx: &Context) -> KernelPoints {
     let l = cx.layout;
     let (nx, nz, nu, kk) = (l.nx, l.nz, l.nu, l.kk);
@@ -117,7 +146,8 @@ pub(super) fn kernel_points(cx: &Context) -> KernelPoints {
     let h = cx.spec.step;
     let radau = &cx.radau;
     let ncols = cx.dae_kernel().columns.len();
-    debug_assert_eq!(ncols, 2 * nx + nz + nu);
+    debug_assert_eq!(ncols, 2 * nx + nz + 2 * nu);
+    let prev = 2 * nx + nz + nu;
     let mut points: Vec<ColMap> = Vec::new();
     let mut point_where: Vec<PointWhere> = Vec::new();
     let mut colloc = vec![vec![0usize; kk]; ne];
@@ -135,6 +165,7 @@ pub(super) fn kernel_points(cx: &Context) -> KernelPoints {
             }
             for c in 0..nu {
                 cm[2 * nx + nz + c] = vec![(l.uv(e, k, c), 1.0)];
+                cm[prev + c] = cx.previous_control(e, k, c);
             }
             *slot = points.len();
             points.push(cm);
@@ -154,6 +185,7 @@ pub(super) fn kernel_points(cx: &Context) -> KernelPoints {
         // The element's first control value is in force at its start.
         for c in 0..nu {
             cm[2 * nx + nz + c] = vec![(l.uv(e, 0, c), 1.0)];
+            cm[prev + c] = cx.previous_control(e, 0, c);
         }
         *slot = points.len();
         points.push(cm);
@@ -170,8 +202,10 @@ pub(super) fn kernel_points(cx: &Context) -> KernelPoints {
     for a in 0..nz {
         cm[2 * nx + a] = vec![(l.zv(ne - 1, kk - 1, a), 1.0)];
     }
+    // No move at the horizon's end (terminal costs have no `delta()`).
     for c in 0..nu {
         cm[2 * nx + nz + c] = vec![(l.uv(ne - 1, kk - 1, c), 1.0)];
+        cm[prev + c] = cm[2 * nx + nz + c].clone();
     }
     points.push(cm);
     point_where.push(PointWhere {
@@ -281,6 +315,17 @@ pub(super) fn element_vars(cx: &Context) -> Vars {
         }
     }
     first_guess(cx, &mut v.init);
+    if cx.moves {
+        for c in 0..nu {
+            let var = model.var(cx.controls[c]);
+            v.xl.push(f64::NEG_INFINITY);
+            v.xu.push(f64::INFINITY);
+            v.names.push(format!("applied {}", var.name));
+            v.scale.push(scale_of(cx.controls[c]));
+            v.elem.push(None);
+            v.init.push(cx.spec.previous[c]);
+        }
+    }
     v
 }
 
@@ -364,6 +409,30 @@ pub(super) fn initial_rows(cx: &Context, rows: &mut Rows) {
         );
         rows.linear.push((i, vec![(s, 1.0)], 0.0));
     }
+}
+
+/// `u_applied = u_prev`: the control in force before the horizon, a
+/// parameter of the NLP as x_0 is (only where `delta()` is used). After
+/// every other row, so that rows keep their indices with and without.
+pub(super) fn applied_control_rows(cx: &Context, rows: &mut Rows) -> Option<usize> {
+    if !cx.moves {
+        return None;
+    }
+    let first = rows.len();
+    for c in 0..cx.layout.nu {
+        let var = cx.model.var(cx.controls[c]);
+        let u = cx.spec.previous[c];
+        let i = rows.push(
+            u,
+            u,
+            format!("applied {}", var.name),
+            var.scale.unwrap_or(1.0),
+            None,
+        );
+        rows.linear
+            .push((i, vec![(cx.applied_control(c), 1.0)], 0.0));
+    }
+    Some(first)
 }
 
 /// At every collocation point: the DAE residual, then the path constraints

@@ -82,7 +82,7 @@ impl CollocatedNlp {
         let vars = transfer_map(&self.var_elem, ne, &prev.var_elem, pe);
         let rows = transfer_map(&self.row_elem, ne, &prev.row_elem, pe);
         let mut x = pick(&vars, &w.x, |i| self.x_init[i]);
-        x[..x0.len()].copy_from_slice(x0);
+        self.with_parameters(&mut x, x0);
         WarmStart {
             x,
             lambda: pick(&rows, &w.lambda, |_| 0.0),

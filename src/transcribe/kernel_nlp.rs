@@ -4,18 +4,29 @@
 //! stacked. Each kernel column maps to an NLP variable or to none (a fixed
 //! input: a parameter, a disturbance, a derivative held at 0).
 //!
-//! Invariant: the Hessian's pattern is the sorted union of every kernel's
-//! entries mapped to NLP variables (lower triangle), and each kernel entry
-//! knows its position in it, so an evaluation is a scatter without search.
+//! A slot may also be an alias of another's variable (a control's previous
+//! value at steady state, where every move is zero): two kernel columns
+//! then map to one variable, their Jacobian entries summed and an
+//! off-diagonal Hessian entry folded onto the diagonal twice.
+//!
+//! Invariant: the Jacobian's and the Hessian's patterns are the sorted
+//! unions of every kernel's entries mapped to NLP variables (the Hessian's
+//! lower triangle), and each kernel entry knows its position in them, so an
+//! evaluation is a scatter without search.
 
 use crate::expr::kernel::KernelSet;
 use crate::jit::evaluator::{Evaluator, Part};
 use crate::jit::ModelCode;
 use std::sync::Arc;
 
-/// A kernel Hessian entry over NLP variables (row >= column), or None where
-/// it involves a fixed input.
-type HessianEntry = Option<(usize, usize)>;
+/// A kernel Hessian entry over NLP variables (row >= column) with its
+/// factor (2 where two columns of one variable meet off the diagonal), or
+/// None where it involves a fixed input.
+type HessianEntry = Option<((usize, usize), f64)>;
+
+/// Per kernel, the position in an NLP pattern of each of its entries (None:
+/// an entry of a fixed input).
+type Positions = Vec<Vec<Option<usize>>>;
 
 /// The `Problem` methods a wrapper of a [`KernelNlp`] in its field `kernels`
 /// passes on as they are: the evaluations and the sparsity patterns.
@@ -64,17 +75,24 @@ pub(crate) struct KernelNlp {
     col_var: Vec<Vec<Option<usize>>>,
     /// Slots set to 0 at every evaluation (derivatives at steady state).
     zero_slots: Vec<u32>,
+    /// (slot, NLP variable): slots that take another slot's variable.
+    aliases: Vec<(u32, usize)>,
+    jac_struct: Vec<(usize, usize)>,
+    /// Per constraint kernel (in `rows` order): the Jacobian position of
+    /// each of its entries.
+    jac_pos: Positions,
     pub inputs: Vec<f64>,
     buf: Vec<f64>,
     pub scratch: Vec<f64>,
     hess_struct: Vec<(usize, usize)>,
-    /// Per kernel: the Hessian position of each of its entries.
-    hess_pos: Vec<Vec<Option<usize>>>,
+    /// Per kernel: the Hessian position and factor of each of its entries.
+    hess_pos: Vec<Vec<Option<(usize, f64)>>>,
 }
 
 impl KernelNlp {
     /// `slots`: the input slot of each NLP variable; `inputs`: every input's
-    /// value (the fixed ones stay as given); `zero_slots`: inputs held at 0.
+    /// value (the fixed ones stay as given); `zero_slots`: inputs held at 0;
+    /// `aliases`: (slot, slot of the variable it takes).
     pub fn new(
         code: &ModelCode,
         slots: Vec<u32>,
@@ -82,6 +100,7 @@ impl KernelNlp {
         rows: Vec<usize>,
         inputs: Vec<f64>,
         zero_slots: Vec<u32>,
+        aliases: &[(u32, u32)],
     ) -> KernelNlp {
         let set = &code.set;
         // Slot -> NLP variable, so that mapping every kernel column is one
@@ -90,6 +109,13 @@ impl KernelNlp {
         let mut var_of_slot = vec![None; set.layout.n_slots()];
         for (j, &slot) in slots.iter().enumerate() {
             var_of_slot[slot as usize] = Some(j);
+        }
+        let aliases: Vec<(u32, usize)> = aliases
+            .iter()
+            .filter_map(|&(alias, of)| var_of_slot[of as usize].map(|j| (alias, j)))
+            .collect();
+        for &(alias, j) in &aliases {
+            var_of_slot[alias as usize] = Some(j);
         }
         let col_var: Vec<Vec<Option<usize>>> = set
             .kernels
@@ -104,7 +130,10 @@ impl KernelNlp {
                 .iter()
                 .map(
                     |&(r, c)| match (col_var[k][r as usize], col_var[k][c as usize]) {
-                        (Some(a), Some(b)) => Some((a.max(b), a.min(b))),
+                        (Some(a), Some(b)) => {
+                            let folded = r != c && a == b;
+                            Some(((a.max(b), a.min(b)), if folded { 2.0 } else { 1.0 }))
+                        }
                         _ => None,
                     },
                 )
@@ -113,7 +142,7 @@ impl KernelNlp {
         let maps: Vec<(usize, Vec<HessianEntry>)> = used.iter().map(|&k| (k, mapped(k))).collect();
         let mut entries: Vec<(usize, usize)> = maps
             .iter()
-            .flat_map(|(_, m)| m.iter().flatten().copied())
+            .flat_map(|(_, m)| m.iter().flatten().map(|(e, _)| *e))
             .collect();
         entries.sort_unstable();
         entries.dedup();
@@ -121,9 +150,10 @@ impl KernelNlp {
         for (k, m) in &maps {
             hess_pos[*k] = m
                 .iter()
-                .map(|e| e.and_then(|e| entries.binary_search(&e).ok()))
+                .map(|e| e.and_then(|(e, f)| entries.binary_search(&e).ok().map(|p| (p, f))))
                 .collect();
         }
+        let (jac_struct, jac_pos) = jacobian_pattern(set, &rows, &col_var);
         KernelNlp {
             set: code.set.clone(),
             ev: code.ev.clone(),
@@ -132,6 +162,9 @@ impl KernelNlp {
             rows,
             col_var,
             zero_slots,
+            aliases,
+            jac_struct,
+            jac_pos,
             inputs,
             buf: Vec::new(),
             scratch: Vec::new(),
@@ -164,6 +197,9 @@ impl KernelNlp {
         }
         for &s in &self.zero_slots {
             self.inputs[s as usize] = 0.0;
+        }
+        for &(s, j) in &self.aliases {
+            self.inputs[s as usize] = x[j];
         }
     }
 
@@ -219,32 +255,20 @@ impl KernelNlp {
     }
 
     pub fn jacobian_structure(&self) -> Vec<(usize, usize)> {
-        let mut out = Vec::new();
-        let mut off = 0;
-        for &k in &self.rows {
-            let kernel = &self.set.kernels[k];
-            out.extend(
-                kernel.jac.entries.iter().filter_map(|&(r, c)| {
-                    self.col_var[k][c as usize].map(|j| (off + r as usize, j))
-                }),
-            );
-            off += kernel.rows.len();
-        }
-        out
+        self.jac_struct.clone()
     }
 
     pub fn jacobian(&mut self, x: &[f64], values: &mut [f64]) {
         self.load(x);
+        values.iter_mut().for_each(|v| *v = 0.0);
         let set = self.set.clone();
-        let mut pos = 0;
         for i in 0..self.rows.len() {
             let k = self.rows[i];
             let jac = &set.kernels[k].jac;
             self.run(k, Part::Jac, &[], jac.nnz());
-            for (p, &(_, c)) in jac.entries.iter().enumerate() {
-                if self.col_var[k][c as usize].is_some() {
-                    values[pos] = self.buf[p];
-                    pos += 1;
+            for (p, pos) in self.jac_pos[i].iter().enumerate() {
+                if let Some(pos) = pos {
+                    values[*pos] += self.buf[p];
                 }
             }
         }
@@ -275,9 +299,42 @@ impl KernelNlp {
         let nnz = self.set.kernels[k].hess.nnz();
         self.run(k, Part::Hess, lambda, nnz);
         for (p, pos) in self.hess_pos[k].iter().enumerate() {
-            if let Some(pos) = pos {
-                values[*pos] += self.buf[p];
+            if let Some((pos, factor)) = pos {
+                values[*pos] += factor * self.buf[p];
             }
         }
     }
+}
+
+/// The stacked constraint kernels' Jacobian over NLP variables, in kernel
+/// order (entries of one row and variable, from aliased columns, once),
+/// and each kernel entry's position in it.
+fn jacobian_pattern(
+    set: &KernelSet,
+    rows: &[usize],
+    col_var: &[Vec<Option<usize>>],
+) -> (Vec<(usize, usize)>, Positions) {
+    let mut pattern = Vec::new();
+    let mut positions = Vec::with_capacity(rows.len());
+    let mut off = 0;
+    for &k in rows {
+        let kernel = &set.kernels[k];
+        let mut at: std::collections::HashMap<(usize, usize), usize> = Default::default();
+        let pos = kernel
+            .jac
+            .entries
+            .iter()
+            .map(|&(r, c)| {
+                col_var[k][c as usize].map(|j| {
+                    *at.entry((off + r as usize, j)).or_insert_with(|| {
+                        pattern.push((off + r as usize, j));
+                        pattern.len() - 1
+                    })
+                })
+            })
+            .collect();
+        positions.push(pos);
+        off += kernel.rows.len();
+    }
+    (pattern, positions)
 }

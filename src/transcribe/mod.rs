@@ -68,6 +68,10 @@ pub struct OcpSpec {
     /// controller has a plan (its fallback when the first NLP fails; at a
     /// steady initial point this holds the plant where it is).
     pub u0: Vec<f64>,
+    /// The control in force before the horizon's first element, per model
+    /// control: what `delta()` of the first element moves from (the move
+    /// applied at the last sampling instant; `u0` before the first).
+    pub previous: Vec<f64>,
     /// Value of every model variable used as a fixed input (disturbances).
     pub fixed: Vec<f64>,
     /// How the first solve is initialized.
@@ -380,6 +384,9 @@ pub struct CollocatedNlp {
     /// unless the row holds the QIH terminal cost, 5.35f).
     stabilizing_jac: Vec<usize>,
     terminal_hess: Vec<(usize, usize, usize)>,
+    /// With `delta()`: the first variable and the first row of the applied
+    /// controls (one each per control), fixed to `spec.previous`.
+    applied: Option<(usize, usize)>,
 }
 
 /// The receding-horizon shift as an index map: the r-th item of element e
@@ -431,6 +438,8 @@ impl CollocatedNlp {
         let endpoint_rows = build::endpoint_rows(&cx, &mut vars, &mut rows);
         let terminal_row = build::terminal_region_row(&cx, &mut vars, &mut rows);
         let stabilizing_row = build::stabilizing_row(&cx, &pts, &mut vars, &mut rows, &mut blocks);
+        let applied_rows = build::applied_control_rows(&cx, &mut rows);
+        let applied_vars = cx.moves.then(|| cx.applied_control(0));
         build::objective_blocks(&cx, &pts, &mut blocks)?;
         let (n, m) = (vars.len(), rows.len());
         debug_assert_eq!((vars.elem.len(), rows.elem.len()), (n, m));
@@ -512,6 +521,7 @@ impl CollocatedNlp {
             terminal_jac: plans.terminal_jac,
             stabilizing_jac: plans.stabilizing_jac,
             terminal_hess: plans.terminal_hess,
+            applied: applied_vars.zip(applied_rows),
         })
     }
 
@@ -711,13 +721,38 @@ impl CollocatedNlp {
         &self.radau
     }
 
+    /// The control applied at the last sampling instant, what `delta()` of
+    /// the first element moves from: the rows `u_applied = u` (no effect on
+    /// a model without `delta()`).
+    pub fn set_previous_control(&mut self, u: &[f64]) {
+        self.spec.previous = u.to_vec();
+        if let Some((var, row)) = self.applied {
+            for (c, &v) in u.iter().enumerate().take(self.controls.len()) {
+                self.gl[row + c] = v;
+                self.gu[row + c] = v;
+                self.x_init[var + c] = v;
+            }
+        }
+    }
+
+    /// A point's parameters set to this NLP's: x_0 to `x0`, the applied
+    /// controls to `spec.previous`.
+    fn with_parameters(&self, x: &mut [f64], x0: &[f64]) {
+        x[..x0.len()].copy_from_slice(x0);
+        if let Some((var, _)) = self.applied {
+            let nu = self.controls.len();
+            x[var..var + nu].copy_from_slice(&self.spec.previous[..nu]);
+        }
+    }
+
     /// A previous solution shifted by one element (the receding-horizon warm
     /// start): element e takes element e + 1's values (its states, algebraics,
     /// controls and the slacks of its soft constraints), the last element
-    /// repeats, and `x_0` takes the new initial state.
+    /// repeats, `x_0` takes the new initial state and the applied controls
+    /// the last move.
     pub fn shifted(&self, prev: &[f64], x0: &[f64]) -> Vec<f64> {
         let mut out = self.shifted_vars(prev);
-        out[..x0.len()].copy_from_slice(x0);
+        self.with_parameters(&mut out, x0);
         out
     }
 

@@ -228,7 +228,7 @@ fn spec_of(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, Error> {
     let states: Vec<VarId> = model.vars_of(VarKind::State).map(|(v, _)| v).collect();
     // Projected onto the control bounds: the plant must never be run with a
     // control it cannot have (an `init` outside the bounds, or none: 0).
-    let u0 = model
+    let u0: Vec<f64> = model
         .vars_of(VarKind::Control)
         .map(|(v, var)| initial[v.index()].max(var.lo).min(var.hi))
         .collect();
@@ -243,6 +243,14 @@ fn spec_of(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, Error> {
         penalty: sc.penalty.unwrap_or(DEFAULT_PENALTY),
         setpoint,
         x0: states.iter().map(|v| initial[v.index()]).collect(),
+        previous: model
+            .vars_of(VarKind::Control)
+            .zip(&u0)
+            .map(|((v, _), &u)| {
+                let given = sc.previous.iter().find(|(w, _)| *w == v);
+                given.map_or(u, |&(_, value)| value)
+            })
+            .collect(),
         u0,
         fixed: base,
         // Constant by default: the periodic CSTR with its 1e8 penalties solves

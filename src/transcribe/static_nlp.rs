@@ -34,7 +34,7 @@ impl StaticNlp {
         let rows = constraints.into_iter().collect();
         StaticNlp {
             model: code.model.clone(),
-            kernels: KernelNlp::new(code, slots, objective, rows, inputs, Vec::new()),
+            kernels: KernelNlp::new(code, slots, objective, rows, inputs, Vec::new(), &[]),
             objective,
             constraints,
             exact_vars: Vec::new(),

@@ -4,7 +4,7 @@
 //! solver. With no cost it finds the equilibrium at the fixed values.
 
 use super::kernel_nlp::{delegate_to_kernels, KernelNlp};
-use crate::expr::kernel::{KernelId, KernelKind, KernelSet};
+use crate::expr::kernel::{KernelId, KernelKind, KernelSet, Slot};
 use crate::jit::ModelCode;
 use crate::model::{Model, VarId, VarKind};
 use crate::solve::Problem;
@@ -53,9 +53,14 @@ impl SteadyNlp {
             .columns
             .iter()
             .map(|&s| match set.layout.slot(s) {
-                crate::expr::kernel::Slot::Var(v) => vars.iter().position(|w| *w == v),
+                // Every move is zero at steady state: previous(u) is u.
+                Slot::Var(v) | Slot::Previous(v) => vars.iter().position(|w| *w == v),
                 _ => None,
             })
+            .collect();
+        let aliases: Vec<(u32, u32)> = model
+            .vars_of(VarKind::Control)
+            .map(|(v, _)| (set.layout.previous(v), set.layout.var(v)))
             .collect();
         let mut xl: Vec<f64> = vars.iter().map(|v| model.var(*v).lo).collect();
         let mut xu: Vec<f64> = vars.iter().map(|v| model.var(*v).hi).collect();
@@ -87,7 +92,7 @@ impl SteadyNlp {
         Some(SteadyNlp {
             model: code.model.clone(),
             set: code.set.clone(),
-            kernels: KernelNlp::new(code, slots, cost, rows, inputs, zero_slots),
+            kernels: KernelNlp::new(code, slots, cost, rows, inputs, zero_slots, &aliases),
             dae,
             cons,
             cost,

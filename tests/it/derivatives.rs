@@ -57,7 +57,7 @@ fn random_point(model: &Model, set: &KernelSet, rng: &mut StdRng) -> Vec<f64> {
     let mut x = layout.default_inputs(model);
     for s in 0..layout.n_slots() as u32 {
         x[s as usize] = match layout.slot(s) {
-            Slot::Var(v) | Slot::Setpoint(v) => {
+            Slot::Var(v) | Slot::Setpoint(v) | Slot::Previous(v) => {
                 let var = model.var(v);
                 sample(var.lo, var.hi, var.init.unwrap_or(0.0), rng)
             }
@@ -330,8 +330,8 @@ fn kernels_have_the_expected_shapes() {
     let model = c.model.unwrap();
     let set = build(&model);
     let dae = set.kernel("dae").unwrap();
-    // Columns: der(cA), der(cB), cA, cB, q.
-    assert_eq!(dae.columns.len(), 5);
+    // Columns: der(cA), der(cB), cA, cB, q, previous(q).
+    assert_eq!(dae.columns.len(), 6);
     assert_eq!(dae.rows, vec!["der(cA)", "der(cB)"]);
     // der(cA) - (q/V (cAf - cA) - k cA): depends on der(cA), cA, q.
     let row0: Vec<u32> = dae

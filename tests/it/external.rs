@@ -5,9 +5,11 @@ use crate::common;
 
 use common::{ipopt_nl, nmpcc, nmpcc_json};
 
-/// The two CSTRs nobody in this project wrote, each scenario's first NLP.
-const CSTRS: [(&str, &str); 2] = [
+/// The two CSTRs nobody in this project wrote, each scenario's first NLP
+/// (do-mpc's with and without its input-change penalty).
+const CSTRS: [(&str, &str); 3] = [
     ("models/external/dompc_cstr.nmpc", "nominal"),
+    ("models/external/dompc_cstr.nmpc", "dompc"),
     ("models/external/vdv_cstr_kj.nmpc", "tracking"),
 ];
 
@@ -77,6 +79,67 @@ fn the_external_cstrs_closed_loops_end_every_nlp_optimal() {
             "{file}: {summary}"
         );
     }
+}
+
+/// do-mpc's own closed loop of its CSTR example (its MPC with `set_rterm`
+/// and its CVODES simulator, nominal; `benches/dompc_cstr.py` ran it into
+/// tests/external/dompc_cstr_closed_loop.csv) against nmpcc's `dompc`
+/// scenario: the same 50 states and moves, to the solvers' tolerances.
+#[test]
+fn do_mpcs_cstr_closed_loop_is_do_mpcs() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_dompc_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("run.csv");
+    let (code, _, err) = nmpcc(&[
+        "simulate",
+        "models/external/dompc_cstr.nmpc",
+        "--scenario",
+        "dompc",
+        "--quiet",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let table = |path: &std::path::Path| -> Vec<std::collections::HashMap<String, f64>> {
+        let text = std::fs::read_to_string(path).unwrap();
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        lines
+            .map(|l| {
+                header
+                    .iter()
+                    .zip(l.split(','))
+                    .filter_map(|(h, v)| Some((h.to_string(), v.parse().ok()?)))
+                    .collect()
+            })
+            .collect()
+    };
+    let ours = table(&csv);
+    let theirs = table(&common::root().join("tests/external/dompc_cstr_closed_loop.csv"));
+    assert_eq!(theirs.len(), 50);
+    // Absolute tolerances per variable (mol/l, degC, 1/h, kJ/h), about
+    // twice the differences measured (docs/results.md). Q_dot is the
+    // optimum's weak direction (its move costs 1e-3 (ΔQ/2000)²): do-mpc's
+    // own run moves by 20 kJ/h when IPOPT's tol goes from 1e-8 to 1e-12.
+    let tolerance = [
+        ("C_a", 1e-5),
+        ("C_b", 1e-5),
+        ("T_R", 0.05),
+        ("T_K", 0.05),
+        ("F", 0.03),
+        ("Q_dot", 40.0),
+    ];
+    for (a, b) in ours.iter().zip(&theirs) {
+        for (name, tol) in tolerance {
+            let (x, y) = (a[name], b[name]);
+            assert!(
+                (x - y).abs() <= tol,
+                "step {}: {name} {x} against do-mpc's {y}",
+                b["step"]
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// The check of every factorization's inertia against the eigenvalues

@@ -12,6 +12,7 @@ mod diagnostics;
 mod external;
 mod inspect;
 mod models;
+mod moves;
 mod mutation;
 mod nl;
 mod nl_mutation;

@@ -85,6 +85,24 @@ fn nominal_asnmpc_applies_ideal_nmpcs_moves() {
     assert!(largest_move_difference(&ideal, &advanced) < 1e-9);
 }
 
+/// The same on a model written elsewhere with a move penalty: do-mpc's CSTR
+/// with its `set_rterm` (the background NLP moves from the move applied in
+/// the step it predicts). Without the penalty its optimum is flat along
+/// the heat duty, and a solve from another start may end elsewhere on it.
+#[test]
+fn nominal_asnmpc_applies_ideal_nmpcs_moves_on_do_mpcs_cstr() {
+    let compiled = common::compiled("models/external/dompc_cstr.nmpc");
+    let problem = ScenarioProblem::prepare(&compiled, "dompc", &Prepare::default()).unwrap();
+    let ideal = run(&problem, 15, None);
+    let rt = Realtime {
+        period: Some(18.0),
+        ..realtime(RealtimeMode::Advanced, SolveClock::Wall)
+    };
+    let advanced = run(&problem, 15, Some(rt));
+    assert!(records(&advanced)[1..].iter().all(|r| r.mode == "asnmpc"));
+    assert!(largest_move_difference(&ideal, &advanced) < 1e-6);
+}
+
 /// FASt with a clock that counts no time runs delayed NMPC with no delay:
 /// ideal NMPC, bit for bit (noise and resets included).
 #[test]

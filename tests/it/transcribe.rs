@@ -32,7 +32,19 @@ fn check(rel: &str, scenario: &str, horizon: usize, controls: ControlHold) {
     let model = common::compile_repo_file(rel, &Options::default())
         .model
         .unwrap();
-    let code = common::code(&model);
+    check_model(rel, &model, scenario, horizon, controls);
+}
+
+/// The NLP's gradient, Jacobian and Hessian of a model's scenario against
+/// central differences, variable by variable (`rel` names it in messages).
+pub(crate) fn check_model(
+    rel: &str,
+    model: &Model,
+    scenario: &str,
+    horizon: usize,
+    controls: ControlHold,
+) {
+    let code = common::code(model);
     let sc = model.scenario_by_name(scenario).unwrap();
     let mut spec = ocp_spec(&code, sc).unwrap();
     spec.horizon = horizon;

@@ -9,7 +9,7 @@
 //! start moved across (6.16-6.19), the tail from the LQR law simulated on
 //! the model when the horizon grows.
 
-use super::{apply_inputs, distance, Loop};
+use super::{apply_inputs, distance, Loop, State};
 use crate::model::{Adaptive, HorizonEntry, HorizonTest, VarKind};
 use crate::solve::{ParametricStep, Status, WarmStart};
 use crate::transcribe::CollocatedNlp;
@@ -146,7 +146,7 @@ impl Loop<'_> {
     /// Before step k's solve (its schedule applied): predict the NLP's
     /// states from the plant's state by the last solution's sensitivity,
     /// choose N_k against the terminal region in force, and switch to it.
-    pub(super) fn adapt_horizon(&mut self, from: &[f64]) -> Result<(), crate::Error> {
+    pub(super) fn adapt_horizon(&mut self, from: &State) -> Result<(), crate::Error> {
         let Some(ad) = self.adaptive.as_mut() else {
             return Ok(());
         };
@@ -160,7 +160,7 @@ impl Loop<'_> {
         let prediction = ad.last.take().and_then(|step| {
             let mut step = step.lock().ok()?;
             let start = &nlp.spec.x0;
-            let dp: Vec<f64> = from.iter().zip(start).map(|(a, b)| a - b).collect();
+            let dp: Vec<f64> = from.x.iter().zip(start).map(|(a, b)| a - b).collect();
             let change = step.step(&dp)?;
             record.sensitivity_seconds = step.factor_seconds + change.seconds;
             let solution = &warm?.x;
@@ -220,7 +220,7 @@ impl Loop<'_> {
     /// Make the NLP at horizon `n` the one in use (built on first use), the
     /// warm start moved across from the plan in force; growing, the new
     /// tail from the LQR law simulated on the model (6.16-6.19).
-    pub(super) fn switch_horizon(&mut self, n: usize, from: &[f64]) -> Result<(), crate::Error> {
+    pub(super) fn switch_horizon(&mut self, n: usize, from: &State) -> Result<(), crate::Error> {
         let current = self.nlp.spec.horizon;
         if n == current {
             return Ok(());
@@ -247,10 +247,11 @@ impl Loop<'_> {
                 .with_horizon(n)
                 .map_err(|e| crate::Error::new(e.0))?,
         };
-        next.set_initial_state(from);
+        next.set_initial_state(&from.x);
+        next.set_previous_control(&from.u);
         let start = match self.warm.take() {
             Some(w) => {
-                let mut start = next.shifted_from(&self.nlp, &w, from);
+                let mut start = next.shifted_from(&self.nlp, &w, &from.x);
                 if n > current {
                     self.lqr_tail(&next, &w.x, current, &mut start.x);
                 }

@@ -294,12 +294,9 @@ impl Loop<'_> {
     /// Ideal NMPC's step: predict the horizon (adaptive) and solve from the
     /// measured state.
     pub(super) fn solve_now(&mut self, k: usize) -> Result<Decision, crate::Error> {
-        let from = State {
-            x: self.x.clone(),
-            z: self.z.clone(),
-        };
+        let from = self.measured_state();
         if k > 0 {
-            self.adapt_horizon(&from.x)?;
+            self.adapt_horizon(&from)?;
         }
         self.decide(k, &from)
     }
@@ -352,7 +349,7 @@ impl Loop<'_> {
             self.warm = Some(w);
         }
         if self.adaptive.is_some() {
-            self.adapt_horizon(&p.predicted.x)?;
+            self.adapt_horizon(&p.predicted)?;
         }
         let mut d = self.decide(k, &p.predicted)?;
         if let (Some(own), false) = (own_warm, d.ok) {
@@ -502,10 +499,7 @@ impl Loop<'_> {
         if !self.settings.check_plan || !self.settings.check_clipped_corrections {
             return;
         }
-        let from = State {
-            x: self.x.clone(),
-            z: self.z.clone(),
-        };
+        let from = self.measured_state();
         let (rejected, _) = self.check_plan(u, &from);
         if rejected.is_some() {
             u.copy_from_slice(planned);
@@ -655,10 +649,7 @@ impl Loop<'_> {
     /// disturbances. None when the simulation fails (no background solve
     /// is started: the next step falls back).
     fn predict(&mut self, held: &Option<(Vec<f64>, f64)>, moves: &[Vec<f64>]) -> Option<State> {
-        let mut state = State {
-            x: self.x.clone(),
-            z: self.z.clone(),
-        };
+        let mut state = self.measured_state();
         let nominal = self.nominal.clone();
         for (j, u) in moves.iter().enumerate() {
             let held = if j == 0 { held.as_ref() } else { None };

@@ -367,7 +367,7 @@ impl<'a> Resolver<'a> {
         Some(match e {
             FExpr::Const(c) => *c,
             FExpr::Param(p) => self.model.params[p.index()].value,
-            FExpr::Var(_) | FExpr::Der(_) | FExpr::Setpoint(_) => return None,
+            FExpr::Var(_) | FExpr::Der(_) | FExpr::Setpoint(_) | FExpr::Previous(_) => return None,
             FExpr::Neg(a) => -self.const_value(a)?,
             FExpr::Binary(op, a, b) => op.eval(self.const_value(a)?, self.const_value(b)?),
             FExpr::Call(f, a) => f.eval(self.const_value(a)?),

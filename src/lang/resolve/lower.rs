@@ -466,33 +466,32 @@ impl<'a> Resolver<'a> {
         if name.name == "ss" {
             self.check_arity(name, 1, values.len())?;
             self.setpoint_used.get_or_insert(e.span);
+            return Ok(FExpr::Setpoint(
+                self.variable_argument(scope, env, "ss", values[0])?,
+            ));
+        }
+        if name.name == "delta" {
+            self.check_arity(name, 1, values.len())?;
             let arg = values[0];
-            let ExprKind::Ref(r) = &arg.kind else {
+            let u = self.variable_argument(scope, env, "delta", arg)?;
+            let var = &self.model.vars[u.index()];
+            if var.kind != model::VarKind::Control {
                 return Err(self.err(
-                    Diagnostic::error(arg.span, "`ss()` takes a variable")
-                        .with_label("not a variable"),
+                    Diagnostic::error(
+                        arg.span,
+                        format!("`delta()` takes a control; `{}` is not one", var.name),
+                    )
+                    .with_label("not a control")
+                    .with_hint(
+                        "delta(u) is u minus its value in the previous element: a move of a control",
+                    ),
                 ));
-            };
-            return match self.resolve_ref(scope, env, r)? {
-                Target::Var(v) => Ok(FExpr::Setpoint(v)),
-                Target::Input(child, a, aenv) => {
-                    let caller = self.scopes[child].caller.unwrap_or(0);
-                    match self.lower(caller, &aenv, &a.value, false)? {
-                        FExpr::Var(v) => Ok(FExpr::Setpoint(v)),
-                        _ => Err(self.err(
-                            Diagnostic::error(
-                                arg.span,
-                                "`ss()` takes a variable; this input is an expression",
-                            )
-                            .with_note(a.span, "the input is given here"),
-                        )),
-                    }
-                }
-                _ => Err(self.err(
-                    Diagnostic::error(arg.span, "`ss()` takes a variable")
-                        .with_label("not a variable"),
-                )),
-            };
+            }
+            return Ok(FExpr::Binary(
+                model::BinOp::Sub,
+                Box::new(FExpr::Var(u)),
+                Box::new(FExpr::Previous(u)),
+            ));
         }
         let func = self.user_function(scope, env, name)?;
         self.check_arity(name, func.params.len(), values.len())?;
@@ -505,5 +504,42 @@ impl<'a> Resolver<'a> {
         let r = self.lower(0, &fenv, &func.body, allow_der);
         self.depth -= 1;
         r
+    }
+
+    /// The variable a built-in such as `ss()` or `delta()` is applied to:
+    /// a reference to a variable, or a block input bound to one.
+    fn variable_argument(
+        &mut self,
+        scope: usize,
+        env: &Env,
+        func: &str,
+        arg: &'a ast::Expr,
+    ) -> R<VarId> {
+        let ExprKind::Ref(r) = &arg.kind else {
+            return Err(self.err(
+                Diagnostic::error(arg.span, format!("`{func}()` takes a variable"))
+                    .with_label("not a variable"),
+            ));
+        };
+        match self.resolve_ref(scope, env, r)? {
+            Target::Var(v) => Ok(v),
+            Target::Input(child, a, aenv) => {
+                let caller = self.scopes[child].caller.unwrap_or(0);
+                match self.lower(caller, &aenv, &a.value, false)? {
+                    FExpr::Var(v) => Ok(v),
+                    _ => Err(self.err(
+                        Diagnostic::error(
+                            arg.span,
+                            format!("`{func}()` takes a variable; this input is an expression"),
+                        )
+                        .with_note(a.span, "the input is given here"),
+                    )),
+                }
+            }
+            _ => Err(self.err(
+                Diagnostic::error(arg.span, format!("`{func}()` takes a variable"))
+                    .with_label("not a variable"),
+            )),
+        }
     }
 }
