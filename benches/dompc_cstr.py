@@ -118,18 +118,21 @@ def run(steps):
 
 
 def compare(ours, theirs):
+    """Per variable: the largest absolute difference, its step, and the
+    range do-mpc's run covers (for scale)."""
     with open(ours) as f:
         mine = list(csv.DictReader(f))
-    worst = {}
-    for row, (k, *values) in zip(mine, theirs):
-        for name, v in zip(STATES + INPUTS, values):
-            d = abs(float(row[name]) - v)
-            scale = max(1.0, abs(v))
-            if d / scale > worst.get(name, (0, 0, 0))[0]:
-                worst[name] = (d / scale, k, d)
-    return {
-        name: {"relative": r, "step": k, "absolute": d} for name, (r, k, d) in worst.items()
-    }
+    out = {}
+    for i, name in enumerate(STATES + INPUTS):
+        values = [r[1 + i] for r in theirs]
+        diffs = [abs(float(row[name]) - r[1 + i]) for row, r in zip(mine, theirs)]
+        worst = max(range(len(diffs)), key=diffs.__getitem__)
+        out[name] = {
+            "largest_difference": diffs[worst],
+            "step": theirs[worst][0],
+            "range": max(values) - min(values),
+        }
+    return out
 
 
 def plot(ours, theirs, path):
