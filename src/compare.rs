@@ -82,7 +82,8 @@ pub fn run_jobs(
             job.scenario.clone(),
             spec,
             how,
-        )
+        )?
+        .with_plant_of(compiled)
     };
     let problems: Vec<Result<ScenarioProblem, Error>> = jobs.iter().map(problem).collect();
     let next = std::sync::atomic::AtomicUsize::new(0);

@@ -54,6 +54,48 @@ impl CompiledModel {
     }
 }
 
+/// The plant of a scenario with `plant_params`: the model's main file
+/// compiled again with those values on top of the model's own overrides
+/// (derived parameters follow), and checked to have the same variables in
+/// the same order, so that every vector by variable means the same in
+/// both. None without `plant_params`. The controller, its setpoint and its
+/// terminal region stay the nominal model's: the mismatch is the plant's.
+fn mismatched_plant(compiled: &CompiledModel, sc: &Scenario) -> Result<Option<ModelCode>, Error> {
+    if sc.plant_params.is_empty() {
+        return Ok(None);
+    }
+    let model = compiled.model();
+    let main = compiled.sources.file(model.span.file);
+    let mut overrides = model.overrides.clone();
+    overrides.retain(|(name, _)| !sc.plant_params.iter().any(|(n, _)| n == name));
+    overrides.extend(sc.plant_params.iter().cloned());
+    let opts = crate::lang::Options { overrides };
+    let c = crate::lang::compile_text(&main.path, main.text.clone(), &opts);
+    let Some(plant) = c.model else {
+        return Err(Error::new(format!(
+            "scenario `{}`: the model with its plant_params does not compile:\n{}",
+            sc.name,
+            crate::lang::diag::render(&c.sources, &c.diags, false)
+        )));
+    };
+    let same = plant.vars.len() == model.vars.len()
+        && plant
+            .vars
+            .iter()
+            .zip(&model.vars)
+            .all(|(a, b)| a.name == b.name && a.kind == b.kind);
+    if !same {
+        return Err(Error::new(format!(
+            "scenario `{}`: with its plant_params the model has other variables than the controller's (a structural parameter such as a tray count); the plant must have the controller's variables",
+            sc.name
+        )));
+    }
+    let jit = compiled.code.ev.code().is_some();
+    ModelCode::new(plant, jit)
+        .map(Some)
+        .map_err(|e| Error::new(e.to_string()))
+}
+
 /// A scenario by name, or an error naming the closest one (or all of them).
 pub(crate) fn find_scenario<'m>(model: &'m Model, name: &str) -> Result<&'m Scenario, Error> {
     model.scenario_by_name(name).ok_or_else(|| {
@@ -119,6 +161,10 @@ pub struct ScenarioProblem {
     pub scenario: Scenario,
     pub spec: OcpSpec,
     pub region: Option<TerminalRegion>,
+    /// The user's model, as the controller knows it.
+    pub model: ModelCode,
+    /// What the closed loop simulates: `model`, or with `plant_params` the
+    /// model compiled with other parameter values.
     pub plant: ModelCode,
     pub controller: ModelCode,
 }
@@ -133,34 +179,45 @@ impl ScenarioProblem {
     ) -> Result<ScenarioProblem, Error> {
         let scenario = compiled.scenario(name)?.clone();
         let spec = ocp_spec(&compiled.code, &scenario)?;
-        Self::from_spec(&compiled.code, scenario, spec, how)
+        Self::from_spec(&compiled.code, scenario, spec, how)?.with_plant_of(compiled)
+    }
+
+    /// The plant the scenario asks for: with `plant_params`, `compiled`'s
+    /// model compiled again with them ([`mismatched_plant`]); else as it is.
+    /// Every way to a closed loop ends here, so that a mismatch is never
+    /// dropped.
+    pub fn with_plant_of(mut self, compiled: &CompiledModel) -> Result<ScenarioProblem, Error> {
+        if let Some(plant) = mismatched_plant(compiled, &self.scenario)? {
+            self.plant = plant;
+        }
+        Ok(self)
     }
 
     /// As [`ScenarioProblem::prepare`], from a spec already made (and perhaps
     /// changed: `nmpcc terminal --rho-x`).
     pub fn from_spec(
-        plant: &ModelCode,
+        model: &ModelCode,
         scenario: Scenario,
         spec: OcpSpec,
         how: &Prepare,
     ) -> Result<ScenarioProblem, Error> {
-        let controller = plant
+        let controller = model
             .controller(how.keep_algebraics)
             .map_err(|e| Error::new(e.to_string()))?;
-        Self::with_controller(plant, controller, scenario, spec, how)
+        Self::with_controller(model, controller, scenario, spec, how)
     }
 
     /// As [`from_spec`](Self::from_spec) with the controller's code given
-    /// (`plant.controller(how.keep_algebraics)`): several scenarios of one
+    /// (`model.controller(how.keep_algebraics)`): several scenarios of one
     /// model share it instead of compiling it once each (seconds on the train).
     pub fn with_controller(
-        plant: &ModelCode,
+        model: &ModelCode,
         controller: ModelCode,
         scenario: Scenario,
         mut spec: OcpSpec,
         how: &Prepare,
     ) -> Result<ScenarioProblem, Error> {
-        let region = terminal_region(plant, &scenario, &spec, &how.region, how.on_sample)?;
+        let region = terminal_region(model, &scenario, &spec, &how.region, how.on_sample)?;
         if let Some(r) = &region {
             spec.set_region(r.spec());
         }
@@ -168,7 +225,8 @@ impl ScenarioProblem {
             scenario,
             spec,
             region,
-            plant: plant.clone(),
+            model: model.clone(),
+            plant: model.clone(),
             controller,
         })
     }
@@ -184,9 +242,13 @@ impl ScenarioProblem {
         settings: &LoopSettings,
         on_step: &mut dyn FnMut(&StepRecord),
     ) -> Result<LoopRun, LoopError> {
+        let codes = closed_loop::Codes {
+            model: &self.model,
+            plant: &self.plant,
+            controller: &self.controller,
+        };
         closed_loop::run(
-            &self.plant,
-            &self.controller,
+            codes,
             &self.scenario,
             self.spec.clone(),
             self.region.as_ref(),

@@ -402,7 +402,8 @@ fn prepare(
         region: source,
         on_sample: &|| bar.inc(1),
     };
-    let problem = nmpcc::pipeline::ScenarioProblem::from_spec(&compiled.code, sc, spec, &how);
+    let problem = nmpcc::pipeline::ScenarioProblem::from_spec(&compiled.code, sc, spec, &how)
+        .and_then(|p| p.with_plant_of(compiled));
     bar.finish_and_clear();
     problem.explain(compiled)
 }

@@ -31,8 +31,8 @@ use super::terminal::{self, TerminalRegion};
 use crate::expr::kernel::{KernelId, KernelSet};
 use crate::jit::evaluator::{Evaluator, Part};
 use crate::model::{
-    Distribution, Guess, Model, OnSetpointChange, PlantModel, Realtime, Scenario, Start, VarId,
-    VarKind,
+    Distribution, Guess, Model, OnDisturbance, OnSetpointChange, PlantModel, Realtime, Scenario,
+    SetpointSpec, Start, VarId, VarKind,
 };
 use crate::solve::{self, Problem, Status, WarmStart};
 use crate::transcribe::scenario::{base_values, cost_kernel, point_values, stage_costs};
@@ -498,17 +498,28 @@ fn solve_step(
     sol
 }
 
+/// The models of a closed loop. Variable ids and kernel order agree in all
+/// three (see [`crate::transcribe::controller_model`]).
+#[derive(Clone, Copy)]
+pub struct Codes<'a> {
+    /// The user's model as the controller knows it: setpoints, terminal
+    /// regions, recorded costs, and the simulations that predict (plan
+    /// checks, asNMPC's x̄, LQR tails).
+    pub model: &'a ModelCode,
+    /// What is simulated as the plant: the model, or the model with other
+    /// parameter values (`plant_params`).
+    pub plant: &'a ModelCode,
+    /// The model the NLP is built from (explicit algebraics substituted).
+    pub controller: &'a ModelCode,
+}
+
 /// Run a scenario's closed loop from its first NLP's `spec` (terminal
 /// conditions in it, computed at the first setpoint: `first_region`).
 /// `on_step` sees every record as it is made (for progress bars).
 ///
-/// `plant` is the user's model; `controller` is the model the NLP is built
-/// from (the same, or with explicit algebraics substituted: variable ids and
-/// kernel order agree, see [`crate::transcribe::controller_model`]).
-/// [`crate::pipeline::ScenarioProblem::closed_loop`] prepares all of them.
+/// [`crate::pipeline::ScenarioProblem::closed_loop`] prepares the codes.
 pub fn run(
-    plant: &ModelCode,
-    controller: &ModelCode,
+    codes: Codes<'_>,
     sc: &Scenario,
     spec: OcpSpec,
     first_region: Option<&TerminalRegion>,
@@ -521,7 +532,7 @@ pub fn run(
             sc.name
         )
     })?;
-    let mut lp = Loop::new(plant, controller, sc, spec, first_region, settings)?;
+    let mut lp = Loop::new(codes, sc, spec, first_region, settings)?;
     let mut records = Vec::with_capacity(steps);
     let mut sweep = Vec::new();
     for k in 0..steps {
@@ -554,6 +565,9 @@ struct Loop<'a> {
     first_region: Option<&'a TerminalRegion>,
     nlp: CollocatedNlp,
     plant: Plant,
+    /// The model's simulator where the plant is another (`plant_params`);
+    /// None: the plant is the model.
+    model_sim: Option<Plant>,
     costs: CostEval<'a>,
     rng: ChaCha8Rng,
     states: Vec<VarId>,
@@ -598,6 +612,14 @@ struct Loop<'a> {
     schedule_event: Option<&'static str>,
 }
 
+/// Which simulator a step runs on: the plant (what happens), or the
+/// controller's model (what the controller predicts).
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Simulated {
+    Plant,
+    Model,
+}
+
 /// What the controller did at one step.
 struct Decision {
     /// The element's control values applied: one per control, or pieces.
@@ -633,13 +655,13 @@ struct Attempt {
 
 impl<'a> Loop<'a> {
     fn new(
-        code: &'a ModelCode,
-        controller: &ModelCode,
+        codes: Codes<'a>,
         sc: &'a Scenario,
         spec: OcpSpec,
         first_region: Option<&'a TerminalRegion>,
         settings: &'a LoopSettings,
     ) -> Result<Loop<'a>, LoopError> {
+        let code = codes.model;
         let ModelCode { model, set, .. } = code;
         let seed = settings.seed.or(sc.seed).unwrap_or(0);
         let step_len = spec.step;
@@ -655,8 +677,13 @@ impl<'a> Loop<'a> {
         };
         let realtime = settings.realtime.or(sc.realtime);
         realtime::refuse_unsupported(realtime.as_ref(), sc)?;
-        let nlp = CollocatedNlp::new(controller, spec).map_err(|e| e.0)?;
-        let plant = Plant::new(code).map_err(|e| e.0)?;
+        let nlp = CollocatedNlp::new(codes.controller, spec).map_err(|e| e.0)?;
+        let plant = Plant::new(codes.plant).map_err(|e| e.0)?;
+        let mismatched = !std::sync::Arc::ptr_eq(&codes.plant.model, &codes.model.model);
+        let model_sim = match mismatched {
+            true => Some(Plant::new(code).map_err(|e| e.0)?),
+            false => None,
+        };
         let ids = |kind| model.vars_of(kind).map(|(v, _)| v).collect::<Vec<VarId>>();
         let algebraics = ids(VarKind::Algebraic);
         let z = algebraics
@@ -673,6 +700,7 @@ impl<'a> Loop<'a> {
             u: nlp.spec.previous.clone(),
             nlp,
             plant,
+            model_sim,
             costs: CostEval::new(code),
             rng: ChaCha8Rng::seed_from_u64(seed),
             states: ids(VarKind::State),
@@ -705,26 +733,18 @@ impl<'a> Loop<'a> {
     /// conditions follow, 4.28) and state resets at step k.
     fn apply_schedule(&mut self, k: usize) -> Result<(), LoopError> {
         let sc = self.sc;
-        if let Some(d) = sc.disturbance_steps.iter().find(|d| d.at == k) {
+        let disturbed = sc.disturbance_steps.iter().find(|d| d.at == k);
+        if let Some(d) = disturbed {
             for &(v, val) in &d.value {
                 self.nominal[v.index()] = val;
             }
             self.nlp.set_fixed(self.nominal.clone());
         }
+        let recompute = disturbed.is_some() && sc.on_disturbance == Some(OnDisturbance::Recompute);
         if let Some(s) = sc.setpoints.iter().find(|s| s.at == k) {
-            self.setpoint = point_values(self.code, &s.value, &self.nominal)
-                .map_err(|e| e.context(format!("setpoint at step {k}")).at_step(k))?;
-            self.forget_stabilizing_value();
-            self.schedule_event = Some("setpoint");
-            self.nlp.set_setpoint(self.setpoint.clone());
-            if let Some(first) = self.first_region {
-                let region =
-                    terminal::at_new_setpoint(self.code, &self.nlp.spec, first).map_err(|e| {
-                        crate::Error::new(format!("terminal region at step {k}: {e}")).at_step(k)
-                    })?;
-                self.nlp.set_terminal(region.spec());
-                self.region = Some(region);
-            }
+            self.change_setpoint(k, &s.value)?;
+        } else if let Some(spec) = self.setpoint_in_force(k).filter(|_| recompute) {
+            self.change_setpoint(k, spec)?;
         }
         if let Some(r) = sc.resets.iter().find(|r| r.at == k) {
             self.forget_stabilizing_value();
@@ -736,6 +756,37 @@ impl<'a> Loop<'a> {
             }
         }
         Ok(())
+    }
+
+    /// The setpoint `spec` at the current disturbances, from step k on: in
+    /// the NLP, and the terminal conditions at it (4.28).
+    fn change_setpoint(&mut self, k: usize, spec: &SetpointSpec) -> Result<(), LoopError> {
+        self.setpoint = point_values(self.code, spec, &self.nominal)
+            .map_err(|e| e.context(format!("setpoint at step {k}")).at_step(k))?;
+        self.forget_stabilizing_value();
+        self.schedule_event = Some("setpoint");
+        self.nlp.set_setpoint(self.setpoint.clone());
+        if let Some(first) = self.first_region {
+            let region =
+                terminal::at_new_setpoint(self.code, &self.nlp.spec, first).map_err(|e| {
+                    crate::Error::new(format!("terminal region at step {k}: {e}")).at_step(k)
+                })?;
+            self.nlp.set_terminal(region.spec());
+            self.region = Some(region);
+        }
+        Ok(())
+    }
+
+    /// The setpoint specification in force at step k: the last scheduled one
+    /// at or before k, else the model's.
+    fn setpoint_in_force(&self, k: usize) -> Option<&'a SetpointSpec> {
+        let sc = self.sc;
+        sc.setpoints
+            .iter()
+            .filter(|s| s.at <= k)
+            .max_by_key(|s| s.at)
+            .map(|s| &s.value)
+            .or(self.code.model.setpoint.as_ref())
     }
 
     /// V_{k-1} of the old setpoint (or before a reset) means nothing now: the
@@ -970,16 +1021,16 @@ impl<'a> Loop<'a> {
         let nu = self.controls.len();
         let profile = control_profile(&self.nlp, first_move, nu, self.step_len);
         let model = &self.code.model;
+        let sim = self.model_sim.as_mut().unwrap_or(&mut self.plant);
         apply_inputs(
-            &mut self.plant,
+            sim,
             model,
             &self.controls,
             first_move,
             profile,
             &self.nominal,
         );
-        let rejected = self
-            .plant
+        let rejected = sim
             .integrate(&from.x, &from.z, self.step_len, &self.plant_options)
             .err()
             .map(|e| e.0);
@@ -1101,7 +1152,13 @@ impl<'a> Loop<'a> {
             u: std::mem::take(&mut self.u),
         };
         let next = self
-            .integrate_step(&from, d.held.as_ref(), &d.u_elem, &disturbed)
+            .integrate_step(
+                Simulated::Plant,
+                &from,
+                d.held.as_ref(),
+                &d.u_elem,
+                &disturbed,
+            )
             .map_err(|e| {
                 // A noisy disturbance is the first suspect: say what it was.
                 let noisy: Vec<String> = sc
@@ -1151,6 +1208,7 @@ impl<'a> Loop<'a> {
     /// the remainder's).
     fn integrate_step(
         &mut self,
+        sim: Simulated,
         from: &State,
         held: Option<&(Vec<f64>, f64)>,
         u_elem: &[f64],
@@ -1174,20 +1232,16 @@ impl<'a> Loop<'a> {
             } else {
                 None
             };
-            apply_inputs(
-                &mut self.plant,
-                model,
-                &self.controls,
-                u,
-                profile,
-                disturbances,
-            );
             let options = PlantOptions {
                 fixed_step: self.plant_options.fixed_step.map(|_| length),
                 ..self.plant_options.clone()
             };
-            let next = self
-                .plant
+            let simulator = match (sim, self.model_sim.as_mut()) {
+                (Simulated::Model, Some(m)) => m,
+                _ => &mut self.plant,
+            };
+            apply_inputs(simulator, model, &self.controls, u, profile, disturbances);
+            let next = simulator
                 .integrate(&state.x, &state.z, length, &options)
                 .map_err(|e| e.0)?;
             let nu = self.controls.len();

@@ -10,8 +10,9 @@ use crate::lang::diag::{closest, Diagnostic};
 use crate::lang::resolve::{Reported, ScenarioCx};
 use crate::model::{
     Adaptive, ControlHold, CostSampling, Distribution, Guess, HorizonEntry, HorizonTest, MultiStep,
-    MultiStepVariant, Noise, OnSetpointChange, PlantModel, Realtime, RealtimeMode, Scenario,
-    Scheduled, SetpointSpec, SigmaRule, SolveClock, SolverSetting, Stabilizing, Terminal, VarId,
+    MultiStepVariant, Noise, OnDisturbance, OnSetpointChange, PlantModel, Realtime, RealtimeMode,
+    Scenario, Scheduled, SetpointSpec, SigmaRule, SolveClock, SolverSetting, Stabilizing, Terminal,
+    VarId,
 };
 use std::collections::HashMap;
 
@@ -43,6 +44,8 @@ pub(crate) const KEYS: &[(&str, &str)] = &[
     ("controls", "`element` (one value per element, held; the default) or `points` (one value per collocation point)"),
     ("guess", "cold initial guess: `constant` (states at the initial state; the default) or `linear` (states linear in time to the setpoint, thesis 3.5.2)"),
     ("starts", "the starting points of each step's NLP, the best successful solution kept: `[shifted, economic, linear]` (default `[shifted, economic]` with a stabilizing constraint, else `[shifted]`)"),
+    ("on_disturbance", "the setpoint after a scheduled disturbance step: `keep` (the default; a `steady()` setpoint of the old conditions stays) or `recompute` (computed again at the new disturbance values, terminal conditions following)"),
+    ("plant_params", "the plant's parameter values where they differ from the controller's model (plant–model mismatch): `{alpha = 1.05}`; the plant is the model compiled again with them"),
     ("plant", "the closed loop's plant: `integrator` (Radau with error control to 1e-10; the default) or `collocation` (one element of the controller's collocation per step, as the thesis's AMPL)"),
     ("solver", "solver options by IPOPT's names for this scenario's NLPs: `{tol = 1e-10, acceptable_tol = 1e-6, max_iter = 200}` (`--option` on the command line overrides them)"),
 ];
@@ -73,6 +76,7 @@ pub(crate) fn scenario<'a>(
         initial_span: None,
         resets: Vec::new(),
         previous: Vec::new(),
+        plant_params: Vec::new(),
         noise: None,
         disturbance_noise: Vec::new(),
         disturbance_steps: Vec::new(),
@@ -82,6 +86,7 @@ pub(crate) fn scenario<'a>(
         controls: None,
         guess: None,
         plant: None,
+        on_disturbance: None,
         starts: None,
         solver: Vec::new(),
     };
@@ -174,6 +179,9 @@ fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) 
         "initial" => {
             out.initial = Some(point_spec(cx, &s.value, key)?);
             out.initial_span = Some(s.span);
+        }
+        "plant_params" => {
+            out.plant_params = param_values(cx, &s.value, key)?;
         }
         "previous" => {
             out.previous = values_map(cx, &s.value, Some(VarKind::Control), "previous")?;
@@ -282,6 +290,16 @@ fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) 
         }
         "solver" => out.solver = solver_settings(cx, s)?,
         "starts" => out.starts = Some(starts(cx, s)?),
+        "on_disturbance" => {
+            out.on_disturbance = Some(word(
+                cx,
+                s,
+                &[
+                    ("keep", OnDisturbance::Keep),
+                    ("recompute", OnDisturbance::Recompute),
+                ],
+            )?)
+        }
         "plant" => {
             out.plant = Some(word(
                 cx,
@@ -1070,6 +1088,38 @@ fn values_map<'a>(
         return Err(shape(cx, v.span(), key, "a map `{name = value, ...}`"));
     };
     values_entries(cx, entries, kind, key)
+}
+
+/// `{name = value, ...}` of the model's parameters (flat names).
+fn param_values<'a>(
+    cx: &mut ScenarioCx<'_, 'a>,
+    v: &'a SValue,
+    key: &str,
+) -> R<Vec<(String, f64)>> {
+    let SValue::Map(entries, _) = v else {
+        return Err(shape(cx, v.span(), key, "a map `{parameter = value, ...}`"));
+    };
+    let mut out: Vec<(String, f64)> = Vec::with_capacity(entries.len());
+    for (k, val) in entries {
+        let name = cx.param(k)?;
+        let SValue::Expr(e) = val else {
+            return Err(shape(cx, val.span(), key, "numbers as values"));
+        };
+        let x = cx.number(e)?;
+        if !x.is_finite() {
+            return Err(cx.error(
+                Diagnostic::error(e.span, "expected a finite number").with_label("not finite"),
+            ));
+        }
+        if out.iter().any(|(n, _)| *n == name) {
+            return Err(cx.error(Diagnostic::error(
+                k.span,
+                format!("`{name}` is given twice"),
+            )));
+        }
+        out.push((name, x));
+    }
+    Ok(out)
 }
 
 fn values_entries<'a>(

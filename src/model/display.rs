@@ -354,6 +354,14 @@ impl Model {
             self.write_values(&mut v, &r.value);
             parts.push(format!("reset at {} = {v}", r.at));
         }
+        if !s.plant_params.is_empty() {
+            let items: Vec<String> = s
+                .plant_params
+                .iter()
+                .map(|(n, x)| format!("{} = {}", fmt_name(n), fmt_num(*x)))
+                .collect();
+            parts.push(format!("plant_params = {{{}}}", items.join(", ")));
+        }
         if !s.previous.is_empty() {
             let mut v = String::new();
             self.write_values(&mut v, &s.previous);
@@ -406,6 +414,9 @@ impl Model {
         if let Some(st) = &s.starts {
             let words: Vec<&str> = st.iter().map(|x| x.keyword()).collect();
             parts.push(format!("starts = [{}]", words.join(", ")));
+        }
+        if let Some(OnDisturbance::Recompute) = &s.on_disturbance {
+            parts.push("on_disturbance = recompute".into());
         }
         if let Some(p) = &s.plant {
             parts.push(format!(

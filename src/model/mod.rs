@@ -320,6 +320,10 @@ pub struct Model {
     /// Where the model's setpoint is written (for messages about it).
     pub setpoint_span: Option<Span>,
     pub scenarios: Vec<Scenario>,
+    /// The `--param` overrides it was compiled with, by flat name: a plant
+    /// with other parameter values (`plant_params`) is compiled again with
+    /// these and its own.
+    pub overrides: Vec<(String, f64)>,
 }
 
 impl Model {

@@ -271,6 +271,20 @@ pub enum PlantModel {
     Collocation,
 }
 
+/// What the setpoint does when a scheduled disturbance step changes the
+/// conditions it was computed at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum OnDisturbance {
+    /// The setpoint stays: a `steady()` setpoint of the old conditions,
+    /// which the plant may no longer be able to hold (an offset remains).
+    #[default]
+    Keep,
+    /// The setpoint in force is computed again at the new disturbance
+    /// values (a `steady()` setpoint moves; given values stay), and the
+    /// terminal conditions follow as at a setpoint change.
+    Recompute,
+}
+
 /// The cold initial guess of a scenario's NLP (the first one of a closed
 /// loop, and any re-solve after a failed warm start).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -324,6 +338,10 @@ pub struct Scenario {
     /// Controls in force before the first step, where not the initial
     /// point's: what `delta()` of the first move is measured from.
     pub previous: Vec<(VarId, f64)>,
+    /// The plant's parameter values where they differ from the controller's
+    /// model (plant–model mismatch), by flat name; the plant is the model
+    /// compiled again with them (derived parameters follow).
+    pub plant_params: Vec<(String, f64)>,
     pub noise: Option<Noise>,
     /// Random additive changes of disturbances at every step.
     pub disturbance_noise: Vec<(VarId, Distribution)>,
@@ -337,6 +355,8 @@ pub struct Scenario {
     pub guess: Option<Guess>,
     /// What the closed loop simulates the plant with (default: the integrator).
     pub plant: Option<PlantModel>,
+    /// The setpoint after a scheduled disturbance step (default: kept).
+    pub on_disturbance: Option<OnDisturbance>,
     /// The starts of each step's NLP (default: shifted, and economic too for
     /// eNMPC-sc).
     pub starts: Option<Vec<Start>>,

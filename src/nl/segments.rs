@@ -417,6 +417,7 @@ impl Reader {
             setpoint: None,
             setpoint_span: None,
             scenarios: Vec::new(),
+            overrides: Vec::new(),
         };
         Ok(NlProblem {
             model,

@@ -484,3 +484,86 @@ fn enmpc_sc_with_a_terminal_region_converges() {
         "{values:?}"
     );
 }
+
+/// Plant–model mismatch: `plant_params` compiles the plant again with
+/// other parameter values. Off rate constants change the run; the model's
+/// own values give the nominal run, step for step.
+#[test]
+fn a_mismatched_plant_differs_and_an_agreeing_one_does_not() {
+    let rel = "models/external/dompc_cstr.nmpc";
+    let text = std::fs::read_to_string(common::root().join(rel)).unwrap()
+        + "scenario off extends dompc \"\" { plant_params = {alpha = 1.05, beta = 1.1}  steps = 15 }\n\
+           scenario agree extends dompc \"\" { plant_params = {alpha = 1, beta = 1}  steps = 15 }\n\
+           scenario nominal15 extends dompc \"\" { steps = 15 }\n";
+    let c = common::compile_at(rel, text, &Default::default());
+    let model = c.model.clone().expect("compiles");
+    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
+    let run = |name: &str| {
+        let problem = ScenarioProblem::prepare(&compiled, name, &Prepare::default()).unwrap();
+        problem
+            .closed_loop(&LoopSettings::default(), &mut |_| {})
+            .unwrap()
+    };
+    let (nominal, off, agree) = (run("nominal15"), run("off"), run("agree"));
+    for (a, b) in nominal.records.iter().zip(&agree.records) {
+        assert_eq!((&a.x, &a.u), (&b.x, &b.u), "step {}", a.step);
+    }
+    // The first move is the same (the controller is the nominal model's);
+    // the plant's faster rates take C_b elsewhere from the first step on.
+    assert_eq!(nominal.records[0].u, off.records[0].u);
+    let c_b = |r: &LoopRun| r.records[5].x[1];
+    assert!((c_b(&nominal) - c_b(&off)).abs() > 1e-3);
+}
+
+/// `on_disturbance = recompute`: after a disturbance step the `steady()`
+/// setpoint is computed again at the new disturbance, so the state returns
+/// to its target; kept (the default), the old setpoint's control leaves
+/// an offset.
+#[test]
+fn a_recomputed_setpoint_removes_the_offset_of_a_disturbance() {
+    let text = "model d \"x' = -x + u + w\"
+state x in [-10, 10] init 1
+control u in [-5, 5] init 1
+disturbance w init 0
+der(x) = -x + u + w
+cost target = (x - 1)^2
+cost track = (x - ss(x))^2 + (u - ss(u))^2
+setpoint = steady(target)
+scenario keep \"\" {
+  horizon = 10
+  step = 0.5
+  collocation = 2
+  objective = track
+  terminal = none
+  steps = 30
+  disturbance at 5 = {w = 0.5}
+}
+scenario recompute extends keep \"\" { on_disturbance = recompute }
+";
+    let c = common::compile_at("d.nmpc", text.into(), &Default::default());
+    let model = c
+        .model
+        .clone()
+        .unwrap_or_else(|| panic!("{}", common::rendered(&c)));
+    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
+    let run = |name: &str| {
+        let problem = ScenarioProblem::prepare(&compiled, name, &Prepare::default()).unwrap();
+        problem
+            .closed_loop(&LoopSettings::default(), &mut |_| {})
+            .unwrap()
+    };
+    let (keep, recompute) = (run("keep"), run("recompute"));
+    let last = |r: &LoopRun| r.records.last().unwrap().clone();
+    // Kept: u_ss = 1 against w = 0.5 settles at x = 1.25 (the minimizer
+    // of (x − 1)² + (u − 1)² on x = u + 0.5).
+    assert!(
+        (last(&keep).x[0] - 1.25).abs() < 1e-3,
+        "{:?}",
+        last(&keep).x
+    );
+    // Recomputed: u_ss = 0.5, and x returns to 1.
+    let r = last(&recompute);
+    assert!((r.x[0] - 1.0).abs() < 1e-4, "{:?}", r.x);
+    assert!((r.setpoint_u[0] - 0.5).abs() < 1e-6);
+    assert_eq!(keep.records[4].u, recompute.records[4].u, "before the step");
+}

@@ -324,15 +324,9 @@ impl Loop<'_> {
                     (self.setpoint[v.index()] - feedback).clamp(var.lo, var.hi)
                 })
                 .collect();
-            apply_inputs(
-                &mut self.plant,
-                model,
-                &self.controls,
-                &u,
-                None,
-                &self.nominal,
-            );
-            let Ok(step) = self.plant.integrate(&z, &alg, self.step_len, &options) else {
+            let sim = self.model_sim.as_mut().unwrap_or(&mut self.plant);
+            apply_inputs(sim, model, &self.controls, &u, None, &self.nominal);
+            let Ok(step) = sim.integrate(&z, &alg, self.step_len, &options) else {
                 return;
             };
             let algebraics: Vec<f64> = controller_algebraics.iter().map(|&a| step.z[a]).collect();

@@ -17,7 +17,7 @@
 //! Invariant: a deterministic clock makes the trajectory independent of the
 //! machine (only the measured correction seconds differ between runs).
 
-use super::{distance, Decision, Loop, State};
+use super::{distance, Decision, Loop, Simulated, State};
 use crate::model::{MultiStepVariant, Realtime, RealtimeMode, SolveClock};
 use crate::solve::{self, ParametricStep, WarmStart};
 use serde::Serialize;
@@ -653,7 +653,9 @@ impl Loop<'_> {
         let nominal = self.nominal.clone();
         for (j, u) in moves.iter().enumerate() {
             let held = if j == 0 { held.as_ref() } else { None };
-            state = self.integrate_step(&state, held, u, &nominal).ok()?;
+            state = self
+                .integrate_step(Simulated::Model, &state, held, u, &nominal)
+                .ok()?;
         }
         Some(state)
     }

@@ -323,6 +323,7 @@ impl<'a> Resolver<'a> {
                 setpoint: None,
                 setpoint_span: None,
                 scenarios: Vec::new(),
+                overrides: opts.overrides.clone(),
             },
             work: 0,
             work_exceeded: false,

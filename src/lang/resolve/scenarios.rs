@@ -169,6 +169,25 @@ impl<'r, 'a> ScenarioCx<'r, 'a> {
     }
 
     /// A number known at compile time (parameters allowed).
+    /// A parameter named by a reference in the file scope: its flat name.
+    pub(crate) fn param(&mut self, e: &'a ast::Expr) -> R<String> {
+        let ExprKind::Ref(r) = &e.kind else {
+            return Err(self.r.err(
+                Diagnostic::error(e.span, "expected a parameter name").with_label("not a name"),
+            ));
+        };
+        match self.r.resolve_ref(0, &Env::default(), r)? {
+            Target::Param(p) => Ok(self.r.model.params[p.index()].name.clone()),
+            _ => Err(self.r.err(
+                Diagnostic::error(e.span, "expected a parameter of the model")
+                    .with_label("not a parameter")
+                    .with_hint(
+                        "plant_params gives the plant other parameter values: `{alpha = 1.05}`",
+                    ),
+            )),
+        }
+    }
+
     pub(crate) fn number(&mut self, e: &'a ast::Expr) -> R<f64> {
         self.r.eval_num(0, &Env::default(), e)
     }
