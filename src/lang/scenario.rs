@@ -1102,15 +1102,7 @@ fn param_values<'a>(
     let mut out: Vec<(String, f64)> = Vec::with_capacity(entries.len());
     for (k, val) in entries {
         let name = cx.param(k)?;
-        let SValue::Expr(e) = val else {
-            return Err(shape(cx, val.span(), key, "numbers as values"));
-        };
-        let x = cx.number(e)?;
-        if !x.is_finite() {
-            return Err(cx.error(
-                Diagnostic::error(e.span, "expected a finite number").with_label("not finite"),
-            ));
-        }
+        let x = entry_number(cx, val, key)?;
         if out.iter().any(|(n, _)| *n == name) {
             return Err(cx.error(Diagnostic::error(
                 k.span,
@@ -1120,6 +1112,20 @@ fn param_values<'a>(
         out.push((name, x));
     }
     Ok(out)
+}
+
+/// The value of a map entry: a finite number.
+fn entry_number<'a>(cx: &mut ScenarioCx<'_, 'a>, val: &'a SValue, key: &str) -> R<f64> {
+    let SValue::Expr(e) = val else {
+        return Err(shape(cx, val.span(), key, "numbers as values"));
+    };
+    let x = cx.number(e)?;
+    if !x.is_finite() {
+        return Err(cx.error(
+            Diagnostic::error(e.span, "expected a finite number").with_label("not finite"),
+        ));
+    }
+    Ok(x)
 }
 
 fn values_entries<'a>(
@@ -1140,15 +1146,7 @@ fn values_entries<'a>(
                 ));
             }
         }
-        let SValue::Expr(e) = val else {
-            return Err(shape(cx, val.span(), key, "numbers as values"));
-        };
-        let x = cx.number(e)?;
-        if !x.is_finite() {
-            return Err(cx.error(
-                Diagnostic::error(e.span, "expected a finite number").with_label("not finite"),
-            ));
-        }
+        let x = entry_number(cx, val, key)?;
         if out.iter().any(|(v, _)| *v == var) {
             let name = cx.var_name(var);
             return Err(cx.error(Diagnostic::error(
