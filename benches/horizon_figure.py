@@ -20,8 +20,14 @@ matplotlib.use("svg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def setpoint_column(name):
+    """`x1 [cm]` -> `ss(x1) [cm]`; `x1` -> `ss(x1)`."""
+    plain, _, unit = name.partition(" [")
+    return f"ss({plain})" + (f" [{unit}" if unit else "")
+
+
 def norms(rows, names):
-    return [math.sqrt(sum((float(r[n]) - float(r[f"ss({n})"])) ** 2 for n in names)) for r in rows]
+    return [math.sqrt(sum((float(r[n]) - float(r[setpoint_column(n)])) ** 2 for n in names)) for r in rows]
 
 
 def main():
@@ -37,10 +43,14 @@ def main():
         name, path = spec.split("=", 1)
         rows = list(csv.DictReader(open(path)))
         header = list(rows[0].keys())
-        end = header.index("ss(" + header[2] + ")")
-        variables = header[2:end]
+        # Columns may carry units ("x1 [cm]", "ss(x1) [cm]"); the states
+        # and controls are the columns with a setpoint column (disturbances
+        # have none).
+        plain = [h.split(" [")[0] for h in header]
+        variables = [h for h, p in zip(header, plain) if f"ss({p})" in plain]
         states, controls = variables[: a.states], variables[a.states:]
-        t = [float(r["time"]) for r in rows]
+        time = next(h for h in header if h.split(" [")[0] == "time")
+        t = [float(r[time]) for r in rows]
         axes[0].semilogy(t, norms(rows, states), label=name)
         axes[1].plot(t, norms(rows, controls), label=name)
         axes[2].plot(t, [int(r["horizon"]) for r in rows], label=name)

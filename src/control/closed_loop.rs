@@ -130,6 +130,9 @@ pub struct StepRecord {
     pub time: f64,
     pub x: Vec<f64>,
     pub u: Vec<f64>,
+    /// The disturbances the plant ran with over the step (scheduled values
+    /// plus their noise), in model order.
+    pub d: Vec<f64>,
     pub setpoint_x: Vec<f64>,
     pub setpoint_u: Vec<f64>,
     /// The scenario's objective without its terminal costs, at (x, u): x'Qx +
@@ -268,10 +271,37 @@ pub struct LoopRun {
     pub scenario: String,
     pub state_names: Vec<String>,
     pub control_names: Vec<String>,
+    pub disturbance_names: Vec<String>,
+    /// The declared units (`unit "..."`, `time_unit = "..."`), for outputs.
+    pub units: Units,
     pub step: f64,
     pub records: Vec<StepRecord>,
+    /// The plant's state after the last step (at `records.len()` steps).
+    pub final_state: Vec<f64>,
     /// The δ sweep, if one was asked for (`LoopSettings::delta_sweep`).
     pub sweep: Vec<SweepRow>,
+}
+
+/// The units a model declares, per variable in model order of each kind
+/// (None: none declared).
+#[derive(Debug, Clone, Default, serde::Serialize)]
+pub struct Units {
+    pub time: Option<String>,
+    pub states: Vec<Option<String>>,
+    pub controls: Vec<Option<String>>,
+    pub disturbances: Vec<Option<String>>,
+}
+
+impl Units {
+    pub fn of(model: &Model) -> Units {
+        let of = |kind| model.vars_of(kind).map(|(_, v)| v.unit.clone()).collect();
+        Units {
+            time: model.time_unit.clone(),
+            states: of(VarKind::State),
+            controls: of(VarKind::Control),
+            disturbances: of(VarKind::Disturbance),
+        }
+    }
 }
 
 /// Why a closed loop could not run on: the library's located error (with
@@ -547,7 +577,7 @@ pub fn run(
         lp.start_background(k, &decision);
         lp.note_background(&mut decision);
         let mut record = lp.record(k, &mut decision);
-        record.noise = lp.advance_plant(k, &decision)?;
+        (record.noise, record.d) = lp.advance_plant(k, &decision)?;
         on_step(&record);
         records.push(record);
     }
@@ -1096,6 +1126,7 @@ impl<'a> Loop<'a> {
             time: k as f64 * self.step_len,
             x: self.x.clone(),
             u,
+            d: Vec::new(),
             setpoint_x: self.states.iter().map(|v| setpoint[v.index()]).collect(),
             setpoint_u: self.controls.iter().map(|v| setpoint[v.index()]).collect(),
             tracking_cost,
@@ -1130,9 +1161,10 @@ impl<'a> Loop<'a> {
     /// The plant over one step: the element's controls (with values at the
     /// collocation points it follows their polynomial; after a held move,
     /// see [`Self::integrate_step`]), the disturbances with their noise,
-    /// then the state noise.
-    /// Returns the noise drawn ([`StepRecord::noise`]).
-    fn advance_plant(&mut self, k: usize, d: &Decision) -> Result<Vec<f64>, LoopError> {
+    /// then the state noise. Returns the noise drawn
+    /// ([`StepRecord::noise`]) and the disturbances it ran with
+    /// ([`StepRecord::d`]).
+    fn advance_plant(&mut self, k: usize, d: &Decision) -> Result<(Vec<f64>, Vec<f64>), LoopError> {
         let (model, sc) = (&self.code.model, self.sc);
         let mut disturbed = self.nominal.clone();
         let mut drawn = Vec::new();
@@ -1188,7 +1220,11 @@ impl<'a> Loop<'a> {
                 drawn.push(w);
             }
         }
-        Ok(drawn)
+        let applied = model
+            .vars_of(VarKind::Disturbance)
+            .map(|(v, _)| disturbed[v.index()])
+            .collect();
+        Ok((drawn, applied))
     }
 
     /// The plant's state now (a copy).
@@ -1255,13 +1291,17 @@ impl<'a> Loop<'a> {
     }
 
     fn finish(self, records: Vec<StepRecord>) -> LoopRun {
-        let name = |v: &VarId| self.code.model.var(*v).name.clone();
+        let model = &self.code.model;
+        let names = |kind| model.vars_of(kind).map(|(_, v)| v.name.clone()).collect();
         LoopRun {
             scenario: self.sc.name.clone(),
-            state_names: self.states.iter().map(name).collect(),
-            control_names: self.controls.iter().map(name).collect(),
+            state_names: names(VarKind::State),
+            control_names: names(VarKind::Control),
+            disturbance_names: names(VarKind::Disturbance),
+            units: Units::of(model),
             step: self.step_len,
             records,
+            final_state: self.x,
             sweep: Vec::new(),
         }
     }

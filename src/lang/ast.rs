@@ -37,6 +37,8 @@ pub enum Item {
     Setpoint(SetpointDecl),
     Point(PointDecl),
     Scenario(ScenarioDecl),
+    /// `time_unit = "h"`.
+    TimeUnit(String, Span),
 }
 
 impl Item {
@@ -58,6 +60,7 @@ impl Item {
             Item::Setpoint(d) => d.span,
             Item::Point(d) => d.span,
             Item::Scenario(d) => d.span,
+            Item::TimeUnit(_, span) => *span,
         }
     }
 }

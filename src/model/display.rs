@@ -513,6 +513,9 @@ impl fmt::Display for Model {
             let _ = write!(out, " \"{d}\"");
         }
         out.push('\n');
+        if let Some(t) = &self.time_unit {
+            let _ = writeln!(out, "time_unit = \"{t}\"");
+        }
         let sm = self.summary();
         let n = |k: usize, one: &str| format!("{k} {one}{}", if k == 1 { "" } else { "s" });
         let _ = writeln!(

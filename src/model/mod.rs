@@ -320,6 +320,8 @@ pub struct Model {
     /// Where the model's setpoint is written (for messages about it).
     pub setpoint_span: Option<Span>,
     pub scenarios: Vec<Scenario>,
+    /// The unit of time (`time_unit = "h"`), for plots and outputs.
+    pub time_unit: Option<String>,
     /// The `--param` overrides it was compiled with, by flat name: a plant
     /// with other parameter values (`plant_params`) is compiled again with
     /// these and its own.

@@ -418,6 +418,7 @@ impl Reader {
             setpoint_span: None,
             scenarios: Vec::new(),
             overrides: Vec::new(),
+            time_unit: None,
         };
         Ok(NlProblem {
             model,

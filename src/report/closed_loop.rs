@@ -18,6 +18,15 @@ pub fn run_json(run: &LoopRun) -> Result<String, String> {
         map.insert("state_names".into(), run.state_names.clone().into());
         map.insert("control_names".into(), run.control_names.clone().into());
         map.insert(
+            "disturbance_names".into(),
+            run.disturbance_names.clone().into(),
+        );
+        map.insert(
+            "units".into(),
+            serde_json::to_value(&run.units).map_err(|e| e.to_string())?,
+        );
+        map.insert("final_state".into(), run.final_state.clone().into());
+        map.insert(
             "records".into(),
             serde_json::to_value(&run.records).map_err(|e| e.to_string())?,
         );
@@ -31,15 +40,34 @@ pub fn run_json(run: &LoopRun) -> Result<String, String> {
     serde_json::to_string_pretty(&v).map_err(|e| e.to_string())
 }
 
-/// The CSV's header line (one row per sampling step follows), apart from the
-/// rows so that a long run can be written as it goes.
-pub fn csv_header(state_names: &[String], control_names: &[String]) -> String {
-    let mut out = String::from("step,time");
-    for n in state_names.iter().chain(control_names) {
-        let _ = write!(out, ",{}", csv_field(n));
+/// A column's name with its unit where one is declared: `C_b [mol/l]`.
+fn with_unit(name: &str, unit: Option<&String>) -> String {
+    match unit {
+        Some(u) => format!("{name} [{u}]"),
+        None => name.to_string(),
     }
-    for n in state_names.iter().chain(control_names) {
-        let _ = write!(out, ",{}", csv_field(&format!("ss({n})")));
+}
+
+/// The CSV's header line (one row per sampling step follows), apart from the
+/// rows so that a long run can be written as it goes: step, time, states,
+/// controls, disturbances, the setpoints of states and controls, then the
+/// controller's columns. Declared units follow the names in brackets.
+pub fn csv_header(
+    states: &[(String, Option<String>)],
+    controls: &[(String, Option<String>)],
+    disturbances: &[(String, Option<String>)],
+    time_unit: Option<&String>,
+) -> String {
+    let mut out = format!("step,{}", csv_field(&with_unit("time", time_unit)));
+    for (n, u) in states.iter().chain(controls).chain(disturbances) {
+        let _ = write!(out, ",{}", csv_field(&with_unit(n, u.as_ref())));
+    }
+    for (n, u) in states.iter().chain(controls) {
+        let _ = write!(
+            out,
+            ",{}",
+            csv_field(&with_unit(&format!("ss({n})"), u.as_ref()))
+        );
     }
     out.push_str(
         ",tracking_cost,economic_cost,economic_cost_running,economic_stage,economic_setpoint,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected,start,slack_constraints,slack_terminal,sc_bound,sc_value,sc_stage_cost,sc_slack,sc_multiplier,nlp_variables,nlp_constraints,horizon_reason,entry,predicted_end_distance,region_radius,in_region,sensitivity_seconds,prediction_error,retried_after,switch_seconds,mode,stage,periods,predicted_seconds,clock_seconds,delay_seconds,correction_seconds,state_error,correction,clipped,rejected_correction,late,bound_exceeded,background\n",
@@ -47,16 +75,21 @@ pub fn csv_header(state_names: &[String], control_names: &[String]) -> String {
     out
 }
 
-/// [`csv_header`] with the names of `model`'s states and controls.
+/// [`csv_header`] with the names and units of `model`'s variables.
 pub fn csv_header_of(model: &crate::model::Model) -> String {
     use crate::model::VarKind;
-    let names = |kind| {
+    let columns = |kind| {
         model
             .vars_of(kind)
-            .map(|(_, v)| v.name.clone())
+            .map(|(_, v)| (v.name.clone(), v.unit.clone()))
             .collect::<Vec<_>>()
     };
-    csv_header(&names(VarKind::State), &names(VarKind::Control))
+    csv_header(
+        &columns(VarKind::State),
+        &columns(VarKind::Control),
+        &columns(VarKind::Disturbance),
+        model.time_unit.as_ref(),
+    )
 }
 
 /// One step's CSV line.
@@ -65,6 +98,7 @@ pub fn csv_row(r: &StepRecord) -> String {
     for v in
         r.x.iter()
             .chain(&r.u)
+            .chain(&r.d)
             .chain(&r.setpoint_x)
             .chain(&r.setpoint_u)
     {
@@ -195,57 +229,91 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
 
 pub(crate) type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
 
+/// What one panel of curves shows: some variables of one kind over the
+/// run, their setpoints dashed, on one axis labelled with their unit.
+struct Curves<'a> {
+    title: String,
+    unit: Option<&'a str>,
+    /// The sample times; `t_end` is where the x axis ends.
+    times: &'a [f64],
+    t_end: f64,
+    time_label: &'a str,
+    /// Per time, the panel's variables (columns as `names`).
+    values: Vec<Vec<f64>>,
+    setpoints: Option<Vec<Vec<f64>>>,
+    names: Vec<String>,
+    /// Controls and disturbances: each value held until the next sample
+    /// (and the last one to `t_end`).
+    held: bool,
+}
+
+/// The points of one curve: as sampled, or held (a step per sample).
+fn curve_points(times: &[f64], values: &[f64], held: bool, t_end: f64) -> Vec<(f64, f64)> {
+    if !held {
+        return times.iter().copied().zip(values.iter().copied()).collect();
+    }
+    let mut pts = Vec::with_capacity(2 * times.len());
+    for (k, (&t, &v)) in times.iter().zip(values).enumerate() {
+        let next = times.get(k + 1).copied().unwrap_or(t_end);
+        pts.push((t, v));
+        pts.push((next, v));
+    }
+    pts
+}
+
 /// Curves (solid) with their setpoints (dashed), in one panel.
-fn curves_panel(
-    area: &Area<'_>,
-    title: &str,
-    times: &[f64],
-    values: &[Vec<f64>],
-    setpoints: &[Vec<f64>],
-    names: &[String],
-) -> Result<(), String> {
-    let shown = busiest(values, setpoints, MAX_CURVES);
+fn curves_panel(area: &Area<'_>, c: &Curves<'_>) -> Result<(), String> {
+    let shown = match &c.setpoints {
+        Some(sp) => busiest(&c.values, sp, MAX_CURVES),
+        None => (0..c.names.len().min(MAX_CURVES)).collect(),
+    };
+    let setpoint_values = c.setpoints.iter().flat_map(|sp| {
+        shown
+            .iter()
+            .flat_map(move |&i| sp.iter().map(move |v| v[i]))
+    });
     let all = shown
         .iter()
-        .flat_map(|&i| values.iter().map(move |v| v[i]))
-        .chain(
-            shown
-                .iter()
-                .flat_map(|&i| setpoints.iter().map(move |v| v[i])),
-        );
+        .flat_map(|&i| c.values.iter().map(move |v| v[i]))
+        .chain(setpoint_values);
     let (lo, hi) = range(all);
-    let t_end = times.last().copied().unwrap_or(1.0).max(1e-9);
+    let t_end = c.t_end.max(1e-9);
     let mut chart = ChartBuilder::on(area)
-        .caption(title, ("sans-serif", 18))
+        .caption(&c.title, ("sans-serif", 18))
         .margin(8)
         .x_label_area_size(30)
-        .y_label_area_size(60)
+        .y_label_area_size(70)
         .build_cartesian_2d(0.0..t_end, lo..hi)
         .map_err(|e| e.to_string())?;
     chart
         .configure_mesh()
-        .x_desc("time")
+        .x_desc(c.time_label)
+        .y_desc(c.unit.unwrap_or(""))
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(|e| e.to_string())?;
-    for (c, &i) in shown.iter().enumerate() {
-        let color = Palette99::pick(c).to_rgba();
+    for (n, &i) in shown.iter().enumerate() {
+        let color = Palette99::pick(n).to_rgba();
+        let column: Vec<f64> = c.values.iter().map(|v| v[i]).collect();
         chart
             .draw_series(LineSeries::new(
-                times.iter().zip(values).map(|(t, v)| (*t, v[i])),
+                curve_points(c.times, &column, c.held, t_end),
                 color.stroke_width(2),
             ))
             .map_err(|e| e.to_string())?
-            .label(names[i].clone())
+            .label(c.names[i].clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color));
-        chart
-            .draw_series(DashedLineSeries::new(
-                times.iter().zip(setpoints).map(|(t, v)| (*t, v[i])),
-                4,
-                3,
-                color.stroke_width(1),
-            ))
-            .map_err(|e| e.to_string())?;
+        if let Some(sp) = &c.setpoints {
+            let column: Vec<f64> = sp.iter().map(|v| v[i]).collect();
+            chart
+                .draw_series(DashedLineSeries::new(
+                    curve_points(c.times, &column, c.held, t_end),
+                    4,
+                    3,
+                    color.stroke_width(1),
+                ))
+                .map_err(|e| e.to_string())?;
+        }
     }
     chart
         .configure_series_labels()
@@ -255,6 +323,117 @@ fn curves_panel(
         .draw()
         .map_err(|e| e.to_string())?;
     Ok(())
+}
+
+/// How far apart the magnitudes of variables without a unit may be in one
+/// panel (beyond it the smaller ones show as flat lines).
+const MAGNITUDE_SPREAD: f64 = 100.0;
+
+/// At most this many panels per kind of variable; a model with more
+/// groups gets one panel of the busiest curves instead.
+const MAX_GROUPS: usize = 4;
+
+/// The variables of one kind grouped into panels: by declared unit (in the
+/// order the units first appear), and those without one by magnitude,
+/// each group spanning at most [`MAGNITUDE_SPREAD`].
+fn groups(units: &[Option<String>], values: &[Vec<f64>]) -> Vec<(Option<String>, Vec<usize>)> {
+    let mut out: Vec<(Option<String>, Vec<usize>)> = Vec::new();
+    for (i, u) in units.iter().enumerate() {
+        let Some(u) = u else { continue };
+        match out.iter_mut().find(|(k, _)| k.as_ref() == Some(u)) {
+            Some((_, members)) => members.push(i),
+            None => out.push((Some(u.clone()), vec![i])),
+        }
+    }
+    let scale = |i: usize| {
+        values
+            .iter()
+            .map(|v| v[i].abs())
+            .filter(|a| a.is_finite())
+            .fold(1e-300, f64::max)
+    };
+    let mut bare: Vec<(usize, f64)> = (0..units.len())
+        .filter(|&i| units[i].is_none())
+        .map(|i| (i, scale(i)))
+        .collect();
+    bare.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let mut smallest = f64::NAN;
+    for (i, s) in bare {
+        if smallest.is_nan() || s > MAGNITUDE_SPREAD * smallest {
+            out.push((None, Vec::new()));
+            smallest = s;
+        }
+        if let Some((_, members)) = out.last_mut() {
+            members.push(i);
+        }
+    }
+    if out.len() > MAX_GROUPS {
+        return vec![(None, (0..units.len()).collect())];
+    }
+    for (_, members) in &mut out {
+        members.sort_unstable();
+    }
+    out
+}
+
+/// The columns `idx` of every row.
+fn columns(rows: &[Vec<f64>], idx: &[usize]) -> Vec<Vec<f64>> {
+    rows.iter()
+        .map(|r| idx.iter().map(|&i| r[i]).collect())
+        .collect()
+}
+
+/// One variable kind's panels: each group's curves with their setpoints.
+struct Kind<'a> {
+    label: &'a str,
+    names: &'a [String],
+    units: &'a [Option<String>],
+    values: Vec<Vec<f64>>,
+    setpoints: Option<Vec<Vec<f64>>>,
+    held: bool,
+}
+
+impl Kind<'_> {
+    /// The panels of this kind, titled with their unit and how many curves
+    /// of how many they show.
+    fn panels<'t>(&'t self, times: &'t [f64], t_end: f64, time_label: &'t str) -> Vec<Curves<'t>> {
+        groups(self.units, &self.values)
+            .into_iter()
+            .map(|(unit, idx)| {
+                let count = if idx.len() > MAX_CURVES {
+                    format!(" (the {MAX_CURVES} of {} that move most)", idx.len())
+                } else {
+                    String::new()
+                };
+                let dashed = if self.setpoints.is_some() {
+                    "; dashed: setpoint"
+                } else {
+                    ""
+                };
+                let unit_text = unit
+                    .as_deref()
+                    .map(|u| format!(" [{u}]"))
+                    .unwrap_or_default();
+                let title = format!("{}{unit_text}{count}{dashed}", self.label);
+                let unit_ref = self
+                    .units
+                    .iter()
+                    .flatten()
+                    .find(|u| Some(*u) == unit.as_ref());
+                Curves {
+                    title,
+                    unit: unit_ref.map(String::as_str),
+                    times,
+                    t_end,
+                    time_label,
+                    values: columns(&self.values, &idx),
+                    setpoints: self.setpoints.as_ref().map(|sp| columns(sp, &idx)),
+                    names: idx.iter().map(|&i| self.names[i].clone()).collect(),
+                    held: self.held,
+                }
+            })
+            .collect()
+    }
 }
 
 type LogChart<'a, 'b> = ChartContext<
@@ -277,7 +456,7 @@ fn log_chart<'a, 'b>(
         .caption(title, ("sans-serif", 18))
         .margin(8)
         .x_label_area_size(30)
-        .y_label_area_size(60)
+        .y_label_area_size(70)
         .build_cartesian_2d(0.0..t_end, (lo..hi).log_scale())
         .map_err(|e| e.to_string())?;
     chart
@@ -312,7 +491,12 @@ fn log_panel(
     } else {
         (floor, 1.0)
     };
-    let t_end = times.last().copied().unwrap_or(1.0).max(1e-9);
+    // To the end of the last step, as the panels of variables above.
+    let step = match times {
+        [a, b, ..] => b - a,
+        _ => 1.0,
+    };
+    let t_end = times.last().map_or(1.0, |t| t + step).max(1e-9);
     let mut chart = log_chart(area, title, t_end, (lo, hi))?;
     chart
         .draw_series(LineSeries::new(
@@ -333,14 +517,66 @@ fn log_panel(
     Ok(())
 }
 
-/// The figure: states, controls, distance to the setpoint, solve times.
+/// The figure: states, controls and disturbances (a panel per unit, or
+/// per magnitude where none is declared; the states to the plant's state
+/// after the last step, the inputs held over their steps), distance to the
+/// setpoint, solve times, and what eNMPC-sc and realtime runs add.
 pub fn plot(run: &LoopRun, path: &str) -> Result<(), String> {
+    let step = run.step.max(1e-9);
+    let times: Vec<f64> = run.records.iter().map(|r| r.time).collect();
+    let t_end = times.last().map_or(step, |t| t + step);
+    let time_label = match &run.units.time {
+        Some(u) => format!("time [{u}]"),
+        None => "time".to_string(),
+    };
+    let mut state_times = times.clone();
+    let mut xs: Vec<Vec<f64>> = run.records.iter().map(|r| r.x.clone()).collect();
+    let mut xss: Vec<Vec<f64>> = run.records.iter().map(|r| r.setpoint_x.clone()).collect();
+    if let (false, Some(last)) = (run.final_state.is_empty(), xss.last().cloned()) {
+        state_times.push(t_end);
+        xs.push(run.final_state.clone());
+        xss.push(last);
+    }
+    let states = Kind {
+        label: "states",
+        names: &run.state_names,
+        units: &run.units.states,
+        values: xs,
+        setpoints: Some(xss),
+        held: false,
+    };
+    let controls = Kind {
+        label: "controls",
+        names: &run.control_names,
+        units: &run.units.controls,
+        values: run.records.iter().map(|r| r.u.clone()).collect(),
+        setpoints: Some(run.records.iter().map(|r| r.setpoint_u.clone()).collect()),
+        held: true,
+    };
+    let disturbances = Kind {
+        label: "disturbances",
+        names: &run.disturbance_names,
+        units: &run.units.disturbances,
+        values: run.records.iter().map(|r| r.d.clone()).collect(),
+        setpoints: None,
+        held: true,
+    };
+    let mut curves = states.panels(&state_times, t_end, &time_label);
+    curves.extend(controls.panels(&times, t_end, &time_label));
+    let has_disturbances = !run.disturbance_names.is_empty()
+        && run
+            .records
+            .iter()
+            .all(|r| r.d.len() == run.disturbance_names.len());
+    if has_disturbances {
+        curves.extend(disturbances.panels(&times, t_end, &time_label));
+    }
     // eNMPC-sc runs get two more panels: V_k against Δ_k, and ω_k.
     let stabilized = run.records.iter().any(|r| r.stabilizing.is_some());
     // Realtime runs get one more: the delay from measurement to move, under
     // a ribbon of the mode each step used.
     let realtime = run.records.iter().any(|r| r.realtime.is_some());
-    let rows = 4 + 2 * usize::from(stabilized) + usize::from(realtime);
+    let rows = curves.len() + 2 + 2 * usize::from(stabilized) + usize::from(realtime);
     let root = SVGBackend::new(path, (1100, 325 * rows as u32)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
     let root = root
@@ -350,48 +586,24 @@ pub fn plot(run: &LoopRun, path: &str) -> Result<(), String> {
         )
         .map_err(|e| e.to_string())?;
     let panels = root.split_evenly((rows, 1));
-    let times: Vec<f64> = run.records.iter().map(|r| r.time).collect();
-    let xs: Vec<Vec<f64>> = run.records.iter().map(|r| r.x.clone()).collect();
-    let xss: Vec<Vec<f64>> = run.records.iter().map(|r| r.setpoint_x.clone()).collect();
-    let us: Vec<Vec<f64>> = run.records.iter().map(|r| r.u.clone()).collect();
-    let uss: Vec<Vec<f64>> = run.records.iter().map(|r| r.setpoint_u.clone()).collect();
+    for (area, c) in panels.iter().zip(&curves) {
+        curves_panel(area, c)?;
+    }
+    let mut next = curves.len();
     let failed: Vec<bool> = run.records.iter().map(|r| r.fallback).collect();
-    let state_title = if run.state_names.len() > MAX_CURVES {
-        format!(
-            "states (the {MAX_CURVES} of {} that move most; dashed: setpoint)",
-            run.state_names.len()
-        )
-    } else {
-        "states (dashed: setpoint)".to_string()
-    };
-    curves_panel(
-        &panels[0],
-        &state_title,
-        &times,
-        &xs,
-        &xss,
-        &run.state_names,
-    )?;
-    curves_panel(
-        &panels[1],
-        "controls (dashed: setpoint)",
-        &times,
-        &us,
-        &uss,
-        &run.control_names,
-    )?;
     let dist: Vec<f64> = run.records.iter().map(|r| r.distance).collect();
     log_panel(
-        &panels[2],
+        &panels[next],
         "|x - x_ss|^2 (red: NLP failed or plan rejected, shifted plan applied)",
         &times,
         &dist,
         &failed,
     )?;
     let secs: Vec<f64> = run.records.iter().map(|r| r.solve_seconds).collect();
-    log_panel(&panels[3], "solve time [s]", &times, &secs, &failed)?;
+    log_panel(&panels[next + 1], "solve time [s]", &times, &secs, &failed)?;
+    next += 2;
     if stabilized {
-        stabilizing_panels(&panels[4], &panels[5], run, &times, &failed)?;
+        stabilizing_panels(&panels[next], &panels[next + 1], run, &times, &failed)?;
     }
     if realtime {
         realtime_panel(&panels[rows - 1], run, &times)?;
@@ -417,14 +629,19 @@ fn stabilizing_panels(
         bound.push(vec![s.bound.unwrap_or(s.value)]);
         price.push(s.multiplier);
     }
-    curves_panel(
-        values_area,
-        "stabilizing row: V_k (dashed: its bound Δ_k where the row is in force)",
+    let t_end = times.last().map_or(run.step, |t| t + run.step);
+    let curves = Curves {
+        title: "stabilizing row: V_k (dashed: its bound Δ_k where the row is in force)".into(),
+        unit: None,
         times,
-        &v,
-        &bound,
-        &["V_k".to_string()],
-    )?;
+        t_end,
+        time_label: "time",
+        values: v,
+        setpoints: Some(bound),
+        names: vec!["V_k".to_string()],
+        held: false,
+    };
+    curves_panel(values_area, &curves)?;
     log_panel(
         price_area,
         "ω_k, the stabilizing row's multiplier (the price of stability)",

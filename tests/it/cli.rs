@@ -324,11 +324,12 @@ fn simulate_runs_the_closed_loop_and_writes_csv_json_and_a_plot() {
     let table = std::fs::read_to_string(&csv).unwrap();
     let mut lines = table.lines();
     let header = lines.next().unwrap();
+    // Declared units follow the names (the model's time is in minutes).
     for col in [
-        "time",
-        "cA",
-        "q",
-        "ss(cA)",
+        "time [min]",
+        "cA [mol/l]",
+        "q [l/min]",
+        "ss(cA) [mol/l]",
         "tracking_cost",
         "solve_seconds",
         "iterations",
@@ -1279,4 +1280,85 @@ fn realtime_modes_from_the_command_line() {
         assert_eq!(code, 1, "{err}");
         assert!(err.contains(says), "{err}");
     }
+}
+
+/// The closed-loop figure has a panel per declared unit (read back from
+/// the SVG's titles and axis labels), time in the model's unit, and the
+/// inputs drawn held; the JSON carries the units.
+#[test]
+fn the_plot_has_an_axis_per_unit() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_units_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (svg, json) = (dir.join("u.svg"), dir.join("u.json"));
+    let (code, _, err) = nmpcc(&[
+        "simulate",
+        "models/external/dompc_cstr.nmpc",
+        "--scenario",
+        "dompc",
+        "--steps",
+        "3",
+        "--quiet",
+        "--plot",
+        svg.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    for title in [
+        "states [mol/l]",
+        "states [degC]",
+        "controls [1/h]",
+        "controls [kJ/h]",
+        "time [h]",
+    ] {
+        assert!(text.contains(title), "no `{title}` in the figure");
+    }
+    let run: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(run["units"]["time"], "h");
+    assert_eq!(run["units"]["states"][2], "degC");
+    assert_eq!(run["final_state"].as_array().map(Vec::len), Some(4));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Without declared units, variables whose magnitudes differ by more than
+/// a factor 100 get panels of their own (a concentration of 0.5 and a
+/// temperature of 350 are not drawn on one axis).
+#[test]
+fn variables_without_units_are_grouped_by_magnitude() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_magnitude_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let model = dir.join("m.nmpc");
+    std::fs::write(
+        &model,
+        "model m \"two magnitudes\"
+state c in [0, 1] init 0.5
+state T in [300, 400] init 350
+control q in [0, 1] init 0.5
+der(c) = q - c
+der(T) = 10*(q - 0.5) - 0.1*(T - 350)
+cost track = (c - 0.6)^2 + 1e-4*(T - 350)^2
+scenario s { horizon = 5  step = 1  objective = track  terminal = none  steps = 3 }
+",
+    )
+    .unwrap();
+    let svg = dir.join("m.svg");
+    let (code, _, err) = nmpcc(&[
+        "simulate",
+        model.to_str().unwrap(),
+        "--scenario",
+        "s",
+        "--quiet",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert_eq!(
+        text.matches("states; dashed: setpoint").count(),
+        2,
+        "two state panels"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -106,8 +106,10 @@ fn do_mpcs_cstr_closed_loop_is_do_mpcs() {
         let header: Vec<&str> = lines.next().unwrap().split(',').collect();
         lines
             .map(|l| {
+                // nmpcc's header gives units: `C_b [mol/l]`.
                 header
                     .iter()
+                    .map(|h| h.split(" [").next().unwrap_or(h))
                     .zip(l.split(','))
                     .filter_map(|(h, v)| Some((h.to_string(), v.parse().ok()?)))
                     .collect()

@@ -268,6 +268,14 @@ impl Builder<'_> {
                     span,
                 })
             }
+            Rule::time_unit_decl => {
+                let unit = kids(pair)
+                    .into_iter()
+                    .find(|p| p.as_rule() == Rule::string)
+                    .map(|p| self.string(p))
+                    .unwrap_or_default();
+                Item::TimeUnit(unit, span)
+            }
             Rule::setpoint_decl => {
                 let value = self.svalue(kids(pair).into_iter().next().expect("grammar: setpoint"));
                 Item::Setpoint(SetpointDecl { value, span })

@@ -260,6 +260,7 @@ fn describe_rule(rule: Rule) -> Option<&'static str> {
         | Rule::constraint_decl
         | Rule::objective_decl
         | Rule::setpoint_decl
+        | Rule::time_unit_decl
         | Rule::point_decl
         | Rule::scenario_decl => "a declaration",
         Rule::kw_in => "`in`",

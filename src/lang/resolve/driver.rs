@@ -35,6 +35,15 @@ impl<'a> Resolver<'a> {
                     }
                 }
                 Item::Use(_) => {}
+                Item::TimeUnit(unit, span) => {
+                    if self.model.time_unit.is_some() {
+                        self.diags.push(
+                            Diagnostic::error(*span, "`time_unit` is given twice")
+                                .with_label("a model has one unit of time"),
+                        );
+                    }
+                    self.model.time_unit = Some(unit.clone());
+                }
                 _ => self.scopes[0].items.push(item),
             }
         }

@@ -324,6 +324,7 @@ impl<'a> Resolver<'a> {
                 setpoint_span: None,
                 scenarios: Vec::new(),
                 overrides: opts.overrides.clone(),
+                time_unit: None,
             },
             work: 0,
             work_exceeded: false,
