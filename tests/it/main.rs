@@ -22,3 +22,4 @@ mod realtime;
 mod solver;
 mod terminal;
 mod transcribe;
+mod tutorial;
