@@ -32,6 +32,8 @@ pub enum Item {
     Instance(InstanceDecl),
     Equation(EquationDecl),
     Cost(CostDecl),
+    /// `let NAME = expr`: a defined expression (terminal is false).
+    Let(CostDecl),
     Constraint(ConstraintDecl),
     Objective(ObjectiveDecl),
     Setpoint(SetpointDecl),
@@ -54,7 +56,7 @@ impl Item {
             Item::Block(d) => d.span,
             Item::Instance(d) => d.span,
             Item::Equation(d) => d.span,
-            Item::Cost(d) => d.span,
+            Item::Cost(d) | Item::Let(d) => d.span,
             Item::Constraint(d) => d.span,
             Item::Objective(d) => d.span,
             Item::Setpoint(d) => d.span,

@@ -59,6 +59,7 @@ const KEYWORDS: &[&str] = &[
     "der",
     "for",
     "inf",
+    "let",
     "not",
     "set",
     "sum",

@@ -238,3 +238,56 @@ scenario region extends all { terminal = qih(rho_x = 1, rho_u = 2, samples = 50,
         assert_eq!(reread.equations.len(), model.equations.len(), "{rel}");
     }
 }
+
+/// A defined expression (`let`) is inlined: the model with it is the model
+/// with its text written out, in equations, costs and constraints, in a
+/// block too; a named objective is usable in a constraint (HS104's f).
+#[test]
+fn a_defined_expression_is_its_inlined_text() {
+    let with_let = "model tank \"a tank\"
+block tank {
+  param k = 0.5
+  state h in [0, 10] init 1
+  control qin in [0, 2] init 0.5
+  let qout = k*sqrt(h)
+  der(h) = qin - qout
+  cost c = (qout - 0.4)^2
+}
+instance t = tank()
+let level = t.h + 0
+constraint high: level <= 9
+cost total = t.c
+scenario s { horizon = 3  step = 1  objective = total }
+";
+    let inlined = "model tank \"a tank\"
+block tank {
+  param k = 0.5
+  state h in [0, 10] init 1
+  control qin in [0, 2] init 0.5
+  der(h) = qin - k*sqrt(h)
+  cost c = (k*sqrt(h) - 0.4)^2
+}
+instance t = tank()
+constraint high: t.h + 0 <= 9
+cost total = t.c
+scenario s { horizon = 3  step = 1  objective = total }
+";
+    let flat = |text: &str| {
+        let c = common::compile_at("tank.nmpc", text.to_string(), &Options::default());
+        let m = c
+            .model
+            .as_ref()
+            .unwrap_or_else(|| panic!("{}", common::rendered(&c)));
+        m.to_string()
+    };
+    assert_eq!(flat(with_let), flat(inlined));
+    let hs104 = common::model("models/nlp/hs104.nmpc");
+    assert_eq!(
+        hs104.constraints.last().map(|c| (c.lo, c.hi)),
+        Some((0.1, 4.2))
+    );
+    assert_eq!(
+        hs104.constraints.last().map(|c| c.expr.clone()),
+        hs104.objective.map(|o| o.expr)
+    );
+}

@@ -219,6 +219,19 @@ impl Builder<'_> {
                     span,
                 })
             }
+            Rule::let_decl => {
+                let mut k = kids(pair)
+                    .into_iter()
+                    .filter(|p| p.as_rule() != Rule::kw_let);
+                let name = self.ident(k.next().expect("grammar: let name"));
+                let expr = self.expr(k.next().expect("grammar: let expression"));
+                Item::Let(CostDecl {
+                    name,
+                    terminal: false,
+                    expr,
+                    span,
+                })
+            }
             Rule::constraint_decl => {
                 let mut label = None;
                 let mut parts = Vec::new();

@@ -257,6 +257,7 @@ fn describe_rule(rule: Rule) -> Option<&'static str> {
         | Rule::instance_decl
         | Rule::equation
         | Rule::cost_decl
+        | Rule::let_decl
         | Rule::constraint_decl
         | Rule::objective_decl
         | Rule::setpoint_decl

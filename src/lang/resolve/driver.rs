@@ -102,6 +102,11 @@ impl<'a> Resolver<'a> {
                 Item::Block(d) => (&d.name, Decl::Block(d)),
                 Item::Instance(d) => (&d.name, Decl::Instance(d)),
                 Item::Cost(d) => (&d.name, Decl::Cost(d)),
+                Item::Let(d) => (&d.name, Decl::Let(d)),
+                Item::Objective(o) => match &o.name {
+                    Some(name) => (name, Decl::Objective(name, o)),
+                    None => continue,
+                },
                 Item::Constraint(ConstraintDecl { label: Some(l), .. }) => {
                     let Item::Constraint(c) = item else { continue };
                     (l, Decl::Constraint(c))

@@ -150,8 +150,8 @@ impl<'a> Resolver<'a> {
                             .with_hint("bounds, set sizes, indices, conditions and parameter values may use only numbers, parameters and index names"),
                         ))
                     }
-                    Target::Cost(_, c) => Err(self.err(
-                        Diagnostic::error(e.span, format!("cost `{}` is used where a value known at compile time is required", c.name.name))
+                    Target::Named(_, name, _) => Err(self.err(
+                        Diagnostic::error(e.span, format!("`{}` is an expression of the model's variables, used where a value known at compile time is required", name.name))
                             .with_label("not a constant"),
                     )),
                 }

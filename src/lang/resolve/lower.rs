@@ -11,7 +11,7 @@ impl<'a> Resolver<'a> {
                     let _ = self.lower_equation(scope, eq);
                 }
                 Item::Cost(c) => {
-                    if let Ok(expr) = self.lower_cost(scope, c) {
+                    if let Ok(expr) = self.lower_named(scope, &c.name, &c.expr) {
                         let name = format!("{}{}", self.scopes[scope].prefix, c.name.name);
                         self.model.costs.push(model::Cost {
                             name,
@@ -107,19 +107,26 @@ impl<'a> Resolver<'a> {
         }
     }
 
-    pub(super) fn lower_cost(&mut self, scope: usize, c: &'a CostDecl) -> R<FExpr> {
-        let key = (scope, c.name.name.clone());
+    /// A cost's, defined expression's or objective's expression, lowered in
+    /// its own scope wherever it is used (inlined); a cycle is an error.
+    pub(super) fn lower_named(
+        &mut self,
+        scope: usize,
+        name: &'a Ident,
+        expr: &'a ast::Expr,
+    ) -> R<FExpr> {
+        let key = (scope, name.name.clone());
         if self.cost_stack.contains(&key) {
             return Err(self.err(
                 Diagnostic::error(
-                    c.name.span,
-                    format!("cost `{}` is defined in terms of itself", c.name.name),
+                    name.span,
+                    format!("`{}` is defined in terms of itself", name.name),
                 )
                 .with_hint("break the cycle"),
             ));
         }
         self.cost_stack.push(key);
-        let r = self.lower(scope, &Env::default(), &c.expr, false);
+        let r = self.lower(scope, &Env::default(), expr, false);
         self.cost_stack.pop();
         r
     }
@@ -434,9 +441,9 @@ impl<'a> Resolver<'a> {
                         self.depth -= 1;
                         r?
                     }
-                    Target::Cost(cscope, c) => {
+                    Target::Named(nscope, name, expr) => {
                         self.enter(e.span)?;
-                        let r = self.lower_cost(cscope, c);
+                        let r = self.lower_named(nscope, name, expr);
                         self.depth -= 1;
                         r?
                     }

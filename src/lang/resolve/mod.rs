@@ -111,6 +111,9 @@ enum Decl<'a> {
     Block(&'a BlockDecl),
     Instance(&'a InstanceDecl),
     Cost(&'a CostDecl),
+    Let(&'a CostDecl),
+    /// A named objective (`minimize f = ...`), usable in constraints.
+    Objective(&'a Ident, &'a ObjectiveDecl),
     Constraint(&'a ConstraintDecl),
     Equation(&'a Ident),
 }
@@ -125,7 +128,8 @@ impl<'a> Decl<'a> {
             Decl::Function(d) => d.name.span,
             Decl::Block(d) => d.name.span,
             Decl::Instance(d) => d.name.span,
-            Decl::Cost(d) => d.name.span,
+            Decl::Cost(d) | Decl::Let(d) => d.name.span,
+            Decl::Objective(name, _) => name.span,
             Decl::Constraint(d) => d.label.as_ref().map_or(d.span, |l| l.span),
             Decl::Equation(l) => l.span,
         }
@@ -147,6 +151,8 @@ impl<'a> Decl<'a> {
             Decl::Block(_) => "a block",
             Decl::Instance(_) => "an instance",
             Decl::Cost(_) => "a cost",
+            Decl::Let(_) => "a defined expression",
+            Decl::Objective(..) => "an objective",
             Decl::Constraint(_) => "a constraint",
             Decl::Equation(_) => "an equation",
         }
@@ -214,7 +220,9 @@ enum Target<'a> {
     Local(Local),
     Param(ParamId),
     Var(VarId),
-    Cost(usize, &'a CostDecl),
+    /// A cost, defined expression or objective of scope `.0`: its name and
+    /// expression, inlined where used.
+    Named(usize, &'a Ident, &'a ast::Expr),
     /// An input of instance scope `.0`: evaluate `arg.value` in the caller with `env`.
     Input(usize, &'a InstArg, Env),
 }

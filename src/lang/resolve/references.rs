@@ -3,6 +3,24 @@
 use super::*;
 
 impl<'a> Resolver<'a> {
+    /// A reference to a named expression (cost, `let`, objective), which
+    /// takes no index.
+    fn named(
+        &mut self,
+        scope: usize,
+        name: &'a Ident,
+        expr: &'a ast::Expr,
+        seg: &'a Segment,
+    ) -> R<Target<'a>> {
+        if let Some(idx) = &seg.index {
+            return Err(self.err(
+                Diagnostic::error(idx[0].span, format!("`{}` is not indexed", name.name))
+                    .with_label("unexpected index"),
+            ));
+        }
+        Ok(Target::Named(scope, name, expr))
+    }
+
     pub(super) fn resolve_ref(
         &mut self,
         scope: usize,
@@ -124,18 +142,8 @@ impl<'a> Resolver<'a> {
                     }
                     Ok(Target::Input(dscope, arg, aenv))
                 }
-                Decl::Cost(c) => {
-                    if let Some(idx) = &seg.index {
-                        return Err(self.err(
-                            Diagnostic::error(
-                                idx[0].span,
-                                format!("cost `{}` is not indexed", c.name.name),
-                            )
-                            .with_label("unexpected index"),
-                        ));
-                    }
-                    Ok(Target::Cost(dscope, c))
-                }
+                Decl::Cost(c) | Decl::Let(c) => self.named(dscope, &c.name, &c.expr, seg),
+                Decl::Objective(name, o) => self.named(dscope, name, &o.expr, seg),
                 other => {
                     let what = other.what();
                     Err(self.err(
