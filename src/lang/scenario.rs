@@ -11,8 +11,8 @@ use crate::lang::resolve::{Reported, ScenarioCx};
 use crate::model::{
     Adaptive, ControlHold, CostSampling, Distribution, Guess, HorizonEntry, HorizonTest, MultiStep,
     MultiStepVariant, Noise, OnDisturbance, OnSetpointChange, PlantModel, Realtime, RealtimeMode,
-    Scenario, Scheduled, SetpointSpec, SigmaRule, SolveClock, SolverSetting, Stabilizing, Terminal,
-    VarId,
+    RowsAt, Scenario, Scheduled, SetpointSpec, SigmaRule, SolveClock, SolverSetting, Stabilizing,
+    Terminal, VarId,
 };
 use std::collections::HashMap;
 
@@ -41,6 +41,8 @@ pub(crate) const KEYS: &[(&str, &str)] = &[
     ("clock", "what a solve's time is taken to be: `wall` (measured; the default), `fixed(seconds = 2)` or `iterations(per_iter = 0.1, per_element = 0.01)` (deterministic)"),
     ("period", "wall seconds of one sampling step for `realtime` (default: the step length read as seconds), e.g. `period = 60`"),
     ("stage_cost", "`quadrature` or `element_start` (as the thesis's AMPL models)"),
+    ("soft_at", "where soft bounds of states and algebraics hold: `ends` (each element's end, the sampling instants; the default) or `points` (every collocation point)"),
+    ("constraints_at", "where path constraints hold: `points` (every collocation point; the default) or `ends` (each element's end: one row per element, e.g. for a rate limit on a held control)"),
     ("controls", "`element` (one value per element, held; the default) or `points` (one value per collocation point)"),
     ("guess", "cold initial guess: `constant` (states at the initial state; the default) or `linear` (states linear in time to the setpoint, thesis 3.5.2)"),
     ("starts", "the starting points of each step's NLP, the best successful solution kept: `[shifted, economic, linear]` (default `[shifted, economic]` with a stabilizing constraint, else `[shifted]`)"),
@@ -87,6 +89,8 @@ pub(crate) fn scenario<'a>(
         guess: None,
         plant: None,
         on_disturbance: None,
+        soft_at: None,
+        constraints_at: None,
         starts: None,
         solver: Vec::new(),
     };
@@ -309,6 +313,18 @@ fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) 
                     ("collocation", PlantModel::Collocation),
                 ],
             )?)
+        }
+        "soft_at" | "constraints_at" => {
+            let at = Some(word(
+                cx,
+                s,
+                &[("ends", RowsAt::Ends), ("points", RowsAt::Points)],
+            )?);
+            if key == "soft_at" {
+                out.soft_at = at;
+            } else {
+                out.constraints_at = at;
+            }
         }
         "controls" => {
             out.controls = Some(word(

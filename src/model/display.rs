@@ -428,6 +428,16 @@ impl Model {
                 }
             ));
         }
+        let rows_at = |r: &RowsAt| match r {
+            RowsAt::Ends => "ends",
+            RowsAt::Points => "points",
+        };
+        if let Some(r) = &s.soft_at {
+            parts.push(format!("soft_at = {}", rows_at(r)));
+        }
+        if let Some(r) = &s.constraints_at {
+            parts.push(format!("constraints_at = {}", rows_at(r)));
+        }
         if let Some(c) = &s.controls {
             parts.push(format!(
                 "controls = {}",

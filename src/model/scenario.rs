@@ -298,6 +298,14 @@ pub enum Guess {
     Linear,
 }
 
+/// Where in each element rows of a kind hold: at the element's end (the
+/// sampling instant), or at every collocation point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RowsAt {
+    Ends,
+    Points,
+}
+
 /// How the controls vary within an element of the collocated NLP.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ControlHold {
@@ -352,6 +360,10 @@ pub struct Scenario {
     pub realtime: Option<Realtime>,
     pub stage_cost: Option<CostSampling>,
     pub controls: Option<ControlHold>,
+    /// Where soft bounds of states and algebraics hold (default: element ends).
+    pub soft_at: Option<RowsAt>,
+    /// Where path constraints hold (default: every collocation point).
+    pub constraints_at: Option<RowsAt>,
     pub guess: Option<Guess>,
     /// What the closed loop simulates the plant with (default: the integrator).
     pub plant: Option<PlantModel>,

@@ -18,7 +18,7 @@ use super::{
     TerminalCondition, TranscribeError,
 };
 use crate::expr::kernel::{Kernel, KernelKind, KernelSet};
-use crate::model::{ControlHold, CostSampling, Guess, Model, VarId, VarKind};
+use crate::model::{ControlHold, CostSampling, Guess, Model, RowsAt, VarId, VarKind};
 use std::collections::HashMap;
 
 /// What every step reads: the model, its kernels, the spec and the layout.
@@ -468,6 +468,10 @@ pub(super) fn collocation_rows(
             let Some(ck) = constraints else {
                 continue;
             };
+            // `constraints_at = ends`: the element's last point only.
+            if cx.spec.constraints_at == RowsAt::Ends && k + 1 < cx.layout.kk {
+                continue;
+            }
             let row0 = rows.len();
             blocks.push(Block {
                 point: p,
@@ -509,21 +513,28 @@ pub(super) fn collocation_rows(
 /// element starts z_N would be free, and an optimum may then run its last
 /// element out of the model's domain, which the next warm start inherits
 /// (docs/performance.md, tuning decisions). With an endpoint or a terminal
-/// region, that holds z_N instead, as in 3.2.
+/// region, that holds z_N instead, as in 3.2. `soft_at = points`: at every
+/// collocation point (the last one being the element's end).
 pub(super) fn soft_bound_rows(cx: &Context, vars: &mut Vars, rows: &mut Rows) {
     let l = cx.layout;
     let ne = cx.elements();
-    let bounded_ends = if !matches!(cx.spec.terminal, TerminalCondition::Free) {
-        ne - 1
-    } else {
-        ne
+    let held_by_terminal = !matches!(cx.spec.terminal, TerminalCondition::Free);
+    let first_point = match cx.spec.soft_at {
+        RowsAt::Ends => l.kk - 1,
+        RowsAt::Points => 0,
     };
-    // Entry k: state k, or algebraic k - nx; its value at element e's end.
-    let at_end = |e: usize, k: usize| {
+    // Collocation points (e, j) with soft bounds: the horizon's end only
+    // where no terminal condition holds it.
+    let points: Vec<(usize, usize)> = (0..ne)
+        .flat_map(|e| (first_point..l.kk).map(move |j| (e, j)))
+        .filter(|&(e, j)| !(held_by_terminal && e + 1 == ne && j + 1 == l.kk))
+        .collect();
+    // Entry k: state k, or algebraic k - nx; its value at point j of element e.
+    let at_point = |e: usize, j: usize, k: usize| {
         if k < l.nx {
-            l.xv(e, l.kk, k)
+            l.xv(e, j + 1, k)
         } else {
-            l.zv(e, l.kk - 1, k - l.nx)
+            l.zv(e, j, k - l.nx)
         }
     };
     let soft_at_end: Vec<(usize, VarId)> = cx
@@ -534,7 +545,9 @@ pub(super) fn soft_bound_rows(cx: &Context, vars: &mut Vars, rows: &mut Rows) {
         .enumerate()
         .filter(|(_, v)| matches!(cx.model.var(*v).soft, Some(p) if p != Some(0.0)))
         .collect();
-    for e in 0..bounded_ends {
+    for &(e, j) in &points {
+        // Named by the time in elements: e + 1 at the element's end.
+        let at = cx.point_time(e, j);
         for &(k, sv) in &soft_at_end {
             let v = cx.model.var(sv);
             let rho = v.soft.flatten().unwrap_or(cx.spec.penalty);
@@ -549,12 +562,12 @@ pub(super) fn soft_bound_rows(cx: &Context, vars: &mut Vars, rows: &mut Rows) {
                 } else {
                     (f64::NEG_INFINITY, bound)
                 };
-                let name = format!("soft {side} {}@{}", v.name, e + 1);
+                let name = format!("soft {side} {}@{at}", v.name);
                 let i = rows.push(lo, hi, name, scale, Some(e));
-                let slack = format!("slack {side} {}@{}", v.name, e + 1);
-                let j = vars.slack(slack, scale, Some(e), rho);
+                let slack = format!("slack {side} {}@{at}", v.name);
+                let s = vars.slack(slack, scale, Some(e), rho);
                 rows.linear
-                    .push((i, vec![(at_end(e, k), 1.0), (j, sign)], 0.0));
+                    .push((i, vec![(at_point(e, j, k), 1.0), (s, sign)], 0.0));
             }
         }
     }

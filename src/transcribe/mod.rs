@@ -36,7 +36,7 @@ pub mod steady;
 use crate::expr::kernel::{KernelId, KernelSet};
 use crate::jit::evaluator::{Evaluator, Part};
 pub use crate::model::Guess;
-use crate::model::{ControlHold, CostSampling, Model, OnSetpointChange, VarId, VarKind};
+use crate::model::{ControlHold, CostSampling, Model, OnSetpointChange, RowsAt, VarId, VarKind};
 use crate::solve::{ParamDerivatives, Problem};
 use radau::Radau;
 use std::sync::Arc;
@@ -55,6 +55,9 @@ pub struct OcpSpec {
     pub sampling: CostSampling,
     /// Control values per element: one, or one per collocation point.
     pub controls: ControlHold,
+    /// Where soft bounds and path constraints hold in each element.
+    pub soft_at: RowsAt,
+    pub constraints_at: RowsAt,
     /// What holds at the horizon's end.
     pub terminal: TerminalCondition,
     /// Penalty rho of soft-bound and soft-constraint slacks.

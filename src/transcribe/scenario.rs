@@ -239,6 +239,8 @@ fn spec_of(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, Error> {
         objective,
         sampling: sc.stage_cost.unwrap_or(CostSampling::ElementStart),
         controls: sc.controls.unwrap_or_default(),
+        soft_at: sc.soft_at.unwrap_or(crate::model::RowsAt::Ends),
+        constraints_at: sc.constraints_at.unwrap_or(crate::model::RowsAt::Points),
         terminal,
         penalty: sc.penalty.unwrap_or(DEFAULT_PENALTY),
         setpoint,

@@ -181,3 +181,45 @@ fn delta_prints_as_written() {
     let model = again.model.expect("reads back");
     assert_eq!(model.to_string(), text);
 }
+
+/// `constraints_at = ends` holds a rate limit once per element instead of
+/// at each of its K collocation points (the same row K times for a held
+/// control): the same optimum with K times fewer rows; `soft_at = points`
+/// puts soft bounds at every point.
+#[test]
+fn rows_at_ends_or_points() {
+    let rel = "models/external/dompc_cstr.nmpc";
+    let text = std::fs::read_to_string(common::root().join(rel)).unwrap()
+        + "constraint rate_F: -1 <= delta(F) <= 1\n\
+           scenario rated extends dompc \"\" { previous = {F = 18.83, Q_dot = -4495.7} }\n\
+           scenario once extends rated \"\" { constraints_at = ends }\n\
+           scenario everywhere extends rated \"\" { soft_at = points }\n";
+    let c = common::compile_at(rel, text, &Default::default());
+    let model = c.model.clone().expect("compiles");
+    let compiled = CompiledModel::new(model, c.sources, true).unwrap();
+    let solved = |name: &str| {
+        let problem = ScenarioProblem::prepare(&compiled, name, &Prepare::default()).unwrap();
+        let mut nlp = problem.nlp().unwrap();
+        let count = |prefix: &str| {
+            (0..nlp.m())
+                .filter(|&i| nlp.constraint_name(i).starts_with(prefix))
+                .count()
+        };
+        let counts = (count("rate_F"), count("soft upper T_R"));
+        let sol = solve::solve(&mut nlp, &solve::Options::default(), None);
+        assert!(sol.status.is_success(), "{name}: {:?}", sol.status);
+        (counts, sol.objective, nlp.trajectory(&sol.x).1)
+    };
+    let (points, f_points, plan_points) = solved("rated");
+    let (ends, f_ends, plan_ends) = solved("once");
+    let (everywhere, _, _) = solved("everywhere");
+    // N = 20 elements of K = 2 points; the soft bound of T_R at the 20 ends.
+    assert_eq!(points, (40, 20));
+    assert_eq!(ends, (20, 20));
+    assert_eq!(everywhere, (40, 40));
+    assert!(
+        (f_points - f_ends).abs() <= 1e-6 * f_points.abs().max(1.0),
+        "{f_points} against {f_ends}"
+    );
+    assert!((plan_points[0][0] - plan_ends[0][0]).abs() < 1e-6);
+}
