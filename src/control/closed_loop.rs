@@ -32,7 +32,7 @@ use crate::expr::kernel::{KernelId, KernelSet};
 use crate::jit::evaluator::{Evaluator, Part};
 use crate::model::{
     Distribution, Guess, Model, OnDisturbance, OnSetpointChange, PlantModel, Realtime, Scenario,
-    SetpointSpec, Start, VarId, VarKind,
+    Series, SetpointSpec, Start, VarId, VarKind,
 };
 use crate::solve::{self, Problem, Status, WarmStart};
 use crate::transcribe::scenario::{base_values, cost_kernel, point_values, stage_costs};
@@ -382,6 +382,8 @@ pub(crate) struct State {
     pub x: Vec<f64>,
     pub z: Vec<f64>,
     pub u: Vec<f64>,
+    /// The time it is reached at (for disturbances given in time).
+    pub t: f64,
 }
 
 fn draw(rng: &mut ChaCha8Rng, d: Distribution) -> f64 {
@@ -493,11 +495,23 @@ fn apply_inputs(
         plant.set_input(*v, u_elem[c]);
     }
     plant.set_control_profile(profile);
+    plant.set_input_series(Vec::new(), 0.0);
     for (i, var) in model.vars.iter().enumerate() {
         if var.kind == VarKind::Disturbance {
             plant.set_input(VarId(i as u32), values[i]);
         }
     }
+}
+
+/// Disturbances given in time follow their series over the next
+/// integration from time `t`, each with the offset of `values` (its noise)
+/// from the series there.
+fn follow_profiles(plant: &mut Plant, profiles: &[(VarId, Series)], values: &[f64], t: f64) {
+    let series = profiles
+        .iter()
+        .map(|(v, s)| (*v, s.clone(), values[v.index()] - s.at(t)))
+        .collect();
+    plant.set_input_series(series, t);
 }
 
 /// One step's NLP: from the shifted plan (barrier from `warm_mu`) if there is
@@ -611,10 +625,12 @@ struct Loop<'a> {
     /// setpoint in force.
     nominal: Vec<f64>,
     setpoint: Vec<f64>,
-    /// The plant's states and algebraics, and the control in force.
+    /// The plant's states and algebraics, the control in force, and the
+    /// time.
     x: Vec<f64>,
     z: Vec<f64>,
     u: Vec<f64>,
+    t: f64,
     /// The plan in force (element control values) and the warm start for the
     /// next solve.
     plan: Vec<Vec<f64>>,
@@ -728,6 +744,7 @@ impl<'a> Loop<'a> {
             x: nlp.spec.x0.clone(),
             z,
             u: nlp.spec.previous.clone(),
+            t: 0.0,
             nlp,
             plant,
             model_sim,
@@ -763,6 +780,10 @@ impl<'a> Loop<'a> {
     /// conditions follow, 4.28) and state resets at step k.
     fn apply_schedule(&mut self, k: usize) -> Result<(), LoopError> {
         let sc = self.sc;
+        // Disturbances in time: their value now is the nominal one.
+        for (v, series) in &sc.profiles {
+            self.nominal[v.index()] = series.at(self.t);
+        }
         let disturbed = sc.disturbance_steps.iter().find(|d| d.at == k);
         if let Some(d) = disturbed {
             for &(v, val) in &d.value {
@@ -931,6 +952,7 @@ impl<'a> Loop<'a> {
     /// moved across horizons, or the shifted previous solution) and the
     /// check of its plan.
     fn attempt(&mut self, opts: &solve::Options, from: &State) -> Attempt {
+        self.nlp.set_time(from.t);
         self.nlp.set_initial_state(&from.x);
         self.nlp.set_previous_control(&from.u);
         if let Some(st) = self.nlp.spec.stabilizing {
@@ -1060,6 +1082,7 @@ impl<'a> Loop<'a> {
             profile,
             &self.nominal,
         );
+        follow_profiles(sim, &self.sc.profiles, &self.nominal, from.t);
         let rejected = sim
             .integrate(&from.x, &from.z, self.step_len, &self.plant_options)
             .err()
@@ -1182,6 +1205,7 @@ impl<'a> Loop<'a> {
             x: std::mem::take(&mut self.x),
             z: std::mem::take(&mut self.z),
             u: std::mem::take(&mut self.u),
+            t: self.t,
         };
         let next = self
             .integrate_step(
@@ -1208,6 +1232,7 @@ impl<'a> Loop<'a> {
         self.x = next.x;
         self.z = next.z;
         self.u = next.u;
+        self.t = next.t;
         if let Some(noise) = sc.noise {
             for (s, v) in self.states.iter().enumerate() {
                 let scale = if noise.relative {
@@ -1233,6 +1258,7 @@ impl<'a> Loop<'a> {
             x: self.x.clone(),
             z: self.z.clone(),
             u: self.u.clone(),
+            t: self.t,
         }
     }
 
@@ -1277,6 +1303,7 @@ impl<'a> Loop<'a> {
                 _ => &mut self.plant,
             };
             apply_inputs(simulator, model, &self.controls, u, profile, disturbances);
+            follow_profiles(simulator, &self.sc.profiles, disturbances, state.t);
             let next = simulator
                 .integrate(&state.x, &state.z, length, &options)
                 .map_err(|e| e.0)?;
@@ -1285,6 +1312,7 @@ impl<'a> Loop<'a> {
                 x: next.x,
                 z: next.z,
                 u: u[u.len() - nu..].to_vec(),
+                t: state.t + length,
             };
         }
         Ok(state)

@@ -74,6 +74,10 @@ pub struct Plant {
     /// Controls that vary over the interval (`controls = points`), else the
     /// values set with [`Plant::set_input`] hold.
     profile: Option<ControlProfile>,
+    /// Inputs that follow a series in time over the next integration:
+    /// (slot, series, offset added), and the integration's start time.
+    series: Vec<(u32, crate::model::Series, f64)>,
+    series_start: f64,
     /// Kernel column -> what it is: der(state s), state s, algebraic a, other.
     cols: Vec<Col>,
     inputs: Vec<f64>,
@@ -206,6 +210,8 @@ impl Plant {
                 .collect(),
             controls,
             profile: None,
+            series: Vec::new(),
+            series_start: 0.0,
             cols,
             inputs: set.layout.default_inputs(model),
             scratch: Vec::new(),
@@ -223,6 +229,22 @@ impl Plant {
     /// Set the value of a non-state input (control, disturbance) by variable.
     pub fn set_input(&mut self, v: VarId, value: f64) {
         self.inputs[self.set.layout.var(v) as usize] = value;
+    }
+
+    /// Disturbances that follow series in time over the next integrations,
+    /// each plus an offset (its noise), from time `t_start` at the start of
+    /// [`Plant::integrate`]; they override [`Plant::set_input`]'s values.
+    pub fn set_input_series(
+        &mut self,
+        series: Vec<(VarId, crate::model::Series, f64)>,
+        t_start: f64,
+    ) {
+        let layout = &self.set.layout;
+        self.series = series
+            .into_iter()
+            .map(|(v, s, offset)| (layout.var(v), s, offset))
+            .collect();
+        self.series_start = t_start;
     }
 
     /// Controls that follow a profile over the next [`Plant::integrate`]
@@ -361,8 +383,11 @@ impl Plant {
         let (nx, k) = (self.states.len(), self.radau.k);
         let nv = nx + self.algebraics.len();
         let layout = &self.set.layout;
+        let ts = t + self.radau.tau[s] * hs;
+        for (slot, series, offset) in &self.series {
+            self.inputs[*slot as usize] = series.at(self.series_start + ts) + offset;
+        }
         if let Some(p) = &self.profile {
-            let ts = t + self.radau.tau[s] * hs;
             for (c, v) in self.controls.iter().enumerate() {
                 let (lo, hi) = self.control_bounds[c];
                 self.inputs[layout.var(*v) as usize] = p.value(c, ts).clamp(lo, hi);

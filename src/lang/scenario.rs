@@ -11,8 +11,8 @@ use crate::lang::resolve::{Reported, ScenarioCx};
 use crate::model::{
     Adaptive, ControlHold, CostSampling, Distribution, Guess, HorizonEntry, HorizonTest, MultiStep,
     MultiStepVariant, Noise, OnDisturbance, OnSetpointChange, PlantModel, Realtime, RealtimeMode,
-    RowsAt, Scenario, Scheduled, SetpointSpec, SigmaRule, SolveClock, SolverSetting, Stabilizing,
-    Terminal, VarId,
+    RowsAt, Scenario, Scheduled, Series, SetpointSpec, SigmaRule, SolveClock, SolverSetting,
+    Stabilizing, Terminal, VarId,
 };
 use std::collections::HashMap;
 
@@ -47,6 +47,7 @@ pub(crate) const KEYS: &[(&str, &str)] = &[
     ("guess", "cold initial guess: `constant` (states at the initial state; the default) or `linear` (states linear in time to the setpoint, thesis 3.5.2)"),
     ("starts", "the starting points of each step's NLP, the best successful solution kept: `[shifted, economic, linear]` (default `[shifted, economic]` with a stabilizing constraint, else `[shifted]`)"),
     ("on_disturbance", "the setpoint after a scheduled disturbance step: `keep` (the default; a `steady()` setpoint of the old conditions stays) or `recompute` (computed again at the new disturbance values, terminal conditions following)"),
+    ("profile", "disturbances in time: `{price = [[0, 1], [30, 2], [60, 1]], F = \"feed.csv\"}` (time, value) points, linear between them and constant outside; a CSV file of two columns, time and value, beside the model"),
     ("plant_params", "the plant's parameter values where they differ from the controller's model (plant–model mismatch): `{alpha = 1.05}`; the plant is the model compiled again with them"),
     ("plant", "the closed loop's plant: `integrator` (Radau with error control to 1e-10; the default) or `collocation` (one element of the controller's collocation per step, as the thesis's AMPL)"),
     ("solver", "solver options by IPOPT's names for this scenario's NLPs: `{tol = 1e-10, acceptable_tol = 1e-6, max_iter = 200}` (`--option` on the command line overrides them)"),
@@ -79,6 +80,7 @@ pub(crate) fn scenario<'a>(
         resets: Vec::new(),
         previous: Vec::new(),
         plant_params: Vec::new(),
+        profiles: Vec::new(),
         noise: None,
         disturbance_noise: Vec::new(),
         disturbance_steps: Vec::new(),
@@ -184,6 +186,7 @@ fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) 
             out.initial = Some(point_spec(cx, &s.value, key)?);
             out.initial_span = Some(s.span);
         }
+        "profile" => out.profiles = profiles(cx, &s.value, key)?,
         "plant_params" => {
             out.plant_params = param_values(cx, &s.value, key)?;
         }
@@ -1104,6 +1107,79 @@ fn values_map<'a>(
         return Err(shape(cx, v.span(), key, "a map `{name = value, ...}`"));
     };
     values_entries(cx, entries, kind, key)
+}
+
+/// `{d = [[t, v], ...] or "file.csv", ...}`: disturbances in time.
+fn profiles<'a>(cx: &mut ScenarioCx<'_, 'a>, v: &'a SValue, key: &str) -> R<Vec<(VarId, Series)>> {
+    let SValue::Map(entries, _) = v else {
+        return Err(shape(
+            cx,
+            v.span(),
+            key,
+            "a map `{disturbance = [[t, value], ...]}`",
+        ));
+    };
+    let mut out: Vec<(VarId, Series)> = Vec::with_capacity(entries.len());
+    for (k, val) in entries {
+        let var = cx.var(k)?;
+        if cx.var_kind(var) != VarKind::Disturbance {
+            let name = cx.var_name(var);
+            return Err(cx.error(
+                Diagnostic::error(k.span, format!("`{name}` is not a disturbance"))
+                    .with_label("a profile is of a disturbance")
+                    .with_hint("declare what varies in time as a disturbance: `disturbance NAME init VALUE`"),
+            ));
+        }
+        let points = match val {
+            SValue::Text(path, span) => cx.series_file(path, *span)?,
+            SValue::List(items, span) => series_points(cx, items, *span, key)?,
+            other => {
+                return Err(shape(
+                    cx,
+                    other.span(),
+                    key,
+                    "a list of [time, value] pairs or a CSV file name",
+                ))
+            }
+        };
+        if let Some(w) = points.windows(2).find(|w| w[1].0 <= w[0].0) {
+            return Err(cx.error(
+                Diagnostic::error(
+                    val.span(),
+                    format!(
+                        "the times of a profile must increase: {} after {}",
+                        w[1].0, w[0].0
+                    ),
+                )
+                .with_label("times not increasing"),
+            ));
+        }
+        out.push((var, Series { points }));
+    }
+    Ok(out)
+}
+
+/// `[[t, v], ...]`: at least one pair of finite numbers.
+fn series_points<'a>(
+    cx: &mut ScenarioCx<'_, 'a>,
+    items: &'a [SValue],
+    span: crate::lang::source::Span,
+    key: &str,
+) -> R<Vec<(f64, f64)>> {
+    let mut points = Vec::with_capacity(items.len());
+    for item in items {
+        let SValue::List(pair, span) = item else {
+            return Err(shape(cx, item.span(), key, "[time, value] pairs"));
+        };
+        let [t, v] = pair.as_slice() else {
+            return Err(shape(cx, *span, key, "[time, value] pairs"));
+        };
+        points.push((entry_number(cx, t, key)?, entry_number(cx, v, key)?));
+    }
+    if points.is_empty() {
+        return Err(shape(cx, span, key, "at least one [time, value] pair"));
+    }
+    Ok(points)
 }
 
 /// `{name = value, ...}` of the model's parameters (flat names).

@@ -363,6 +363,25 @@ impl Model {
                 .collect();
             parts.push(format!("plant_params = {{{}}}", items.join(", ")));
         }
+        if !s.profiles.is_empty() {
+            let items: Vec<String> = s
+                .profiles
+                .iter()
+                .map(|(v, series)| {
+                    let pts: Vec<String> = series
+                        .points
+                        .iter()
+                        .map(|(t, x)| format!("[{}, {}]", fmt_num(*t), fmt_num(*x)))
+                        .collect();
+                    format!(
+                        "{} = [{}]",
+                        fmt_name(&self.vars[v.index()].name),
+                        pts.join(", ")
+                    )
+                })
+                .collect();
+            parts.push(format!("profile = {{{}}}", items.join(", ")));
+        }
         if !s.previous.is_empty() {
             let mut v = String::new();
             self.write_values(&mut v, &s.previous);

@@ -298,6 +298,27 @@ pub enum Guess {
     Linear,
 }
 
+/// A value in time: points (t, value), t increasing, linear between them
+/// and constant before the first and after the last.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    pub points: Vec<(f64, f64)>,
+}
+
+impl Series {
+    pub fn at(&self, t: f64) -> f64 {
+        let p = &self.points;
+        match p.iter().position(|&(ti, _)| ti > t) {
+            Some(0) => p[0].1,
+            None => p.last().map_or(0.0, |q| q.1),
+            Some(i) => {
+                let ((t0, v0), (t1, v1)) = (p[i - 1], p[i]);
+                v0 + (v1 - v0) * (t - t0) / (t1 - t0)
+            }
+        }
+    }
+}
+
 /// Where in each element rows of a kind hold: at the element's end (the
 /// sampling instant), or at every collocation point.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -350,6 +371,9 @@ pub struct Scenario {
     /// model (plant–model mismatch), by flat name; the plant is the model
     /// compiled again with them (derived parameters follow).
     pub plant_params: Vec<(String, f64)>,
+    /// Disturbances given in time (forecasts, prices): the controller
+    /// reads each at its collocation points' times, the plant at its own.
+    pub profiles: Vec<(VarId, Series)>,
     pub noise: Option<Noise>,
     /// Random additive changes of disturbances at every step.
     pub disturbance_noise: Vec<(VarId, Distribution)>,

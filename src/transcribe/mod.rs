@@ -77,6 +77,11 @@ pub struct OcpSpec {
     pub previous: Vec<f64>,
     /// Value of every model variable used as a fixed input (disturbances).
     pub fixed: Vec<f64>,
+    /// Disturbances given in time, read at each point's time from `t0`
+    /// (instead of their value in `fixed`).
+    pub profiles: Vec<(VarId, crate::model::Series)>,
+    /// The time of the horizon's start (the measurement's), for `profiles`.
+    pub t0: f64,
     /// How the first solve is initialized.
     pub guess: Guess,
     /// eNMPC-sc's stabilizing constraint (5.6g): Σ_{i<N} L_tr(z_i, v_i) <=
@@ -873,7 +878,8 @@ impl CollocatedNlp {
         out
     }
 
-    /// Fill the kernel inputs for a point from NLP variables.
+    /// Fill the kernel inputs for a point from NLP variables (and the
+    /// profiled disturbances at its time).
     fn load(&mut self, point: usize, x: &[f64]) {
         let cm = &self.points[point];
         let cols = &self.set.kernels[0].columns;
@@ -881,6 +887,26 @@ impl CollocatedNlp {
             let v: f64 = terms.iter().map(|&(j, a)| a * x[j]).sum();
             self.inputs[cols[c] as usize] = v;
         }
+        for (slot, value) in self.profile_inputs(point) {
+            self.inputs[slot as usize] = value;
+        }
+    }
+
+    /// The profiled disturbances' (slot, value) at a point's time.
+    fn profile_inputs(&self, point: usize) -> Vec<(u32, f64)> {
+        let t = self.spec.t0 + self.point_where[point].time;
+        let layout = &self.set.layout;
+        self.spec
+            .profiles
+            .iter()
+            .map(|(v, series)| (layout.var(*v), series.at(t)))
+            .collect()
+    }
+
+    /// The time of the horizon's start, which profiled disturbances are read
+    /// from (the closed loop's time of the measurement).
+    pub fn set_time(&mut self, t0: f64) {
+        self.spec.t0 = t0;
     }
 
     fn fixed_inputs(&mut self) {

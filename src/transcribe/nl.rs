@@ -398,6 +398,13 @@ impl CollocatedNlp {
                 }
                 v
             })
+            .enumerate()
+            .map(|(point, mut v)| {
+                for (slot, value) in self.profile_inputs(point) {
+                    v[slot as usize] = InputValue::Number(value);
+                }
+                v
+            })
             .collect()
     }
 

@@ -56,6 +56,9 @@ pub(crate) fn base_values(model: &Model, scenario: &Scenario) -> Vec<f64> {
             v[var.index()] = x;
         }
     }
+    for (var, series) in &scenario.profiles {
+        v[var.index()] = series.at(0.0);
+    }
     v
 }
 
@@ -254,6 +257,8 @@ fn spec_of(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, Error> {
             })
             .collect(),
         u0,
+        profiles: sc.profiles.clone(),
+        t0: 0.0,
         fixed: base,
         // Constant by default: the periodic CSTR with its 1e8 penalties solves
         // better from it than from the linear guess of thesis 3.5.2.

@@ -567,3 +567,76 @@ scenario recompute extends keep \"\" { on_disturbance = recompute }
     assert!((r.setpoint_u[0] - 0.5).abs() < 1e-6);
     assert_eq!(keep.records[4].u, recompute.records[4].u, "before the step");
 }
+
+/// A disturbance given in time (`profile`): the controller's NLP reads it
+/// at its collocation points' times from the measurement's, the plant at
+/// its own. With x' = d and d(t) = t (a ramp, then constant), x(t) = t²/2
+/// exactly (Radau is exact on it): in the NLP's prediction from t = 0 and
+/// from t = 2, and in the plant's trajectory.
+#[test]
+fn a_disturbance_in_time_is_read_at_the_right_times() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_profile_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("ramp.csv"), "time,d\n0,0\n10,10\n").unwrap();
+    let text = "model ramp \"x' = d + u\"
+state x in [-100, 100] init 0
+control u in [-1, 1] init 0
+disturbance d init 0
+der(x) = d + u
+cost c = u^2
+scenario inline \"\" {
+  horizon = 3
+  step = 1
+  collocation = 2
+  objective = c
+  terminal = none
+  steps = 5
+  profile = {d = [[0, 0], [10, 10]]}
+}
+scenario file extends inline \"\" { profile = {d = \"ramp.csv\"} }
+";
+    let path = dir.join("ramp.nmpc");
+    std::fs::write(&path, text).unwrap();
+    let c = nmpcc::lang::compile_text(path.to_str().unwrap(), text.into(), &Default::default());
+    let model = c
+        .model
+        .clone()
+        .unwrap_or_else(|| panic!("{}", common::rendered(&c)));
+    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
+    for name in ["inline", "file"] {
+        let problem = ScenarioProblem::prepare(&compiled, name, &Prepare::default()).unwrap();
+        let mut nlp = problem.nlp().unwrap();
+        for t0 in [0.0, 2.0] {
+            nlp.set_time(t0);
+            nlp.set_initial_state(&[t0 * t0 / 2.0]);
+            let sol = nmpcc::solve::solve(&mut nlp, &Default::default(), None);
+            assert!(sol.status.is_success());
+            let (states, _) = nlp.trajectory(&sol.x);
+            for (t, x) in &states {
+                let at = t0 + t;
+                assert!(
+                    (x[0] - at * at / 2.0).abs() < 1e-8,
+                    "{name}: x({at}) = {}",
+                    x[0]
+                );
+            }
+        }
+        let run = problem
+            .closed_loop(&LoopSettings::default(), &mut |_| {})
+            .unwrap();
+        for r in &run.records {
+            assert!(
+                (r.x[0] - r.time * r.time / 2.0).abs() < 1e-8,
+                "{name}: step {}",
+                r.step
+            );
+            assert!(
+                (r.d[0] - r.time).abs() < 1e-12,
+                "the record's d at step {}",
+                r.step
+            );
+        }
+        assert!((run.final_state[0] - 12.5).abs() < 1e-8);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -169,6 +169,58 @@ impl<'r, 'a> ScenarioCx<'r, 'a> {
     }
 
     /// A number known at compile time (parameters allowed).
+    /// A profile's (time, value) points from a CSV file beside the model
+    /// (two columns; a first line that is not numbers is a header).
+    pub(crate) fn series_file(&mut self, path: &str, span: Span) -> R<Vec<(f64, f64)>> {
+        let model_path = &self.r.sources.file(span.file).path;
+        let dir = std::path::Path::new(model_path)
+            .parent()
+            .unwrap_or(std::path::Path::new(""));
+        let full = dir.join(path);
+        let text = std::fs::read_to_string(&full).map_err(|e| {
+            self.r.err(
+                Diagnostic::error(span, format!("cannot read `{}`: {e}", full.display()))
+                    .with_label("profile file")
+                    .with_hint("the path is relative to the model file's folder"),
+            )
+        })?;
+        let mut points = Vec::new();
+        for (n, line) in text.lines().enumerate() {
+            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+            if line.trim().is_empty() {
+                continue;
+            }
+            let numbers: Option<Vec<f64>> = fields.iter().map(|f| f.parse().ok()).collect();
+            match numbers.as_deref() {
+                Some([t, v]) if t.is_finite() && v.is_finite() => points.push((*t, *v)),
+                None if n == 0 => {}
+                _ => {
+                    return Err(self.r.err(
+                        Diagnostic::error(
+                            span,
+                            format!(
+                                "{}:{}: expected two numbers `time, value`, found `{line}`",
+                                full.display(),
+                                n + 1
+                            ),
+                        )
+                        .with_label("in this profile file"),
+                    ))
+                }
+            }
+        }
+        if points.is_empty() {
+            return Err(self.r.err(
+                Diagnostic::error(
+                    span,
+                    format!("`{}` has no `time, value` lines", full.display()),
+                )
+                .with_label("empty profile"),
+            ));
+        }
+        Ok(points)
+    }
+
     /// A parameter named by a reference in the file scope: its flat name.
     pub(crate) fn param(&mut self, e: &'a ast::Expr) -> R<String> {
         let ExprKind::Ref(r) = &e.kind else {
