@@ -36,7 +36,7 @@ pub struct Args {
     json: Option<String>,
     /// Write the figure: every case's distance to the setpoint (and, for small
     /// models, each state and control), nominal and uncertain side by side
-    /// (SVG); with adaptive horizons among the cases, the thesis's four panels
+    /// (SVG, or PNG for FILE.png); with adaptive horizons among the cases, the thesis's four panels
     /// (Figures 6.4-6.7: distance with the terminal region's radius,
     /// controls, horizon, solve time)
     #[arg(long, value_name = "FILE.svg")]
@@ -149,11 +149,14 @@ pub fn run(args: Args) -> Result<bool, String> {
         let all = columns
             .iter()
             .flat_map(|(_, runs)| runs.iter().map(|r| r.1));
-        let drawn = if report::horizon::any_adaptive(all) {
-            report::horizon::plot(&columns, p)
-        } else {
-            report::compare::plot(&columns, p)
-        };
+        let adaptive = report::horizon::any_adaptive(all);
+        let drawn = report::figure::save(p, |to| {
+            if adaptive {
+                report::horizon::plot(&columns, to)
+            } else {
+                report::compare::plot(&columns, to)
+            }
+        });
         drawn.map_err(|e| format!("cannot plot to `{p}`: {e}"))?;
     }
     println!("{}", report::compare::markdown(&table));

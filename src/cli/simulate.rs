@@ -31,8 +31,8 @@ pub struct Args {
     /// Write the run as JSON (closed loop): the summary, the state and control names, and every step's record (x, u, setpoints, costs, iterations, status)
     #[arg(long, value_name = "FILE")]
     json: Option<String>,
-    /// Write a figure: states, controls, distance to setpoint, solve times (SVG)
-    #[arg(long, value_name = "FILE.svg")]
+    /// Write a figure: states, controls, distance to setpoint, solve times (SVG, or PNG for FILE.png)
+    #[arg(long, value_name = "FILE.svg|FILE.png")]
     plot: Option<String>,
     /// Sampling steps to run (default: the scenario's `steps`)
     #[arg(long)]
@@ -96,7 +96,6 @@ fn run_open_loop(args: &Args) -> Result<bool, String> {
         .ok_or("--open-loop needs --controls FILE.csv")?;
     let closed_loop_only = [
         ("--json", args.json.is_some()),
-        ("--plot", args.plot.is_some()),
         ("--steps", args.steps.is_some()),
         ("--seed", args.seed.is_some()),
         ("--inject-failure", !args.inject_failure.is_empty()),
@@ -141,6 +140,17 @@ fn run_open_loop(args: &Args) -> Result<bool, String> {
     match &args.csv {
         Some(p) => write(p, out)?,
         None => print!("{out}"),
+    }
+    if let Some(p) = &args.plot {
+        let figure = report::closed_loop::OpenLoopFigure {
+            model: m,
+            states: &path_of_states,
+            inputs: &ids,
+            input_times: &table.times,
+            input_values: &table.values,
+        };
+        report::figure::save(p, |to| report::closed_loop::plot_open_loop(&figure, to))
+            .map_err(|e| format!("cannot plot to `{p}`: {e}"))?;
     }
     Ok(true)
 }
@@ -225,12 +235,14 @@ fn run_closed_loop(args: &Args, scenario: &str) -> Result<bool, String> {
     }
     if let Some(p) = &args.plot {
         // Adaptive horizons: the thesis's four panels (Figures 6.4-6.7).
-        let drawn = if report::horizon::any_adaptive(std::iter::once(&run)) {
-            let name = run.scenario.as_str();
-            report::horizon::plot(&[(name, vec![(name, &run)])], p)
-        } else {
-            report::closed_loop::plot(&run, p)
-        };
+        let drawn = report::figure::save(p, |to| {
+            if report::horizon::any_adaptive(std::iter::once(&run)) {
+                let name = run.scenario.as_str();
+                report::horizon::plot(&[(name, vec![(name, &run)])], to)
+            } else {
+                report::closed_loop::plot(&run, to)
+            }
+        });
         drawn.map_err(|e| format!("cannot plot to `{p}`: {e}"))?;
     }
     println!("{}", super::pretty(&summary)?);

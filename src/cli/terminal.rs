@@ -94,12 +94,9 @@ pub fn run(args: Args) -> Result<bool, String> {
         write(path, v.to_string())?;
     }
     if let Some(p) = &args.plot {
-        report::terminal::bound_plot(
-            &region,
-            &format!("{}: nonlinearity bound, scenario {scenario}", m.name),
-            p,
-        )
-        .map_err(|e| format!("cannot plot to `{p}`: {e}"))?;
+        let title = format!("{}: nonlinearity bound, scenario {scenario}", m.name);
+        report::figure::save(p, |to| report::terminal::bound_plot(&region, &title, to))
+            .map_err(|e| format!("cannot plot to `{p}`: {e}"))?;
     }
     let later = nmpcc::control::terminal::along_schedule(&compiled.code, sc, &spec, &region)?;
     if args.json {

@@ -612,6 +612,71 @@ pub fn plot(run: &LoopRun, path: &str) -> Result<(), String> {
     Ok(())
 }
 
+/// What an open-loop simulation draws: the states over time and the
+/// inputs it was given, with the model's names and units.
+pub struct OpenLoopFigure<'a> {
+    pub model: &'a crate::model::Model,
+    /// (time, every state in model order).
+    pub states: &'a [(f64, Vec<f64>)],
+    /// The inputs (controls and disturbances), their times and values.
+    pub inputs: &'a [crate::model::VarId],
+    pub input_times: &'a [f64],
+    pub input_values: &'a [Vec<f64>],
+}
+
+/// `simulate --open-loop --plot`: a panel per unit of the states and of
+/// the inputs (held from each time to the next).
+pub fn plot_open_loop(f: &OpenLoopFigure<'_>, path: &str) -> Result<(), String> {
+    use crate::model::VarKind;
+    let m = f.model;
+    let state_vars: Vec<_> = m.vars_of(VarKind::State).map(|(_, v)| v).collect();
+    let names: Vec<String> = state_vars.iter().map(|v| v.name.clone()).collect();
+    let units: Vec<Option<String>> = state_vars.iter().map(|v| v.unit.clone()).collect();
+    let input_names: Vec<String> = f.inputs.iter().map(|v| m.var(*v).name.clone()).collect();
+    let input_units: Vec<Option<String>> =
+        f.inputs.iter().map(|v| m.var(*v).unit.clone()).collect();
+    let times: Vec<f64> = f.states.iter().map(|(t, _)| *t).collect();
+    let t_end = times.last().copied().unwrap_or(1.0);
+    let time_label = match &m.time_unit {
+        Some(u) => format!("time [{u}]"),
+        None => "time".to_string(),
+    };
+    let states = Kind {
+        label: "states",
+        names: &names,
+        units: &units,
+        values: f.states.iter().map(|(_, x)| x.clone()).collect(),
+        setpoints: None,
+        held: false,
+    };
+    let inputs = Kind {
+        label: "inputs",
+        names: &input_names,
+        units: &input_units,
+        values: f.input_values.to_vec(),
+        setpoints: None,
+        held: true,
+    };
+    let mut curves = states.panels(&times, t_end, &time_label);
+    if !f.inputs.is_empty() && !f.input_times.is_empty() {
+        curves.extend(inputs.panels(f.input_times, t_end, &time_label));
+    }
+    let rows = curves.len().max(1);
+    let root = SVGBackend::new(path, (1100, 325 * rows as u32)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let root = root
+        .titled(
+            &format!("nmpcc simulate --open-loop: model {}", m.name),
+            ("sans-serif", 22),
+        )
+        .map_err(|e| e.to_string())?;
+    for (area, c) in root.split_evenly((rows, 1)).iter().zip(&curves) {
+        curves_panel(area, c)?;
+    }
+    root.present().map_err(|e| e.to_string())?;
+    Ok(())
+}
+
 /// eNMPC-sc: V_k of the plan in force against its bound Δ_k (dashed; on V_k
 /// where the row is left out), and the row's multiplier ω_k, the "price of
 /// stability" (thesis 5.4).

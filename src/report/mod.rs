@@ -4,6 +4,7 @@
 pub mod closed_loop;
 pub mod compare;
 pub mod eval;
+pub mod figure;
 pub mod horizon;
 pub mod terminal;
 

@@ -780,7 +780,20 @@ fn lqr_prints_a_b_k_p_and_a_minus_bk_consistently() {
 }
 
 #[test]
-fn open_loop_refuses_closed_loop_flags() {
+fn open_loop_refuses_closed_loop_flags_and_plots() {
+    let (code, _, err) = nmpcc(&[
+        "simulate",
+        "models/scalar_lqr.nmpc",
+        "--open-loop",
+        "--controls",
+        "tests/data/scalar_controls.csv",
+        "--json",
+        "x.json",
+    ]);
+    assert_eq!(code, 1);
+    assert!(err.contains("--json applies to closed-loop runs"), "{err}");
+    // --plot works for the open loop too: the states and the inputs given.
+    let svg = std::env::temp_dir().join(format!("nmpcc_open_{}.svg", std::process::id()));
     let (code, _, err) = nmpcc(&[
         "simulate",
         "models/scalar_lqr.nmpc",
@@ -788,10 +801,12 @@ fn open_loop_refuses_closed_loop_flags() {
         "--controls",
         "tests/data/scalar_controls.csv",
         "--plot",
-        "x.svg",
+        svg.to_str().unwrap(),
     ]);
-    assert_eq!(code, 1);
-    assert!(err.contains("--plot applies to closed-loop runs"), "{err}");
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("states") && text.contains("inputs"));
+    let _ = std::fs::remove_file(svg);
 }
 
 #[test]
@@ -1317,6 +1332,27 @@ fn the_plot_has_an_axis_per_unit() {
     let run: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(run["units"]["time"], "h");
+    // The same figure as PNG, where the file name says so.
+    let png = dir.join("u.png");
+    let (code, _, err) = nmpcc(&[
+        "simulate",
+        "models/external/dompc_cstr.nmpc",
+        "--scenario",
+        "dompc",
+        "--steps",
+        "3",
+        "--quiet",
+        "--plot",
+        png.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "a PNG file");
+    // The IHDR chunk: 1100 pixels wide, as the SVG.
+    assert_eq!(
+        u32::from_be_bytes([bytes[16], bytes[17], bytes[18], bytes[19]]),
+        1100
+    );
     assert_eq!(run["units"]["states"][2], "degC");
     assert_eq!(run["final_state"].as_array().map(Vec::len), Some(4));
     let _ = std::fs::remove_dir_all(&dir);
