@@ -310,6 +310,74 @@ pub fn setpoint_diagnostics(model: &Model) -> Result<Vec<Diagnostic>, JitError> 
         .collect())
 }
 
+/// How many orders of magnitude apart variables may be before `check`
+/// suggests `scale` factors (the solver's steps and tolerances are in the
+/// variables' units).
+const VARIABLE_SPREAD: f64 = 1e3;
+
+/// A variable's typical size: its `init`, else its largest finite bound;
+/// None where it has neither (or is scaled already).
+fn typical_size(v: &crate::model::Var) -> Option<f64> {
+    if v.scale.is_some() {
+        return None;
+    }
+    let bounds = [v.lo, v.hi]
+        .into_iter()
+        .filter(|b| b.is_finite())
+        .map(f64::abs);
+    let size = match v.init {
+        Some(x) if x != 0.0 => x.abs(),
+        _ => bounds.fold(0.0, f64::max),
+    };
+    (size > 0.0).then_some(size)
+}
+
+/// `check`'s scaling hints: where the variables' typical sizes (their
+/// `init`, else their bounds) span more than [`VARIABLE_SPREAD`], each
+/// variable of order 100 or more, or 0.01 or less, gets a warning with the
+/// `scale` that brings it to order 1.
+pub fn scaling_diagnostics(model: &Model) -> Vec<Diagnostic> {
+    use crate::model::VarKind;
+    let sized: Vec<(&crate::model::Var, f64)> = model
+        .vars
+        .iter()
+        .filter(|v| !matches!(v.kind, VarKind::Disturbance | VarKind::Substituted))
+        .filter_map(|v| typical_size(v).map(|s| (v, s)))
+        .collect();
+    let (lo, hi) = sized
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), (_, s)| {
+            (a.min(*s), b.max(*s))
+        });
+    if sized.is_empty() || hi / lo <= VARIABLE_SPREAD {
+        return Vec::new();
+    }
+    let smallest = sized
+        .iter()
+        .find(|(_, s)| *s == lo)
+        .map(|(v, _)| v.name.clone());
+    sized
+        .iter()
+        .filter(|(_, s)| s.log10().abs() >= 2.0)
+        .map(|(v, s)| {
+            let order = s.log10().round() as i32;
+            Diagnostic::warning(
+                v.span,
+                format!(
+                    "`{}` is of order 1e{order}, the model's variables span {:.0e} to {:.0e}",
+                    v.name, lo, hi
+                ),
+            )
+            .with_label("badly scaled for the solver")
+            .with_hint(format!(
+                "`scale 1e{}` on it makes it of order 1 for the solver (its values and outputs keep their units){}",
+                -order,
+                smallest.as_ref().map_or(String::new(), |n| format!("; the smallest is `{n}`"))
+            ))
+        })
+        .collect()
+}
+
 /// Every scenario's `solver` settings checked against the solver's options,
 /// as diagnostics for `check`.
 /// `check`'s warnings on eNMPC-sc settings: δ > 1 is allowed (the thesis's

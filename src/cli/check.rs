@@ -48,6 +48,9 @@ fn check_model(path: &str, opts: &nmpcc::lang::Options, json: bool) -> Result<bo
         compiled
             .diags
             .extend(nmpcc::pipeline::stabilizing_diagnostics(m));
+        compiled
+            .diags
+            .extend(nmpcc::pipeline::scaling_diagnostics(m));
     }
     print_diags(&compiled);
     let errors = compiled.diags.iter().filter(|d| d.is_error()).count();

@@ -46,3 +46,34 @@ fn bad_inputs() {
         insta::assert_snapshot!(name, text);
     }
 }
+
+/// `check`'s scaling hints: do-mpc's CSTR (concentrations of order 0.5,
+/// temperatures 130 degC, a heat duty of 4500 kJ/h) gets the `scale` of each
+/// badly scaled variable; with those scales given there is nothing to say,
+/// and the tutorial's CSTR (0.5 mol/l, 350 K) spans too little to warn.
+#[test]
+fn badly_scaled_variables_get_a_scale_suggestion() {
+    let rel = "models/external/dompc_cstr.nmpc";
+    let hints = nmpcc::pipeline::scaling_diagnostics(&common::model(rel));
+    let text: Vec<String> = hints.iter().map(|d| format!("{d:?}")).collect();
+    assert_eq!(hints.len(), 3, "{text:?}");
+    assert!(
+        text.iter()
+            .any(|t| t.contains("`Q_dot`") && t.contains("scale 1e-4")),
+        "{text:?}"
+    );
+    assert!(
+        text.iter()
+            .any(|t| t.contains("`T_R`") && t.contains("scale 1e-2")),
+        "{text:?}"
+    );
+    let scaled = std::fs::read_to_string(common::root().join(rel))
+        .unwrap()
+        .replace("init -4495.7 unit", "init -4495.7 scale 1e-4 unit")
+        .replace("init 134.14 unit", "init 134.14 scale 1e-2 unit")
+        .replace("init 130.0 unit", "init 130.0 scale 1e-2 unit");
+    let c = common::compile_at(rel, scaled, &Options::default());
+    assert!(nmpcc::pipeline::scaling_diagnostics(&c.model.unwrap()).is_empty());
+    let tutorial = common::model("docs/tutorial/cstr.nmpc");
+    assert!(nmpcc::pipeline::scaling_diagnostics(&tutorial).is_empty());
+}
