@@ -149,6 +149,10 @@ pub struct StepRecord {
     pub slacks: SlackSums,
     /// Squared distance of the state to the setpoint.
     pub distance: f64,
+    /// The same with each deviation divided by the state's size: 1/scale
+    /// where the model gives a `scale`, else max(1, |setpoint|), so that a
+    /// temperature in K does not drown a concentration.
+    pub scaled_distance: f64,
     pub solve_seconds: f64,
     /// The plan check's one-step simulation (0 when there was no plan to
     /// check): controller time on top of the NLP's.
@@ -1144,6 +1148,20 @@ impl<'a> Loop<'a> {
             .enumerate()
             .map(|(s, v)| (self.x[s] - setpoint[v.index()]).powi(2))
             .sum();
+        let model = &self.code.model;
+        let scaled_distance: f64 = self
+            .states
+            .iter()
+            .enumerate()
+            .map(|(s, v)| {
+                let target = setpoint[v.index()];
+                let size = model
+                    .var(*v)
+                    .scale
+                    .map_or(target.abs().max(1.0), |f| 1.0 / f.abs());
+                ((self.x[s] - target) / size).powi(2)
+            })
+            .sum();
         StepRecord {
             step: k,
             time: k as f64 * self.step_len,
@@ -1162,6 +1180,7 @@ impl<'a> Loop<'a> {
             economic_setpoint: economic_parts.map(|p| p.1),
             slacks: d.slacks,
             distance,
+            scaled_distance,
             solve_seconds: d.sol.seconds,
             check_seconds: d.check_seconds,
             iterations: d.sol.iterations,

@@ -70,7 +70,7 @@ pub fn csv_header(
         );
     }
     out.push_str(
-        ",tracking_cost,economic_cost,economic_cost_running,economic_stage,economic_setpoint,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected,start,slack_constraints,slack_terminal,sc_bound,sc_value,sc_stage_cost,sc_slack,sc_multiplier,nlp_variables,nlp_constraints,horizon_reason,entry,predicted_end_distance,region_radius,in_region,sensitivity_seconds,prediction_error,retried_after,switch_seconds,mode,stage,periods,predicted_seconds,clock_seconds,delay_seconds,correction_seconds,state_error,correction,clipped,rejected_correction,late,bound_exceeded,background\n",
+        ",tracking_cost,economic_cost,economic_cost_running,economic_stage,economic_setpoint,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected,start,slack_constraints,slack_terminal,sc_bound,sc_value,sc_stage_cost,sc_slack,sc_multiplier,nlp_variables,nlp_constraints,horizon_reason,entry,predicted_end_distance,region_radius,in_region,sensitivity_seconds,prediction_error,retried_after,switch_seconds,mode,stage,periods,predicted_seconds,clock_seconds,delay_seconds,correction_seconds,state_error,correction,clipped,rejected_correction,late,bound_exceeded,background,scaled_distance\n",
     );
     out
 }
@@ -184,6 +184,7 @@ pub fn csv_row(r: &StepRecord) -> String {
         }
         None => out.push_str(",,,,,,,,,,,,,,"),
     }
+    let _ = write!(out, ",{}", r.scaled_distance);
     out.push('\n');
     out
 }
@@ -591,10 +592,10 @@ pub fn plot(run: &LoopRun, path: &str) -> Result<(), String> {
     }
     let mut next = curves.len();
     let failed: Vec<bool> = run.records.iter().map(|r| r.fallback).collect();
-    let dist: Vec<f64> = run.records.iter().map(|r| r.distance).collect();
+    let dist: Vec<f64> = run.records.iter().map(|r| r.scaled_distance).collect();
     log_panel(
         &panels[next],
-        "|x - x_ss|^2 (red: NLP failed or plan rejected, shifted plan applied)",
+        "Σ((x - x_ss)/s)², s = max(1, |x_ss|) or 1/scale (red: NLP failed or plan rejected, shifted plan applied)",
         &times,
         &dist,
         &failed,

@@ -1332,6 +1332,18 @@ fn the_plot_has_an_axis_per_unit() {
     let run: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(run["units"]["time"], "h");
+    // The distance drawn divides each deviation by max(1, |setpoint|).
+    let r0 = &run["records"][0];
+    let by_hand: f64 = (0..4)
+        .map(|s| {
+            let (x, ss) = (
+                r0["x"][s].as_f64().unwrap(),
+                r0["setpoint_x"][s].as_f64().unwrap(),
+            );
+            ((x - ss) / ss.abs().max(1.0)).powi(2)
+        })
+        .sum();
+    assert!((r0["scaled_distance"].as_f64().unwrap() - by_hand).abs() < 1e-12 * by_hand.max(1.0));
     // The same figure as PNG, where the file name says so.
     let png = dir.join("u.png");
     let (code, _, err) = nmpcc(&[
