@@ -69,15 +69,25 @@ pub fn run(args: Args) -> Result<bool, String> {
             .zip(&values)
             .map(|(v, x)| (v.name.clone(), serde_json::json!(x)))
             .collect();
+        let units: serde_json::Map<String, serde_json::Value> = m
+            .vars
+            .iter()
+            .filter_map(|v| {
+                v.unit
+                    .as_ref()
+                    .map(|u| (v.name.clone(), serde_json::json!(u)))
+            })
+            .collect();
         println!(
             "{}",
-            serde_json::json!({"status": sol.status, "objective": sol.objective, "iterations": sol.iterations, "values": vals})
+            serde_json::json!({"status": sol.status, "objective": sol.objective, "iterations": sol.iterations, "values": vals, "units": units})
         );
     } else {
         println!("status: {}", report::status_text(&sol));
         println!("objective: {}", report::number(sol.objective));
         for (v, x) in m.vars.iter().zip(&values) {
-            println!("  {} = {}", v.name, report::number(*x));
+            let unit = v.unit.as_ref().map(|u| format!(" {u}")).unwrap_or_default();
+            println!("  {} = {}{unit}", v.name, report::number(*x));
         }
     }
     if !sol.status.is_success() {
