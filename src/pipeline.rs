@@ -54,26 +54,39 @@ impl CompiledModel {
     }
 }
 
-/// The plant of a scenario with `plant_params`: the model's main file
-/// compiled again with those values on top of the model's own overrides
+/// The plant of a scenario with `plant_params` or `plant_model`: the
+/// model's main file (or the plant model's) compiled again with those
+/// values on top of the model's own overrides
 /// (derived parameters follow), and checked to have the same variables in
 /// the same order, so that every vector by variable means the same in
 /// both. None without `plant_params`. The controller, its setpoint and its
 /// terminal region stay the nominal model's: the mismatch is the plant's.
 fn mismatched_plant(compiled: &CompiledModel, sc: &Scenario) -> Result<Option<ModelCode>, Error> {
-    if sc.plant_params.is_empty() {
+    if sc.plant_params.is_empty() && sc.plant_model.is_none() {
         return Ok(None);
     }
     let model = compiled.model();
     let main = compiled.sources.file(model.span.file);
+    let (path, text) = match &sc.plant_model {
+        Some(p) => {
+            let text = std::fs::read_to_string(p).map_err(|e| {
+                Error::new(format!(
+                    "scenario `{}`: cannot read its plant_model `{p}`: {e}",
+                    sc.name
+                ))
+            })?;
+            (p.clone(), text)
+        }
+        None => (main.path.clone(), main.text.clone()),
+    };
     let mut overrides = model.overrides.clone();
     overrides.retain(|(name, _)| !sc.plant_params.iter().any(|(n, _)| n == name));
     overrides.extend(sc.plant_params.iter().cloned());
     let opts = crate::lang::Options { overrides };
-    let c = crate::lang::compile_text(&main.path, main.text.clone(), &opts);
+    let c = crate::lang::compile_text(&path, text, &opts);
     let Some(plant) = c.model else {
         return Err(Error::new(format!(
-            "scenario `{}`: the model with its plant_params does not compile:\n{}",
+            "scenario `{}`: its plant (`{path}` with its plant_params) does not compile:\n{}",
             sc.name,
             crate::lang::diag::render(&c.sources, &c.diags, false)
         )));
@@ -86,7 +99,7 @@ fn mismatched_plant(compiled: &CompiledModel, sc: &Scenario) -> Result<Option<Mo
             .all(|(a, b)| a.name == b.name && a.kind == b.kind);
     if !same {
         return Err(Error::new(format!(
-            "scenario `{}`: with its plant_params the model has other variables than the controller's (a structural parameter such as a tray count); the plant must have the controller's variables",
+            "scenario `{}`: its plant (`{path}` with its plant_params) has other variables than the controller's model; the plant must have the same variables in the same order (a structural parameter such as a tray count changes them)",
             sc.name
         )));
     }
@@ -376,6 +389,77 @@ pub fn scaling_diagnostics(model: &Model) -> Vec<Diagnostic> {
             ))
         })
         .collect()
+}
+
+/// How many orders of magnitude an equation's size may be from the median
+/// equation's before `check` suggests its `scale`.
+const ROW_SPREAD: f64 = 1e4;
+
+/// `check`'s row hints: each DAE equation's size at the model's initial
+/// point, the largest |d row / d v| times v's typical size over the
+/// variables it contains (what a relative change of each variable moves
+/// it by); an equation more than [`ROW_SPREAD`] from the median gets a
+/// warning with the `scale` that brings it to the median's order.
+pub fn row_scaling_diagnostics(model: &Model) -> Result<Vec<Diagnostic>, JitError> {
+    use crate::expr::kernel::{KernelKind, Slot};
+    use crate::jit::evaluator::Part;
+    if model.is_static_nlp() || model.equations.len() < 2 {
+        return Ok(Vec::new());
+    }
+    let code = ModelCode::new(model.clone(), false)?;
+    let (set, ev) = (&code.set, &code.ev);
+    let Some(k) = set.kernels.iter().position(|k| k.kind == KernelKind::Dae) else {
+        return Ok(Vec::new());
+    };
+    let kernel = &set.kernels[k];
+    let mut jac = vec![0.0; kernel.jac.nnz()];
+    let inputs = set.layout.default_inputs(model);
+    ev.eval(k, Part::Jac, &inputs, &[], &mut jac, &mut Vec::new());
+    let size_of = |slot: u32| match set.layout.slot(slot) {
+        Slot::Var(v) | Slot::Der(v) | Slot::Previous(v) => {
+            typical_size(model.var(v)).unwrap_or(1.0)
+        }
+        _ => 1.0,
+    };
+    let mut rows = vec![0.0f64; kernel.rows.len()];
+    for (&(r, c), &value) in kernel.jac.entries.iter().zip(&jac) {
+        let size = (value * size_of(kernel.columns[c as usize])).abs();
+        if size.is_finite() {
+            rows[r as usize] = rows[r as usize].max(size);
+        }
+    }
+    let mut sorted: Vec<f64> = rows.iter().copied().filter(|r| *r > 0.0).collect();
+    sorted.sort_by(f64::total_cmp);
+    let Some(&median) = sorted.get(sorted.len() / 2) else {
+        return Ok(Vec::new());
+    };
+    let flagged = rows
+        .iter()
+        .enumerate()
+        .filter(|(i, r)| {
+            **r > 0.0
+                && (*r / median).log10().abs() > ROW_SPREAD.log10()
+                && model.equations.get(*i).is_some_and(|e| e.scale.is_none())
+        })
+        .map(|(i, r)| {
+            let order = (r / median).log10().round() as i32;
+            Diagnostic::warning(
+                kernel.row_spans[i],
+                format!(
+                    "equation `{}` is of order 1e{} at the initial point, the median equation 1e{}",
+                    kernel.rows[i],
+                    r.log10().round() as i32,
+                    median.log10().round() as i32
+                ),
+            )
+            .with_label("badly scaled row")
+            .with_hint(format!(
+                "`scale 1e{}` after the equation brings it to the median's order for the solver",
+                -order
+            ))
+        })
+        .collect();
+    Ok(flagged)
 }
 
 /// Every scenario's `solver` settings checked against the solver's options,

@@ -51,6 +51,9 @@ fn check_model(path: &str, opts: &nmpcc::lang::Options, json: bool) -> Result<bo
         compiled
             .diags
             .extend(nmpcc::pipeline::scaling_diagnostics(m));
+        compiled
+            .diags
+            .extend(nmpcc::pipeline::row_scaling_diagnostics(m).map_err(|e| e.to_string())?);
     }
     print_diags(&compiled);
     let errors = compiled.diags.iter().filter(|d| d.is_error()).count();

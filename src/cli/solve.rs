@@ -126,8 +126,26 @@ fn solve_scenario(args: &Args, name: &str) -> Result<bool, String> {
     }
     if !sol.status.is_success() {
         eprintln!("error: the solver stopped: {}", report::status_text(&sol));
+        scaling_hints(&compiled);
     }
     Ok(sol.status.is_success())
+}
+
+/// After a failed solve: `check`'s scaling hints, where it has any (a
+/// badly scaled model is a common reason).
+fn scaling_hints(compiled: &nmpcc::pipeline::CompiledModel) {
+    let m = compiled.model();
+    let mut hints = nmpcc::pipeline::scaling_diagnostics(m);
+    hints.extend(nmpcc::pipeline::row_scaling_diagnostics(m).unwrap_or_default());
+    if hints.is_empty() {
+        return;
+    }
+    eprintln!("note: the model may be badly scaled for the solver:");
+    let color = std::io::IsTerminal::is_terminal(&std::io::stderr());
+    eprint!(
+        "{}",
+        nmpcc::lang::diag::render(&compiled.sources, &hints, color)
+    );
 }
 
 /// The trajectory as CSV (`--csv`), and the result as JSON or text.

@@ -48,6 +48,7 @@ pub(crate) const KEYS: &[(&str, &str)] = &[
     ("starts", "the starting points of each step's NLP, the best successful solution kept: `[shifted, economic, linear]` (default `[shifted, economic]` with a stabilizing constraint, else `[shifted]`)"),
     ("on_disturbance", "the setpoint after a scheduled disturbance step: `keep` (the default; a `steady()` setpoint of the old conditions stays) or `recompute` (computed again at the new disturbance values, terminal conditions following)"),
     ("profile", "disturbances in time: `{price = [[0, 1], [30, 2], [60, 1]], F = \"feed.csv\"}` (time, value) points, linear between them and constant outside; a CSV file of two columns, time and value, beside the model"),
+    ("plant_model", "another model file as the plant: `plant_model = \"plant.nmpc\"` (beside this one; it must have the same variables in the same order; `plant_params` apply to it)"),
     ("plant_params", "the plant's parameter values where they differ from the controller's model (plant–model mismatch): `{alpha = 1.05}`; the plant is the model compiled again with them"),
     ("plant", "the closed loop's plant: `integrator` (Radau with error control to 1e-10; the default) or `collocation` (one element of the controller's collocation per step, as the thesis's AMPL)"),
     ("solver", "solver options by IPOPT's names for this scenario's NLPs: `{tol = 1e-10, acceptable_tol = 1e-6, max_iter = 200}` (`--option` on the command line overrides them)"),
@@ -80,6 +81,7 @@ pub(crate) fn scenario<'a>(
         resets: Vec::new(),
         previous: Vec::new(),
         plant_params: Vec::new(),
+        plant_model: None,
         profiles: Vec::new(),
         noise: None,
         disturbance_noise: Vec::new(),
@@ -187,6 +189,12 @@ fn setting<'a>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, out: &mut Scenario) 
             out.initial_span = Some(s.span);
         }
         "profile" => out.profiles = profiles(cx, &s.value, key)?,
+        "plant_model" => {
+            let SValue::Text(path, span) = &s.value else {
+                return Err(shape(cx, s.value.span(), key, "a file name in quotes"));
+            };
+            out.plant_model = Some(cx.beside_model(path, *span));
+        }
         "plant_params" => {
             out.plant_params = param_values(cx, &s.value, key)?;
         }

@@ -355,6 +355,12 @@ impl Model {
             self.write_values(&mut v, &r.value);
             parts.push(format!("reset at {} = {v}", r.at));
         }
+        if let Some(p) = &s.plant_model {
+            let file = std::path::Path::new(p)
+                .file_name()
+                .map_or(p.clone(), |f| f.to_string_lossy().to_string());
+            parts.push(format!("plant_model = \"{file}\""));
+        }
         if !s.plant_params.is_empty() {
             let items: Vec<String> = s
                 .plant_params

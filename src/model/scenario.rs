@@ -371,6 +371,9 @@ pub struct Scenario {
     /// model (plant–model mismatch), by flat name; the plant is the model
     /// compiled again with them (derived parameters follow).
     pub plant_params: Vec<(String, f64)>,
+    /// Another model file as the plant (its path from the working
+    /// directory), with `plant_params` applied to it.
+    pub plant_model: Option<String>,
     /// Disturbances given in time (forecasts, prices): the controller
     /// reads each at its collocation points' times, the plant at its own.
     pub profiles: Vec<(VarId, Series)>,

@@ -1410,3 +1410,19 @@ scenario s { horizon = 5  step = 1  objective = track  terminal = none  steps = 
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A failed solve of a badly scaled model says so, with `check`'s hints.
+#[test]
+fn a_failed_solve_of_a_badly_scaled_model_suggests_scales() {
+    let (code, _, err) = nmpcc(&[
+        "solve",
+        "models/external/dompc_cstr.nmpc",
+        "--scenario",
+        "nominal",
+        "--option",
+        "max_iter=2",
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("the model may be badly scaled"), "{err}");
+    assert!(err.contains("`scale 1e-4`"), "{err}");
+}

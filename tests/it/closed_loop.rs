@@ -640,3 +640,38 @@ scenario file extends inline \"\" { profile = {d = \"ramp.csv\"} }
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `plant_model`: another file as the plant. The tutorial's CSTR with its
+/// heat transfer edited in a copy gives the run that `plant_params` gives.
+#[test]
+fn another_model_file_as_the_plant() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_plant_model_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = std::fs::read_to_string(common::root().join("docs/tutorial/cstr.nmpc")).unwrap();
+    let plant = text.replace("param UA = 5e4", "param UA = 4.75e4");
+    assert_ne!(plant, text);
+    std::fs::write(dir.join("plant.nmpc"), plant).unwrap();
+    let model = format!(
+        "{text}\nscenario other_file extends track \"\" {{ plant_model = \"plant.nmpc\"  steps = 8 }}\n\
+         scenario by_params extends fouled \"\" {{ steps = 8 }}\n"
+    );
+    let path = dir.join("cstr.nmpc");
+    std::fs::write(&path, &model).unwrap();
+    let c = nmpcc::lang::compile_text(path.to_str().unwrap(), model, &Default::default());
+    let m = c
+        .model
+        .clone()
+        .unwrap_or_else(|| panic!("{}", common::rendered(&c)));
+    let compiled = nmpcc::pipeline::CompiledModel::new(m, c.sources, true).unwrap();
+    let run = |name: &str| {
+        let problem = ScenarioProblem::prepare(&compiled, name, &Prepare::default()).unwrap();
+        problem
+            .closed_loop(&LoopSettings::default(), &mut |_| {})
+            .unwrap()
+    };
+    let (a, b) = (run("other_file"), run("by_params"));
+    for (p, q) in a.records.iter().zip(&b.records) {
+        assert_eq!((&p.x, &p.u), (&q.x, &q.u), "step {}", p.step);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

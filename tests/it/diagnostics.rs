@@ -77,3 +77,35 @@ fn badly_scaled_variables_get_a_scale_suggestion() {
     let tutorial = common::model("docs/tutorial/cstr.nmpc");
     assert!(nmpcc::pipeline::scaling_diagnostics(&tutorial).is_empty());
 }
+
+/// An equation written in other units than the rest (here a balance
+/// multiplied through by 1e8) gets the `scale` that brings it to the
+/// median equation's order; with it given, nothing.
+#[test]
+fn a_badly_scaled_equation_gets_a_scale_suggestion() {
+    let text = |scale: &str| {
+        format!(
+            "model rows \"one row 1e8 times the others\"
+state a in [0, 10] init 1
+state b in [0, 10] init 1
+algebraic r init 1
+control u in [0, 1] init 0.5
+der(a) = u - a
+der(b) = a - b
+1e8*r = 1e8*(a*b) {scale}
+"
+        )
+    };
+    let hints = |t: String| {
+        let c = common::compile_at("rows.nmpc", t, &Options::default());
+        let m = c
+            .model
+            .clone()
+            .unwrap_or_else(|| panic!("{}", common::rendered(&c)));
+        nmpcc::pipeline::row_scaling_diagnostics(&m).unwrap()
+    };
+    let found: Vec<String> = hints(text("")).iter().map(|d| format!("{d:?}")).collect();
+    assert_eq!(found.len(), 1, "{found:?}");
+    assert!(found[0].contains("scale 1e-8"), "{found:?}");
+    assert!(hints(text("scale 1e-8")).is_empty());
+}

@@ -169,14 +169,20 @@ impl<'r, 'a> ScenarioCx<'r, 'a> {
     }
 
     /// A number known at compile time (parameters allowed).
-    /// A profile's (time, value) points from a CSV file beside the model
-    /// (two columns; a first line that is not numbers is a header).
-    pub(crate) fn series_file(&mut self, path: &str, span: Span) -> R<Vec<(f64, f64)>> {
+    /// A path given in the model file, as seen from the working directory
+    /// (relative to the model file's folder).
+    pub(crate) fn beside_model(&self, path: &str, span: Span) -> String {
         let model_path = &self.r.sources.file(span.file).path;
         let dir = std::path::Path::new(model_path)
             .parent()
             .unwrap_or(std::path::Path::new(""));
-        let full = dir.join(path);
+        dir.join(path).to_string_lossy().to_string()
+    }
+
+    /// A profile's (time, value) points from a CSV file beside the model
+    /// (two columns; a first line that is not numbers is a header).
+    pub(crate) fn series_file(&mut self, path: &str, span: Span) -> R<Vec<(f64, f64)>> {
+        let full = std::path::PathBuf::from(self.beside_model(path, span));
         let text = std::fs::read_to_string(&full).map_err(|e| {
             self.r.err(
                 Diagnostic::error(span, format!("cannot read `{}`: {e}", full.display()))
