@@ -281,6 +281,19 @@ scenario s { horizon = 3  step = 1  objective = total }
         m.to_string()
     };
     assert_eq!(flat(with_let), flat(inlined));
+    // A scenario's objective may name a file-scope `let`: it is then a
+    // stage cost of that name, the same as written as a cost.
+    let named = |decl: &str| {
+        let text = format!(
+            "{with_let}{decl} effort = t.qin^2\nscenario e {{ horizon = 3  step = 1  objective = total + effort }}\n"
+        );
+        let c = common::compile_at("tank.nmpc", text, &Options::default());
+        c.model
+            .as_ref()
+            .unwrap_or_else(|| panic!("{}", common::rendered(&c)))
+            .to_string()
+    };
+    assert_eq!(named("let"), named("cost"));
     let hs104 = common::model("models/nlp/hs104.nmpc");
     assert_eq!(
         hs104.constraints.last().map(|c| (c.lo, c.hi)),

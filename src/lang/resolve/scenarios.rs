@@ -272,10 +272,21 @@ impl<'r, 'a> ScenarioCx<'r, 'a> {
         self.r.depth -= 1;
     }
 
-    /// A cost of the model, by its flat name.
+    /// A cost of the model, by its flat name; a file-scope `let` named in
+    /// an objective becomes a stage cost of that name.
     pub(crate) fn cost(&mut self, name: &Ident) -> R<model::CostId> {
         if let Some(id) = self.r.model.cost_by_name(&name.name) {
             return Ok(id);
+        }
+        if let Some((scope, Decl::Let(d))) = self.r.lookup(0, &name.name) {
+            let expr = self.r.lower_named(scope, &d.name, &d.expr)?;
+            self.r.model.costs.push(model::Cost {
+                name: d.name.name.clone(),
+                terminal: false,
+                expr,
+                span: d.span,
+            });
+            return Ok(model::CostId(self.r.model.costs.len() as u32 - 1));
         }
         let names: Vec<String> = self.r.model.costs.iter().map(|c| c.name.clone()).collect();
         let mut d = Diagnostic::error(name.span, format!("the model has no cost `{}`", name.name))
