@@ -234,7 +234,7 @@ pub(crate) type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
 /// run, their setpoints dashed, on one axis labelled with their unit.
 struct Curves<'a> {
     title: String,
-    unit: Option<&'a str>,
+    unit: Option<String>,
     /// The sample times; `t_end` is where the x axis ends.
     times: &'a [f64],
     t_end: f64,
@@ -289,7 +289,7 @@ fn curves_panel(area: &Area<'_>, c: &Curves<'_>) -> Result<(), String> {
     chart
         .configure_mesh()
         .x_desc(c.time_label)
-        .y_desc(c.unit.unwrap_or(""))
+        .y_desc(c.unit.as_deref().unwrap_or(""))
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(|e| e.to_string())?;
@@ -416,14 +416,9 @@ impl Kind<'_> {
                     .map(|u| format!(" [{u}]"))
                     .unwrap_or_default();
                 let title = format!("{}{unit_text}{count}{dashed}", self.label);
-                let unit_ref = self
-                    .units
-                    .iter()
-                    .flatten()
-                    .find(|u| Some(*u) == unit.as_ref());
                 Curves {
                     title,
-                    unit: unit_ref.map(String::as_str),
+                    unit,
                     times,
                     t_end,
                     time_label,
@@ -578,14 +573,11 @@ pub fn plot(run: &LoopRun, path: &str) -> Result<(), String> {
     // a ribbon of the mode each step used.
     let realtime = run.records.iter().any(|r| r.realtime.is_some());
     let rows = curves.len() + 2 + 2 * usize::from(stabilized) + usize::from(realtime);
-    let root = SVGBackend::new(path, (1100, 325 * rows as u32)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let root = root
-        .titled(
-            &format!("nmpcc simulate: scenario {}", run.scenario),
-            ("sans-serif", 22),
-        )
-        .map_err(|e| e.to_string())?;
+    let root = figure_root(
+        path,
+        rows,
+        &format!("nmpcc simulate: scenario {}", run.scenario),
+    )?;
     let panels = root.split_evenly((rows, 1));
     for (area, c) in panels.iter().zip(&curves) {
         curves_panel(area, c)?;
@@ -611,6 +603,14 @@ pub fn plot(run: &LoopRun, path: &str) -> Result<(), String> {
     }
     root.present().map_err(|e| e.to_string())?;
     Ok(())
+}
+
+/// A white figure of `rows` panels' height under its title.
+fn figure_root<'a>(path: &'a str, rows: usize, title: &str) -> Result<Area<'a>, String> {
+    let root = SVGBackend::new(path, (1100, 325 * rows as u32)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    root.titled(title, ("sans-serif", 22))
+        .map_err(|e| e.to_string())
 }
 
 /// What an open-loop simulation draws: the states over time and the
@@ -663,14 +663,8 @@ pub fn plot_open_loop(f: &OpenLoopFigure<'_>, path: &str) -> Result<(), String> 
         curves.extend(inputs.panels(f.input_times, t_end, &time_label));
     }
     let rows = curves.len().max(1);
-    let root = SVGBackend::new(path, (1100, 325 * rows as u32)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let root = root
-        .titled(
-            &format!("nmpcc simulate --open-loop: model {}", m.name),
-            ("sans-serif", 22),
-        )
-        .map_err(|e| e.to_string())?;
+    let title = format!("nmpcc simulate --open-loop: model {}", m.name);
+    let root = figure_root(path, rows, &title)?;
     for (area, c) in root.split_evenly((rows, 1)).iter().zip(&curves) {
         curves_panel(area, c)?;
     }

@@ -395,6 +395,9 @@ pub struct CollocatedNlp {
     /// With `delta()`: the first variable and the first row of the applied
     /// controls (one each per control), fixed to `spec.previous`.
     applied: Option<(usize, usize)>,
+    /// Per point, the profiled disturbances' (slot, value) at its time,
+    /// set with the time ([`Self::set_time`]) rather than per evaluation.
+    profile_inputs: Vec<Vec<(u32, f64)>>,
 }
 
 /// The receding-horizon shift as an index map: the r-th item of element e
@@ -530,7 +533,15 @@ impl CollocatedNlp {
             stabilizing_jac: plans.stabilizing_jac,
             terminal_hess: plans.terminal_hess,
             applied: applied_vars.zip(applied_rows),
-        })
+            profile_inputs: Vec::new(),
+        }
+        .with_profiles())
+    }
+
+    /// Its profiled disturbances' values at the points, from `spec.t0`.
+    fn with_profiles(mut self) -> Self {
+        self.profile_inputs = self.profile_values();
+        self
     }
 
     /// A new initial state (the plant's measurement): the rows `x_0 = p`.
@@ -887,19 +898,30 @@ impl CollocatedNlp {
             let v: f64 = terms.iter().map(|&(j, a)| a * x[j]).sum();
             self.inputs[cols[c] as usize] = v;
         }
-        for (slot, value) in self.profile_inputs(point) {
-            self.inputs[slot as usize] = value;
+        if let Some(profiled) = self.profile_inputs.get(point) {
+            for &(slot, value) in profiled {
+                self.inputs[slot as usize] = value;
+            }
         }
     }
 
-    /// The profiled disturbances' (slot, value) at a point's time.
-    fn profile_inputs(&self, point: usize) -> Vec<(u32, f64)> {
-        let t = self.spec.t0 + self.point_where[point].time;
+    /// Per point, the profiled disturbances' (slot, value) at its time from
+    /// `spec.t0` (empty without profiles).
+    fn profile_values(&self) -> Vec<Vec<(u32, f64)>> {
+        if self.spec.profiles.is_empty() {
+            return Vec::new();
+        }
         let layout = &self.set.layout;
-        self.spec
-            .profiles
+        self.point_where
             .iter()
-            .map(|(v, series)| (layout.var(*v), series.at(t)))
+            .map(|at| {
+                let t = self.spec.t0 + at.time;
+                self.spec
+                    .profiles
+                    .iter()
+                    .map(|(v, series)| (layout.var(*v), series.at(t)))
+                    .collect()
+            })
             .collect()
     }
 
@@ -907,6 +929,7 @@ impl CollocatedNlp {
     /// from (the closed loop's time of the measurement).
     pub fn set_time(&mut self, t0: f64) {
         self.spec.t0 = t0;
+        self.profile_inputs = self.profile_values();
     }
 
     fn fixed_inputs(&mut self) {

@@ -400,7 +400,7 @@ impl CollocatedNlp {
             })
             .enumerate()
             .map(|(point, mut v)| {
-                for (slot, value) in self.profile_inputs(point) {
+                for &(slot, value) in self.profile_inputs.get(point).into_iter().flatten() {
                     v[slot as usize] = InputValue::Number(value);
                 }
                 v

@@ -86,6 +86,15 @@ fn with_scenario(rel: &str, extra: &str, name: &str) -> ScenarioProblem {
     ScenarioProblem::prepare(&compiled, name, &Prepare::default()).unwrap()
 }
 
+/// Scenario `name` of `compiled`, prepared with the defaults and run with
+/// the default settings.
+fn run_default(compiled: &nmpcc::pipeline::CompiledModel, name: &str) -> LoopRun {
+    let problem = ScenarioProblem::prepare(compiled, name, &Prepare::default()).unwrap();
+    problem
+        .closed_loop(&LoopSettings::default(), &mut |_| {})
+        .unwrap()
+}
+
 fn noisy(seed: u64) -> LoopRun {
     simulate(
         "models/cstr_abcd.nmpc",
@@ -495,15 +504,8 @@ fn a_mismatched_plant_differs_and_an_agreeing_one_does_not() {
         + "scenario off extends dompc \"\" { plant_params = {alpha = 1.05, beta = 1.1}  steps = 15 }\n\
            scenario agree extends dompc \"\" { plant_params = {alpha = 1, beta = 1}  steps = 15 }\n\
            scenario nominal15 extends dompc \"\" { steps = 15 }\n";
-    let c = common::compile_at(rel, text, &Default::default());
-    let model = c.model.clone().expect("compiles");
-    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
-    let run = |name: &str| {
-        let problem = ScenarioProblem::prepare(&compiled, name, &Prepare::default()).unwrap();
-        problem
-            .closed_loop(&LoopSettings::default(), &mut |_| {})
-            .unwrap()
-    };
+    let compiled = common::compiled_at(rel, text);
+    let run = |name: &str| run_default(&compiled, name);
     let (nominal, off, agree) = (run("nominal15"), run("off"), run("agree"));
     for (a, b) in nominal.records.iter().zip(&agree.records) {
         assert_eq!((&a.x, &a.u), (&b.x, &b.u), "step {}", a.step);
@@ -540,18 +542,8 @@ scenario keep \"\" {
 }
 scenario recompute extends keep \"\" { on_disturbance = recompute }
 ";
-    let c = common::compile_at("d.nmpc", text.into(), &Default::default());
-    let model = c
-        .model
-        .clone()
-        .unwrap_or_else(|| panic!("{}", common::rendered(&c)));
-    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
-    let run = |name: &str| {
-        let problem = ScenarioProblem::prepare(&compiled, name, &Prepare::default()).unwrap();
-        problem
-            .closed_loop(&LoopSettings::default(), &mut |_| {})
-            .unwrap()
-    };
+    let compiled = common::compiled_at("d.nmpc", text.into());
+    let run = |name: &str| run_default(&compiled, name);
     let (keep, recompute) = (run("keep"), run("recompute"));
     let last = |r: &LoopRun| r.records.last().unwrap().clone();
     // Kept: u_ss = 1 against w = 0.5 settles at x = 1.25 (the minimizer
@@ -597,12 +589,7 @@ scenario file extends inline \"\" { profile = {d = \"ramp.csv\"} }
 ";
     let path = dir.join("ramp.nmpc");
     std::fs::write(&path, text).unwrap();
-    let c = nmpcc::lang::compile_text(path.to_str().unwrap(), text.into(), &Default::default());
-    let model = c
-        .model
-        .clone()
-        .unwrap_or_else(|| panic!("{}", common::rendered(&c)));
-    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
+    let compiled = common::compiled_at(path.to_str().unwrap(), text.into());
     for name in ["inline", "file"] {
         let problem = ScenarioProblem::prepare(&compiled, name, &Prepare::default()).unwrap();
         let mut nlp = problem.nlp().unwrap();
@@ -657,18 +644,8 @@ fn another_model_file_as_the_plant() {
     );
     let path = dir.join("cstr.nmpc");
     std::fs::write(&path, &model).unwrap();
-    let c = nmpcc::lang::compile_text(path.to_str().unwrap(), model, &Default::default());
-    let m = c
-        .model
-        .clone()
-        .unwrap_or_else(|| panic!("{}", common::rendered(&c)));
-    let compiled = nmpcc::pipeline::CompiledModel::new(m, c.sources, true).unwrap();
-    let run = |name: &str| {
-        let problem = ScenarioProblem::prepare(&compiled, name, &Prepare::default()).unwrap();
-        problem
-            .closed_loop(&LoopSettings::default(), &mut |_| {})
-            .unwrap()
-    };
+    let compiled = common::compiled_at(path.to_str().unwrap(), model);
+    let run = |name: &str| run_default(&compiled, name);
     let (a, b) = (run("other_file"), run("by_params"));
     for (p, q) in a.records.iter().zip(&b.records) {
         assert_eq!((&p.x, &p.u), (&q.x, &q.u), "step {}", p.step);

@@ -33,12 +33,7 @@ scenario s "moves penalized and limited" {
 "#;
 
 fn scalar() -> CompiledModel {
-    let c = common::compile_at("moves.nmpc", SCALAR.to_string(), &Default::default());
-    let model = c
-        .model
-        .clone()
-        .unwrap_or_else(|| panic!("{}", common::rendered(&c)));
-    CompiledModel::new(model, c.sources, true).expect("native code")
+    common::compiled_at("moves.nmpc", SCALAR.to_string())
 }
 
 fn index_of(nlp: &impl Problem, name: &str) -> usize {
@@ -194,9 +189,7 @@ fn rows_at_ends_or_points() {
            scenario rated extends dompc \"\" { previous = {F = 18.83, Q_dot = -4495.7} }\n\
            scenario once extends rated \"\" { constraints_at = ends }\n\
            scenario everywhere extends rated \"\" { soft_at = points }\n";
-    let c = common::compile_at(rel, text, &Default::default());
-    let model = c.model.clone().expect("compiles");
-    let compiled = CompiledModel::new(model, c.sources, true).unwrap();
+    let compiled = common::compiled_at(rel, text);
     let solved = |name: &str| {
         let problem = ScenarioProblem::prepare(&compiled, name, &Prepare::default()).unwrap();
         let mut nlp = problem.nlp().unwrap();

@@ -22,6 +22,16 @@ pub fn compile_at(rel: &str, text: String, opts: &Options) -> Compiled {
     lang::compile_text(rel, text, opts)
 }
 
+/// [`compile_at`] with no options, to native code through the front door;
+/// a model that does not compile fails the test with its diagnostics.
+pub fn compiled_at(path: &str, text: String) -> nmpcc::pipeline::CompiledModel {
+    let c = compile_at(path, text, &Options::default());
+    let Some(model) = c.model.clone() else {
+        panic!("{path}: {}", rendered(&c));
+    };
+    nmpcc::pipeline::CompiledModel::new(model, c.sources, true).expect("native code")
+}
+
 pub fn rendered(c: &Compiled) -> String {
     diag::render(&c.sources, &c.diags, false)
 }
