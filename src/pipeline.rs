@@ -249,25 +249,51 @@ impl ScenarioProblem {
         CollocatedNlp::new(&self.controller, self.spec.clone())
     }
 
+    fn codes(&self) -> closed_loop::Codes<'_> {
+        closed_loop::Codes {
+            model: &self.model,
+            plant: &self.plant,
+            controller: &self.controller,
+        }
+    }
+
     /// The closed loop: NMPC on this problem against the plant simulator.
     pub fn closed_loop(
         &self,
         settings: &LoopSettings,
         on_step: &mut dyn FnMut(&StepRecord),
     ) -> Result<LoopRun, LoopError> {
-        let codes = closed_loop::Codes {
-            model: &self.model,
-            plant: &self.plant,
-            controller: &self.controller,
-        };
         closed_loop::run(
-            codes,
+            self.codes(),
             &self.scenario,
             self.spec.clone(),
             self.region.as_ref(),
             settings,
             on_step,
         )
+    }
+
+    /// The controller of [`closed_loop`](Self::closed_loop) for a loop of
+    /// the caller's own: one measured state in, one move out.
+    pub fn controller<'p>(
+        &'p self,
+        settings: &'p LoopSettings,
+    ) -> Result<closed_loop::Controller<'p>, LoopError> {
+        closed_loop::Controller::new(
+            self.codes(),
+            &self.scenario,
+            self.spec.clone(),
+            self.region.as_ref(),
+            settings,
+        )
+    }
+
+    /// The plant of [`closed_loop`](Self::closed_loop), one step at a time.
+    pub fn simulator<'p>(
+        &'p self,
+        settings: &'p LoopSettings,
+    ) -> Result<closed_loop::Simulator<'p>, LoopError> {
+        closed_loop::Simulator::new(self.codes(), &self.scenario, self.spec.clone(), settings)
     }
 }
 

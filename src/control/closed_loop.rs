@@ -22,9 +22,11 @@
 
 mod adaptive;
 mod realtime;
+mod user_loop;
 
 pub use adaptive::{choose_horizon, HorizonChoice, HorizonRecord};
 pub use realtime::{RealtimeRecord, CORRECTION_REFINEMENT};
+pub use user_loop::{Controller, Simulator};
 
 use super::plant::{ControlProfile, Plant, PlantOptions};
 use super::terminal::{self, TerminalRegion};

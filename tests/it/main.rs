@@ -23,3 +23,4 @@ mod solver;
 mod terminal;
 mod transcribe;
 mod tutorial;
+mod user_loop;
