@@ -119,7 +119,7 @@ impl<'a> Simulator<'a> {
         let nu = lp.controls.len();
         check_len("states", x.len(), lp.states.len())?;
         check_len("algebraic variables", z.len(), lp.algebraics.len())?;
-        if u.is_empty() || u.len() % nu.max(1) != 0 {
+        if u.is_empty() || !u.len().is_multiple_of(nu.max(1)) {
             return Err(crate::Error::new(format!(
                 "a move has one value per control ({nu}), or one per control and collocation point; got {}",
                 u.len()
