@@ -7,8 +7,11 @@ use crate::common;
 use nmpcc::control::closed_loop::{LoopRun, LoopSettings};
 use nmpcc::pipeline::{Prepare, ScenarioProblem};
 
+/// Per step, the state measured and the move applied.
+type Steps = Vec<(Vec<f64>, Vec<f64>)>;
+
 /// The run of `closed_loop` and that of the hand-written loop, `steps` each.
-fn both(rel: &str, scenario: &str, steps: usize) -> (LoopRun, Vec<(Vec<f64>, Vec<f64>)>) {
+fn both(rel: &str, scenario: &str, steps: usize) -> (LoopRun, Steps) {
     let compiled = common::compiled(rel);
     let problem = ScenarioProblem::prepare(&compiled, scenario, &Prepare::default()).unwrap();
     let settings = LoopSettings {
@@ -31,7 +34,7 @@ fn both(rel: &str, scenario: &str, steps: usize) -> (LoopRun, Vec<(Vec<f64>, Vec
     (run, by_hand)
 }
 
-fn assert_same(run: &LoopRun, by_hand: &[(Vec<f64>, Vec<f64>)]) {
+fn assert_same(run: &LoopRun, by_hand: &Steps) {
     assert_eq!(run.records.len(), by_hand.len());
     for (r, (x, u)) in run.records.iter().zip(by_hand) {
         assert_eq!(&r.x, x, "step {}", r.step);
