@@ -21,7 +21,7 @@ use crate::control::closed_loop::{self, LoopError, LoopRun, LoopSettings, StepRe
 use crate::control::terminal::{self, TerminalRegion};
 use crate::jit::{JitError, ModelCode};
 use crate::lang::diag::Diagnostic;
-use crate::model::{Model, Scenario, SetpointSpec};
+use crate::model::{Model, Scenario, SetpointSpec, VarId, VarKind};
 use crate::source::Sources;
 use crate::transcribe::scenario::ocp_spec;
 use crate::transcribe::{CollocatedNlp, OcpSpec, TranscribeError};
@@ -543,4 +543,88 @@ pub fn nlp_sizes(
         .controller(keep_algebraics)
         .map_err(|e| Error::new(e.to_string()))?;
     CollocatedNlp::shape(&controller, spec).map_err(|e| Error::new(e.0).at(sc.span))
+}
+
+/// The steady-state problem of `nmpcc steady` (and Python's `steady`): the
+/// optimum of cost `objective` at steady state with the `fixed` values, or
+/// without a cost the equilibrium at them, which must then leave no degree
+/// of freedom (else the error names the free controls).
+pub fn steady_nlp(
+    code: &crate::jit::ModelCode,
+    objective: Option<&str>,
+    fixed: &[(VarId, f64)],
+) -> Result<crate::transcribe::steady::SteadyNlp, String> {
+    let m = &code.model;
+    let cost = match objective {
+        Some(name) => {
+            let id = m.cost_by_name(name).ok_or_else(|| {
+                let names = m.costs.iter().map(|c| c.name.as_str());
+                let hint = crate::text::closest(name, names)
+                    .map(|c| format!("; did you mean `{c}`?"))
+                    .unwrap_or_default();
+                format!("the model has no cost `{name}`{hint}")
+            })?;
+            Some(
+                crate::transcribe::scenario::cost_kernel(m, &code.set, id)
+                    .ok_or("cost kernel missing")?,
+            )
+        }
+        None => None,
+    };
+    let guess: Vec<f64> = m.vars.iter().map(|v| v.init.unwrap_or(0.0)).collect();
+    let nlp = crate::transcribe::steady::SteadyNlp::new(code, cost, fixed, &guess)
+        .ok_or("the model has no DAE equations")?;
+    if cost.is_none() {
+        degrees_of_freedom(m, &nlp, fixed)?;
+    }
+    Ok(nlp)
+}
+
+/// Values by variable name (`--fix NAME=VALUE`, Python's `fix={...}`) as
+/// the model's variables.
+pub fn fixed_values(model: &Model, named: &[(String, f64)]) -> Result<Vec<(VarId, f64)>, String> {
+    named
+        .iter()
+        .map(|(name, x)| {
+            let v = model.var_by_name(name.trim()).ok_or_else(|| {
+                let names = model.vars.iter().map(|v| v.name.as_str());
+                let hint = crate::text::closest(name.trim(), names)
+                    .map(|c| format!("; did you mean `{c}`?"))
+                    .unwrap_or_default();
+                format!("the model has no variable `{name}`{hint}")
+            })?;
+            Ok((v, *x))
+        })
+        .collect()
+}
+
+/// An equilibrium without a cost must be determined by what is fixed.
+fn degrees_of_freedom(
+    m: &Model,
+    nlp: &crate::transcribe::steady::SteadyNlp,
+    fixed: &[(VarId, f64)],
+) -> Result<(), String> {
+    use crate::solve::Problem;
+    let equations = nlp.equations();
+    let (xl, xu, _, _) = nlp.bounds();
+    let unknowns = (0..nlp.n()).filter(|&j| xl[j] < xu[j]).count();
+    let free = unknowns.saturating_sub(equations);
+    if free == 0 {
+        return Ok(());
+    }
+    let controls: Vec<String> = m
+        .vars_of(VarKind::Control)
+        .filter(|(v, _)| !fixed.iter().any(|(f, _)| f == v))
+        .map(|(_, var)| var.name.clone())
+        .collect();
+    let setpoint = match &m.setpoint {
+        Some(SetpointSpec::Steady { .. }) => {
+            " (the model's own `setpoint = steady(...)` says how its setpoint is found: `nmpcc compile FILE` prints it)"
+        }
+        _ => "",
+    };
+    Err(format!(
+        "the steady state has {free} degree(s) of freedom left ({unknowns} unknowns, {equations} equations; free controls: {}): fix them (`--fix NAME=VALUE`, in Python `fix={{...}}`), or choose the best with a cost (`--objective COST`, `objective=`){setpoint}",
+        if controls.is_empty() { "none".to_string() } else { controls.join(", ") }
+    ))
 }

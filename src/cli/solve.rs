@@ -157,10 +157,7 @@ fn print_scenario_solution(args: &Args, nlp: &CollocatedNlp, sol: &Solution) -> 
         write(path, text)?;
     }
     if args.json {
-        let mut v = report::solver_json(sol, sol.objective);
-        v["nlp"] = serde_json::json!(nlp.sizes());
-        v["trajectory"] = report::trajectory_json(&state_names, &control_names, &states, &controls);
-        println!("{}", pretty(&v)?);
+        println!("{}", pretty(&report::scenario_solution_json(nlp, sol))?);
     } else {
         print!("{}", report::scenario_solution_text(sol, &nlp.sizes()));
     }

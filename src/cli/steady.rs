@@ -2,10 +2,8 @@
 //! steady state or the equilibrium at fixed values.
 
 use super::{compiled_model, solver_options, write, ModelArgs, SolveLimits, SolverArgs};
-use nmpcc::model::{Model, SetpointSpec, VarId, VarKind};
+use nmpcc::model::{Model, VarId};
 use nmpcc::report;
-use nmpcc::solve::Problem;
-use nmpcc::transcribe::steady::SteadyNlp;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -31,27 +29,9 @@ pub fn run(args: Args) -> Result<bool, String> {
     let Some(compiled) = compiled_model(&args.file, &args.model, true)? else {
         return Ok(false);
     };
-    let code = &compiled.code;
     let m = compiled.model();
-    let cost = match &args.objective {
-        Some(name) => {
-            let id = m
-                .cost_by_name(name)
-                .ok_or_else(|| format!("the model has no cost `{name}`"))?;
-            Some(
-                nmpcc::transcribe::scenario::cost_kernel(m, &code.set, id)
-                    .ok_or("cost kernel missing")?,
-            )
-        }
-        None => None,
-    };
     let fixed = parse_fixed(m, &args.fix)?;
-    let guess: Vec<f64> = m.vars.iter().map(|v| v.init.unwrap_or(0.0)).collect();
-    let mut nlp =
-        SteadyNlp::new(code, cost, &fixed, &guess).ok_or("the model has no DAE equations")?;
-    if cost.is_none() {
-        degrees_of_freedom(m, &nlp, &fixed)?;
-    }
+    let mut nlp = nmpcc::pipeline::steady_nlp(&compiled.code, args.objective.as_deref(), &fixed)?;
     if let Some(path) = &args.nl {
         write(path, nlp.to_nl())?;
     }
@@ -63,25 +43,7 @@ pub fn run(args: Args) -> Result<bool, String> {
     let sol = nmpcc::solve::solve(&mut nlp, &sopts, None);
     let values = nlp.values(&sol.x);
     if args.json {
-        let vals: serde_json::Map<String, serde_json::Value> = m
-            .vars
-            .iter()
-            .zip(&values)
-            .map(|(v, x)| (v.name.clone(), serde_json::json!(x)))
-            .collect();
-        let units: serde_json::Map<String, serde_json::Value> = m
-            .vars
-            .iter()
-            .filter_map(|v| {
-                v.unit
-                    .as_ref()
-                    .map(|u| (v.name.clone(), serde_json::json!(u)))
-            })
-            .collect();
-        println!(
-            "{}",
-            serde_json::json!({"status": sol.status, "objective": sol.objective, "iterations": sol.iterations, "values": vals, "units": units})
-        );
+        println!("{}", report::steady_json(m, &sol, &values));
     } else {
         println!("status: {}", report::status_text(&sol));
         println!("objective: {}", report::number(sol.objective));
@@ -105,47 +67,18 @@ pub fn run(args: Args) -> Result<bool, String> {
 
 /// `--fix NAME=VALUE`s as (variable, value).
 fn parse_fixed(m: &Model, fix: &[String]) -> Result<Vec<(VarId, f64)>, String> {
-    fix.iter()
+    let named = fix
+        .iter()
         .map(|f| {
             let (name, value) = f
                 .split_once('=')
                 .ok_or_else(|| format!("--fix {f}: expected NAME=VALUE"))?;
-            let v = m
-                .var_by_name(name.trim())
-                .ok_or_else(|| format!("--fix {f}: the model has no variable `{name}`"))?;
             let x: f64 = value
                 .trim()
                 .parse()
                 .map_err(|_| format!("--fix {f}: `{value}` is not a number"))?;
-            Ok((v, x))
+            Ok((name.trim().to_string(), x))
         })
-        .collect()
-}
-
-/// An equilibrium without an objective must leave no degrees of freedom:
-/// otherwise the solver returns an arbitrary one of many. Refuses, naming
-/// the controls left free.
-fn degrees_of_freedom(m: &Model, nlp: &SteadyNlp, fixed: &[(VarId, f64)]) -> Result<(), String> {
-    let equations = nlp.equations();
-    let (xl, xu, _, _) = nlp.bounds();
-    let unknowns = (0..nlp.n()).filter(|&j| xl[j] < xu[j]).count();
-    let free = unknowns.saturating_sub(equations);
-    if free == 0 {
-        return Ok(());
-    }
-    let controls: Vec<String> = m
-        .vars_of(VarKind::Control)
-        .filter(|(v, _)| !fixed.iter().any(|(f, _)| f == v))
-        .map(|(_, var)| var.name.clone())
-        .collect();
-    let setpoint = match &m.setpoint {
-        Some(SetpointSpec::Steady { .. }) => {
-            " (the model's own `setpoint = steady(...)` says how its setpoint is found: `nmpcc compile FILE` prints it)"
-        }
-        _ => "",
-    };
-    Err(format!(
-        "the steady state has {free} degree(s) of freedom left ({unknowns} unknowns, {equations} equations; free controls: {}): fix them with --fix NAME=VALUE, or choose the best with --objective COST{setpoint}",
-        if controls.is_empty() { "none".to_string() } else { controls.join(", ") }
-    ))
+        .collect::<Result<Vec<_>, String>>()?;
+    nmpcc::pipeline::fixed_values(m, &named).map_err(|e| format!("--fix: {e}"))
 }

@@ -957,3 +957,42 @@ pub fn regularization_text(
     );
     out
 }
+
+/// `nmpcc steady --json` (and Python's `steady`): status, objective,
+/// iterations, every variable's value by name and the declared units.
+pub fn steady_json(
+    model: &Model,
+    sol: &crate::solve::Solution,
+    values: &[f64],
+) -> serde_json::Value {
+    let vals: serde_json::Map<String, serde_json::Value> = model
+        .vars
+        .iter()
+        .zip(values)
+        .map(|(v, x)| (v.name.clone(), serde_json::json!(x)))
+        .collect();
+    let units: serde_json::Map<String, serde_json::Value> = model
+        .vars
+        .iter()
+        .filter_map(|v| {
+            v.unit
+                .as_ref()
+                .map(|u| (v.name.clone(), serde_json::json!(u)))
+        })
+        .collect();
+    serde_json::json!({"status": sol.status, "objective": sol.objective, "iterations": sol.iterations, "values": vals, "units": units})
+}
+
+/// `nmpcc solve --scenario S --json` (and Python's `solve`): the solver's
+/// result, the NLP's sizes and the predicted trajectory by name.
+pub fn scenario_solution_json(
+    nlp: &crate::transcribe::CollocatedNlp,
+    sol: &crate::solve::Solution,
+) -> serde_json::Value {
+    let (states, controls) = nlp.trajectory(&sol.x);
+    let (state_names, control_names) = (nlp.state_names(), nlp.control_names());
+    let mut v = solver_json(sol, sol.objective);
+    v["nlp"] = serde_json::json!(nlp.sizes());
+    v["trajectory"] = trajectory_json(&state_names, &control_names, &states, &controls);
+    v
+}
