@@ -180,7 +180,7 @@ class Model:
         warm = None
         if start is not None:
             warm = (list(start.x), list(start.lam), list(start.z_lower), list(start.z_upper))
-        text, x, lam, zl, zu = self._native.solve(
+        text, (x, lam, zl, zu) = self._native.solve(
             scenario, warm, _options(options), _pairs(overrides), samples, _bound(bound)
         )
         return Solution(json.loads(text), x, lam, zl, zu)

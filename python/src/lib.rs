@@ -24,6 +24,9 @@ use pyo3::prelude::*;
 /// Settings a caller passes by name, as text (the Python half writes them).
 type Pairs = Vec<(String, String)>;
 
+/// An NLP's primal and dual values: x, lambda, z_lower, z_upper.
+type Point = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
+
 /// A Python exception of the pure-Python module `nmpcc.errors` (classes
 /// with attributes a user can read: file, line, column, diagnostics).
 fn python_error<'py>(
@@ -65,18 +68,24 @@ fn compile(
     let p = path.to_string();
     let (compiled, warnings) = py.detach(move || {
         let c = lang::compile_text(&p, text, &opts);
-        let located: Vec<diag::DiagnosticJson> =
-            c.diags.iter().map(|d| diag::to_json(&c.sources, d)).collect();
+        let located: Vec<diag::DiagnosticJson> = c
+            .diags
+            .iter()
+            .map(|d| diag::to_json(&c.sources, d))
+            .collect();
         let rendered = diag::render(&c.sources, &c.diags, false);
-        let built = c.model.map(|m| {
-            CompiledModel::new(m, c.sources, true).map_err(|e| e.to_string())
-        });
+        let built = c
+            .model
+            .map(|m| CompiledModel::new(m, c.sources, true).map_err(|e| e.to_string()));
         let warnings: Vec<String> = located
             .iter()
             .filter(|d| d.severity != diag::Severity::Error)
             .map(|d| format!("{}:{}:{}: {}", d.file, d.line, d.column, d.message))
             .collect();
-        (built.map(|b| b.map(|m| (m, warnings.clone()))), (located, rendered))
+        (
+            built.map(|b| b.map(|m| (m, warnings.clone()))),
+            (located, rendered),
+        )
     });
     match compiled {
         Some(Ok((m, w))) => Ok((m, w)),
@@ -174,7 +183,11 @@ fn solver_options(
     Ok(opts)
 }
 
-fn region_source(seed: Option<u64>, samples: Option<usize>, bound: Option<(f64, f64)>) -> RegionSource {
+fn region_source(
+    seed: Option<u64>,
+    samples: Option<usize>,
+    bound: Option<(f64, f64)>,
+) -> RegionSource {
     match bound {
         Some((m, q)) => RegionSource::Bound { m, q },
         None => RegionSource::Sample {
@@ -222,7 +235,8 @@ impl Model {
     fn summary_json(&self, py: Python<'_>) -> PyResult<String> {
         use nmpcc::model::VarKind;
         let m = self.compiled.model();
-        let names = |kind| -> Vec<String> { m.vars_of(kind).map(|(_, v)| v.name.clone()).collect() };
+        let names =
+            |kind| -> Vec<String> { m.vars_of(kind).map(|(_, v)| v.name.clone()).collect() };
         let units: serde_json::Map<String, serde_json::Value> = m
             .vars
             .iter()
@@ -265,8 +279,9 @@ impl Model {
     ) -> PyResult<String> {
         let m = self.compiled.model();
         let fixed = nmpcc::pipeline::fixed_values(m, &fix).map_err(|e| text_error(py, e))?;
-        let mut nlp = nmpcc::pipeline::steady_nlp(&self.compiled.code, objective.as_deref(), &fixed)
-            .map_err(|e| text_error(py, e))?;
+        let mut nlp =
+            nmpcc::pipeline::steady_nlp(&self.compiled.code, objective.as_deref(), &fixed)
+                .map_err(|e| text_error(py, e))?;
         let opts = solver_options(py, Default::default(), &self.compiled, None, &options)?;
         let (sol, values) = py.detach(|| {
             let sol = solve::solve(&mut nlp, &opts, None);
@@ -288,7 +303,9 @@ impl Model {
         overrides: Pairs,
     ) -> PyResult<String> {
         let (compiled, name) = self.scenario_model(py, scenario, &overrides)?;
-        let sc = compiled.scenario(&name).map_err(|e| failed(py, &compiled, e))?;
+        let sc = compiled
+            .scenario(&name)
+            .map_err(|e| failed(py, &compiled, e))?;
         let spec = nmpcc::transcribe::scenario::ocp_spec(&compiled.code, sc)
             .map_err(|e| failed(py, &compiled, e))?;
         if spec.qih().is_none() {
@@ -299,10 +316,12 @@ impl Model {
         }
         let source = region_source(seed, samples, bound);
         let found = py.detach(|| {
-            let region = nmpcc::pipeline::terminal_region(&compiled.code, sc, &spec, &source, &|| {})?
-                .ok_or_else(|| nmpcc::Error::new("no QIH terminal conditions"))?;
-            let later = nmpcc::control::terminal::along_schedule(&compiled.code, sc, &spec, &region)
-                .map_err(nmpcc::Error::new)?;
+            let region =
+                nmpcc::pipeline::terminal_region(&compiled.code, sc, &spec, &source, &|| {})?
+                    .ok_or_else(|| nmpcc::Error::new("no QIH terminal conditions"))?;
+            let later =
+                nmpcc::control::terminal::along_schedule(&compiled.code, sc, &spec, &region)
+                    .map_err(nmpcc::Error::new)?;
             report::terminal::region_json(&region, &later).map_err(nmpcc::Error::new)
         });
         let v = found.map_err(|e| failed(py, &compiled, e))?;
@@ -317,21 +336,35 @@ impl Model {
         &self,
         py: Python<'_>,
         scenario: &str,
-        start: Option<(Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>)>,
+        start: Option<Point>,
         options: Pairs,
         overrides: Pairs,
         samples: Option<usize>,
         bound: Option<(f64, f64)>,
-    ) -> PyResult<(String, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>)> {
-        let (compiled, problem) =
-            self.problem(py, scenario, &overrides, region_source(None, samples, bound))?;
+    ) -> PyResult<(String, Point)> {
+        let (compiled, problem) = self.problem(
+            py,
+            scenario,
+            &overrides,
+            region_source(None, samples, bound),
+        )?;
         let mut nlp = problem.nlp().map_err(|e| text_error(py, e))?;
-        let mut opts =
-            solver_options(py, Default::default(), &compiled, Some(&problem.scenario), &options)?;
+        let mut opts = solver_options(
+            py,
+            Default::default(),
+            &compiled,
+            Some(&problem.scenario),
+            &options,
+        )?;
         let warm = match start {
             Some((x, lambda, z_lower, z_upper)) => {
                 let (n, m) = (nlp.n(), nlp.m());
-                let sizes = [("x", x.len(), n), ("lambda", lambda.len(), m), ("z_lower", z_lower.len(), n), ("z_upper", z_upper.len(), n)];
+                let sizes = [
+                    ("x", x.len(), n),
+                    ("lambda", lambda.len(), m),
+                    ("z_lower", z_lower.len(), n),
+                    ("z_upper", z_upper.len(), n),
+                ];
                 if let Some((what, got, want)) = sizes.iter().find(|(_, g, w)| g != w) {
                     return Err(PyValueError::new_err(format!(
                         "start: `{what}` has {got} values, the NLP needs {want}: was it solved for this scenario and these overrides?"
@@ -351,7 +384,7 @@ impl Model {
         };
         let sol = py.detach(|| solve::solve(&mut nlp, &opts, warm.as_ref()));
         let json = json_text(py, &report::scenario_solution_json(&nlp, &sol))?;
-        Ok((json, sol.x, sol.lambda, sol.z_lower, sol.z_upper))
+        Ok((json, (sol.x, sol.lambda, sol.z_lower, sol.z_upper)))
     }
 
     /// `nmpcc simulate --scenario S`: the summary (stdout's JSON), the run
@@ -371,8 +404,12 @@ impl Model {
         samples: Option<usize>,
         bound: Option<(f64, f64)>,
     ) -> PyResult<(String, String, String)> {
-        let (compiled, problem) =
-            self.problem(py, scenario, &overrides, region_source(seed, samples, bound))?;
+        let (compiled, problem) = self.problem(
+            py,
+            scenario,
+            &overrides,
+            region_source(seed, samples, bound),
+        )?;
         let mut settings = LoopSettings {
             steps,
             seed,
@@ -416,8 +453,12 @@ impl Model {
         samples: Option<usize>,
         bound: Option<(f64, f64)>,
     ) -> PyResult<Controller> {
-        let (compiled, problem) =
-            self.problem(py, scenario, &overrides, region_source(None, samples, bound))?;
+        let (compiled, problem) = self.problem(
+            py,
+            scenario,
+            &overrides,
+            region_source(None, samples, bound),
+        )?;
         let mut settings = LoopSettings::default();
         let base = std::mem::take(&mut settings.solver);
         settings.solver = solver_options(py, base, &compiled, Some(&problem.scenario), &options)?;
@@ -458,8 +499,12 @@ impl Model {
         samples: Option<usize>,
         bound: Option<(f64, f64)>,
     ) -> PyResult<Nlp> {
-        let (_, problem) =
-            self.problem(py, scenario, &overrides, region_source(None, samples, bound))?;
+        let (_, problem) = self.problem(
+            py,
+            scenario,
+            &overrides,
+            region_source(None, samples, bound),
+        )?;
         let nlp = problem.nlp().map_err(|e| text_error(py, e))?;
         Ok(Nlp { nlp })
     }
@@ -499,12 +544,21 @@ impl Controller {
     /// `z` where known): the step's record as JSON text, and the applied
     /// move's values (per collocation point with `controls = points`).
     #[pyo3(signature = (x, z = None))]
-    fn step(&mut self, py: Python<'_>, x: Vec<f64>, z: Option<Vec<f64>>) -> PyResult<(String, Vec<f64>)> {
+    fn step(
+        &mut self,
+        py: Python<'_>,
+        x: Vec<f64>,
+        z: Option<Vec<f64>>,
+    ) -> PyResult<(String, Vec<f64>)> {
         let cell = &mut self.cell;
         let stepped: Result<StepRecord, LoopError> =
             py.detach(|| cell.with_dependent_mut(|_, c| c.step(&x, z.as_deref())));
         let record = stepped.map_err(|e| failed(py, &self.compiled, e))?;
-        let applied = record.plan.first().cloned().unwrap_or_else(|| record.u.clone());
+        let applied = record
+            .plan
+            .first()
+            .cloned()
+            .unwrap_or_else(|| record.u.clone());
         Ok((json_text(py, &record)?, applied))
     }
 
@@ -538,7 +592,8 @@ impl Plant {
         d: Option<Vec<f64>>,
     ) -> PyResult<(Vec<f64>, Vec<f64>)> {
         let cell = &mut self.cell;
-        let next = py.detach(|| cell.with_dependent_mut(|_, s| s.step(&x, &z, t, &u, d.as_deref())));
+        let next =
+            py.detach(|| cell.with_dependent_mut(|_, s| s.step(&x, &z, t, &u, d.as_deref())));
         next.map_err(|e| failed(py, &self.compiled, e))
     }
 
@@ -609,11 +664,15 @@ impl Nlp {
     }
 
     fn variable_names(&self) -> Vec<String> {
-        (0..self.nlp.n()).map(|j| self.nlp.variable_name(j)).collect()
+        (0..self.nlp.n())
+            .map(|j| self.nlp.variable_name(j))
+            .collect()
     }
 
     fn constraint_names(&self) -> Vec<String> {
-        (0..self.nlp.m()).map(|i| self.nlp.constraint_name(i)).collect()
+        (0..self.nlp.m())
+            .map(|i| self.nlp.constraint_name(i))
+            .collect()
     }
 
     /// The NLP as AMPL's text `.nl` (what `compile --emit nl` writes).
