@@ -195,6 +195,17 @@ impl ScenarioProblem {
         Self::from_spec(&compiled.code, scenario, spec, how)?.with_plant_of(compiled)
     }
 
+    /// Scenario `name` for its plant alone ([`simulator`](Self::simulator)):
+    /// without its terminal conditions, so that no region is sampled for a
+    /// controller that will not run.
+    pub fn for_plant(compiled: &CompiledModel, name: &str) -> Result<ScenarioProblem, Error> {
+        let scenario = compiled.scenario(name)?.clone();
+        let mut spec = ocp_spec(&compiled.code, &scenario)?;
+        spec.terminal = crate::transcribe::TerminalCondition::Free;
+        Self::from_spec(&compiled.code, scenario, spec, &Prepare::default())?
+            .with_plant_of(compiled)
+    }
+
     /// The plant the scenario asks for: with `plant_params`, `compiled`'s
     /// model compiled again with them ([`mismatched_plant`]); else as it is.
     /// Every way to a closed loop ends here, so that a mismatch is never

@@ -65,37 +65,24 @@ fn compile(
     let opts = lang::Options {
         overrides: params.to_vec(),
     };
-    let p = path.to_string();
-    let (compiled, warnings) = py.detach(move || {
-        let c = lang::compile_text(&p, text, &opts);
-        let located: Vec<diag::DiagnosticJson> = c
-            .diags
-            .iter()
-            .map(|d| diag::to_json(&c.sources, d))
-            .collect();
+    let c = py.detach(|| lang::compile_text(path, text, &opts));
+    let located: Vec<diag::DiagnosticJson> = c
+        .diags
+        .iter()
+        .map(|d| diag::to_json(&c.sources, d))
+        .collect();
+    let Some(model) = c.model else {
         let rendered = diag::render(&c.sources, &c.diags, false);
-        let built = c
-            .model
-            .map(|m| CompiledModel::new(m, c.sources, true).map_err(|e| e.to_string()));
-        let warnings: Vec<String> = located
-            .iter()
-            .filter(|d| d.severity != diag::Severity::Error)
-            .map(|d| format!("{}:{}:{}: {}", d.file, d.line, d.column, d.message))
-            .collect();
-        (
-            built.map(|b| b.map(|m| (m, warnings.clone()))),
-            (located, rendered),
-        )
-    });
-    match compiled {
-        Some(Ok((m, w))) => Ok((m, w)),
-        Some(Err(e)) => Err(text_error(py, e)),
-        None => {
-            let (located, rendered) = warnings;
-            let json = serde_json::to_string(&located).map_err(|e| text_error(py, e))?;
-            Err(python_error(py, "ModelError", (rendered, json)))
-        }
-    }
+        let json = serde_json::to_string(&located).map_err(|e| text_error(py, e))?;
+        return Err(python_error(py, "ModelError", (rendered, json)));
+    };
+    let warnings = located
+        .iter()
+        .map(|d| format!("{}:{}:{}: {}", d.file, d.line, d.column, d.message))
+        .collect();
+    let sources = c.sources;
+    let compiled = py.detach(|| CompiledModel::new(model, sources, true));
+    Ok((compiled.map_err(|e| text_error(py, e))?, warnings))
 }
 
 /// A compiled model: its file's text and parameter values are kept, so that
@@ -472,9 +459,9 @@ impl Model {
     /// The scenario's plant simulator, one step at a time.
     #[pyo3(signature = (scenario, overrides = Vec::new()))]
     fn plant(&self, py: Python<'_>, scenario: &str, overrides: Pairs) -> PyResult<Plant> {
-        // The plant needs no terminal region: skip the sampling.
-        let no_region = RegionSource::Bound { m: 1.0, q: 2.0 };
-        let (compiled, problem) = self.problem(py, scenario, &overrides, no_region)?;
+        let (compiled, name) = self.scenario_model(py, scenario, &overrides)?;
+        let problem = py.detach(|| ScenarioProblem::for_plant(&compiled, &name));
+        let problem = problem.map_err(|e| failed(py, &compiled, e))?;
         let step = problem.spec.step;
         let x0 = problem.spec.x0.clone();
         let cell = PlantCell::try_new((problem, LoopSettings::default()), |(problem, settings)| {

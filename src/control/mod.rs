@@ -4,9 +4,12 @@
 //! by `pipeline`.
 
 pub mod closed_loop;
+pub mod iss;
+pub mod lp;
 pub mod open_loop;
 pub mod plant;
 pub mod regularize;
+pub mod sampling;
 pub mod terminal;
 
 /// A standard normal draw (Box-Muller; 1 - u keeps the logarithm finite). The

@@ -19,8 +19,7 @@ use crate::model::{Model, Scenario, Scheduled, SetpointSpec, SigmaRule, VarId, V
 use crate::transcribe::scenario::{base_values, point_values, stage_costs};
 use crate::transcribe::{OcpSpec, QihSettings, TerminalSpec};
 use nalgebra::{DMatrix, DVector};
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use rand::Rng;
 use serde::Serialize;
 
 /// The quadratic stage cost around the setpoint: L = dx'Q dx + du'R du.
@@ -100,43 +99,26 @@ pub fn c_f(sigma: f64, lambda_max: f64, lambda_min: f64, m: f64, q: f64) -> f64 
 /// with the least total slack (an LP solved by clarabel). q >= Q_MIN keeps
 /// eq. 4.16's exponent 1/(q - 1) finite.
 pub fn fit_bound(points: &[(f64, f64)]) -> Result<(f64, f64), String> {
-    use clarabel::algebra::CscMatrix;
-    use clarabel::solver::SupportedConeT::NonnegativeConeT;
-    use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus};
+    use super::lp::{minimize, Row};
     if points.len() < 2 {
         return Err("the bound needs at least two simulated samples".into());
     }
     let n = points.len() as f64;
     let mean_l = points.iter().map(|p| p.0).sum::<f64>() / n;
     // Variables (ln M, q). Rows: -lnM - q l_i <= -y_i, and -q <= -Q_MIN.
-    let m = points.len() + 1;
-    let (mut rows, mut cols, mut vals) = (Vec::new(), Vec::new(), Vec::new());
-    let mut b = Vec::with_capacity(m);
-    for (i, &(l, y)) in points.iter().enumerate() {
-        rows.extend([i, i]);
-        cols.extend([0, 1]);
-        vals.extend([-1.0, -l]);
-        b.push(-y);
-    }
-    rows.push(points.len());
-    cols.push(1);
-    vals.push(-1.0);
-    b.push(-Q_MIN);
-    let a = CscMatrix::new_from_triplets(m, 2, rows, cols, vals);
-    let p = CscMatrix::zeros((2, 2));
-    let c = [1.0, mean_l];
-    let settings = DefaultSettingsBuilder::default()
-        .verbose(false)
-        .build()
-        .map_err(|e| format!("clarabel settings: {e:?}"))?;
-    let mut solver = DefaultSolver::new(&p, &c, &a, &b, &[NonnegativeConeT(m)], settings)
-        .map_err(|e| format!("clarabel: {e:?}"))?;
-    solver.solve();
-    match solver.solution.status {
-        SolverStatus::Solved | SolverStatus::AlmostSolved => {}
-        s => return Err(format!("the bound's LP ended {s:?}")),
-    }
-    let (ln_m, q) = (solver.solution.x[0], solver.solution.x[1]);
+    let mut rows: Vec<Row> = points
+        .iter()
+        .map(|&(l, y)| Row {
+            a: vec![(0, -1.0), (1, -l)],
+            b: -y,
+        })
+        .collect();
+    rows.push(Row {
+        a: vec![(1, -1.0)],
+        b: -Q_MIN,
+    });
+    let x = minimize(&[1.0, mean_l], &rows).map_err(|e| format!("the bound's {e}"))?;
+    let (ln_m, q) = (x[0], x[1]);
     // The LP is solved to a tolerance: lift ln M so that every sample is covered.
     let lift = points
         .iter()
@@ -409,79 +391,50 @@ pub(crate) fn sample_nonlinearity(
     sampling: &Sampling,
     progress: &(dyn Fn() + Sync),
 ) -> Result<(Vec<(f64, f64)>, usize), String> {
-    let threads = sampling.threads.max(1).min(sampling.count.max(1));
     let model: &Model = &code.model;
     let xs = values_of(model, setpoint, VarKind::State);
     let us = values_of(model, setpoint, VarKind::Control);
     let zs = values_of(model, setpoint, VarKind::Algebraic);
     let controls: Vec<VarId> = model.vars_of(VarKind::Control).map(|(v, _)| v).collect();
     let nx = xs.len();
-    type Found = (Vec<(usize, f64, f64)>, usize);
-    let work = |first: usize, stride: usize| -> Result<Found, String> {
+    let set = super::sampling::SampleSet {
+        seed: sampling.seed,
+        count: sampling.count,
+    };
+    let init = || -> Result<Plant, String> {
         let mut plant = Plant::new(code).map_err(|e| e.0)?;
         set_inputs(model, &mut plant, setpoint);
-        let opts = PlantOptions::default();
-        let (mut points, mut failed) = (Vec::new(), 0usize);
-        let mut i = first;
-        while i < sampling.count {
-            // One stream per sample: the set of samples does not depend on the
-            // number of threads.
-            let mut rng = ChaCha8Rng::seed_from_u64(sampling.seed);
-            rng.set_stream(i as u64);
-            let dir = DVector::from_fn(nx, |_, _| super::standard_normal(&mut rng));
-            let norm = dir.norm().max(1e-300);
-            // |x| log-uniform over three decades: the fit needs every scale.
-            let radius = sampling.radius * 10f64.powf(-3.0 * rng.gen::<f64>());
-            let d = dir * (radius / norm);
-            let du = &lqr.k * &d;
-            for (c, v) in controls.iter().enumerate() {
-                plant.set_input(*v, us[c] - du[c]);
-            }
-            let x0: Vec<f64> = (0..nx).map(|s| xs[s] + d[s]).collect();
-            match plant.integrate(&x0, &zs, step, &opts) {
-                Ok(next) => {
-                    let lin = &lqr.a_k * &d;
-                    let phi = (0..nx)
-                        .map(|s| (next.x[s] - xs[s] - lin[s]).powi(2))
-                        .sum::<f64>()
-                        .sqrt();
-                    if phi > 0.0 && phi.is_finite() {
-                        points.push((i, d.norm().ln(), phi.ln()));
-                    } else {
-                        failed += 1;
-                    }
-                }
-                Err(_) => failed += 1,
-            }
-            progress();
-            i += stride;
-        }
-        Ok((points, failed))
+        Ok(plant)
     };
-    let results: Vec<Result<Found, String>> = std::thread::scope(|scope| {
-        let handles: Vec<_> = (0..threads)
-            .map(|t| {
-                let work = &work;
-                scope.spawn(move || work(t, threads))
-            })
-            .collect();
-        handles
-            .into_iter()
-            .map(|h| {
-                h.join()
-                    .unwrap_or_else(|_| Err("a sampling thread panicked".into()))
-            })
-            .collect()
-    });
-    let (mut points, mut failed) = (Vec::new(), 0);
-    for r in results {
-        let (p, f) = r?;
-        points.extend(p);
-        failed += f;
-    }
+    let opts = PlantOptions::default();
+    // One sample: (ln|x - x_ss|, ln|phi|), or None where the plant failed.
+    let job = |plant: &mut Plant, i: usize| -> Option<(f64, f64)> {
+        let mut rng = set.rng(i);
+        let dir = DVector::from_fn(nx, |_, _| super::standard_normal(&mut rng));
+        let norm = dir.norm().max(1e-300);
+        // |x| log-uniform over three decades: the fit needs every scale.
+        let radius = sampling.radius * 10f64.powf(-3.0 * rng.gen::<f64>());
+        let d = dir * (radius / norm);
+        let du = &lqr.k * &d;
+        for (c, v) in controls.iter().enumerate() {
+            plant.set_input(*v, us[c] - du[c]);
+        }
+        let x0: Vec<f64> = (0..nx).map(|s| xs[s] + d[s]).collect();
+        let next = plant.integrate(&x0, &zs, step, &opts).ok()?;
+        let lin = &lqr.a_k * &d;
+        let phi = (0..nx)
+            .map(|s| (next.x[s] - xs[s] - lin[s]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        (phi > 0.0 && phi.is_finite()).then(|| (d.norm().ln(), phi.ln()))
+    };
+    let indices: Vec<usize> = (0..sampling.count).collect();
+    let done = |_: usize, _: &Option<(f64, f64)>| progress();
+    let results = super::sampling::run(&indices, sampling.threads, &init, &job, &done)?;
+    let failed = results.iter().filter(|(_, r)| r.is_none()).count();
     // In sample order, so that the fit does not depend on the thread count.
-    points.sort_by_key(|p| p.0);
-    Ok((points.into_iter().map(|(_, l, y)| (l, y)).collect(), failed))
+    let points = results.into_iter().filter_map(|(_, r)| r).collect();
+    Ok((points, failed))
 }
 
 /// The LQR data at a setpoint: the plant's one-step map linearized there, Q
