@@ -299,6 +299,20 @@ impl ScenarioProblem {
         )
     }
 
+    /// The open-loop NLPs of ISS sampling (thesis 3.4): this problem's,
+    /// from sampled initial states, solved with `options`.
+    pub fn iss_sampler<'p>(
+        &'p self,
+        options: &'p crate::solve::Options,
+    ) -> crate::control::iss::Sampler<'p> {
+        crate::control::iss::Sampler {
+            model: &self.model,
+            controller: &self.controller,
+            spec: &self.spec,
+            options,
+        }
+    }
+
     /// The plant of [`closed_loop`](Self::closed_loop), one step at a time.
     pub fn simulator<'p>(
         &'p self,

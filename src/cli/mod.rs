@@ -9,6 +9,7 @@ mod compare;
 mod compile;
 mod eval;
 mod inspect;
+mod iss;
 mod lqr;
 mod realtime;
 mod regularize;
@@ -64,6 +65,11 @@ enum Command {
     Compare(compare::Args),
     /// Evaluate residuals, Jacobians and Hessians at a point given by name (JSON)
     Eval(eval::Args),
+    /// ISS bounds of a scenario's NMPC (thesis 3.4): sample initial states,
+    /// solve the open-loop NLP at each (every core; --shard K/N, resumable
+    /// --out), fit alpha1, alpha2, alpha3 and l_V, and print gamma, b, beta
+    /// and k_0 for each eps1; or the bounds of given fits (--params)
+    Iss(Box<iss::Args>),
 }
 
 /// Run a parsed command line: `Ok(false)` when the command ran and failed
@@ -81,6 +87,7 @@ pub fn run(cli: Cli) -> Result<bool, String> {
         Command::Regularize(a) => regularize::run(a),
         Command::Compare(a) => compare::run(a),
         Command::Eval(a) => eval::run(a),
+        Command::Iss(a) => iss::run(*a),
     }
 }
 
@@ -91,7 +98,7 @@ struct ModelArgs {
     params: Vec<String>,
 }
 
-#[derive(clap::Args, Clone, Copy)]
+#[derive(clap::Args, Clone, Copy, Default)]
 struct NlpArgs {
     /// Keep every algebraic variable in the NLP (default: explicit, unbounded
     /// ones such as `V[i] = VB` are substituted where they are used)

@@ -316,7 +316,7 @@ pub type LoopError = crate::Error;
 
 /// Evaluates a cost kernel at a plant point (state, algebraics, controls,
 /// disturbances) against a setpoint.
-struct CostEval<'a> {
+pub(crate) struct CostEval<'a> {
     model: &'a Model,
     set: &'a KernelSet,
     ev: &'a Evaluator,
@@ -325,7 +325,7 @@ struct CostEval<'a> {
 }
 
 impl<'a> CostEval<'a> {
-    fn new(code: &'a ModelCode) -> CostEval<'a> {
+    pub(crate) fn new(code: &'a ModelCode) -> CostEval<'a> {
         CostEval {
             model: &code.model,
             set: &code.set,
@@ -337,7 +337,7 @@ impl<'a> CostEval<'a> {
 
     /// `values`: every model variable; `setpoint`: every model variable;
     /// no move (`delta()` = 0).
-    fn eval(&mut self, kernel: KernelId, values: &[f64], setpoint: &[f64]) -> f64 {
+    pub(crate) fn eval(&mut self, kernel: KernelId, values: &[f64], setpoint: &[f64]) -> f64 {
         self.eval_moved(kernel, values, values, setpoint)
     }
 

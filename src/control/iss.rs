@@ -19,6 +19,9 @@
 
 use serde::Serialize;
 
+mod samples;
+pub use samples::{quadratic_alpha3, IssSample, Sampler, StateBox};
+
 /// α(s) = n·s^mu.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct PowerLaw {
@@ -446,6 +449,151 @@ pub fn local_slopes(
     }
     Ok(out)
 }
+
+/// What the bounds are computed for, besides the fits.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    pub eps1: Vec<f64>,
+    pub eps2: f64,
+    pub w_bar: f64,
+    pub l_w: f64,
+    pub sigmas: Vec<Sigma>,
+    pub beta: BetaForm,
+    /// |x_0 − x_ss| of the β curve, and its length.
+    pub x0: f64,
+    pub steps: usize,
+}
+
+/// γ, b and β for one ε1 and σ form; `error` where there is no bound.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BoundRow {
+    pub eps1: f64,
+    pub sigma: Sigma,
+    pub r_star: Option<f64>,
+    pub b: Option<f64>,
+    pub gamma: Option<f64>,
+    pub k0: Option<usize>,
+    pub beta: Vec<f64>,
+    pub error: Option<String>,
+}
+
+/// The bounds of every ε1 and σ form from fits holding on |x| ≤ r_max.
+pub fn bounds(fits: &Fits, s: &Settings, r_max: f64) -> Vec<BoundRow> {
+    let mut rows = Vec::new();
+    for &sigma_form in &s.sigmas {
+        for &eps1 in &s.eps1 {
+            let settings = BoundSettings {
+                eps1,
+                eps2: s.eps2,
+                w_bar: s.w_bar,
+                l_w: s.l_w,
+                sigma: sigma_form,
+                r_max,
+            };
+            let (beta_curve, _) = beta(fits, eps1, s.eps2, s.x0, s.steps, s.beta, f64::NAN);
+            let row = match gamma(fits, &settings) {
+                Ok(g) => BoundRow {
+                    eps1,
+                    sigma: sigma_form,
+                    r_star: Some(g.r_star),
+                    b: Some(g.b),
+                    gamma: Some(g.gamma),
+                    k0: beta_curve.iter().position(|&b| b <= g.gamma),
+                    beta: beta_curve,
+                    error: None,
+                },
+                Err(e) => BoundRow {
+                    eps1,
+                    sigma: sigma_form,
+                    r_star: None,
+                    b: None,
+                    gamma: None,
+                    k0: None,
+                    beta: beta_curve,
+                    error: Some(e),
+                },
+            };
+            rows.push(row);
+        }
+    }
+    rows
+}
+
+/// Fits from samples: α1, α2 (and the samples on them), α3 (fitted, or the
+/// given one), the slope bound where the guaranteed σ needs it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SampleFits {
+    pub fits: Fits,
+    /// Sample indices (of the set) on α1's and α2's lines.
+    pub binding_alpha1: Vec<usize>,
+    pub binding_alpha2: Vec<usize>,
+    /// Samples solved, used (V_N > 0 off the setpoint), failed.
+    pub solved: usize,
+    pub used: usize,
+    pub failed: usize,
+    /// The largest |x − x_ss| of a used sample: where the fits hold.
+    pub r_max: f64,
+    /// (|x − x_ss|, local slope) per used sample, for the figure.
+    #[serde(skip)]
+    pub slopes: Vec<(f64, f64)>,
+}
+
+/// The fits of (3.12) from solved samples around `center`. `alpha3`: the
+/// given α3, or None to fit it to the first stage costs.
+pub fn fit_samples(
+    samples: &[IssSample],
+    center: &[f64],
+    alpha3: Option<PowerLaw>,
+    with_slope: bool,
+) -> Result<SampleFits, String> {
+    let solved: Vec<&IssSample> = samples.iter().filter(|s| s.status.is_success()).collect();
+    let used: Vec<&IssSample> = solved
+        .iter()
+        .copied()
+        .filter(|s| s.value > 0.0 && super::closed_loop::distance(&s.x, center) > 0.0)
+        .collect();
+    let log = |s: &IssSample, y: f64| (super::closed_loop::distance(&s.x, center).ln(), y.ln());
+    let points: Vec<(f64, f64)> = used.iter().map(|s| log(s, s.value)).collect();
+    let value_fit = fit_value_bounds(&points)?;
+    let alpha3 = match alpha3 {
+        Some(a) => a,
+        None => {
+            let firsts: Vec<(f64, f64)> = used
+                .iter()
+                .filter(|s| s.first_stage > 0.0)
+                .map(|s| log(s, s.first_stage))
+                .collect();
+            fit_lower(&firsts)?
+        }
+    };
+    let (slope, slopes) = if with_slope {
+        let states: Vec<Vec<f64>> = used.iter().map(|s| s.x.clone()).collect();
+        let values: Vec<f64> = used.iter().map(|s| s.value).collect();
+        let slopes = local_slopes(&states, &values, center, NEIGHBOURS)?;
+        (Some(fit_slope_bound(&slopes)?), slopes)
+    } else {
+        (None, Vec::new())
+    };
+    let index_of = |positions: &[usize]| positions.iter().map(|&j| used[j].index).collect();
+    Ok(SampleFits {
+        fits: Fits {
+            alpha1: value_fit.alpha1,
+            alpha2: value_fit.alpha2,
+            alpha3,
+            slope,
+        },
+        binding_alpha1: index_of(&value_fit.binding1),
+        binding_alpha2: index_of(&value_fit.binding2),
+        solved: solved.len(),
+        used: used.len(),
+        failed: samples.len() - solved.len(),
+        r_max: points.iter().map(|p| p.0.exp()).fold(0.0, f64::max),
+        slopes,
+    })
+}
+
+/// Neighbours of each sample in its local slope (thesis 3.5.2).
+pub const NEIGHBOURS: usize = 8;
 
 #[cfg(test)]
 mod tests {

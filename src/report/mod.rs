@@ -6,6 +6,7 @@ pub mod compare;
 pub mod eval;
 pub mod figure;
 pub mod horizon;
+pub mod iss;
 pub mod terminal;
 
 use crate::expr::kernel::{Kernel, KernelSet};

@@ -76,6 +76,23 @@ impl Status {
         }
     }
 
+    /// The status of a [`name`](Self::name) (files read back).
+    pub fn from_name(name: &str) -> Option<Status> {
+        const ALL: [Status; 10] = [
+            Status::Optimal,
+            Status::Acceptable,
+            Status::LocallyInfeasible,
+            Status::MaxIterations,
+            Status::MaxTime,
+            Status::RestorationFailed,
+            Status::LineSearchFailed,
+            Status::EvaluationError,
+            Status::SingularKkt,
+            Status::Stopped,
+        ];
+        ALL.into_iter().find(|s| s.name() == name)
+    }
+
     pub fn is_success(self) -> bool {
         matches!(self, Status::Optimal | Status::Acceptable)
     }

@@ -11,6 +11,7 @@ mod derivatives;
 mod diagnostics;
 mod external;
 mod inspect;
+mod iss;
 mod models;
 mod moves;
 mod mutation;
