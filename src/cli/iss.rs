@@ -3,13 +3,14 @@
 //! core, in shards, resumable), fit α1, α2, α3 and l_V, and compute γ, b, β
 //! and k_0 for each ε1 and σ form; or the bounds alone from given fits.
 
-use super::{compiled_model, progress_bar, read, scenario_solver, write, ModelArgs};
+use super::samples::{merged, read_set, Out, Reader};
+use super::{compiled_model, progress_bar, scenario_solver, ModelArgs};
 use nmpcc::control::iss::{self, BetaForm, BoundRow, Fits, IssSample, PowerLaw, SampleFits};
 use nmpcc::control::sampling::{self, SampleSet, Shard};
 use nmpcc::model::{Distribution, VarKind};
 use nmpcc::pipeline::{CompiledModel, ScenarioProblem};
-use nmpcc::report::iss::{self as out, SampleMeta};
-use std::io::Write;
+use nmpcc::report::iss as out;
+use nmpcc::report::samples::SampleMeta;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -208,13 +209,16 @@ impl Settings {
     }
 
     fn meta(&self, compiled: &CompiledModel, scenario: &str) -> SampleMeta {
-        SampleMeta {
-            model: compiled.model().name.clone(),
-            scenario: scenario.to_string(),
-            seed: self.set.seed,
-            count: self.set.count,
-            region: self.relative,
-        }
+        SampleMeta::new(
+            "iss",
+            &[
+                ("model", compiled.model().name.clone()),
+                ("scenario", scenario.to_string()),
+                ("seed", self.set.seed.to_string()),
+                ("count", self.set.count.to_string()),
+                ("region", self.relative.to_string()),
+            ],
+        )
     }
 }
 
@@ -294,14 +298,15 @@ fn samples(
     s: &Settings,
 ) -> Result<Option<Vec<IssSample>>, String> {
     let meta = s.meta(compiled, &problem.scenario.name);
+    let reader: Reader<'_, IssSample> = &out::read_samples;
     if !args.fit.is_empty() {
-        return merged(&args.fit, &meta).map(Some);
+        return merged(&args.fit, &meta, reader, |x| x.index).map(Some);
     }
     // A single solve's options (as `solve --scenario`), then the scenario's.
     let mut opts = nmpcc::solve::Options::default();
     scenario_solver(&compiled.sources, &problem.scenario, &mut opts)?;
     let mut have = match &args.out {
-        Some(p) if std::path::Path::new(p).exists() => read_set(p, &meta)?,
+        Some(p) if std::path::Path::new(p).exists() => read_set(p, &meta, reader)?,
         _ => Vec::new(),
     };
     let done: std::collections::HashSet<usize> = have.iter().map(|x| x.index).collect();
@@ -310,7 +315,11 @@ fn samples(
         .range(s.set.count)
         .filter(|i| !done.contains(i))
         .collect();
-    let writer = open_out(args.out.as_deref(), &meta, &state_names(problem), &have)?;
+    let header = out::samples_header(&meta, &state_names(problem));
+    let writer = match args.out.as_deref() {
+        Some(p) => Some(Out::create(p, &header, have.iter().map(out::sample_row))?),
+        None => None,
+    };
     let bar = progress_bar(
         todo.len() as u64,
         args.quiet,
@@ -320,11 +329,7 @@ fn samples(
     let started = std::time::Instant::now();
     let solved = sampler.solve(&s.set, &s.region, &todo, s.threads, &|x| {
         if let Some(w) = &writer {
-            if let Ok(mut f) = w.lock() {
-                let _ = f
-                    .write_all(out::sample_row(x).as_bytes())
-                    .and_then(|_| f.flush());
-            }
+            w.row(&out::sample_row(x));
         }
         bar.inc(1);
     });
@@ -371,67 +376,6 @@ fn state_names(problem: &ScenarioProblem) -> Vec<String> {
         .vars_of(VarKind::State)
         .map(|(_, v)| v.name.clone())
         .collect()
-}
-
-/// A samples file of this set, its complete lines kept.
-fn read_set(path: &str, meta: &SampleMeta) -> Result<Vec<IssSample>, String> {
-    let (theirs, samples) = out::read_samples(&read(path)?, path)?;
-    if &theirs != meta {
-        return Err(format!(
-            "{path} holds samples of another set ({theirs:?}); this run's is {meta:?}: give another --out, or the same --seed, --samples and --region"
-        ));
-    }
-    Ok(samples)
-}
-
-/// The output file, rewritten with the samples kept (a line cut short by a
-/// stopped run is dropped) and open to append.
-fn open_out(
-    path: Option<&str>,
-    meta: &SampleMeta,
-    states: &[String],
-    have: &[IssSample],
-) -> Result<Option<std::sync::Mutex<std::io::BufWriter<std::fs::File>>>, String> {
-    let Some(p) = path else {
-        return Ok(None);
-    };
-    let mut text = out::samples_header(meta, states);
-    for s in have {
-        text.push_str(&out::sample_row(s));
-    }
-    write(p, text)?;
-    let f = std::fs::OpenOptions::new()
-        .append(true)
-        .open(p)
-        .map_err(|e| format!("cannot write `{p}`: {e}"))?;
-    Ok(Some(std::sync::Mutex::new(std::io::BufWriter::new(f))))
-}
-
-/// Shard files of one set, merged by index (a sample in two files must be
-/// the same); a note if the union is not the whole set.
-fn merged(paths: &[String], meta: &SampleMeta) -> Result<Vec<IssSample>, String> {
-    let mut by_index = std::collections::BTreeMap::new();
-    for p in paths {
-        for s in read_set(p, meta)? {
-            if let Some(before) = by_index.get(&s.index) {
-                if before != &s {
-                    return Err(format!(
-                        "{p}: sample {} differs from the same sample in an earlier file",
-                        s.index
-                    ));
-                }
-            }
-            by_index.insert(s.index, s);
-        }
-    }
-    if by_index.len() < meta.count {
-        eprintln!(
-            "note: the files hold {} of the set's {} samples: the fit uses those",
-            by_index.len(),
-            meta.count
-        );
-    }
-    Ok(by_index.into_values().collect())
 }
 
 /// The closed loop's |x_k − x_ss| (with the scenario's noise).

@@ -13,6 +13,7 @@ mod iss;
 mod lqr;
 mod realtime;
 mod regularize;
+mod samples;
 mod simulate;
 mod solve;
 mod steady;

@@ -1,11 +1,13 @@
 //! `nmpcc terminal FILE --scenario S`: a scenario's QIH terminal region, and
 //! along its setpoint schedule.
 
-use super::{
-    compiled_model, pretty, region_source, samples_of, sampling_bar, write, Explain, ModelArgs,
-};
+use super::samples::{merged, read_set, Out, Reader};
+use super::{compiled_model, pretty, region_source, sampling_bar, write, Explain, ModelArgs};
+use nmpcc::control::sampling::{self, Shard};
+use nmpcc::control::terminal::{self, RegionSample, TerminalRegion};
 use nmpcc::pipeline::{self, RegionSource};
 use nmpcc::report;
+use nmpcc::report::samples::SampleMeta;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -39,6 +41,18 @@ pub struct Args {
     /// `B` = dx+/du (row-major lists of rows), for analyses of one's own
     #[arg(long, value_name = "FILE.json")]
     linearization: Option<String>,
+    /// Threads of the sampling (default: every core)
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Simulate only the K-th of N parts of the sample set (`--shard 3/100`); merge the files with --fit
+    #[arg(long, value_name = "K/N")]
+    shard: Option<String>,
+    /// Write the samples here as they are simulated; a file of the same sample set is resumed
+    #[arg(long, value_name = "FILE.csv")]
+    out: Option<String>,
+    /// The region from saved samples (one file or the shards of one set) instead of sampling
+    #[arg(long, value_name = "FILE.csv", num_args = 1..)]
+    fit: Vec<String>,
     #[arg(short, long)]
     quiet: bool,
     #[command(flatten)]
@@ -76,12 +90,18 @@ pub fn run(args: Args) -> Result<bool, String> {
         );
     }
     let source = region_source(args.seed, args.samples, args.bound.as_deref())?;
-    let bar = sampling_bar(samples_of(&spec, &source), args.quiet)?;
-    let region = pipeline::terminal_region(&compiled.code, sc, &spec, &source, &|| bar.inc(1));
-    bar.finish_and_clear();
-    let region = region
-        .explain(&compiled)?
-        .ok_or("no QIH terminal conditions")?;
+    let region = match source {
+        RegionSource::Bound { .. } => {
+            let region = pipeline::terminal_region(&compiled.code, sc, &spec, &source, &|| {});
+            region
+                .explain(&compiled)?
+                .ok_or("no QIH terminal conditions")?
+        }
+        RegionSource::Sample { .. } => match sampled_region(&args, &compiled, sc, &spec)? {
+            Some(region) => region,
+            None => return Ok(true),
+        },
+    };
     let m = compiled.model();
     if let Some(path) = &args.linearization {
         let v = report::terminal::linearization_json(
@@ -116,4 +136,86 @@ pub fn run(args: Args) -> Result<bool, String> {
         );
     }
     Ok(true)
+}
+
+/// The region from one-step simulations: sampled here (every core, or
+/// --threads; resuming --out), or merged from shard files (--fit). None
+/// when only a shard of the set was simulated.
+fn sampled_region(
+    args: &Args,
+    compiled: &nmpcc::pipeline::CompiledModel,
+    sc: &nmpcc::model::Scenario,
+    spec: &nmpcc::transcribe::OcpSpec,
+) -> Result<Option<TerminalRegion>, String> {
+    let code = &compiled.code;
+    let seed = args.seed.or(sc.seed).unwrap_or(0);
+    let threads = args.threads.unwrap_or_else(sampling::all_cores);
+    let plan = terminal::scenario_sampling(code, spec, seed, args.samples, threads)?;
+    let qih = spec.qih().ok_or("no QIH terminal conditions")?;
+    let meta = SampleMeta::new(
+        "terminal",
+        &[
+            ("model", compiled.model().name.clone()),
+            ("scenario", sc.name.clone()),
+            ("seed", seed.to_string()),
+            ("count", plan.count.to_string()),
+            ("radius", plan.radius.to_string()),
+            ("rho_x", qih.rho_x.to_string()),
+            ("rho_u", qih.rho_u.to_string()),
+        ],
+    );
+    let reader: Reader<'_, RegionSample> = &report::terminal::read_samples;
+    if !args.fit.is_empty() {
+        let samples = merged(&args.fit, &meta, reader, |s| s.index)?;
+        return terminal::scenario_region_from(code, spec, &samples).map(Some);
+    }
+    let shard = args
+        .shard
+        .as_deref()
+        .map(Shard::parse)
+        .transpose()?
+        .unwrap_or_default();
+    let mut have = match &args.out {
+        Some(p) if std::path::Path::new(p).exists() => read_set(p, &meta, reader)?,
+        _ => Vec::new(),
+    };
+    let done: std::collections::HashSet<usize> = have.iter().map(|s| s.index).collect();
+    let todo: Vec<usize> = shard
+        .range(plan.count)
+        .filter(|i| !done.contains(i))
+        .collect();
+    let writer = match args.out.as_deref() {
+        Some(p) => {
+            let kept = have.iter().map(report::terminal::sample_row);
+            Some(Out::create(
+                p,
+                &report::terminal::samples_header(&meta),
+                kept,
+            )?)
+        }
+        None => None,
+    };
+    let bar = sampling_bar(todo.len(), args.quiet)?;
+    let new = terminal::scenario_samples(code, spec, &plan, &todo, &|s| {
+        if let Some(w) = &writer {
+            w.row(&report::terminal::sample_row(s));
+        }
+        bar.inc(1);
+    });
+    bar.finish_and_clear();
+    have.extend(new?);
+    have.sort_by_key(|s| s.index);
+    if !shard.is_whole() {
+        let r = shard.range(plan.count);
+        eprintln!(
+            "shard {}/{}: samples {}..{} simulated{}; the region from the merged shards: --fit FILE...",
+            shard.k + 1,
+            shard.n,
+            r.start,
+            r.end,
+            args.out.as_deref().map(|p| format!(" into {p}")).unwrap_or_default()
+        );
+        return Ok(None);
+    }
+    terminal::scenario_region_from(code, spec, &have).map(Some)
 }

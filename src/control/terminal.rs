@@ -379,9 +379,9 @@ pub fn c_u(model: &Model, k: &DMatrix<f64>, setpoint: &[f64]) -> (f64, Option<St
         })
 }
 
-/// One-step simulations under the LQR law from sampled states: the points
-/// (ln|x - x_ss|, ln|phi|) and the number of samples the plant could not
-/// simulate. Runs on `threads` threads; `progress` is called once per sample.
+/// One-step simulations under the LQR law from the sampled states
+/// `indices` of the set, in index order. Runs on `threads` threads;
+/// `done` sees each sample as it finishes.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn sample_nonlinearity(
     code: &ModelCode,
@@ -389,8 +389,9 @@ pub(crate) fn sample_nonlinearity(
     step: f64,
     lqr: &Lqr,
     sampling: &Sampling,
-    progress: &(dyn Fn() + Sync),
-) -> Result<(Vec<(f64, f64)>, usize), String> {
+    indices: &[usize],
+    done: &(dyn Fn(&RegionSample) + Sync),
+) -> Result<Vec<RegionSample>, String> {
     let model: &Model = &code.model;
     let xs = values_of(model, setpoint, VarKind::State);
     let us = values_of(model, setpoint, VarKind::Control);
@@ -428,13 +429,21 @@ pub(crate) fn sample_nonlinearity(
             .sqrt();
         (phi > 0.0 && phi.is_finite()).then(|| (d.norm().ln(), phi.ln()))
     };
-    let indices: Vec<usize> = (0..sampling.count).collect();
-    let done = |_: usize, _: &Option<(f64, f64)>| progress();
-    let results = super::sampling::run(&indices, sampling.threads, &init, &job, &done)?;
-    let failed = results.iter().filter(|(_, r)| r.is_none()).count();
-    // In sample order, so that the fit does not depend on the thread count.
-    let points = results.into_iter().filter_map(|(_, r)| r).collect();
-    Ok((points, failed))
+    let job = |plant: &mut Plant, index: usize| RegionSample {
+        index,
+        point: job(plant, index),
+    };
+    let finished = |_: usize, s: &RegionSample| done(s);
+    let results = super::sampling::run(indices, sampling.threads, &init, &job, &finished)?;
+    Ok(results.into_iter().map(|(_, s)| s).collect())
+}
+
+/// One one-step simulation of a region's sample set: (ln|x − x_ss|,
+/// ln|phi|), or None where the plant could not simulate it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RegionSample {
+    pub index: usize,
+    pub point: Option<(f64, f64)>,
 }
 
 /// The LQR data at a setpoint: the plant's one-step map linearized there, Q
@@ -476,12 +485,28 @@ pub(crate) fn construct(
 ) -> Result<TerminalRegion, String> {
     let ModelCode { model, .. } = code;
     let lq = lqr_at(code, objective, setpoint, step, rho)?;
-    let (points, failed) = sample_nonlinearity(code, setpoint, step, &lq, sampling, progress)?;
+    let all: Vec<usize> = (0..sampling.count).collect();
+    let samples = sample_nonlinearity(code, setpoint, step, &lq, sampling, &all, &|_| progress())?;
+    fitted_region(model, setpoint, &lq, sigma_rule, given_radius, &samples)
+}
+
+/// The region from simulated samples (in index order): the bound fitted to
+/// them, then c_f, c_u and the radius.
+fn fitted_region(
+    model: &Model,
+    setpoint: &[f64],
+    lq: &Lqr,
+    sigma_rule: SigmaRule,
+    given_radius: Option<f64>,
+    samples: &[RegionSample],
+) -> Result<TerminalRegion, String> {
+    let points: Vec<(f64, f64)> = samples.iter().filter_map(|s| s.point).collect();
+    let failed = samples.len() - points.len();
     let (ln_m, q) = fit_bound(&points)?;
     region(
         model,
         setpoint,
-        &lq,
+        lq,
         sigma_rule,
         ln_m.exp(),
         q,
@@ -573,18 +598,10 @@ pub fn for_scenario(
     threads: usize,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Option<TerminalRegion>, String> {
-    let ModelCode { model, .. } = code;
     let Some(qih) = qih_settings(spec) else {
         return Ok(None);
     };
-    let sampling = Sampling {
-        count: samples.unwrap_or(qih.samples),
-        radius: qih
-            .sample_radius
-            .unwrap_or_else(|| default_sample_radius(model, &spec.setpoint)),
-        seed,
-        threads,
-    };
+    let sampling = scenario_sampling(code, spec, seed, samples, threads)?;
     construct(
         code,
         &spec.terminal_costs(),
@@ -597,6 +614,66 @@ pub fn for_scenario(
         progress,
     )
     .map(Some)
+}
+
+/// How a scenario's region is sampled (its QIH settings; `samples` and
+/// `seed` override the scenario's).
+pub fn scenario_sampling(
+    code: &ModelCode,
+    spec: &OcpSpec,
+    seed: u64,
+    samples: Option<usize>,
+    threads: usize,
+) -> Result<Sampling, String> {
+    let qih = qih_settings(spec).ok_or("the scenario has no QIH terminal conditions")?;
+    Ok(Sampling {
+        count: samples.unwrap_or(qih.samples),
+        radius: qih
+            .sample_radius
+            .unwrap_or_else(|| default_sample_radius(&code.model, &spec.setpoint)),
+        seed,
+        threads,
+    })
+}
+
+/// The one-step simulations `indices` of a scenario's sample set at its
+/// first setpoint (one shard of `nmpcc terminal --shard`).
+pub fn scenario_samples(
+    code: &ModelCode,
+    spec: &OcpSpec,
+    sampling: &Sampling,
+    indices: &[usize],
+    done: &(dyn Fn(&RegionSample) + Sync),
+) -> Result<Vec<RegionSample>, String> {
+    let lq = lqr_for_scenario(code, spec)?;
+    sample_nonlinearity(
+        code,
+        &spec.setpoint,
+        spec.step,
+        &lq,
+        sampling,
+        indices,
+        done,
+    )
+}
+
+/// A scenario's region at its first setpoint from samples simulated before
+/// (merged shards, in index order): the same region as sampling them here.
+pub fn scenario_region_from(
+    code: &ModelCode,
+    spec: &OcpSpec,
+    samples: &[RegionSample],
+) -> Result<TerminalRegion, String> {
+    let qih = qih_settings(spec).ok_or("the scenario has no QIH terminal conditions")?;
+    let lq = lqr_for_scenario(code, spec)?;
+    fitted_region(
+        &code.model,
+        &spec.setpoint,
+        &lq,
+        qih.sigma,
+        qih.radius,
+        samples,
+    )
 }
 
 /// The region at a new setpoint with the first one's nonlinearity bound (the

@@ -4,35 +4,19 @@
 //! (Figure 3.3), the local slopes with l_V (Figure 3.4), and |x_k − x_ss|
 //! with β and γ per ε1 (Figures 3.1, 3.2, 3.5).
 
+use super::samples::SampleMeta;
 use crate::control::iss::{BoundRow, Fits, IssSample, PowerLaw, SampleFits};
 use crate::solve::Status;
 use plotters::prelude::*;
 use std::fmt::Write;
 
-/// What identifies a sample set: samples of one file are merged or resumed
-/// only with samples of the same set.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SampleMeta {
-    pub model: String,
-    pub scenario: String,
-    pub seed: u64,
-    pub count: usize,
-    pub region: f64,
-}
-
-const MAGIC: &str = "# nmpcc iss samples:";
-
 /// The CSV's first two lines: the set, then the columns.
 pub fn samples_header(meta: &SampleMeta, states: &[String]) -> String {
-    let mut out = format!(
-        "{MAGIC} model={} scenario={} seed={} count={} region={}\nindex,status,iterations,V_N,l_0",
-        meta.model, meta.scenario, meta.seed, meta.count, meta.region
-    );
+    let mut columns = "index,status,iterations,V_N,l_0".to_string();
     for s in states {
-        let _ = write!(out, ",{}", super::csv_field(s));
+        let _ = write!(columns, ",{}", super::csv_field(s));
     }
-    out.push('\n');
-    out
+    format!("{}\n{columns}\n", meta.line())
 }
 
 /// One sample's line (numbers as their shortest round-trip decimals, so
@@ -53,48 +37,14 @@ pub fn sample_row(s: &IssSample) -> String {
     out
 }
 
-/// A samples file: its set and the complete lines (a line cut short by a
-/// stopped run is left out, so that the run resumes before it).
+/// A samples file of `nmpcc iss`: its set and its complete sample lines.
 pub fn read_samples(text: &str, path: &str) -> Result<(SampleMeta, Vec<IssSample>), String> {
-    let mut lines = text.lines();
-    let first = lines.next().unwrap_or_default();
-    let meta = parse_meta(first).ok_or_else(|| {
-        format!("{path}:1: not an nmpcc iss samples file (its first line starts `{MAGIC}`)")
-    })?;
-    let columns = lines.next().unwrap_or_default();
-    let states = columns.split(',').count().saturating_sub(5);
-    let complete = text.ends_with('\n');
-    let rows: Vec<&str> = lines.collect();
-    let mut samples = Vec::with_capacity(rows.len());
-    for (n, line) in rows.iter().enumerate() {
-        let last = n + 1 == rows.len();
-        match parse_row(line, states) {
-            Some(s) => samples.push(s),
-            None if last && !complete => {}
-            None => return Err(format!("{path}:{}: not a sample line: `{line}`", n + 3)),
-        }
-    }
-    Ok((meta, samples))
+    super::samples::read(text, path, "iss", parse_row)
 }
 
-fn parse_meta(line: &str) -> Option<SampleMeta> {
-    let rest = line.strip_prefix(MAGIC)?;
-    let get = |key: &str| {
-        rest.split_whitespace()
-            .find_map(|kv| kv.strip_prefix(key)?.strip_prefix('='))
-    };
-    Some(SampleMeta {
-        model: get("model")?.to_string(),
-        scenario: get("scenario")?.to_string(),
-        seed: get("seed")?.parse().ok()?,
-        count: get("count")?.parse().ok()?,
-        region: get("region")?.parse().ok()?,
-    })
-}
-
-fn parse_row(line: &str, states: usize) -> Option<IssSample> {
+fn parse_row(line: &str) -> Option<IssSample> {
     let f: Vec<&str> = line.split(',').collect();
-    if f.len() != 5 + states {
+    if f.len() < 5 {
         return None;
     }
     Some(IssSample {

@@ -7,6 +7,7 @@ pub mod eval;
 pub mod figure;
 pub mod horizon;
 pub mod iss;
+pub mod samples;
 pub mod terminal;
 
 use crate::expr::kernel::{Kernel, KernelSet};

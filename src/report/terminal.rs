@@ -2,7 +2,8 @@
 //! sampled state, with the fitted line ln M + q ln|x| (thesis Figures 4.1, 4.10).
 //! And the linearization behind it, as JSON (`terminal --linearization`).
 
-use crate::control::terminal::TerminalRegion;
+use super::samples::SampleMeta;
+use crate::control::terminal::{RegionSample, TerminalRegion};
 use crate::model::{Model, VarKind};
 use nalgebra::DMatrix;
 use plotters::prelude::*;
@@ -254,4 +255,31 @@ pub fn region_text(
         region.sigma_rule.replace('_', " ")
     );
     out
+}
+
+/// The samples file of `nmpcc terminal --out`: the set, then
+/// `index,ln_r,ln_phi` per one-step simulation (empty where it failed).
+pub fn samples_header(meta: &SampleMeta) -> String {
+    format!("{}\nindex,ln_r,ln_phi\n", meta.line())
+}
+
+/// One sample's line (shortest round-trip decimals).
+pub fn sample_row(s: &RegionSample) -> String {
+    match s.point {
+        Some((l, y)) => format!("{},{l},{y}\n", s.index),
+        None => format!("{},,\n", s.index),
+    }
+}
+
+/// A samples file of `nmpcc terminal`: its set and its complete lines.
+pub fn read_samples(text: &str, path: &str) -> Result<(SampleMeta, Vec<RegionSample>), String> {
+    super::samples::read(text, path, "terminal", |line| {
+        let f: Vec<&str> = line.split(',').collect();
+        let index = f.first()?.parse().ok()?;
+        let point = match (f.get(1)?, f.get(2)?) {
+            (&"", &"") => None,
+            (l, y) => Some((l.parse().ok()?, y.parse().ok()?)),
+        };
+        Some(RegionSample { index, point })
+    })
 }

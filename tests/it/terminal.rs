@@ -258,3 +258,48 @@ fn the_lqr_weights_leave_terminal_costs_out() {
         assert_eq!(w.r, DMatrix::from_row_slice(1, 1, &[0.2]), "{name}");
     }
 }
+
+/// `terminal --shard K/N --out` then `--fit`: the region of one run, bit for
+/// bit; and a resumed file gives it too.
+#[test]
+fn terminal_shards_merged_and_resumed_equal_one_run() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_terminal_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = |name: &str| dir.join(name).to_string_lossy().to_string();
+    let base = [
+        "terminal",
+        "models/chen_allgower.nmpc",
+        "--scenario",
+        "qih",
+        "--samples",
+        "60",
+        "-q",
+    ];
+    let run = |extra: &[&str]| {
+        let (code, out, err) = crate::common::nmpcc(&[&base[..], extra, &["--json"]].concat());
+        assert_eq!(code, 0, "{err}");
+        out
+    };
+    let whole = run(&["--out", &path("whole.csv")]);
+    let shards: Vec<String> = (1..=3).map(|k| path(&format!("s{k}.csv"))).collect();
+    for (k, p) in shards.iter().enumerate() {
+        let shard = format!("{}/3", k + 1);
+        let (code, _, err) = crate::common::nmpcc(
+            &[
+                &base[..],
+                &["--threads", "1", "--shard", &shard, "--out", p],
+            ]
+            .concat(),
+        );
+        assert_eq!(code, 0, "{err}");
+    }
+    let mut fit = vec!["--fit"];
+    fit.extend(shards.iter().map(String::as_str));
+    assert_eq!(run(&fit), whole);
+    // Stopped after 30 samples: resumed.
+    let text = std::fs::read_to_string(path("whole.csv")).unwrap();
+    let kept: Vec<&str> = text.lines().take(32).collect();
+    std::fs::write(path("part.csv"), kept.join("\n") + "\n").unwrap();
+    assert_eq!(run(&["--out", &path("part.csv")]), whole);
+    std::fs::remove_dir_all(&dir).ok();
+}
