@@ -109,21 +109,19 @@ pub fn run(args: Args) -> Result<bool, String> {
         let rows = iss::bounds(&fits, &settings.bounds, r_max);
         return report(&args, &settings, &problem, &fits, None, &rows);
     }
-    let Some(samples) = samples(&args, &compiled, &problem, &settings)? else {
+    let Some((samples, timing)) = samples(&args, &compiled, &problem, &settings)? else {
         return Ok(true);
     };
     let alpha3 = settings.alpha3(&problem)?;
     let guaranteed = settings.bounds.sigmas.contains(&iss::Sigma::Guaranteed);
     let sf = iss::fit_samples(&samples, &settings.region.center, alpha3, guaranteed)?;
     let rows = iss::bounds(&sf.fits, &settings.bounds, sf.r_max);
-    report(
-        &args,
-        &settings,
-        &problem,
-        &sf.fits,
-        Some((&sf, &samples)),
-        &rows,
-    )
+    let sampled = Sampled {
+        fits: &sf,
+        samples: &samples,
+        timing: &timing,
+    };
+    report(&args, &settings, &problem, &sf.fits, Some(sampled), &rows)
 }
 
 /// Everything the run needs besides the model.
@@ -296,11 +294,12 @@ fn samples(
     compiled: &CompiledModel,
     problem: &ScenarioProblem,
     s: &Settings,
-) -> Result<Option<Vec<IssSample>>, String> {
+) -> Result<Option<(Vec<IssSample>, Timing)>, String> {
     let meta = s.meta(compiled, &problem.scenario.name);
     let reader: Reader<'_, IssSample> = &out::read_samples;
     if !args.fit.is_empty() {
-        return merged(&args.fit, &meta, reader, |x| x.index).map(Some);
+        let merged = merged(&args.fit, &meta, reader, |x| x.index)?;
+        return Ok(Some((merged, Timing::default())));
     }
     // A single solve's options (as `solve --scenario`), then the scenario's.
     let mut opts = nmpcc::solve::Options::default();
@@ -366,7 +365,20 @@ fn samples(
         );
         return Ok(None);
     }
-    Ok(Some(have))
+    let timing = Timing {
+        solved: todo.len(),
+        seconds,
+        threads: s.threads,
+    };
+    Ok(Some((have, timing)))
+}
+
+/// The NLPs this run solved, in how long, on how many threads.
+#[derive(Default, serde::Serialize)]
+struct Timing {
+    solved: usize,
+    seconds: f64,
+    threads: usize,
 }
 
 fn state_names(problem: &ScenarioProblem) -> Vec<String> {
@@ -411,13 +423,21 @@ fn violations(row: &BoundRow, distances: &[f64]) -> Option<usize> {
     )
 }
 
+/// What came of the sampling: the fits, the samples, the run's timing.
+#[derive(Clone, Copy)]
+struct Sampled<'a> {
+    fits: &'a SampleFits,
+    samples: &'a [IssSample],
+    timing: &'a Timing,
+}
+
 /// Print the result (text or JSON) and draw the figures.
 fn report(
     args: &Args,
     s: &Settings,
     problem: &ScenarioProblem,
     fits: &Fits,
-    sampled: Option<(&SampleFits, &[IssSample])>,
+    sampled: Option<Sampled<'_>>,
     rows: &[BoundRow],
 ) -> Result<bool, String> {
     let distances = match args.closed_loop {
@@ -434,7 +454,8 @@ fn report(
             "scenario": problem.scenario.name,
             "x_ss": s.region.center,
             "fits": fits,
-            "samples": sampled.map(|(sf, _)| sf),
+            "samples": sampled.map(|x| x.fits),
+            "timing": sampled.map(|x| x.timing),
             "seed": s.set.seed,
             "theta": a4.theta,
             "B": a4.b,
@@ -448,7 +469,7 @@ fn report(
         });
         println!("{}", super::pretty(&v)?);
     } else {
-        print!("{}", out::text(fits, sampled.map(|(sf, _)| sf), rows));
+        print!("{}", out::text(fits, sampled.map(|x| x.fits), rows));
         if let Some(d) = &distances {
             for r in rows {
                 if let Some(n) = violations(r, d) {
@@ -472,7 +493,7 @@ fn figures(
     prefix: &str,
     problem: &ScenarioProblem,
     fits: &Fits,
-    sampled: Option<(&SampleFits, &[IssSample])>,
+    sampled: Option<Sampled<'_>>,
     rows: &[BoundRow],
     distances: Option<&[f64]>,
 ) -> Result<(), String> {
@@ -487,7 +508,10 @@ fn figures(
         nmpcc::report::figure::save(&path, draw)
             .map_err(|e| format!("cannot plot to `{path}`: {e}"))
     };
-    if let Some((sf, samples)) = sampled {
+    if let Some(Sampled {
+        fits: sf, samples, ..
+    }) = sampled
+    {
         let center = state_values(problem, &problem.spec.setpoint);
         let points: Vec<(f64, f64)> = samples
             .iter()
