@@ -64,8 +64,8 @@ impl SampleMeta {
 }
 
 /// A samples file of command `kind`: its set and the samples of its
-/// complete lines (`parse` reads one; a last line cut short is left out,
-/// any other line that does not parse is an error naming it).
+/// complete lines (`parse` reads one; a last line without its newline is
+/// left out, any other line that does not parse is an error naming it).
 pub fn read<T>(
     text: &str,
     path: &str,
@@ -81,14 +81,17 @@ pub fn read<T>(
             format!("{path}:1: not an nmpcc {kind} samples file (its first line starts `# nmpcc {kind} samples:`)")
         })?;
     let columns = lines.next().unwrap_or_default().split(',').count();
-    let rows: Vec<&str> = lines.collect();
-    let complete = text.ends_with('\n');
+    let mut rows: Vec<&str> = lines.collect();
+    // Every line written ends with a newline: a last one without was cut
+    // short, even where what is left of it would parse.
+    if !text.ends_with('\n') {
+        rows.pop();
+    }
     let mut samples = Vec::with_capacity(rows.len());
     for (n, line) in rows.iter().enumerate() {
         let whole = line.split(',').count() == columns;
         match parse(line).filter(|_| whole) {
             Some(s) => samples.push(s),
-            None if n + 1 == rows.len() && !complete => {}
             None => return Err(format!("{path}:{}: not a sample line: `{line}`", n + 3)),
         }
     }
@@ -103,7 +106,8 @@ mod tests {
     fn a_line_cut_short_is_left_out_and_another_bad_one_is_an_error() {
         let meta = SampleMeta::new("iss", &[("seed", "3".into()), ("count", "10".into())]);
         let parse = |l: &str| l.split(',').next()?.parse::<usize>().ok();
-        let text = format!("{}\nindex,v\n0,1.5\n1,2.5\n2,", meta.line());
+        // "2,3" parses, but without its newline it was cut short ("2,3.5").
+        let text = format!("{}\nindex,v\n0,1.5\n1,2.5\n2,3", meta.line());
         let (m, rows) = read(&text, "f.csv", "iss", parse).unwrap();
         assert_eq!((m, rows), (meta.clone(), vec![0, 1]));
         let bad = format!("{}\nindex,v\nx,1\n1,2\n", meta.line());
