@@ -199,8 +199,9 @@ class Model:
         """``nmpcc simulate --scenario``: the closed loop. ``overrides`` are
         scenario settings (``{"horizon": 20, "setpoint": "steady(economic)"}``)
         checked as if written in the file; ``options`` solver options by
-        IPOPT's names; ``progress(step, steps)`` is called after each step
-        (an exception it raises is raised when the run ends)."""
+        IPOPT's names; ``progress(step, steps)`` is called after each step.
+        Ctrl-C (KeyboardInterrupt), or an exception ``progress`` raises, ends
+        the run after the step in progress and is raised."""
         summary, run, csv = self._native.simulate(
             scenario,
             steps,

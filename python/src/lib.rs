@@ -397,9 +397,11 @@ impl Model {
             &overrides,
             region_source(seed, samples, bound),
         )?;
+        let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
         let mut settings = LoopSettings {
             steps,
             seed,
+            stop: Some(stop.clone()),
             ..Default::default()
         };
         let base = std::mem::take(&mut settings.solver);
@@ -408,15 +410,20 @@ impl Model {
         let mut csv = report::closed_loop::csv_header_of(compiled.model());
         let mut callback_error: Option<PyErr> = None;
         let run = py.detach(|| {
+            // Ctrl-C, or an exception of the callback, ends the run after
+            // this step; the exception is raised when it has ended.
             let mut on_step = |r: &StepRecord| {
                 csv.push_str(&report::closed_loop::csv_row(r));
-                if let (Some(f), None) = (&progress, &callback_error) {
-                    Python::attach(|py| {
-                        if let Err(e) = f.call1(py, (r.step + 1, total)) {
-                            callback_error = Some(e);
-                        }
-                    });
-                }
+                Python::attach(|py| {
+                    let called = match &progress {
+                        Some(f) => f.call1(py, (r.step + 1, total)).map(|_| ()),
+                        None => Ok(()),
+                    };
+                    if let Err(e) = called.and_then(|_| py.check_signals()) {
+                        callback_error.get_or_insert(e);
+                        stop.store(true, std::sync::atomic::Ordering::Relaxed);
+                    }
+                });
             };
             problem.closed_loop(&settings, &mut on_step)
         });

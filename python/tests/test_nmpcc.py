@@ -148,12 +148,18 @@ def test_simulate_with_noise_seed_and_overrides(cstr):
     assert len(shorter.records) == 3 and set(shorter.records["horizon"]) == {30}
 
 
-def test_a_progress_callback_that_raises_stops_nothing_but_is_raised(cstr):
+def test_a_progress_callback_that_raises_ends_the_run_and_is_raised(cstr):
+    seen = []
+
     def fail(k, n):
-        raise KeyError("from the callback")
+        seen.append(k)
+        if k == 2:
+            raise KeyError("from the callback")
 
     with pytest.raises(KeyError, match="from the callback"):
-        cstr.simulate("tracking", steps=2, progress=fail)
+        cstr.simulate("tracking", progress=fail)
+    # The run ended after the step whose callback raised, not after all ten.
+    assert seen == [1, 2]
 
 
 def test_the_controller_in_a_hand_written_loop_reproduces_simulate():

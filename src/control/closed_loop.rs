@@ -75,6 +75,10 @@ pub struct LoopSettings {
     /// applying it (with `check_plan`): safe, but on a large model the
     /// simulation is most of that step's delay.
     pub check_clipped_corrections: bool,
+    /// Set (from any thread, or from `on_step`) to end the run before its
+    /// next step: a caller's Ctrl-C. [`run`] then returns an error that says
+    /// how many steps were made.
+    pub stop: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>,
 }
 
 /// The δ of a Table 5.1 sweep and the step at which it is made.
@@ -121,6 +125,7 @@ impl Default for LoopSettings {
             delta_sweep: None,
             realtime: None,
             check_clipped_corrections: true,
+            stop: None,
         }
     }
 }
@@ -586,6 +591,12 @@ pub fn run(
     let mut records = Vec::with_capacity(steps);
     let mut sweep = Vec::new();
     for k in 0..steps {
+        let stopped = settings.stop.as_ref();
+        if stopped.is_some_and(|s| s.load(std::sync::atomic::Ordering::Relaxed)) {
+            return Err(crate::Error::new(format!(
+                "the run was stopped after {k} of {steps} steps"
+            )));
+        }
         // Scheduled changes take effect at the start of step k.
         if k > 0 {
             lp.apply_schedule(k)?;

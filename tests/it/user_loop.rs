@@ -71,3 +71,27 @@ fn a_measurement_of_the_wrong_size_is_an_error() {
         .to_string();
     assert!(e.contains("one value per control"), "{e}");
 }
+
+#[test]
+fn a_run_stops_after_the_step_that_asks_it_to() {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let compiled = common::compiled("models/cstr_periodic.nmpc");
+    let problem = ScenarioProblem::prepare(&compiled, "tracking", &Prepare::default()).unwrap();
+    let stop = std::sync::Arc::new(AtomicBool::new(false));
+    let settings = LoopSettings {
+        stop: Some(stop.clone()),
+        ..Default::default()
+    };
+    let mut seen = 0;
+    let e = problem
+        .closed_loop(&settings, &mut |r| {
+            seen += 1;
+            if r.step == 2 {
+                stop.store(true, Ordering::Relaxed);
+            }
+        })
+        .unwrap_err()
+        .to_string();
+    assert_eq!(seen, 3);
+    assert!(e.contains("stopped after 3 of 10 steps"), "{e}");
+}
