@@ -170,6 +170,20 @@ fn solver_options(
     Ok(opts)
 }
 
+/// The closed loop's settings with its solver options: the loop's
+/// defaults, the scenario's `solver`, then the caller's (as `simulate`).
+fn loop_settings(
+    py: Python<'_>,
+    compiled: &CompiledModel,
+    problem: &ScenarioProblem,
+    options: &Pairs,
+) -> PyResult<LoopSettings> {
+    let mut settings = LoopSettings::default();
+    let base = std::mem::take(&mut settings.solver);
+    settings.solver = solver_options(py, base, compiled, Some(&problem.scenario), options)?;
+    Ok(settings)
+}
+
 fn region_source(
     seed: Option<u64>,
     samples: Option<usize>,
@@ -398,14 +412,12 @@ impl Model {
             region_source(seed, samples, bound),
         )?;
         let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
-        let mut settings = LoopSettings {
+        let settings = LoopSettings {
             steps,
             seed,
             stop: Some(stop.clone()),
-            ..Default::default()
+            ..loop_settings(py, &compiled, &problem, &options)?
         };
-        let base = std::mem::take(&mut settings.solver);
-        settings.solver = solver_options(py, base, &compiled, Some(&problem.scenario), &options)?;
         let total = steps.or(problem.scenario.steps).unwrap_or(0);
         let mut csv = report::closed_loop::csv_header_of(compiled.model());
         let mut callback_error: Option<PyErr> = None;
@@ -453,9 +465,7 @@ impl Model {
             &overrides,
             region_source(None, samples, bound),
         )?;
-        let mut settings = LoopSettings::default();
-        let base = std::mem::take(&mut settings.solver);
-        settings.solver = solver_options(py, base, &compiled, Some(&problem.scenario), &options)?;
+        let settings = loop_settings(py, &compiled, &problem, &options)?;
         let cell = ControllerCell::try_new((problem, settings), |(problem, settings)| {
             problem.controller(settings)
         });

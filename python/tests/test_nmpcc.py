@@ -188,11 +188,14 @@ def test_the_plant_takes_states_and_moves_by_name_and_disturbances():
     plant.reset()
     b = plant.step(plant.initial_state, [u[n] for n in dompc.controls])
     np.testing.assert_array_equal(a, b)
-    if dompc.disturbances:
-        plant.reset()
-        name = dompc.disturbances[0]
-        c = plant.step(x0, u, {name: 1.2 * plant._native.nominal_disturbances[0] + 1.0})
-        assert not np.array_equal(a, c)
+    # do-mpc's CSTR has no disturbance: the scalar system's w.
+    scalar = model("models/scalar_lqr.nmpc")
+    plant = scalar.plant("iss_uniform")
+    assert scalar.disturbances == ["w"]
+    a = plant.step(plant.initial_state, [0.0])
+    plant.reset()
+    c = plant.step(plant.initial_state, [0.0], {"w": 1.2 * plant._native.nominal_disturbances[0] + 1.0})
+    assert not np.array_equal(a, c)
     with pytest.raises(ValueError, match="missing"):
         plant.step({"nope": 1.0}, u)
 

@@ -5,6 +5,7 @@
 
 use super::samples::{merged, read_set, Out, Reader};
 use super::{compiled_model, progress_bar, scenario_solver, ModelArgs};
+use nmpcc::control::closed_loop::distance;
 use nmpcc::control::iss::{self, BetaForm, BoundRow, Fits, IssSample, PowerLaw, SampleFits};
 use nmpcc::control::sampling::{self, SampleSet, Shard};
 use nmpcc::model::{Distribution, VarKind};
@@ -227,14 +228,6 @@ fn state_values(problem: &ScenarioProblem, all: &[f64]) -> Vec<f64> {
         .vars_of(VarKind::State)
         .map(|(v, _)| all[v.index()])
         .collect()
-}
-
-fn distance(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(p, q)| (p - q).powi(2))
-        .sum::<f64>()
-        .sqrt()
 }
 
 /// ||w|| of the scenario's uniform state noise: the Euclidean norm of the

@@ -377,7 +377,7 @@ impl<'a> CostEval<'a> {
 
 /// |a − b|, Euclidean: the thesis's norm of a deviation (all states, or all
 /// controls).
-pub(crate) fn distance(a: &[f64], b: &[f64]) -> f64 {
+pub fn distance(a: &[f64], b: &[f64]) -> f64 {
     a.iter()
         .zip(b)
         .map(|(p, q)| (p - q).powi(2))
