@@ -14,7 +14,7 @@ use crate::jit::ModelCode;
 use crate::model::{Model, VarId, VarKind};
 use crate::transcribe::radau::Radau;
 use faer::linalg::solvers::Solve;
-use faer::sparse::linalg::solvers::Lu;
+use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
 use faer::sparse::{SparseColMat, Triplet};
 use faer::MatMut;
 use nalgebra::{DMatrix, DVector};
@@ -83,6 +83,10 @@ pub struct Plant {
     inputs: Vec<f64>,
     scratch: Vec<f64>,
     names: Vec<String>,
+    /// The Newton matrix's pattern and its symbolic LU (the column order):
+    /// the same at every Newton iteration and step, so computed once (faer's
+    /// numeric LU pivots by value on its own, so reusing it changes no bit).
+    newton_symbolic: Option<(Vec<usize>, Vec<usize>, SymbolicLu<usize>)>,
 }
 
 /// Controls over an interval as the collocated NLP sees them with
@@ -148,9 +152,29 @@ struct NewtonLu {
 }
 
 impl NewtonLu {
-    fn new(n: usize, entries: &[Triplet<usize, usize, f64>]) -> Option<NewtonLu> {
+    /// The LU of the matrix of these entries, with the symbolic LU of
+    /// `cached` where its pattern is this matrix's (else computed and kept
+    /// there).
+    fn new(
+        n: usize,
+        entries: &[Triplet<usize, usize, f64>],
+        cached: &mut Option<(Vec<usize>, Vec<usize>, SymbolicLu<usize>)>,
+    ) -> Option<NewtonLu> {
         let a = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, entries).ok()?;
-        let lu = a.sp_lu().ok()?;
+        let pattern = a.symbolic();
+        let same = cached.as_ref().is_some_and(|(cp, ri, _)| {
+            cp.as_slice() == pattern.col_ptr() && ri.as_slice() == pattern.row_idx()
+        });
+        if !same {
+            let symbolic = SymbolicLu::try_new(pattern).ok()?;
+            *cached = Some((
+                pattern.col_ptr().to_vec(),
+                pattern.row_idx().to_vec(),
+                symbolic,
+            ));
+        }
+        let symbolic = cached.as_ref()?.2.clone();
+        let lu = Lu::try_new_with_symbolic(symbolic, a.as_ref()).ok()?;
         Some(NewtonLu { n, lu })
     }
 
@@ -213,6 +237,7 @@ impl Plant {
             series: Vec::new(),
             series_start: 0.0,
             cols,
+            newton_symbolic: None,
             inputs: set.layout.default_inputs(model),
             scratch: Vec::new(),
         })
@@ -341,7 +366,7 @@ impl Plant {
             if a.r.iter().any(|v| !v.is_finite()) {
                 return None;
             }
-            let lu = NewtonLu::new(n, &a.j)?;
+            let lu = NewtonLu::new(n, &a.j, &mut self.newton_symbolic)?;
             let rhs = DMatrix::from_column_slice(n, 1, (-&a.r).as_slice());
             let delta = lu.solve(&rhs)?;
             let mut step_norm = 0.0f64;
@@ -361,7 +386,7 @@ impl Plant {
                     .collect();
                 let sensitivity = if sens {
                     let a = self.assemble(t, x0, &u, hs, true);
-                    let lu = NewtonLu::new(n, &a.j)?;
+                    let lu = NewtonLu::new(n, &a.j, &mut self.newton_symbolic)?;
                     let du_dx0 = lu.solve(&(-&a.j_x0))?;
                     let du_du = lu.solve(&(-&a.j_u))?;
                     let last = (k - 1) * nv;
