@@ -78,9 +78,9 @@ pub(super) struct RealtimeState {
     /// Serial amsNMPC: the solution whose later stages serve the steps
     /// until the next background solve is due.
     serving: Option<Serving>,
-    /// The last solve time (by the clock) at each horizon, and the mean of
-    /// all: t̂.
-    times: BTreeMap<usize, f64>,
+    /// The last solve times (by the clock) at each horizon, up to
+    /// `TIMES_KEPT`, and the mean of all: t̂.
+    times: BTreeMap<usize, VecDeque<f64>>,
     total: (f64, usize),
     /// The factorization of the last solution used, for the corrections
     /// of the serving solution's stages.
@@ -111,6 +111,19 @@ struct Serving {
     states: Vec<Vec<f64>>,
     moves: Vec<Vec<f64>>,
     status: solve::Status,
+}
+
+/// Solve times kept per horizon for t̂.
+const TIMES_KEPT: usize = 3;
+
+/// The median of three (or the last of fewer) times.
+fn median_or_last(times: &VecDeque<f64>) -> Option<f64> {
+    if times.len() < TIMES_KEPT {
+        return times.back().copied();
+    }
+    let mut sorted: Vec<f64> = times.iter().copied().collect();
+    sorted.sort_by(f64::total_cmp);
+    Some(sorted[sorted.len() / 2])
 }
 
 impl RealtimeState {
@@ -149,17 +162,26 @@ impl RealtimeState {
     }
 
     fn remember(&mut self, horizon: usize, seconds: f64) {
-        self.times.insert(horizon, seconds);
+        let kept = self.times.entry(horizon).or_default();
+        if kept.len() == TIMES_KEPT {
+            kept.pop_front();
+        }
+        kept.push_back(seconds);
         self.total.0 += seconds;
         self.total.1 += 1;
     }
 
-    /// t̂ at a horizon: the last solve time there, else the mean of all,
-    /// else unknown.
+    /// t̂ at a horizon: the median of its last three solve times (with
+    /// fewer, the last), else the mean of all, else unknown. The median is
+    /// ours (spec d.3 takes the last time): one solve after a setpoint
+    /// change can take minutes where the warm solves around it take
+    /// seconds, and with the last time alone FASt left the train's plant
+    /// open loop on that solve's plan for four periods, until it left the
+    /// model's domain (docs/results.md).
     fn predicted(&self, horizon: usize) -> Option<f64> {
         self.times
             .get(&horizon)
-            .copied()
+            .and_then(median_or_last)
             .or_else(|| (self.total.1 > 0).then(|| self.total.0 / self.total.1 as f64))
     }
 
@@ -580,7 +602,8 @@ impl Loop<'_> {
         // solve times a t̂ of the short horizon let every N_max solve run
         // past its periods, and the plant went open loop).
         let n_max = self.adaptive.as_ref().map(|a| a.settings.n_max);
-        let predicted_seconds = match n_max.and_then(|n| rt.times.get(&n).copied()) {
+        let predicted_seconds = match n_max.and_then(|n| rt.times.get(&n).and_then(median_or_last))
+        {
             Some(at_max) => Some(rt.predicted(horizon).map_or(at_max, |t| t.max(at_max))),
             None => rt.predicted(horizon),
         };
@@ -686,6 +709,7 @@ impl solve::Solution {
             delayed_pivots: 0,
             objective_scaling: 1.0,
             row_scaling: Vec::new(),
+            times: solve::SolveTimes::default(),
         }
     }
 }
