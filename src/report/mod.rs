@@ -364,6 +364,7 @@ pub fn solver_json(sol: &crate::solve::Solution, objective: f64) -> serde_json::
         "dual_infeasibility": sol.dual_infeasibility,
         "delayed_pivots": sol.delayed_pivots,
         "objective_scaling": sol.objective_scaling,
+        "seconds_by_part": sol.times,
     });
     if let Some(checks) = &sol.inertia_checks {
         v["inertia_checks"] = serde_json::json!(checks);

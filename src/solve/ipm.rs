@@ -18,6 +18,7 @@
 use super::linsys::{Inertia, InertiaChecks};
 use super::problem::{ParamDerivatives, Problem};
 use kkt::Kkt;
+pub use kkt::KktCache;
 
 mod kkt;
 mod line_search;
@@ -154,6 +155,34 @@ pub struct Solution {
     /// scaling vectors, equalities and inequalities interleaved in row
     /// order); empty before the solve starts.
     pub row_scaling: Vec<f64>,
+    /// Where `seconds` went.
+    pub times: SolveTimes,
+}
+
+/// Where a solve's time went, in seconds, and how often the costly steps
+/// ran. `other` is the rest of `seconds`: the iterate's updates, the
+/// termination tests, the multipliers' start, the restoration phase's own
+/// bookkeeping.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct SolveTimes {
+    /// The problem's functions and derivatives (the line search's included).
+    pub evaluations: f64,
+    /// Writing the KKT matrix's values.
+    pub kkt_assembly: f64,
+    /// Numeric factorizations (with the equilibration and, where it ran,
+    /// the symbolic analysis).
+    pub factorization: f64,
+    /// The ordering and assembly tree, where this solve computed them (0
+    /// when an earlier solve of the same NLP had).
+    pub symbolic_analysis: f64,
+    /// Triangular solves with iterative refinement.
+    pub backsolves: f64,
+    /// The line search without its evaluations.
+    pub line_search: f64,
+    pub other: f64,
+    pub factorizations: usize,
+    pub solves: usize,
+    pub symbolic_analyses: usize,
 }
 
 /// d(solution)/d(parameter) from the KKT system at the solution (thesis eqs.
@@ -254,10 +283,15 @@ struct Ipm<'p, P: Problem + ?Sized> {
     jac_vals: Vec<f64>,
     hess_vals: Vec<f64>,
     gbuf: Vec<f64>,
+    /// x out of w, and the scaled multipliers, for the problem's functions.
+    xbuf: Vec<f64>,
+    lbuf: Vec<f64>,
     start: Instant,
     /// Time spent in the problem's functions (and, for the restoration phase's
     /// inner solve, its factorizations are added to `kkt.seconds`).
     eval_seconds: f64,
+    assembly_seconds: f64,
+    line_search_seconds: f64,
     /// Set by `finish` when `kkt` holds the factorization at the solution
     /// (`Options::keep_factorization`): the parameter derivatives there and
     /// the factorization's seconds.
@@ -273,20 +307,26 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
         &w[..self.n]
     }
 
+    /// x, the first n entries of w, into `xbuf`.
+    fn load_x(&mut self, w: &[f64]) {
+        self.xbuf.clear();
+        self.xbuf.extend_from_slice(&w[..self.n]);
+    }
+
     /// Scaled objective.
     fn f(&mut self, w: &[f64]) -> f64 {
-        let x = w[..self.n].to_vec();
+        self.load_x(w);
         let t = Instant::now();
-        let v = self.obj_scale * self.p.objective(&x);
+        let v = self.obj_scale * self.p.objective(&self.xbuf);
         self.eval_seconds += t.elapsed().as_secs_f64();
         v
     }
 
     /// Scaled gradient of f over w (zero on slacks).
     fn grad_f(&mut self, w: &[f64], out: &mut [f64]) {
-        let x = w[..self.n].to_vec();
+        self.load_x(w);
         let t = Instant::now();
-        self.p.gradient(&x, &mut out[..self.n]);
+        self.p.gradient(&self.xbuf, &mut out[..self.n]);
         self.eval_seconds += t.elapsed().as_secs_f64();
         for v in &mut out[..self.n] {
             *v *= self.obj_scale;
@@ -298,32 +338,28 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
 
     /// Residuals C(w): scaled g - g_eq on equality rows, scaled g - s on the others.
     fn c(&mut self, w: &[f64], out: &mut [f64]) {
-        let x = w[..self.n].to_vec();
+        self.load_x(w);
         self.gbuf.resize(self.m, 0.0);
-        let mut g = std::mem::take(&mut self.gbuf);
         let t = Instant::now();
-        self.p.constraints(&x, &mut g);
+        self.p.constraints(&self.xbuf, &mut self.gbuf);
         self.eval_seconds += t.elapsed().as_secs_f64();
         for i in 0..self.m {
-            let gi = self.con_scale[i] * g[i];
+            let gi = self.con_scale[i] * self.gbuf[i];
             out[i] = match self.slack[i] {
                 Some(k) => gi - w[self.n + k],
                 None => gi - self.g_eq[i],
             };
         }
-        self.gbuf = g;
     }
 
     fn jac(&mut self, w: &[f64]) {
-        let x = w[..self.n].to_vec();
-        let mut v = std::mem::take(&mut self.jac_vals);
+        self.load_x(w);
         let t = Instant::now();
-        self.p.jacobian(&x, &mut v);
+        self.p.jacobian(&self.xbuf, &mut self.jac_vals);
         self.eval_seconds += t.elapsed().as_secs_f64();
-        for (k, &(i, _)) in self.jac_struct.iter().enumerate() {
-            v[k] *= self.con_scale[i];
+        for (v, &(i, _)) in self.jac_vals.iter_mut().zip(&self.jac_struct) {
+            *v *= self.con_scale[i];
         }
-        self.jac_vals = v;
     }
 
     /// out = A^T y (over w).
@@ -340,13 +376,18 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
     }
 
     fn hess(&mut self, w: &[f64], sigma: f64, y: &[f64]) {
-        let x = w[..self.n].to_vec();
-        let lam: Vec<f64> = (0..self.m).map(|i| y[i] * self.con_scale[i]).collect();
-        let mut v = std::mem::take(&mut self.hess_vals);
+        self.load_x(w);
+        self.lbuf.clear();
+        self.lbuf
+            .extend(y[..self.m].iter().zip(&self.con_scale).map(|(y, s)| y * s));
         let t = Instant::now();
-        self.p.hessian(&x, sigma * self.obj_scale, &lam, &mut v);
+        self.p.hessian(
+            &self.xbuf,
+            sigma * self.obj_scale,
+            &self.lbuf,
+            &mut self.hess_vals,
+        );
         self.eval_seconds += t.elapsed().as_secs_f64();
-        self.hess_vals = v;
     }
 
     /// Barrier function φ_μ.
@@ -365,6 +406,7 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
 
     /// Assemble the KKT matrix: H (if `hess`) + Σ + δw on w, A, -δc on y.
     fn assemble(&mut self, sigma_diag: &[f64], use_hess: bool, delta_w: f64, delta_c: f64) {
+        let clock = Instant::now();
         let k = &mut self.kkt;
         k.values.iter_mut().for_each(|v| *v = 0.0);
         let pos = &k.pattern.position;
@@ -385,6 +427,7 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
         for idx in k.diag_y_range.clone() {
             k.values[pos[idx]] += -delta_c;
         }
+        self.assembly_seconds += clock.elapsed().as_secs_f64();
     }
 
     /// Factor with IPOPT's inertia correction (Algorithm IC). Returns δw, or
@@ -468,10 +511,7 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
     }
 
     fn solve_kkt(&mut self, rhs: &mut [f64]) -> f64 {
-        let t = Instant::now();
-        let r = self.kkt.ldlt.solve(rhs, 3);
-        self.kkt.seconds += t.elapsed().as_secs_f64();
-        r
+        self.kkt.solve(rhs, 3)
     }
 
     /// Largest α in (0, 1] with v + α dv >= (1 - τ) v componentwise on `mask`.
@@ -487,18 +527,23 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
 
     /// Σ = Z_L/(w - w_L) + Z_U/(w_U - w): the bound terms of the KKT matrix.
     fn sigma(&self, sl: &[f64], su: &[f64], zl: &[f64], zu: &[f64]) -> Vec<f64> {
-        (0..self.nw)
-            .map(|j| {
-                let mut s = 0.0;
-                if self.has_l[j] {
-                    s += zl[j] / sl[j];
-                }
-                if self.has_u[j] {
-                    s += zu[j] / su[j];
-                }
-                s
-            })
-            .collect()
+        let mut out = Vec::with_capacity(self.nw);
+        self.sigma_into(sl, su, zl, zu, &mut out);
+        out
+    }
+
+    fn sigma_into(&self, sl: &[f64], su: &[f64], zl: &[f64], zu: &[f64], out: &mut Vec<f64>) {
+        out.clear();
+        out.extend((0..self.nw).map(|j| {
+            let mut s = 0.0;
+            if self.has_l[j] {
+                s += zl[j] / sl[j];
+            }
+            if self.has_u[j] {
+                s += zu[j] / su[j];
+            }
+            s
+        }));
     }
 
     /// Slacks to the bounds, zero where there is no bound.
@@ -521,36 +566,36 @@ impl<'p, P: Problem + ?Sized> Ipm<'p, P> {
     }
 
     fn slacks(&self, w: &[f64]) -> (Vec<f64>, Vec<f64>) {
-        let sl = (0..self.nw)
-            .map(|j| {
-                if self.has_l[j] {
-                    w[j] - self.wl[j]
-                } else {
-                    0.0
-                }
-            })
-            .collect();
-        let su = (0..self.nw)
-            .map(|j| {
-                if self.has_u[j] {
-                    self.wu[j] - w[j]
-                } else {
-                    0.0
-                }
-            })
-            .collect();
+        let (mut sl, mut su) = (vec![0.0; self.nw], vec![0.0; self.nw]);
+        self.slacks_into(w, &mut sl, &mut su);
         (sl, su)
     }
 
+    /// Slacks to the bounds into `sl`, `su` (of length nw), zero where there
+    /// is no bound.
+    fn slacks_into(&self, w: &[f64], sl: &mut [f64], su: &mut [f64]) {
+        for j in 0..self.nw {
+            sl[j] = if self.has_l[j] {
+                w[j] - self.wl[j]
+            } else {
+                0.0
+            };
+            su[j] = if self.has_u[j] {
+                self.wu[j] - w[j]
+            } else {
+                0.0
+            };
+        }
+    }
+
     fn alpha_primal(&self, w: &[f64], dw: &[f64], tau: f64) -> f64 {
-        let (sl, su) = self.slacks(w);
         let mut a = 1.0f64;
         for j in 0..self.nw {
             if self.has_l[j] && dw[j] < 0.0 {
-                a = a.min(-tau * sl[j] / dw[j]);
+                a = a.min(-tau * (w[j] - self.wl[j]) / dw[j]);
             }
             if self.has_u[j] && dw[j] > 0.0 {
-                a = a.min(tau * su[j] / dw[j]);
+                a = a.min(tau * (self.wu[j] - w[j]) / dw[j]);
             }
         }
         a
@@ -728,6 +773,7 @@ fn solve_unscaled<P: Problem + ?Sized>(
         delayed_pivots: 0,
         objective_scaling: 1.0,
         row_scaling: Vec::new(),
+        times: SolveTimes::default(),
     };
     // Empty bounds are an input error, not a numerical one.
     for j in 0..n {
@@ -797,7 +843,16 @@ fn solve_unscaled<P: Problem + ?Sized>(
     let has_l: Vec<bool> = wl.iter().map(|v| v.is_finite()).collect();
     let has_u: Vec<bool> = wu.iter().map(|v| v.is_finite()).collect();
 
-    let kkt = match kkt::build(opts, n, nw, &hess_struct, &jac_struct, &slack) {
+    let built = kkt::build(
+        opts,
+        n,
+        nw,
+        &hess_struct,
+        &jac_struct,
+        &slack,
+        p.kkt_cache(),
+    );
+    let kkt = match built {
         Ok(kkt) => kkt,
         Err(e) => return fail(Status::SingularKkt, e, x0),
     };
@@ -820,8 +875,12 @@ fn solve_unscaled<P: Problem + ?Sized>(
         jac_struct,
         kkt,
         gbuf: Vec::new(),
+        xbuf: Vec::with_capacity(n),
+        lbuf: Vec::with_capacity(m),
         start: t0,
         eval_seconds: 0.0,
+        assembly_seconds: 0.0,
+        line_search_seconds: 0.0,
         kept: None,
     };
     let mut sol = run(
@@ -829,21 +888,38 @@ fn solve_unscaled<P: Problem + ?Sized>(
         x0,
         start.filter(|ws| ws.x.len() == n && ws.lambda.len() == m),
     );
-    if let Some((derivatives, factor_seconds)) = ipm.kept.take() {
-        let step = ParametricStep {
-            n_params: ipm.p.n_params(),
-            kkt: ipm.kkt,
-            n,
-            nw: ipm.nw,
-            m,
-            con_scale: ipm.con_scale,
-            obj_scale: ipm.obj_scale,
-            derivatives,
-            user_scaling: None,
-            factor_seconds,
-        };
-        sol.parametric = Some(std::sync::Arc::new(std::sync::Mutex::new(step)));
+    let analysis = ipm.kkt.ldlt.analysis();
+    let Ipm {
+        p,
+        kkt,
+        nw,
+        con_scale,
+        obj_scale,
+        kept,
+        ..
+    } = ipm;
+    let (spare, parametric) = match kept {
+        Some((derivatives, factor_seconds)) => {
+            let step = ParametricStep {
+                n_params: p.n_params(),
+                kkt,
+                n,
+                nw,
+                m,
+                con_scale,
+                obj_scale,
+                derivatives,
+                user_scaling: None,
+                factor_seconds,
+            };
+            (None, Some(step))
+        }
+        None => (Some(kkt), None),
+    };
+    if let Some(cache) = p.kkt_cache() {
+        cache.keep(spare, analysis);
     }
+    sol.parametric = parametric.map(|step| std::sync::Arc::new(std::sync::Mutex::new(step)));
     sol
 }
 
@@ -890,7 +966,9 @@ fn run<P: Problem + ?Sized>(
 ) -> Solution {
     let (n, m, nw) = (ipm.n, ipm.m, ipm.nw);
     let kappa = start::bound_push(ipm, warm.is_some());
-    let mut log: Vec<IterLog> = Vec::new();
+    // Sized for the whole solve, so that no iteration allocates: one line
+    // per iteration, at most one filter entry per iteration.
+    let mut log: Vec<IterLog> = Vec::with_capacity(ipm.opts.max_iter.min(100_000) + 1);
     let mut w = start::point(ipm, &x0, kappa);
     let mut c = vec![0.0; m];
     let mut f = ipm.f(&w);
@@ -924,7 +1002,7 @@ fn run<P: Problem + ?Sized>(
     let theta0 = norm_1(&c);
     let theta_max = 1e4 * 1f64.max(theta0);
     let theta_min = 1e-4 * 1f64.max(theta0);
-    let mut filter: Vec<(f64, f64)> = Vec::new();
+    let mut filter: Vec<(f64, f64)> = Vec::with_capacity(ipm.opts.max_iter.min(100_000) + 2);
     // IPOPT's filter reset heuristic: iterations in a row whose first trial met
     // the sufficient-decrease test but was rejected by the filter, and resets.
     let (mut filter_blocked, mut filter_resets) = (0usize, 0usize);
@@ -932,8 +1010,14 @@ fn run<P: Problem + ?Sized>(
     // The last iterate within the acceptable tolerance: IPOPT's
     // StoreAcceptablePoint, returned when the restoration phase fails later.
     let mut acceptable_point: Option<Iterate> = None;
+    let mut spare_point: Option<Iterate> = Some(Iterate::sized(nw, m));
     let mut last = LastStep::default();
     let mut atb = vec![0.0; nw];
+    let mut me = termination::Measures::default();
+    me.sl.reserve(nw);
+    me.su.reserve(nw);
+    let mut step = newton::Step::sized(nw, m);
+    let mut trials = line_search::Trials::sized(nw, m);
     // Ends the solve at the current iterate.
     macro_rules! end_here {
         ($status:expr, $iterations:expr, $message:expr) => {
@@ -953,10 +1037,15 @@ fn run<P: Problem + ?Sized>(
 
     for iter in 0..=ipm.opts.max_iter {
         ipm.jac_t(&y, &mut atb);
-        let me = termination::measure(ipm, (&w, &y, &zl, &zu), &c, &grad, &atb);
+        termination::measure(ipm, (&w, &y, &zl, &zu), &c, &grad, &atb, &mut me);
         let acceptable = me.acceptable(ipm);
         if acceptable {
-            store_acceptable(&mut acceptable_point, (&w, &y, &zl, &zu), iter);
+            store_acceptable(
+                &mut acceptable_point,
+                &mut spare_point,
+                (&w, &y, &zl, &zu),
+                iter,
+            );
         }
         log.push(last.log_line(iter, f / ipm.obj_scale, &me, mu));
         if let (Some(show), Some(line)) = (&ipm.opts.on_iteration, log.last()) {
@@ -991,10 +1080,9 @@ fn run<P: Problem + ?Sized>(
             sl: &me.sl,
             su: &me.su,
         };
-        let step = match newton::step(ipm, &at, mu, tau) {
-            Ok(step) => step,
-            Err((status, why)) => end_here!(status, iter, why),
-        };
+        if let Err((status, why)) = newton::step(ipm, &at, mu, tau, &mut step) {
+            end_here!(status, iter, why);
+        }
         let from = line_search::From {
             w: &w,
             f,
@@ -1004,7 +1092,9 @@ fn run<P: Problem + ?Sized>(
             theta_max,
             theta_min,
         };
-        let found = line_search::search(ipm, &from, &step, mu, tau);
+        let (clock, evals) = (Instant::now(), ipm.eval_seconds);
+        let found = line_search::search(ipm, &from, &step, mu, tau, &mut trials);
+        ipm.line_search_seconds += clock.elapsed().as_secs_f64() - (ipm.eval_seconds - evals);
         if found.blocked_by_filter
             && found
                 .accepted
@@ -1028,12 +1118,13 @@ fn run<P: Problem + ?Sized>(
                 if !trial.f_type {
                     filter.push(((1.0 - GAMMA_THETA) * theta, phi - GAMMA_PHI * theta));
                 }
-                w = trial.w;
+                std::mem::swap(&mut w, &mut trials.w);
                 ipm.move_bounds(&w, mu);
                 f = trial.f;
-                c = trial.c;
+                std::mem::swap(&mut c, &mut trials.c);
+                let dy = if trial.soc { &trials.dy_soc } else { &step.dy };
                 for i in 0..m {
-                    y[i] += trial.alpha * trial.dy[i];
+                    y[i] += trial.alpha * dy[i];
                 }
                 for j in 0..nw {
                     zl[j] += step.alpha_z * step.dzl[j];
@@ -1237,31 +1328,27 @@ impl LastStep {
 /// late iterations are mostly acceptable).
 fn store_acceptable(
     slot: &mut Option<Iterate>,
+    spare: &mut Option<Iterate>,
     (w, y, zl, zu): (&[f64], &[f64], &[f64], &[f64]),
     iter: usize,
 ) {
-    match slot {
-        Some(a) => {
-            a.w.clear();
-            a.w.extend_from_slice(w);
-            a.y.clear();
-            a.y.extend_from_slice(y);
-            a.zl.clear();
-            a.zl.extend_from_slice(zl);
-            a.zu.clear();
-            a.zu.extend_from_slice(zu);
-            a.iter = iter;
-        }
-        None => {
-            *slot = Some(Iterate {
-                w: w.to_vec(),
-                y: y.to_vec(),
-                zl: zl.to_vec(),
-                zu: zu.to_vec(),
-                iter,
-            })
-        }
-    }
+    let mut a = slot.take().or_else(|| spare.take()).unwrap_or(Iterate {
+        w: Vec::new(),
+        y: Vec::new(),
+        zl: Vec::new(),
+        zu: Vec::new(),
+        iter,
+    });
+    a.w.clear();
+    a.w.extend_from_slice(w);
+    a.y.clear();
+    a.y.extend_from_slice(y);
+    a.zl.clear();
+    a.zl.extend_from_slice(zl);
+    a.zu.clear();
+    a.zu.extend_from_slice(zu);
+    a.iter = iter;
+    *slot = Some(a);
 }
 
 /// Multipliers after the restoration phase: bound multipliers mu / slack
@@ -1298,17 +1385,18 @@ fn keep_multipliers_near_barrier<P: Problem + ?Sized>(
     zl: &mut [f64],
     zu: &mut [f64],
 ) {
-    let (sl, su) = ipm.slacks(w);
     for j in 0..ipm.nw {
         if ipm.has_l[j] {
+            let sl = w[j] - ipm.wl[j];
             zl[j] = zl[j]
-                .min(KAPPA_SIGMA * mu / sl[j])
-                .max(mu / (KAPPA_SIGMA * sl[j]));
+                .min(KAPPA_SIGMA * mu / sl)
+                .max(mu / (KAPPA_SIGMA * sl));
         }
         if ipm.has_u[j] {
+            let su = ipm.wu[j] - w[j];
             zu[j] = zu[j]
-                .min(KAPPA_SIGMA * mu / su[j])
-                .max(mu / (KAPPA_SIGMA * su[j]));
+                .min(KAPPA_SIGMA * mu / su)
+                .max(mu / (KAPPA_SIGMA * su));
         }
     }
 }
@@ -1322,17 +1410,17 @@ struct Iterate {
     iter: usize,
 }
 
-/// An accepted trial point of the line search.
-struct Trial {
-    w: Vec<f64>,
-    f: f64,
-    c: Vec<f64>,
-    /// An f-type step (does not augment the filter).
-    f_type: bool,
-    tag: char,
-    alpha: f64,
-    /// The multiplier step that goes with it.
-    dy: Vec<f64>,
+impl Iterate {
+    /// Empty, with room for an iterate of these sizes.
+    fn sized(nw: usize, m: usize) -> Iterate {
+        Iterate {
+            w: Vec::with_capacity(nw),
+            y: Vec::with_capacity(m),
+            zl: Vec::with_capacity(nw),
+            zu: Vec::with_capacity(nw),
+            iter: 0,
+        }
+    }
 }
 
 /// The point a solve returns, its objective and its violation (bounds and
@@ -1442,7 +1530,28 @@ fn finish<P: Problem + ?Sized>(
         delayed_pivots: ipm.kkt.delayed_pivots,
         objective_scaling: ipm.obj_scale,
         row_scaling: ipm.con_scale.clone(),
+        times: solve_times(ipm, seconds),
     }
+}
+
+fn solve_times<P: Problem + ?Sized>(ipm: &Ipm<'_, P>, seconds: f64) -> SolveTimes {
+    let k = &ipm.kkt;
+    let analysis = k.ldlt.analysis_seconds();
+    let mut t = SolveTimes {
+        evaluations: ipm.eval_seconds,
+        kkt_assembly: ipm.assembly_seconds,
+        factorization: k.factor_seconds,
+        symbolic_analysis: analysis.unwrap_or(0.0),
+        backsolves: k.solve_seconds,
+        line_search: ipm.line_search_seconds,
+        other: 0.0,
+        factorizations: k.factorizations,
+        solves: k.backsolves,
+        symbolic_analyses: usize::from(analysis.is_some()),
+    };
+    let parts = t.evaluations + t.kkt_assembly + t.factorization + t.backsolves + t.line_search;
+    t.other = (seconds - parts).max(0.0);
+    t
 }
 
 /// The KKT matrix at the solution, factored (the last iteration's was at the

@@ -7,7 +7,7 @@ pub mod problem;
 mod scaled;
 
 pub use ipm::{
-    solve, IterLog, OnIteration, Options, ParametricChange, ParametricStep, ScalingMethod,
-    Sensitivity, Solution, Status, WarmStart, OPTION_NAMES,
+    solve, IterLog, KktCache, OnIteration, Options, ParametricChange, ParametricStep,
+    ScalingMethod, Sensitivity, Solution, SolveTimes, Status, WarmStart, OPTION_NAMES,
 };
 pub use problem::{ParamDerivatives, Problem};

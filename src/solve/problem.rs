@@ -7,6 +7,8 @@
 //! Lagrangian `sigma f + lambda' g`. The collocated optimal-control problems
 //! implement the same trait.
 
+use super::ipm::KktCache;
+
 /// Sparse derivatives with respect to parameters.
 #[derive(Debug, Clone, Default)]
 pub struct ParamDerivatives {
@@ -78,5 +80,12 @@ pub trait Problem {
     /// phase's filter accepts its point).
     fn stop_at(&mut self, _x: &[f64]) -> bool {
         false
+    }
+    /// Where the solver keeps the KKT pattern's symbolic analysis and
+    /// buffers from one solve of this problem to the next (None: every solve
+    /// analyses afresh). An NLP solved again and again (a closed loop's)
+    /// holds one.
+    fn kkt_cache(&mut self) -> Option<&mut KktCache> {
+        None
     }
 }

@@ -214,6 +214,10 @@ impl<P: Problem + ?Sized> Problem for UserScaled<'_, P> {
     fn exact_row(&self, i: usize) -> bool {
         self.inner.exact_row(i)
     }
+    fn kkt_cache(&mut self) -> Option<&mut super::ipm::KktCache> {
+        self.inner.kkt_cache()
+    }
+
     fn stop_at(&mut self, xs: &[f64]) -> bool {
         self.unscale(xs);
         let x = std::mem::take(&mut self.x);

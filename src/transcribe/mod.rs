@@ -37,7 +37,7 @@ use crate::expr::kernel::{KernelId, KernelSet};
 use crate::jit::evaluator::{Evaluator, Part};
 pub use crate::model::Guess;
 use crate::model::{ControlHold, CostSampling, Model, OnSetpointChange, RowsAt, VarId, VarKind};
-use crate::solve::{ParamDerivatives, Problem};
+use crate::solve::{self, ParamDerivatives, Problem};
 use radau::Radau;
 use std::sync::Arc;
 
@@ -398,6 +398,13 @@ pub struct CollocatedNlp {
     /// Per point, the profiled disturbances' (slot, value) at its time,
     /// set with the time ([`Self::set_time`]) rather than per evaluation.
     profile_inputs: Vec<Vec<(u32, f64)>>,
+    /// The KKT pattern's analysis and buffers, kept from solve to solve.
+    kkt_cache: solve::KktCache,
+    /// A block's multipliers, for the Hessian's evaluation.
+    lambda_buf: Vec<f64>,
+    /// d = z_N − x_ss and Pd at the last point evaluated ([`Self::load_terminal`]).
+    term_d: Vec<f64>,
+    term_pd: Vec<f64>,
 }
 
 /// The receding-horizon shift as an index map: the r-th item of element e
@@ -421,6 +428,14 @@ pub struct TranscribeError(pub String);
 impl std::fmt::Display for TranscribeError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(&self.0)
+    }
+}
+
+impl CollocatedNlp {
+    /// Symbolic analyses of the KKT pattern run by this NLP's solves (one,
+    /// however many times it is solved; a clone counts its original's).
+    pub fn kkt_analyses(&self) -> usize {
+        self.kkt_cache.analyses()
     }
 }
 
@@ -534,6 +549,10 @@ impl CollocatedNlp {
             terminal_hess: plans.terminal_hess,
             applied: applied_vars.zip(applied_rows),
             profile_inputs: Vec::new(),
+            kkt_cache: solve::KktCache::default(),
+            lambda_buf: Vec::new(),
+            term_d: Vec::new(),
+            term_pd: Vec::new(),
         }
         .with_profiles())
     }
@@ -639,6 +658,36 @@ impl CollocatedNlp {
         self.terminal_gradient_half(&d)
             .iter()
             .zip(&d)
+            .map(|(pd, d)| pd * d)
+            .sum()
+    }
+
+    /// d = z_N − x_ss into `term_d` and Pd into `term_pd` (empty without
+    /// QIH terms), into buffers: the solver's evaluations allocate nothing.
+    fn load_terminal(&mut self, x: &[f64]) {
+        let mut d = std::mem::take(&mut self.term_d);
+        d.clear();
+        d.extend(
+            self.end_vars
+                .iter()
+                .zip(&self.states)
+                .map(|(&j, v)| x[j] - self.spec.setpoint[v.index()]),
+        );
+        let mut pd = std::mem::take(&mut self.term_pd);
+        pd.clear();
+        if let Some(ts) = self.spec.region() {
+            let nx = d.len();
+            pd.extend((0..nx).map(|i| (0..nx).map(|j| ts.p[i * nx + j] * d[j]).sum::<f64>()));
+        }
+        self.term_d = d;
+        self.term_pd = pd;
+    }
+
+    /// ψ = d'Pd from the loaded terminal terms.
+    fn loaded_terminal_cost(&self) -> f64 {
+        self.term_pd
+            .iter()
+            .zip(&self.term_d)
             .map(|(pd, d)| pd * d)
             .sum()
     }
@@ -1003,7 +1052,8 @@ impl Problem for CollocatedNlp {
     fn objective(&mut self, x: &[f64]) -> f64 {
         self.fixed_inputs();
         let mut f: f64 = self.linear_obj.iter().map(|&(v, rho)| rho * x[v]).sum();
-        f += self.terminal_cost(x);
+        self.load_terminal(x);
+        f += self.loaded_terminal_cost();
         for b in 0..self.blocks.len() {
             if self.blocks[b].row0.is_none() {
                 self.run_block(b, Part::Values, x, &[]);
@@ -1019,8 +1069,8 @@ impl Problem for CollocatedNlp {
         for &(v, rho) in &self.linear_obj {
             g[v] += rho;
         }
-        let d = self.terminal_deviation(x);
-        for (i, pd) in self.terminal_gradient_half(&d).iter().enumerate() {
+        self.load_terminal(x);
+        for (i, pd) in self.term_pd.iter().enumerate() {
             g[self.end_vars[i]] += 2.0 * pd;
         }
         let plan = std::mem::take(&mut self.grad_plan);
@@ -1053,15 +1103,12 @@ impl Problem for CollocatedNlp {
         for (row, terms, k) in &self.linear {
             c[*row] += terms.iter().map(|&(v, a)| a * x[v]).sum::<f64>() + k;
         }
+        self.load_terminal(x);
         if let Some(row) = self.terminal_row {
-            c[row] += self
-                .terminal_deviation(x)
-                .iter()
-                .map(|d| d * d)
-                .sum::<f64>();
+            c[row] += self.term_d.iter().map(|d| d * d).sum::<f64>();
         }
         if let Some(row) = self.psi_in_stabilizing_row() {
-            c[row] += self.terminal_cost(x);
+            c[row] += self.loaded_terminal_cost();
         }
     }
 
@@ -1091,16 +1138,15 @@ impl Problem for CollocatedNlp {
         for &(idx, a) in &self.jac_const {
             values[idx] += a;
         }
+        self.load_terminal(x);
         if self.terminal_row.is_some() {
-            let d = self.terminal_deviation(x);
             for (s, &idx) in self.terminal_jac.iter().enumerate() {
-                values[idx] += 2.0 * d[s];
+                values[idx] += 2.0 * self.term_d[s];
             }
         }
         if self.psi_in_stabilizing_row().is_some() {
-            let pd = self.terminal_gradient_half(&self.terminal_deviation(x));
             for (s, &idx) in self.stabilizing_jac.iter().enumerate() {
-                values[idx] += 2.0 * pd[s];
+                values[idx] += 2.0 * self.term_pd[s];
             }
         }
     }
@@ -1114,7 +1160,7 @@ impl Problem for CollocatedNlp {
         values.iter_mut().for_each(|v| *v = 0.0);
         let plan = std::mem::take(&mut self.hess_plan);
         let (mut current, mut skip) = (usize::MAX, false);
-        let mut lam: Vec<f64> = Vec::new();
+        let mut lam = std::mem::take(&mut self.lambda_buf);
         for &(b, p, idx, a) in &plan {
             if b != current {
                 current = b;
@@ -1137,6 +1183,7 @@ impl Problem for CollocatedNlp {
             }
         }
         self.hess_plan = plan;
+        self.lambda_buf = lam;
         if let Some(ts) = self.spec.region() {
             let nx = self.states.len();
             let lam = self.terminal_row.map_or(0.0, |r| lambda[r]);
@@ -1175,6 +1222,10 @@ impl Problem for CollocatedNlp {
 
     fn param_name(&self, k: usize) -> String {
         format!("initial {}", self.model.var(self.states[k]).name)
+    }
+
+    fn kkt_cache(&mut self) -> Option<&mut solve::KktCache> {
+        Some(&mut self.kkt_cache)
     }
 
     fn user_scaling(&self) -> Option<(Vec<f64>, Vec<f64>)> {

@@ -408,3 +408,42 @@ subject to norm: sum{i in I} x[i]^2 = 40e6 scale 1e-6
     let c = solve_text("big.nmpc", big, &none);
     assert_ne!(c.iterations, b.iterations, "the factors changed nothing");
 }
+
+#[test]
+fn the_kkt_pattern_is_analysed_once_per_nlp_however_often_it_is_solved() {
+    use nmpcc::pipeline::{Prepare, ScenarioProblem};
+    use nmpcc::solve::WarmStart;
+    let compiled = common::compiled("models/cstr_periodic.nmpc");
+    let problem = ScenarioProblem::prepare(&compiled, "tracking", &Prepare::default()).unwrap();
+    let opts = solve::Options::default();
+    let mut nlp = problem.nlp().unwrap();
+    let cold = solve::solve(&mut nlp, &opts, None);
+    assert_eq!(cold.status, Status::Optimal);
+    assert_eq!(cold.times.symbolic_analyses, 1);
+    assert!(cold.times.symbolic_analysis > 0.0);
+    let warm = solve::solve(&mut nlp, &opts, Some(&WarmStart::from_solution(&cold)));
+    assert_eq!(warm.status, Status::Optimal);
+    assert_eq!(warm.times.symbolic_analyses, 0);
+    assert_eq!(warm.times.symbolic_analysis, 0.0);
+    // Cold again on the kept analysis, and on a clone (which shares it):
+    // the same solve as on an NLP of its own.
+    let again = solve::solve(&mut nlp, &opts, None);
+    let mut copy = nlp.clone();
+    let on_copy = solve::solve(&mut copy, &opts, None);
+    let fresh = solve::solve(&mut problem.nlp().unwrap(), &opts, None);
+    for sol in [&again, &on_copy] {
+        assert_eq!(sol.times.symbolic_analyses, 0);
+        assert_eq!(sol.status, fresh.status);
+        assert_eq!(sol.iterations, fresh.iterations);
+        let rel = (sol.objective - fresh.objective).abs() / fresh.objective.abs().max(1.0);
+        assert!(rel <= 1e-8, "{} vs {}", sol.objective, fresh.objective);
+    }
+    assert_eq!(nlp.kkt_analyses(), 1);
+    assert_eq!(copy.kkt_analyses(), 1);
+    // The parts of the solve's time add up to at most its whole.
+    let t = &cold.times;
+    let parts = t.evaluations + t.kkt_assembly + t.factorization + t.backsolves + t.line_search;
+    assert!(parts <= cold.seconds && t.other >= 0.0);
+    assert!(t.symbolic_analysis <= t.factorization);
+    assert!(t.factorizations >= cold.iterations);
+}

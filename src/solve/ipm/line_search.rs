@@ -3,14 +3,56 @@
 
 use super::newton::Step;
 use super::{
-    finite, le, norm_1, Ipm, Trial, DELTA, ETA_PHI, GAMMA_ALPHA, GAMMA_PHI, GAMMA_THETA, KAPPA_SOC,
-    P_MAX, S_PHI, S_THETA,
+    finite, le, norm_1, Ipm, DELTA, ETA_PHI, GAMMA_ALPHA, GAMMA_PHI, GAMMA_THETA, KAPPA_SOC, P_MAX,
+    S_PHI, S_THETA,
 };
 use crate::solve::problem::Problem;
 
+/// The search's buffers, reused from one iteration to the next: the trial
+/// point (w and C(w)) the search ends on, and a second-order correction's.
+#[derive(Default)]
+pub(super) struct Trials {
+    pub w: Vec<f64>,
+    pub c: Vec<f64>,
+    /// The multiplier step of an accepted second-order correction.
+    pub dy_soc: Vec<f64>,
+    c_soc: Vec<f64>,
+    cs: Vec<f64>,
+    ws: Vec<f64>,
+    /// A correction's right-hand side, solved in place.
+    r: Vec<f64>,
+}
+
+impl Trials {
+    /// With room for `nw` variables and `m` rows: no search allocates.
+    pub fn sized(nw: usize, m: usize) -> Trials {
+        Trials {
+            w: Vec::with_capacity(nw),
+            c: Vec::with_capacity(m),
+            dy_soc: Vec::with_capacity(m),
+            c_soc: Vec::with_capacity(m),
+            cs: Vec::with_capacity(m),
+            ws: Vec::with_capacity(nw),
+            r: Vec::with_capacity(nw + m),
+        }
+    }
+}
+
+/// An accepted trial point (its w and C(w) in [`Trials`]).
+pub(super) struct Accepted {
+    pub f: f64,
+    /// An f-type step (does not augment the filter).
+    pub f_type: bool,
+    pub tag: char,
+    pub alpha: f64,
+    /// A second-order correction: its multiplier step is `Trials::dy_soc`,
+    /// else the Newton step's.
+    pub soc: bool,
+}
+
 /// How the search ended.
 pub(super) struct Outcome {
-    pub accepted: Option<Trial>,
+    pub accepted: Option<Accepted>,
     /// Step halvings tried.
     pub trials: usize,
     /// The first trial met the sufficient-decrease test but the filter
@@ -40,6 +82,7 @@ pub(super) fn search<P: Problem + ?Sized>(
     step: &Step,
     mu: f64,
     tau: f64,
+    tr: &mut Trials,
 ) -> Outcome {
     let (m, nw) = (ipm.m, ipm.nw);
     let (w, c, dw, filter) = (from.w, from.c, &step.dw, from.filter);
@@ -76,29 +119,28 @@ pub(super) fn search<P: Problem + ?Sized>(
     let alpha_max = step.alpha_max;
     let mut alpha = alpha_max;
     let mut trials = 0;
-    let mut accepted: Option<Trial> = None;
+    let mut accepted: Option<Accepted> = None;
     let mut blocked_by_filter = false;
-    let mut ct = vec![0.0; m];
+    tr.c.resize(m, 0.0);
     while alpha >= alpha_min.min(alpha_max) && alpha > 1e-16 {
-        let wt: Vec<f64> = (0..nw).map(|j| w[j] + alpha * dw[j]).collect();
-        let ft = ipm.f(&wt);
-        ipm.c(&wt, &mut ct);
-        if ft.is_finite() && finite(&ct) {
-            let tht = norm_1(&ct);
-            let pht = ipm.phi(ft, &wt, mu);
+        tr.w.clear();
+        tr.w.extend((0..nw).map(|j| w[j] + alpha * dw[j]));
+        let ft = ipm.f(&tr.w);
+        ipm.c(&tr.w, &mut tr.c);
+        if ft.is_finite() && finite(&tr.c) {
+            let tht = norm_1(&tr.c);
+            let pht = ipm.phi(ft, &tr.w, mu);
             let (ok, f_type) = decreases(tht, pht, alpha);
             if trials == 0 && ok && !acceptable_to_filter(tht, pht) {
                 blocked_by_filter = true;
             }
             if ok && acceptable_to_filter(tht, pht) {
-                accepted = Some(Trial {
-                    w: wt,
+                accepted = Some(Accepted {
                     f: ft,
-                    c: ct.clone(),
                     f_type,
                     tag: if f_type { 'f' } else { 'h' },
                     alpha,
-                    dy: step.dy.clone(),
+                    soc: false,
                 });
                 break;
             }
@@ -108,7 +150,7 @@ pub(super) fn search<P: Problem + ?Sized>(
                     from,
                     step,
                     (mu, tau, alpha),
-                    &ct,
+                    tr,
                     tht,
                     &|th, ph| acceptable_to_filter(th, ph),
                     &|th, ph| decreases(th, ph, alpha),
@@ -131,61 +173,66 @@ pub(super) fn search<P: Problem + ?Sized>(
 }
 
 /// Second-order corrections (section 2.4) after a first trial at `alpha`
-/// that increased the violation to `theta_trial` (`c_trial` its constraints).
+/// that increased the violation to `theta_trial` (its constraints in
+/// `tr.c`); an accepted correction's point goes into `tr.w`, `tr.c`.
 #[allow(clippy::too_many_arguments)]
 fn second_order_correction<P: Problem + ?Sized>(
     ipm: &mut Ipm<'_, P>,
     from: &From,
     step: &Step,
     (mu, tau, alpha): (f64, f64, f64),
-    c_trial: &[f64],
+    tr: &mut Trials,
     theta_trial: f64,
     acceptable_to_filter: &dyn Fn(f64, f64) -> bool,
     decreases: &dyn Fn(f64, f64) -> (bool, bool),
-) -> Option<Trial> {
+) -> Option<Accepted> {
     let (m, nw) = (ipm.m, ipm.nw);
     let (w, c) = (from.w, from.c);
-    let mut c_soc: Vec<f64> = (0..m).map(|i| alpha * c[i] + c_trial[i]).collect();
+    tr.c_soc.clear();
+    tr.c_soc.extend((0..m).map(|i| alpha * c[i] + tr.c[i]));
+    tr.cs.resize(m, 0.0);
     let mut theta_soc = theta_trial;
     for _ in 0..P_MAX {
-        let mut r = vec![0.0; nw + m];
-        for j in 0..nw {
-            r[j] = -(step.grad_phi[j] + from.atb[j]);
-        }
-        for i in 0..m {
-            r[nw + i] = -c_soc[i];
-        }
+        let mut r = std::mem::take(&mut tr.r);
+        r.clear();
+        r.extend((0..nw).map(|j| -(step.grad_phi[j] + from.atb[j])));
+        r.extend(tr.c_soc.iter().map(|v| -v));
         ipm.solve_kkt(&mut r);
         let dws = &r[..nw];
         let a_soc = ipm.alpha_primal(w, dws, tau);
-        let ws: Vec<f64> = (0..nw).map(|j| w[j] + a_soc * dws[j]).collect();
-        let fs = ipm.f(&ws);
-        let mut cs = vec![0.0; m];
-        ipm.c(&ws, &mut cs);
-        if !fs.is_finite() || !finite(&cs) {
+        tr.ws.clear();
+        tr.ws.extend((0..nw).map(|j| w[j] + a_soc * dws[j]));
+        let fs = ipm.f(&tr.ws);
+        ipm.c(&tr.ws, &mut tr.cs);
+        if !fs.is_finite() || !finite(&tr.cs) {
+            tr.r = r;
             return None;
         }
-        let ths = norm_1(&cs);
-        let phs = ipm.phi(fs, &ws, mu);
+        let ths = norm_1(&tr.cs);
+        let phs = ipm.phi(fs, &tr.ws, mu);
         let (ok, f_type) = decreases(ths, phs);
         if ok && acceptable_to_filter(ths, phs) {
-            return Some(Trial {
-                w: ws,
+            std::mem::swap(&mut tr.w, &mut tr.ws);
+            std::mem::swap(&mut tr.c, &mut tr.cs);
+            tr.dy_soc.clear();
+            tr.dy_soc.extend_from_slice(&r[nw..]);
+            tr.r = r;
+            return Some(Accepted {
                 f: fs,
-                c: cs,
                 f_type,
                 tag: 's',
                 alpha: a_soc,
-                dy: r[nw..].to_vec(),
+                soc: true,
             });
         }
+        tr.r = r;
         let theta_old = theta_soc;
         theta_soc = ths;
         if theta_soc > KAPPA_SOC * theta_old {
             return None;
         }
         for i in 0..m {
-            c_soc[i] = a_soc * c_soc[i] + cs[i];
+            tr.c_soc[i] = a_soc * tr.c_soc[i] + tr.cs[i];
         }
     }
     None

@@ -9,7 +9,9 @@ use super::{
 };
 use crate::solve::problem::Problem;
 
-/// A Newton step and what the line search needs with it.
+/// A Newton step and what the line search needs with it; its buffers are
+/// reused from one iteration to the next.
+#[derive(Default)]
 pub(super) struct Step {
     pub dw: Vec<f64>,
     pub dy: Vec<f64>,
@@ -23,6 +25,28 @@ pub(super) struct Step {
     pub alpha_z: f64,
     /// The Hessian regularization used (0: none).
     pub delta_w: f64,
+    /// Σ, the right-hand side (the solution in place) and its copy.
+    sigma: Vec<f64>,
+    rhs: Vec<f64>,
+    original: Vec<f64>,
+}
+
+impl Step {
+    /// With room for `nw` variables and `m` rows: no step allocates.
+    pub fn sized(nw: usize, m: usize) -> Step {
+        let v = |len: usize| Vec::with_capacity(len);
+        Step {
+            dw: v(nw),
+            dy: v(m),
+            dzl: v(nw),
+            dzu: v(nw),
+            grad_phi: v(nw),
+            sigma: v(nw),
+            rhs: v(nw + m),
+            original: v(nw + m),
+            ..Default::default()
+        }
+    }
 }
 
 /// The iterate a step is taken from.
@@ -39,46 +63,42 @@ pub(super) struct At<'a> {
     pub su: &'a [f64],
 }
 
-/// The step at `at` for barrier `mu` and fraction-to-boundary `tau`, or why
-/// there is none.
+/// The step at `at` for barrier `mu` and fraction-to-boundary `tau` into
+/// `s`, or why there is none.
 pub(super) fn step<P: Problem + ?Sized>(
     ipm: &mut Ipm<'_, P>,
     at: &At,
     mu: f64,
     tau: f64,
-) -> Result<Step, (Status, &'static str)> {
+    s: &mut Step,
+) -> Result<(), (Status, &'static str)> {
     let (m, nw) = (ipm.m, ipm.nw);
     let (sl, su, zl, zu) = (at.sl, at.su, at.zl, at.zu);
     ipm.hess(at.w, 1.0, at.y);
-    let sigma = ipm.sigma(sl, su, zl, zu);
+    ipm.sigma_into(sl, su, zl, zu, &mut s.sigma);
     let min_dc = ipm.opts.always_delta_c * mu.powf(KAPPA_C);
-    let Some((mut delta_w, _)) = ipm.factor(&sigma, mu, min_dc) else {
+    let Some((mut delta_w, _)) = ipm.factor(&s.sigma, mu, min_dc) else {
         return Err((
             Status::SingularKkt,
             "no regularization gives the KKT matrix the right inertia",
         ));
     };
-    let grad_phi: Vec<f64> = (0..nw)
-        .map(|j| {
-            let mut g = at.grad[j];
-            if ipm.has_l[j] {
-                g -= mu / sl[j];
-            }
-            if ipm.has_u[j] {
-                g += mu / su[j];
-            }
-            g
-        })
-        .collect();
-    let mut rhs = vec![0.0; nw + m];
-    for j in 0..nw {
-        rhs[j] = -(grad_phi[j] + at.atb[j]);
-    }
-    for i in 0..m {
-        rhs[nw + i] = -at.c[i];
-    }
-    let original = rhs.clone();
-    let mut res = ipm.solve_kkt(&mut rhs);
+    s.grad_phi.clear();
+    s.grad_phi.extend((0..nw).map(|j| {
+        let mut g = at.grad[j];
+        if ipm.has_l[j] {
+            g -= mu / sl[j];
+        }
+        if ipm.has_u[j] {
+            g += mu / su[j];
+        }
+        g
+    }));
+    s.rhs.clear();
+    s.rhs.extend((0..nw).map(|j| -(s.grad_phi[j] + at.atb[j])));
+    s.rhs.extend(at.c[..m].iter().map(|c| -c));
+    s.original.clone_from(&s.rhs);
+    let mut res = ipm.solve_kkt(&mut s.rhs);
     // An inaccurate solve first asks for a more stable factorization (a
     // larger pivot threshold), as IPOPT asks MUMPS; only if that does
     // not help is the matrix treated as singular below.
@@ -86,8 +106,8 @@ pub(super) fn step<P: Problem + ?Sized>(
         if ipm.kkt.factor() != ipm.wanted_inertia() {
             break;
         }
-        rhs.copy_from_slice(&original);
-        res = ipm.solve_kkt(&mut rhs);
+        s.rhs.copy_from_slice(&s.original);
+        res = ipm.solve_kkt(&mut s.rhs);
     }
     let mut retries = 0;
     while (res > RESIDUAL_RATIO_SINGULAR || res.is_nan()) && retries < MAX_ACCURACY_RETRIES {
@@ -98,48 +118,41 @@ pub(super) fn step<P: Problem + ?Sized>(
         };
         // Treated as singular: δc on, δw from `from` up.
         let delta_c = (DELTA_C_BAR * mu.powf(KAPPA_C)).max(min_dc);
-        let Some((dw, _)) = ipm.regularize(&sigma, mu, from, delta_c, KAPPA_W_PLUS) else {
+        let Some((dw, _)) = ipm.regularize(&s.sigma, mu, from, delta_c, KAPPA_W_PLUS) else {
             break;
         };
         delta_w = dw;
-        rhs.copy_from_slice(&original);
-        res = ipm.solve_kkt(&mut rhs);
+        s.rhs.copy_from_slice(&s.original);
+        res = ipm.solve_kkt(&mut s.rhs);
         retries += 1;
     }
-    let dw = rhs[..nw].to_vec();
-    let dy = rhs[nw..].to_vec();
-    if !finite(&dw) || !finite(&dy) {
+    s.dw.clear();
+    s.dw.extend_from_slice(&s.rhs[..nw]);
+    s.dy.clear();
+    s.dy.extend_from_slice(&s.rhs[nw..]);
+    if !finite(&s.dw) || !finite(&s.dy) {
         return Err((Status::SingularKkt, "the step is not finite"));
     }
-    let dzl: Vec<f64> = (0..nw)
-        .map(|j| {
-            if ipm.has_l[j] {
-                (mu - zl[j] * sl[j]) / sl[j] - zl[j] / sl[j] * dw[j]
-            } else {
-                0.0
-            }
-        })
-        .collect();
-    let dzu: Vec<f64> = (0..nw)
-        .map(|j| {
-            if ipm.has_u[j] {
-                (mu - zu[j] * su[j]) / su[j] + zu[j] / su[j] * dw[j]
-            } else {
-                0.0
-            }
-        })
-        .collect();
-    let alpha_max = ipm.alpha_primal(at.w, &dw, tau);
-    let alpha_z = Ipm::<P>::fraction_to_boundary(zl, &dzl, tau)
-        .min(Ipm::<P>::fraction_to_boundary(zu, &dzu, tau));
-    Ok(Step {
-        dw,
-        dy,
-        dzl,
-        dzu,
-        grad_phi,
-        alpha_max,
-        alpha_z,
-        delta_w,
-    })
+    let dw = &s.dw;
+    s.dzl.clear();
+    s.dzl.extend((0..nw).map(|j| {
+        if ipm.has_l[j] {
+            (mu - zl[j] * sl[j]) / sl[j] - zl[j] / sl[j] * dw[j]
+        } else {
+            0.0
+        }
+    }));
+    s.dzu.clear();
+    s.dzu.extend((0..nw).map(|j| {
+        if ipm.has_u[j] {
+            (mu - zu[j] * su[j]) / su[j] + zu[j] / su[j] * dw[j]
+        } else {
+            0.0
+        }
+    }));
+    s.alpha_max = ipm.alpha_primal(at.w, &s.dw, tau);
+    s.alpha_z = Ipm::<P>::fraction_to_boundary(zl, &s.dzl, tau)
+        .min(Ipm::<P>::fraction_to_boundary(zu, &s.dzu, tau));
+    s.delta_w = delta_w;
+    Ok(())
 }

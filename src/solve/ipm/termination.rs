@@ -7,6 +7,7 @@ use super::{
 use crate::solve::problem::Problem;
 
 /// The measures of one iterate that termination and the barrier update read.
+#[derive(Default)]
 pub(super) struct Measures {
     pub sl: Vec<f64>,
     pub su: Vec<f64>,
@@ -22,40 +23,37 @@ pub(super) struct Measures {
     pub du_unscaled: f64,
 }
 
-/// Measure the iterate `(w, y, zl, zu)` with `atb` = J'y and `grad` = ∇f.
+/// Measure the iterate `(w, y, zl, zu)` with `atb` = J'y and `grad` = ∇f,
+/// into `me` (its slack buffers reused).
 pub(super) fn measure<P: Problem + ?Sized>(
     ipm: &Ipm<'_, P>,
     it: (&[f64], &[f64], &[f64], &[f64]),
     c: &[f64],
     grad: &[f64],
     atb: &[f64],
-) -> Measures {
+    me: &mut Measures,
+) {
     let (w, y, zl, zu) = it;
     let (m, nw) = (ipm.m, ipm.nw);
-    let grad_l: Vec<f64> = (0..nw).map(|j| grad[j] + atb[j] - zl[j] + zu[j]).collect();
-    let (sl, su) = ipm.slacks(w);
-    let inf_du = norm_inf(&grad_l);
+    let inf_du = (0..nw)
+        .map(|j| (grad[j] + atb[j] - zl[j] + zu[j]).abs())
+        .fold(0.0f64, f64::max);
+    me.sl.resize(nw, 0.0);
+    me.su.resize(nw, 0.0);
+    ipm.slacks_into(w, &mut me.sl, &mut me.su);
     let inf_pr = norm_inf(c);
     let zsum = norm_1(zl) + norm_1(zu);
-    let s_d = S_MAX.max((norm_1(y) + zsum) / ((m + nw).max(1) as f64)) / S_MAX;
-    let s_c = S_MAX.max(zsum / (nw.max(1) as f64)) / S_MAX;
-    let mut me = Measures {
-        sl,
-        su,
-        inf_du,
-        inf_pr,
-        s_d,
-        s_c,
-        e0: 0.0,
-        viol_unscaled: (0..m)
-            .map(|i| c[i].abs() / ipm.con_scale[i])
-            .fold(0.0f64, f64::max),
-        du_unscaled: inf_du / ipm.obj_scale,
-    };
-    me.e0 = (inf_du / s_d)
+    me.inf_du = inf_du;
+    me.inf_pr = inf_pr;
+    me.s_d = S_MAX.max((norm_1(y) + zsum) / ((m + nw).max(1) as f64)) / S_MAX;
+    me.s_c = S_MAX.max(zsum / (nw.max(1) as f64)) / S_MAX;
+    me.viol_unscaled = (0..m)
+        .map(|i| c[i].abs() / ipm.con_scale[i])
+        .fold(0.0f64, f64::max);
+    me.du_unscaled = inf_du / ipm.obj_scale;
+    me.e0 = (inf_du / me.s_d)
         .max(inf_pr)
-        .max(me.complementarity(ipm, zl, zu, 0.0) / s_c);
-    me
+        .max(me.complementarity(ipm, zl, zu, 0.0) / me.s_c);
 }
 
 impl Measures {

@@ -58,6 +58,17 @@ pub struct InertiaChecks {
     pub near_zero: usize,
 }
 
+/// The ordering and assembly tree of one KKT pattern, shared by every
+/// factorization of it (cheap to clone).
+#[derive(Clone)]
+pub(crate) struct SymbolicAnalysis(std::sync::Arc<multifrontal::Tree>);
+
+impl SymbolicAnalysis {
+    pub(crate) fn same(&self, other: &SymbolicAnalysis) -> bool {
+        std::sync::Arc::ptr_eq(&self.0, &other.0)
+    }
+}
+
 enum Backend {
     Multifrontal(Box<Multifrontal>),
     Unpivoted(Box<Unpivoted>),
@@ -114,17 +125,31 @@ impl Ldlt {
         Ldlt::with_solver(n, col_ptr, row_idx, LinearSolver::default())
     }
 
+    #[cfg(test)]
     pub(crate) fn with_solver(
         n: usize,
         col_ptr: Vec<usize>,
         row_idx: Vec<usize>,
         solver: LinearSolver,
     ) -> Result<Ldlt, String> {
+        Ldlt::with_analysis(n, col_ptr, row_idx, solver, None)
+    }
+
+    /// As `with_solver`, reusing the symbolic analysis of an earlier
+    /// factorization of the same pattern where one is given.
+    pub(crate) fn with_analysis(
+        n: usize,
+        col_ptr: Vec<usize>,
+        row_idx: Vec<usize>,
+        solver: LinearSolver,
+        analysis: Option<SymbolicAnalysis>,
+    ) -> Result<Ldlt, String> {
         let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
         let backend = match solver {
-            LinearSolver::Multifrontal => {
-                Backend::Multifrontal(Box::new(Multifrontal::new(pattern.as_ref())?))
-            }
+            LinearSolver::Multifrontal => Backend::Multifrontal(Box::new(match analysis {
+                Some(SymbolicAnalysis(tree)) => Multifrontal::with_tree(pattern.as_ref(), tree)?,
+                None => Multifrontal::new(pattern.as_ref())?,
+            })),
             LinearSolver::Unpivoted(layout) => {
                 Backend::Unpivoted(Box::new(Unpivoted::new(pattern.as_ref(), layout)?))
             }
@@ -147,6 +172,34 @@ impl Ldlt {
             threshold: DEFAULT_THRESHOLD,
             max_threshold: front::MAX_THRESHOLD,
         })
+    }
+
+    /// The symbolic analysis of the factorizations so far (None before the
+    /// first, and for the unpivoted solver, which keeps its own).
+    pub(crate) fn analysis(&self) -> Option<SymbolicAnalysis> {
+        match &self.backend {
+            Backend::Multifrontal(f) => f.tree().map(SymbolicAnalysis),
+            Backend::Unpivoted(_) => None,
+        }
+    }
+
+    /// Seconds of the symbolic analysis if it ran since the last `restart`.
+    pub(crate) fn analysis_seconds(&self) -> Option<f64> {
+        match &self.backend {
+            Backend::Multifrontal(f) => f.analysis_seconds,
+            Backend::Unpivoted(_) => None,
+        }
+    }
+
+    /// Ready for another solve of a matrix with this pattern: the pivot
+    /// threshold back to `u`, the inertia checks counted afresh.
+    pub(crate) fn restart(&mut self, u: f64, max: f64) {
+        self.factored = false;
+        self.checks = InertiaChecks::default();
+        self.set_pivot_threshold(u, max);
+        if let Backend::Multifrontal(f) = &mut self.backend {
+            f.analysis_seconds = None;
+        }
     }
 
     /// Check every factorization's inertia against the eigenvalues (dense,
@@ -227,15 +280,31 @@ impl Ldlt {
     fn equilibrate(&mut self) {
         let cp = self.pattern.col_ptr();
         let ri = self.pattern.row_idx();
+        // |a_ij| once; each pass scales them by the running D (|d a d| is
+        // d |a| d exactly: D is positive).
+        self.scaled.clear();
+        self.scaled.extend(self.values.iter().map(|v| v.abs()));
         self.scale.iter_mut().for_each(|d| *d = 1.0);
         for _ in 0..RUIZ_PASSES {
             self.norm.iter_mut().for_each(|v| *v = 0.0);
             for j in 0..self.n {
-                for p in cp[j]..cp[j + 1] {
-                    let i = ri[p];
-                    let a = (self.scale[i] * self.values[p] * self.scale[j]).abs();
-                    self.norm[i] = self.norm[i].max(a);
-                    self.norm[j] = self.norm[j].max(a);
+                let dj = self.scale[j];
+                let (from, to) = (cp[j], cp[j + 1]);
+                let mut col = 0.0f64;
+                for (&i, &a) in ri[from..to].iter().zip(&self.scaled[from..to]) {
+                    let a = self.scale[i] * a * dj;
+                    // Plain comparisons (the values are finite): f64::max's NaN
+                    // rule keeps this loop from being compiled tight.
+                    let r = &mut self.norm[i];
+                    if a > *r {
+                        *r = a;
+                    }
+                    if a > col {
+                        col = a;
+                    }
+                }
+                if col > self.norm[j] {
+                    self.norm[j] = col;
                 }
             }
             for (d, &r) in self.scale.iter_mut().zip(&self.norm) {
@@ -244,12 +313,10 @@ impl Ldlt {
                 }
             }
         }
-        self.scaled.clear();
         for j in 0..self.n {
+            let dj = self.scale[j];
             for p in cp[j]..cp[j + 1] {
-                let i = ri[p];
-                self.scaled
-                    .push(self.scale[i] * self.values[p] * self.scale[j]);
+                self.scaled[p] = self.scale[ri[p]] * self.values[p] * dj;
             }
         }
     }
@@ -418,8 +485,6 @@ fn inertia_agrees(factor: Inertia, dense: Inertia, near_zero: usize) -> bool {
 
 /// A symmetric matrix pattern built from (row, col) entries, upper triangle.
 pub(crate) struct Pattern {
-    /// The dimension (tests read it).
-    #[cfg_attr(not(test), allow(dead_code))]
     pub n: usize,
     pub col_ptr: Vec<usize>,
     pub row_idx: Vec<usize>,

@@ -34,7 +34,7 @@ use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SymbolicSparseColMat, SymbolicSparseColMatRef};
 use faer::{Accum, MatMut, MatRef, Par, Side};
 use rayon::prelude::*;
-use std::sync::{Mutex, MutexGuard};
+use std::sync::{Arc, Mutex, MutexGuard};
 
 const UNSET: usize = usize::MAX;
 
@@ -59,8 +59,10 @@ struct Node {
     entries: Vec<(usize, usize, usize)>,
 }
 
-/// The symbolic analysis: the order and the assembly tree.
-struct Tree {
+/// The symbolic analysis: the order and the assembly tree. Shared (`Arc`)
+/// by every factorization of matrices with one pattern, so that a closed
+/// loop analyses its NLP's KKT pattern once.
+pub(crate) struct Tree {
     /// `fwd[new] = old`.
     fwd: Vec<usize>,
     nodes: Vec<Node>,
@@ -71,6 +73,9 @@ struct Tree {
     position: Vec<usize>,
     /// Estimated flops of each node's subtree (without delays).
     work: Vec<f64>,
+    /// The roots in postorder, and their subtrees' flops summed.
+    roots: Vec<usize>,
+    total_work: f64,
 }
 
 /// One front's share of the factor.
@@ -129,8 +134,9 @@ pub(crate) struct Multifrontal {
     n: usize,
     pattern: SymbolicSparseColMat<usize>,
     /// Analysed at the first factorization, whose values choose the pairs of
-    /// the ordering ([`ordering::paired_amd`]); kept for every later one.
-    tree: Option<Tree>,
+    /// the ordering ([`ordering::paired_amd`]) unless given; kept for every
+    /// later one.
+    tree: Option<Arc<Tree>>,
     states: Vec<Mutex<NodeState>>,
     /// One per thread of the pool.
     scratch: Vec<Mutex<Scratch>>,
@@ -138,6 +144,8 @@ pub(crate) struct Multifrontal {
     gather: Vec<f64>,
     /// Fully summed columns passed to a parent, over the last factorization.
     pub delayed: usize,
+    /// Seconds of the symbolic analysis, when this factorization ran it.
+    pub analysis_seconds: Option<f64>,
 }
 
 /// A poisoned lock means a panic elsewhere in the factorization: the data are
@@ -202,6 +210,12 @@ impl Tree {
                 work[s] += work[c];
             }
         }
+        let roots: Vec<usize> = postorder
+            .iter()
+            .copied()
+            .filter(|&s| nodes[s].is_root)
+            .collect();
+        let total_work = roots.iter().map(|&r| work[r]).sum();
         Ok(Tree {
             fwd,
             nodes,
@@ -209,6 +223,8 @@ impl Tree {
             first,
             position,
             work,
+            roots,
+            total_work,
         })
     }
 }
@@ -272,7 +288,40 @@ impl Multifrontal {
             work: vec![0.0; n],
             gather: Vec::new(),
             delayed: 0,
+            analysis_seconds: None,
         })
+    }
+
+    /// The symbolic analysis of an earlier factorization of this pattern:
+    /// its ordering, pairs included, serves every matrix of the pattern
+    /// (MA57's and MUMPS's analysis phase is once per pattern too; values
+    /// that would pair differently cost delayed pivots, not accuracy).
+    pub fn with_tree(
+        pattern: SymbolicSparseColMatRef<'_, usize>,
+        tree: Arc<Tree>,
+    ) -> Result<Multifrontal, String> {
+        let mut f = Multifrontal::new(pattern)?;
+        if tree.fwd.len() != f.n {
+            return Err("internal error: a symbolic analysis of another pattern".into());
+        }
+        f.adopt(tree);
+        Ok(f)
+    }
+
+    /// The symbolic analysis in use (None before the first factorization).
+    pub fn tree(&self) -> Option<Arc<Tree>> {
+        self.tree.clone()
+    }
+
+    fn adopt(&mut self, tree: Arc<Tree>) {
+        self.states = (0..tree.nodes.len())
+            .map(|_| Mutex::new(NodeState::default()))
+            .collect();
+        let threads = rayon::current_num_threads().max(1);
+        self.scratch = (0..threads)
+            .map(|_| Mutex::new(Scratch::new(self.n)))
+            .collect();
+        self.tree = Some(tree);
     }
 
     /// Factor the matrix with these values (in the pattern's order) and return
@@ -280,19 +329,14 @@ impl Multifrontal {
     /// `threshold` is the pivot threshold u (at most [`front::MAX_THRESHOLD`]).
     pub fn factor(&mut self, values: &[f64], threshold: f64) -> Result<Inertia, String> {
         if self.tree.is_none() {
+            let clock = std::time::Instant::now();
             let tree = Tree::analyze(
                 self.pattern.as_ref(),
                 values,
                 threshold.max(PAIRING_THRESHOLD),
             )?;
-            self.states = (0..tree.nodes.len())
-                .map(|_| Mutex::new(NodeState::default()))
-                .collect();
-            let threads = rayon::current_num_threads().max(1);
-            self.scratch = (0..threads)
-                .map(|_| Mutex::new(Scratch::new(self.n)))
-                .collect();
-            self.tree = Some(tree);
+            self.adopt(Arc::new(tree));
+            self.analysis_seconds = Some(clock.elapsed().as_secs_f64());
         }
         let Some(tree) = &self.tree else {
             return Err("internal error: no symbolic analysis".into());
@@ -304,17 +348,10 @@ impl Multifrontal {
             states: &self.states,
             scratch: &self.scratch,
         };
-        let roots: Vec<usize> = tree
-            .postorder
-            .iter()
-            .copied()
-            .filter(|&s| tree.nodes[s].is_root)
-            .collect();
-        let total: f64 = roots.iter().map(|&r| tree.work[r]).sum();
-        if self.scratch.len() > 1 && total > 2.0 * PARALLEL_GRAIN {
-            roots.par_iter().try_for_each(|&r| job.subtree(r))?;
+        if self.scratch.len() > 1 && tree.total_work > 2.0 * PARALLEL_GRAIN {
+            tree.roots.par_iter().try_for_each(|&r| job.subtree(r))?;
         } else {
-            roots.iter().try_for_each(|&r| job.subtree(r))?;
+            tree.roots.iter().try_for_each(|&r| job.subtree(r))?;
         }
         let mut inertia = Inertia::default();
         self.delayed = 0;
@@ -458,9 +495,12 @@ fn factor_node(
     }
     factor.delayed = k - p;
     // The rows in pivot order (`map` is free again: a buffer for it).
+    // Copied back rather than swapped: each buffer keeps its own capacity,
+    // so that a factorization of the same pattern allocates nothing.
     sc.map.clear();
     sc.map.extend(sc.order.iter().map(|&t| factor.rows[t]));
-    std::mem::swap(&mut factor.rows, &mut sc.map);
+    factor.rows.clear();
+    factor.rows.extend_from_slice(&sc.map);
     factor.npiv = p;
     store_factor(factor, f, m, p);
     contrib.rows.clear();
