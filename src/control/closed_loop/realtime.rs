@@ -713,3 +713,20 @@ impl solve::Solution {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::median_or_last;
+    use std::collections::VecDeque;
+
+    #[test]
+    fn one_long_solve_among_three_does_not_move_the_prediction() {
+        let times = |v: &[f64]| v.iter().copied().collect::<VecDeque<f64>>();
+        assert_eq!(median_or_last(&times(&[14.7, 12.8, 233.4])), Some(14.7));
+        // Two long ones in a row do: the solves have become slow.
+        assert_eq!(median_or_last(&times(&[12.8, 233.4, 75.7])), Some(75.7));
+        // Fewer than three: the last.
+        assert_eq!(median_or_last(&times(&[12.8, 233.4])), Some(233.4));
+        assert_eq!(median_or_last(&times(&[])), None);
+    }
+}
