@@ -410,7 +410,7 @@ subject to norm: sum{i in I} x[i]^2 = 40e6 scale 1e-6
 }
 
 #[test]
-fn the_kkt_pattern_is_analysed_once_per_nlp_however_often_it_is_solved() {
+fn the_kkt_analysis_is_kept_across_solves_whose_first_matrix_pairs_alike() {
     use nmpcc::pipeline::{Prepare, ScenarioProblem};
     use nmpcc::solve::WarmStart;
     let compiled = common::compiled("models/cstr_periodic.nmpc");
@@ -421,25 +421,33 @@ fn the_kkt_pattern_is_analysed_once_per_nlp_however_often_it_is_solved() {
     assert_eq!(cold.status, Status::Optimal);
     assert_eq!(cold.times.symbolic_analyses, 1);
     assert!(cold.times.symbolic_analysis > 0.0);
-    let warm = solve::solve(&mut nlp, &opts, Some(&WarmStart::from_solution(&cold)));
-    assert_eq!(warm.status, Status::Optimal);
-    assert_eq!(warm.times.symbolic_analyses, 0);
-    assert_eq!(warm.times.symbolic_analysis, 0.0);
-    // Cold again on the kept analysis, and on a clone (which shares it):
-    // the same solve as on an NLP of its own.
+    // The same start again: the same pairs, the kept analysis.
     let again = solve::solve(&mut nlp, &opts, None);
+    assert_eq!(again.times.symbolic_analyses, 0);
+    assert_eq!(again.times.symbolic_analysis, 0.0);
+    // A warm start may pair its weak columns otherwise (then it is analysed
+    // again and counted); a second solve from it, and a clone's, keep that.
+    let start = WarmStart::from_solution(&cold);
+    let warm = solve::solve(&mut nlp, &opts, Some(&start));
+    let warm_again = solve::solve(&mut nlp, &opts, Some(&start));
     let mut copy = nlp.clone();
-    let on_copy = solve::solve(&mut copy, &opts, None);
-    let fresh = solve::solve(&mut problem.nlp().unwrap(), &opts, None);
-    for sol in [&again, &on_copy] {
-        assert_eq!(sol.times.symbolic_analyses, 0);
+    let on_copy = solve::solve(&mut copy, &opts, Some(&start));
+    assert_eq!(warm_again.times.symbolic_analyses, 0);
+    assert_eq!(on_copy.times.symbolic_analyses, 0);
+    assert_eq!(nlp.kkt_analyses(), 1 + warm.times.symbolic_analyses);
+    // Every solve is the one an NLP of its own makes.
+    let fresh_cold = solve::solve(&mut problem.nlp().unwrap(), &opts, None);
+    let fresh_warm = solve::solve(&mut problem.nlp().unwrap(), &opts, Some(&start));
+    for (sol, fresh) in [
+        (&again, &fresh_cold),
+        (&warm_again, &fresh_warm),
+        (&on_copy, &fresh_warm),
+    ] {
         assert_eq!(sol.status, fresh.status);
         assert_eq!(sol.iterations, fresh.iterations);
         let rel = (sol.objective - fresh.objective).abs() / fresh.objective.abs().max(1.0);
         assert!(rel <= 1e-8, "{} vs {}", sol.objective, fresh.objective);
     }
-    assert_eq!(nlp.kkt_analyses(), 1);
-    assert_eq!(copy.kkt_analyses(), 1);
     // The parts of the solve's time add up to at most its whole.
     let t = &cold.times;
     let parts = t.evaluations + t.kkt_assembly + t.factorization + t.backsolves + t.line_search;

@@ -199,6 +199,7 @@ impl Ldlt {
         self.set_pivot_threshold(u, max);
         if let Backend::Multifrontal(f) = &mut self.backend {
             f.analysis_seconds = None;
+            f.check_pairs = true;
         }
     }
 

@@ -76,6 +76,8 @@ pub(crate) struct Tree {
     /// The roots in postorder, and their subtrees' flops summed.
     roots: Vec<usize>,
     total_work: f64,
+    /// The pairs of the ordering (from the values it was analysed with).
+    pairs: Vec<[usize; 2]>,
 }
 
 /// One front's share of the factor.
@@ -146,6 +148,8 @@ pub(crate) struct Multifrontal {
     pub delayed: usize,
     /// Seconds of the symbolic analysis, when this factorization ran it.
     pub analysis_seconds: Option<f64>,
+    /// A kept analysis to be checked against the next matrix's pairs.
+    pub check_pairs: bool,
 }
 
 /// A poisoned lock means a panic elsewhere in the factorization: the data are
@@ -163,7 +167,7 @@ impl Tree {
         threshold: f64,
     ) -> Result<Tree, String> {
         let n = pattern.nrows();
-        let (fwd, inv) = ordering::paired_amd(pattern, values, threshold)?;
+        let (fwd, inv, pairs) = ordering::paired_amd(pattern, values, threshold)?;
         let params = CholeskySymbolicParams {
             supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
             ..Default::default()
@@ -225,6 +229,7 @@ impl Tree {
             work,
             roots,
             total_work,
+            pairs,
         })
     }
 }
@@ -289,6 +294,7 @@ impl Multifrontal {
             gather: Vec::new(),
             delayed: 0,
             analysis_seconds: None,
+            check_pairs: false,
         })
     }
 
@@ -305,6 +311,7 @@ impl Multifrontal {
             return Err("internal error: a symbolic analysis of another pattern".into());
         }
         f.adopt(tree);
+        f.check_pairs = true;
         Ok(f)
     }
 
@@ -328,13 +335,19 @@ impl Multifrontal {
     /// its inertia.
     /// `threshold` is the pivot threshold u (at most [`front::MAX_THRESHOLD`]).
     pub fn factor(&mut self, values: &[f64], threshold: f64) -> Result<Inertia, String> {
+        let pairing = threshold.max(PAIRING_THRESHOLD);
+        if std::mem::take(&mut self.check_pairs) {
+            // A kept analysis whose pairs these values would not choose is
+            // analysed again: pairs chosen from other values (a cold start's
+            // for a warm one's) cost the warm solves iterations.
+            let pairs = ordering::pairs(self.pattern.as_ref(), values, pairing);
+            if self.tree.as_ref().is_some_and(|t| t.pairs != pairs) {
+                self.tree = None;
+            }
+        }
         if self.tree.is_none() {
             let clock = std::time::Instant::now();
-            let tree = Tree::analyze(
-                self.pattern.as_ref(),
-                values,
-                threshold.max(PAIRING_THRESHOLD),
-            )?;
+            let tree = Tree::analyze(self.pattern.as_ref(), values, pairing)?;
             self.adopt(Arc::new(tree));
             self.analysis_seconds = Some(clock.elapsed().as_secs_f64());
         }

@@ -19,17 +19,13 @@ const NONE: usize = usize::MAX;
 /// A partner's entry is at least this fraction of the column's largest.
 const PARTNER_FRACTION: f64 = 0.1;
 
-/// `fwd[new] = old` and `inv[old] = new` for the upper-triangle pattern with
-/// these (equilibrated) values.
-pub(crate) fn paired_amd(
-    pattern: SymbolicSparseColMatRef<'_, usize>,
-    values: &[f64],
-    threshold: f64,
-) -> Result<(Vec<usize>, Vec<usize>), String> {
-    let n = pattern.nrows();
-    let adjacency = Adjacency::new(pattern, values);
-    let mate = match_weak_columns(&adjacency, threshold);
-    // Supervertices: a pair is led by its stronger column (ordered first).
+/// The supervertices of the ordering: each column alone or paired with a
+/// partner, a pair led by its stronger column (ordered first); by column,
+/// its supervertex.
+type Pairing = (Vec<usize>, Vec<[usize; 2]>);
+
+fn pair_columns(adjacency: &Adjacency, n: usize, threshold: f64) -> Pairing {
+    let mate = match_weak_columns(adjacency, threshold);
     let mut rep = vec![NONE; n];
     let mut members: Vec<[usize; 2]> = Vec::new();
     for j in 0..n {
@@ -46,6 +42,30 @@ pub(crate) fn paired_amd(
             members.push(if lead_first { [j, k] } else { [k, j] });
         }
     }
+    (rep, members)
+}
+
+/// The pairs `paired_amd` would order these values by: a kept ordering
+/// serves a new matrix of the pattern only where they are the same.
+pub(crate) fn pairs(
+    pattern: SymbolicSparseColMatRef<'_, usize>,
+    values: &[f64],
+    threshold: f64,
+) -> Vec<[usize; 2]> {
+    let adjacency = Adjacency::new(pattern, values);
+    pair_columns(&adjacency, pattern.nrows(), threshold).1
+}
+
+/// `fwd[new] = old` and `inv[old] = new` for the upper-triangle pattern with
+/// these (equilibrated) values, and the pairs ordered.
+pub(crate) fn paired_amd(
+    pattern: SymbolicSparseColMatRef<'_, usize>,
+    values: &[f64],
+    threshold: f64,
+) -> Result<(Vec<usize>, Vec<usize>, Vec<[usize; 2]>), String> {
+    let n = pattern.nrows();
+    let adjacency = Adjacency::new(pattern, values);
+    let (rep, members) = pair_columns(&adjacency, n, threshold);
     let ns = members.len();
     // The compressed graph's symmetric pattern, sorted rows, no diagonal.
     let mut col_ptr = Vec::with_capacity(ns + 1);
@@ -88,7 +108,7 @@ pub(crate) fn paired_amd(
     for (new, &old) in fwd.iter().enumerate() {
         inv[old] = new;
     }
-    Ok((fwd, inv))
+    Ok((fwd, inv, members))
 }
 
 /// Every column's off-diagonal entries (row, |value|), both triangles, and
