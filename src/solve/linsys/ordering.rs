@@ -56,13 +56,15 @@ pub(crate) fn pairs(
     pair_columns(&adjacency, pattern.nrows(), threshold).1
 }
 
-/// `fwd[new] = old` and `inv[old] = new` for the upper-triangle pattern with
-/// these (equilibrated) values, and the pairs ordered.
+/// `fwd[new] = old`, `inv[old] = new`, and the pairs ordered.
+pub(crate) type PairedOrder = (Vec<usize>, Vec<usize>, Vec<[usize; 2]>);
+
+/// The order of the upper-triangle pattern with these (equilibrated) values.
 pub(crate) fn paired_amd(
     pattern: SymbolicSparseColMatRef<'_, usize>,
     values: &[f64],
     threshold: f64,
-) -> Result<(Vec<usize>, Vec<usize>, Vec<[usize; 2]>), String> {
+) -> Result<PairedOrder, String> {
     let n = pattern.nrows();
     let adjacency = Adjacency::new(pattern, values);
     let (rep, members) = pair_columns(&adjacency, n, threshold);
