@@ -1332,13 +1332,10 @@ fn store_acceptable(
     (w, y, zl, zu): (&[f64], &[f64], &[f64], &[f64]),
     iter: usize,
 ) {
-    let mut a = slot.take().or_else(|| spare.take()).unwrap_or(Iterate {
-        w: Vec::new(),
-        y: Vec::new(),
-        zl: Vec::new(),
-        zu: Vec::new(),
-        iter,
-    });
+    let mut a = slot
+        .take()
+        .or_else(|| spare.take())
+        .unwrap_or_else(|| Iterate::sized(0, 0));
     a.w.clear();
     a.w.extend_from_slice(w);
     a.y.clear();

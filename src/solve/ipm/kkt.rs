@@ -104,8 +104,8 @@ impl Clone for KktCache {
 }
 
 impl KktCache {
-    /// Symbolic analyses of KKT patterns this cache has seen run (one per
-    /// pattern, however many solves).
+    /// Symbolic analyses this cache has seen run: one per pattern and
+    /// pairing of its weak columns, however many solves.
     pub fn analyses(&self) -> usize {
         self.analyses
     }
