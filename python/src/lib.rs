@@ -371,8 +371,8 @@ impl Model {
                         "start: `{what}` has {got} values, the NLP needs {want}: was it solved for this scenario and these overrides?"
                     )));
                 }
-                // As `solve --start`: the barrier starts near the optimum.
-                opts.mu_init = 1e-6;
+                // As `solve --start`: pushed little, the barrier begins at
+                // warm_start_mu_init.
                 opts.warm_start_bound_push = 1e-6;
                 Some(WarmStart {
                     x,

@@ -100,7 +100,8 @@ fn solve_scenario(args: &Args, name: &str) -> Result<bool, String> {
     let mut sopts = with_iteration_log(sopts);
     let warm = match &args.start {
         Some(path) => {
-            sopts.mu_init = 1e-6;
+            // IPOPT's practice for a start near the solution (the barrier
+            // begins at warm_start_mu_init, 1e-6 unless set).
             sopts.warm_start_bound_push = 1e-6;
             Some(read_start(path, Problem::n(&nlp), Problem::m(&nlp))?)
         }

@@ -54,11 +54,6 @@ pub struct LoopSettings {
     /// Steps whose solve is given no iterations: fault injection, to drill the
     /// fallback (and to test it).
     pub inject_failures: Vec<usize>,
-    /// The barrier parameter a warm-started solve begins with. The shifted
-    /// solution is near the next optimum, and starting at μ = 0.1 throws that
-    /// away; smaller values than 1e-3 cost robustness (docs/performance.md,
-    /// tuning decisions).
-    pub warm_mu_init: f64,
     /// Simulate each new plan's first move on the model before applying it
     /// (see the module's doc). Off only to measure what the check costs.
     pub check_plan: bool,
@@ -109,17 +104,24 @@ impl Default for LoopSettings {
                 // acceptable plan may have is tighter than IPOPT's 1e-2: the
                 // plan's states must satisfy the model to be worth applying.
                 acceptable_constr_viol_tol: 1e-6,
-                // IPOPT's default: the shifted plan's variables and
-                // multipliers at least 1e-3 inside their bounds. Closer,
+                // The shifted plan stays where it was (1e-9 inside its
+                // bounds, not IPOPT's 1e-3, which costs the soft
+                // constraints' slacks their penalty), and the pairs far
+                // below μ's central path are moved onto it: without that,
                 // pairs with both near zero leave the first Newton step no
                 // room (docs/performance.md, tuning decisions).
-                warm_start_bound_push: 1e-3,
+                warm_start_bound_push: 1e-9,
+                warm_start_recentre: true,
+                // The shifted solution is near the next optimum, and
+                // starting at μ = 0.1 throws that away; re-centred, 1e-6
+                // saves one or two barrier stages a step over 1e-3
+                // (docs/performance.md, tuning decisions).
+                warm_start_mu_init: 1e-6,
                 ..Default::default()
             },
             plant: PlantOptions::default(),
             seed: None,
             inject_failures: Vec::new(),
-            warm_mu_init: 1e-3,
             parallel_starts: std::thread::available_parallelism().is_ok_and(|n| n.get() > 1),
             check_plan: true,
             delta_sweep: None,
@@ -421,12 +423,11 @@ fn solve_from(
     nlp: &mut CollocatedNlp,
     start: Start,
     opts: &solve::Options,
-    warm_mu: f64,
     shifted: Option<&WarmStart>,
 ) -> solve::Solution {
     match start {
-        Start::Shifted => solve_step(nlp, opts, warm_mu, shifted),
-        Start::Economic => solve_from_economic_optimum(nlp, opts, warm_mu, shifted),
+        Start::Shifted => solve_step(nlp, opts, shifted),
+        Start::Economic => solve_from_economic_optimum(nlp, opts, shifted),
         Start::Linear => {
             let x = nlp.cold_point(Guess::Linear);
             solve::solve(nlp, opts, Some(&WarmStart::cold(x)))
@@ -441,18 +442,17 @@ fn solve_from(
 fn solve_from_economic_optimum(
     nlp: &mut CollocatedNlp,
     opts: &solve::Options,
-    warm_mu: f64,
     shifted: Option<&WarmStart>,
 ) -> solve::Solution {
     let bound = nlp.stabilizing_bound();
     nlp.set_stabilizing_bound(None);
-    let economic = solve_step(nlp, opts, warm_mu, shifted);
+    let economic = solve_step(nlp, opts, shifted);
     nlp.set_stabilizing_bound(bound);
     if !economic.status.is_success() {
         return economic;
     }
     let from = WarmStart::from_solution(&economic);
-    let mut sol = solve_step(nlp, opts, warm_mu, Some(&from));
+    let mut sol = solve_step(nlp, opts, Some(&from));
     sol.iterations += economic.iterations;
     sol.seconds += economic.seconds;
     sol
@@ -525,31 +525,60 @@ fn follow_profiles(plant: &mut Plant, profiles: &[(VarId, Series)], values: &[f6
     plant.set_input_series(series, t);
 }
 
-/// One step's NLP: from the shifted plan (barrier from `warm_mu`) if there is
-/// one, and from the cold guess if that fails.
+/// One step's NLP: from the shifted plan as `opts` say (barrier from
+/// `warm_start_mu_init`, pushed and re-centred) if there is one; if that
+/// fails, from the shifted plan as IPOPT warm-starts
+/// ([`CAUTIOUS_WARM_START`]); then from the cold guess. Each try's
+/// iterations, time and log count in the result.
 fn solve_step(
     nlp: &mut CollocatedNlp,
     opts: &solve::Options,
-    warm_mu: f64,
     start: Option<&WarmStart>,
 ) -> solve::Solution {
     let Some(start) = start else {
         return solve::solve(nlp, opts, None);
     };
-    let warm_opts = solve::Options {
-        mu_init: warm_mu,
+    let cautious = solve::Options {
+        warm_start_mu_init: CAUTIOUS_WARM_START,
+        warm_start_bound_push: CAUTIOUS_WARM_START,
+        warm_start_recentre: false,
         ..opts.clone()
     };
-    let first = solve::solve(nlp, &warm_opts, Some(start));
-    if first.status.is_success() || opts.max_iter == 0 {
-        return first;
+    let same = opts.warm_start_mu_init == cautious.warm_start_mu_init
+        && opts.warm_start_bound_push == cautious.warm_start_bound_push
+        && !opts.warm_start_recentre;
+    let tries = if same {
+        &[opts][..]
+    } else {
+        &[opts, &cautious][..]
+    };
+    let mut spent: Option<solve::Solution> = None;
+    for warm_opts in tries {
+        let sol = with_tries_before(spent.take(), solve::solve(nlp, warm_opts, Some(start)));
+        if sol.status.is_success() || opts.max_iter == 0 {
+            return sol;
+        }
+        spent = Some(sol);
     }
     // A shifted plan can start the solver in a bad region; the cold guess
-    // from the measured state is the second try.
-    let mut sol = solve::solve(nlp, opts, None);
-    sol.iterations += first.iterations;
-    sol.seconds += first.seconds;
-    sol.log = [first.log, sol.log].concat();
+    // from the measured state is the last try.
+    with_tries_before(spent, solve::solve(nlp, opts, None))
+}
+
+/// The barrier parameter and push of a step's second try: IPOPT's
+/// `warm_start_bound_push`, and the μ the loop's warm starts began with
+/// until 2026-12-24 (docs/performance.md, tuning decisions). Farther from
+/// the shifted plan than the first try, it takes more iterations, and
+/// solves some NLPs whose first try's line search failed.
+const CAUTIOUS_WARM_START: f64 = 1e-3;
+
+/// `sol` with the iterations, time and log of the failed tries before it.
+fn with_tries_before(before: Option<solve::Solution>, mut sol: solve::Solution) -> solve::Solution {
+    if let Some(first) = before {
+        sol.iterations += first.iterations;
+        sol.seconds += first.seconds;
+        sol.log = [first.log, sol.log].concat();
+    }
     sol
 }
 
@@ -1018,7 +1047,6 @@ impl<'a> Loop<'a> {
             .copied()
             .filter(|&s| s != Start::Economic || row_in_force)
             .collect();
-        let warm_mu = self.settings.warm_mu_init;
         let mut solutions: Vec<(Start, solve::Solution)> = Vec::with_capacity(starts.len());
         if self.settings.parallel_starts && starts.len() > 1 {
             let mut copies: Vec<CollocatedNlp> =
@@ -1029,33 +1057,23 @@ impl<'a> Loop<'a> {
                     .iter_mut()
                     .zip(&starts[1..])
                     .map(|(copy, &start)| {
-                        scope
-                            .spawn(move || (start, solve_from(copy, start, opts, warm_mu, shifted)))
+                        scope.spawn(move || (start, solve_from(copy, start, opts, shifted)))
                     })
                     .collect();
-                solutions.push((
-                    starts[0],
-                    solve_from(nlp, starts[0], opts, warm_mu, shifted),
-                ));
+                solutions.push((starts[0], solve_from(nlp, starts[0], opts, shifted)));
                 // A start whose thread panicked is left out; the others stand.
                 solutions.extend(others.into_iter().filter_map(|h| h.join().ok()));
             });
         } else {
             for &start in &starts {
-                solutions.push((
-                    start,
-                    solve_from(&mut self.nlp, start, opts, warm_mu, shifted),
-                ));
+                solutions.push((start, solve_from(&mut self.nlp, start, opts, shifted)));
             }
         }
         match best_of(solutions) {
             Some(best) => best,
             // No start to solve from (the scenario's list is checked to
             // begin with `shifted`): the shifted one.
-            None => (
-                solve_step(&mut self.nlp, opts, warm_mu, shifted),
-                Start::Shifted,
-            ),
+            None => (solve_step(&mut self.nlp, opts, shifted), Start::Shifted),
         }
     }
 

@@ -997,7 +997,19 @@ fn run<P: Problem + ?Sized>(
         );
     }
     let (mut y, mut zl, mut zu) = start::multipliers(ipm, warm, &grad);
-    let mut mu = ipm.opts.mu_init;
+    let mut mu = match warm {
+        Some(_) => ipm.opts.warm_start_mu_init,
+        None => ipm.opts.mu_init,
+    };
+    if warm.is_some()
+        && ipm.opts.warm_start_recentre
+        && start::recentre(ipm, &mut w, &mut zl, &mut zu, mu)
+    {
+        f = ipm.f(&w);
+        ipm.c(&w, &mut c);
+        ipm.grad_f(&w, &mut grad);
+        ipm.jac(&w);
+    }
     let mut tau = TAU_MIN.max(1.0 - mu);
     let theta0 = norm_1(&c);
     let theta_max = 1e4 * 1f64.max(theta0);

@@ -353,10 +353,17 @@ fn simulate_runs_the_closed_loop_and_writes_csv_json_and_a_plot() {
             .nth(1)
             .unwrap_or_else(|| panic!("no log of step {k}: {text}"));
         let block = block.split("\nstep ").next().unwrap();
-        let lines = block
+        let lines: Vec<&str> = block
             .lines()
-            .filter(|l| l.trim_start().starts_with(char::is_numeric));
-        assert_eq!(lines.count(), iterations + 1, "step {k}: {block}");
+            .filter(|l| l.trim_start().starts_with(char::is_numeric))
+            .collect();
+        // A step whose first try failed logs each try from its iteration 0.
+        let tries = lines
+            .iter()
+            .filter(|l| l.split_whitespace().next() == Some("0"));
+        let tries = tries.count();
+        assert!(tries >= 1, "step {k}: {block}");
+        assert_eq!(lines.len(), iterations + tries, "step {k}: {block}");
     }
     let picture = std::fs::read_to_string(&svg).unwrap();
     assert!(picture.starts_with("<svg") && picture.contains("polyline"));

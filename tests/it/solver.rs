@@ -455,3 +455,91 @@ fn the_kkt_analysis_is_kept_across_solves_whose_first_matrix_pairs_alike() {
     assert!(t.symbolic_analysis <= t.factorization);
     assert!(t.factorizations >= cold.iterations);
 }
+
+/// min x0^2 + (x1 - 2 - p)^2 s.t. x0 + x1 >= 1, x >= 0: x0 = 0 sits at its
+/// bound with a zero multiplier (a pair with both near zero at the
+/// solution), the constraint is inactive. `p` moves the solution, as the
+/// next sampling step moves a controller's.
+struct Degenerate {
+    p: f64,
+}
+
+impl solve::Problem for Degenerate {
+    fn n(&self) -> usize {
+        2
+    }
+    fn m(&self) -> usize {
+        1
+    }
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+        (
+            vec![0.0; 2],
+            vec![f64::INFINITY; 2],
+            vec![1.0],
+            vec![f64::INFINITY],
+        )
+    }
+    fn initial_point(&self) -> Vec<f64> {
+        vec![3.0, 3.0]
+    }
+    fn objective(&mut self, x: &[f64]) -> f64 {
+        x[0] * x[0] + (x[1] - 2.0 - self.p).powi(2)
+    }
+    fn gradient(&mut self, x: &[f64], g: &mut [f64]) {
+        g[0] = 2.0 * x[0];
+        g[1] = 2.0 * (x[1] - 2.0 - self.p);
+    }
+    fn constraints(&mut self, x: &[f64], c: &mut [f64]) {
+        c[0] = x[0] + x[1];
+    }
+    fn jacobian_structure(&self) -> Vec<(usize, usize)> {
+        vec![(0, 0), (0, 1)]
+    }
+    fn jacobian(&mut self, _x: &[f64], values: &mut [f64]) {
+        values.copy_from_slice(&[1.0, 1.0]);
+    }
+    fn hessian_structure(&self) -> Vec<(usize, usize)> {
+        vec![(0, 0), (1, 1)]
+    }
+    fn hessian(&mut self, _x: &[f64], sigma: f64, _lambda: &[f64], values: &mut [f64]) {
+        values.copy_from_slice(&[2.0 * sigma, 2.0 * sigma]);
+    }
+}
+
+#[test]
+fn a_recentred_warm_start_at_a_small_barrier_parameter_takes_the_few_iterations() {
+    let mut p = Degenerate { p: 0.0 };
+    let first = solve::solve(&mut p, &solve::Options::default(), None);
+    assert_eq!(first.status, Status::Optimal, "{}", first.message);
+    // The next problem, solved cold for the reference.
+    p.p = 0.1;
+    let cold = solve::solve(&mut p, &solve::Options::default(), None);
+    assert_eq!(cold.status, Status::Optimal, "{}", cold.message);
+    let warm = |recentre: bool, p: &mut Degenerate| {
+        let opts = solve::Options {
+            mu_init: 1e-6,
+            warm_start_bound_push: 1e-9,
+            warm_start_recentre: recentre,
+            ..Default::default()
+        };
+        solve::solve(p, &opts, Some(&solve::WarmStart::from_solution(&first)))
+    };
+    let plain = warm(false, &mut p);
+    let recentred = warm(true, &mut p);
+    for sol in [&plain, &recentred] {
+        assert_eq!(sol.status, Status::Optimal, "{}", sol.message);
+        assert!((sol.objective - cold.objective).abs() < 1e-8);
+        assert!((sol.x[1] - 2.1).abs() < 1e-6, "{:?}", sol.x);
+    }
+    eprintln!(
+        "cold {}, warm {}, warm recentred {}",
+        cold.iterations, plain.iterations, recentred.iterations
+    );
+    assert!(
+        recentred.iterations <= plain.iterations && recentred.iterations < cold.iterations,
+        "recentred {} plain {} cold {}",
+        recentred.iterations,
+        plain.iterations,
+        cold.iterations
+    );
+}

@@ -58,9 +58,16 @@ pub struct Options {
     /// Bounds are relaxed by this relative amount (IPOPT `bound_relax_factor`).
     pub bound_relax: f64,
     /// Bound push of a warm start (IPOPT `warm_start_bound_push`): how far the
-    /// given point is moved inside its bounds. The barrier starts at `mu_init`;
-    /// set it small (1e-6, say) for a warm start near the solution.
+    /// given point is moved inside its bounds.
     pub warm_start_bound_push: f64,
+    /// The barrier parameter a solve from a warm start (one with multipliers)
+    /// begins with, in place of `mu_init`: small, as the start is near the
+    /// solution (IPOPT users set `mu_init` so for a warm start).
+    pub warm_start_mu_init: f64,
+    /// A warm start's bound pairs far below the central path of `mu_init`
+    /// are moved onto it (`start::recentre`), so that a warm start may begin
+    /// at a small `mu_init` with a small push (`warm_start_recentre yes`).
+    pub warm_start_recentre: bool,
     pub scaling: ScalingMethod,
     /// Gradient-based scaling scales a row or the objective whose largest
     /// gradient entry at the start exceeds this down to it
@@ -128,6 +135,8 @@ impl Default for Options {
             compl_inf_tol: 1e-4,
             bound_relax: 1e-8,
             warm_start_bound_push: 1e-9,
+            warm_start_recentre: false,
+            warm_start_mu_init: 1e-6,
             scaling: ScalingMethod::default(),
             scaling_max_gradient: 100.0,
             scaling_min_value: 1e-8,
@@ -180,6 +189,14 @@ pub const NAMES: &[(&str, &str)] = &[
     (
         "warm_start_bound_push",
         "how far a warm start is pushed inside its bounds",
+    ),
+    (
+        "warm_start_mu_init",
+        "initial barrier parameter of a warm-started solve",
+    ),
+    (
+        "warm_start_recentre",
+        "yes: a warm start's pairs far below mu_init moved onto its central path",
     ),
     ("nlp_scaling_method", "gradient-based, user-scaling or none"),
     (
@@ -281,6 +298,8 @@ impl Options {
             "compl_inf_tol" => self.compl_inf_tol = positive(name, value)?,
             "bound_relax_factor" => self.bound_relax = nonnegative(name, value)?,
             "warm_start_bound_push" => self.warm_start_bound_push = positive(name, value)?,
+            "warm_start_mu_init" => self.warm_start_mu_init = positive(name, value)?,
+            "warm_start_recentre" => self.warm_start_recentre = yes_no(name, value)?,
             "nlp_scaling_method" => {
                 self.scaling = match value.trim() {
                     "gradient-based" => ScalingMethod::GradientBased,

@@ -262,10 +262,13 @@ pub(super) fn restore<P: Problem + ?Sized>(ipm: &mut Ipm<'_, P>, start: Start<'_
     z_upper.extend(std::iter::repeat_n(0.0, 2 * m));
     let opts = Options {
         mu_init: mu_r,
+        warm_start_mu_init: mu_r,
         max_iter: start.iterations_left.min(super::MAX_RESTORATION_ITER),
         max_seconds: (ipm.opts.max_seconds - ipm.start.elapsed().as_secs_f64()).max(0.0),
         bound_relax: 0.0,
         warm_start_bound_push: 1e-12,
+        // Its start is built on the central path of mu_r already.
+        warm_start_recentre: false,
         // Whether the constraints are infeasible is judged from this solve's
         // end point: a caller's loose acceptance (a controller's) must not end
         // it early and call a feasible problem infeasible.

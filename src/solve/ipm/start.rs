@@ -101,3 +101,114 @@ pub(super) fn multipliers<P: Problem + ?Sized>(
     }
     (y, zl, zu)
 }
+
+/// Moves a warm start's bound pairs onto the central path of `mu` where
+/// they are far below it: a pair (slack `s`, multiplier `z`) with `s z < mu`
+/// whose multiplier is large (a bound the last solve held) gets its slack
+/// raised to `mu / z`; one whose slack is large (a bound it left) gets its
+/// multiplier raised to `mu / s`; and a pair with both below `sqrt(mu)` (a
+/// bound weakly active, or degenerate) gets both at `sqrt(mu)`. With a small
+/// push and a small `mu` the shifted plan stays where it was; without this,
+/// the pairs with both near zero leave the first Newton step no room
+/// (docs/performance.md, tuning decisions). Returns whether `w` moved (its
+/// evaluations are then stale).
+pub(super) fn recentre<P: Problem + ?Sized>(
+    ipm: &Ipm<'_, P>,
+    w: &mut [f64],
+    zl: &mut [f64],
+    zu: &mut [f64],
+    mu: f64,
+) -> bool {
+    let root = mu.sqrt();
+    let mut moved = false;
+    for j in 0..ipm.nw {
+        let (lo, hi) = (ipm.wl[j], ipm.wu[j]);
+        let (has_l, has_u) = (ipm.has_l[j], ipm.has_u[j]);
+        if has_l && has_u && lo == hi {
+            continue;
+        }
+        // A slack may grow at most to a quarter of the gap, so that both
+        // sides of a doubly bounded variable stay inside.
+        let room = if has_l && has_u {
+            0.25 * (hi - lo)
+        } else {
+            f64::INFINITY
+        };
+        if has_l {
+            let (s, wanted) = centred(w[j] - lo, zl[j], mu, root, room);
+            if s != w[j] - lo {
+                w[j] = lo + s;
+                moved = true;
+            }
+            zl[j] = wanted;
+        }
+        if has_u {
+            let (s, wanted) = centred(hi - w[j], zu[j], mu, root, room);
+            if s != hi - w[j] {
+                w[j] = hi - s;
+                moved = true;
+            }
+            zu[j] = wanted;
+        }
+    }
+    moved
+}
+
+/// One pair `(s, z)` with `s z >= mu` (see [`recentre`]), the slack at most
+/// `room` where it is raised.
+fn centred(s: f64, z: f64, mu: f64, root: f64, room: f64) -> (f64, f64) {
+    if s * z >= mu {
+        return (s, z);
+    }
+    if z >= root {
+        let s_new = (mu / z).min(room).max(s);
+        return (s_new, z.max(mu / s_new));
+    }
+    if s >= root {
+        return (s, mu / s);
+    }
+    let s_new = root.min(room).max(s);
+    (s_new, mu / s_new)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::centred;
+
+    const MU: f64 = 1e-6;
+
+    #[test]
+    fn a_pair_on_or_above_the_central_path_is_left_alone() {
+        assert_eq!(
+            centred(1e-3, 1e-2, MU, MU.sqrt(), f64::INFINITY),
+            (1e-3, 1e-2)
+        );
+    }
+
+    #[test]
+    fn a_held_bound_keeps_its_multiplier_and_its_slack_grows_to_mu_over_it() {
+        let (s, z) = centred(1e-9, 10.0, MU, MU.sqrt(), f64::INFINITY);
+        assert_eq!(z, 10.0);
+        assert!((s - 1e-7).abs() < 1e-20, "{s}");
+    }
+
+    #[test]
+    fn a_left_bound_keeps_its_slack_and_its_multiplier_grows_to_mu_over_it() {
+        assert_eq!(
+            centred(2.0, 1e-9, MU, MU.sqrt(), f64::INFINITY),
+            (2.0, 5e-7)
+        );
+    }
+
+    #[test]
+    fn a_pair_with_both_near_zero_goes_to_the_root_of_mu_within_its_room() {
+        let (s, z) = centred(1e-9, 1e-9, MU, MU.sqrt(), f64::INFINITY);
+        assert!(
+            (s - 1e-3).abs() < 1e-15 && (z - 1e-3).abs() < 1e-15,
+            "{s} {z}"
+        );
+        let (s, z) = centred(1e-9, 1e-9, MU, MU.sqrt(), 1e-4);
+        assert_eq!(s, 1e-4);
+        assert!((s * z - MU).abs() < 1e-18, "{s} {z}");
+    }
+}
