@@ -4,6 +4,31 @@
 
 use crate::common;
 
+/// A printed line is the one the tutorial shows: the same text, numbers
+/// within 1e-9 of each other relatively (a sum's last digits follow the
+/// solver's round-off, which no reader compares).
+fn same_line(printed: &str, shown: &str) -> bool {
+    let (p, s) = (printed.trim_end(), shown.trim_end());
+    if p == s {
+        return true;
+    }
+    let split = |t: &str| -> Vec<String> {
+        t.split(|c: char| c.is_whitespace() || c == ',' || c == ':')
+            .filter(|w| !w.is_empty())
+            .map(String::from)
+            .collect()
+    };
+    let (pw, sw) = (split(p), split(s));
+    pw.len() == sw.len()
+        && pw.iter().zip(&sw).all(|(a, b)| {
+            a == b
+                || match (a.parse::<f64>(), b.parse::<f64>()) {
+                    (Ok(x), Ok(y)) => (x - y).abs() <= 1e-9 * x.abs().max(y.abs()),
+                    _ => false,
+                }
+        })
+}
+
 /// The fenced blocks of a markdown text: (language, body), in order.
 fn blocks(text: &str) -> Vec<(String, String)> {
     let mut out = Vec::new();
@@ -66,7 +91,7 @@ fn the_tutorials_commands_run_and_print_what_it_shows() {
                 if let Some(printed) = last_output.take() {
                     for shown in body.lines().filter(|l| !l.trim().is_empty()) {
                         assert!(
-                            printed.lines().any(|p| p.trim_end() == shown.trim_end()),
+                            printed.lines().any(|p| same_line(p, shown)),
                             "the tutorial shows `{shown}`, the command printed:\n{printed}"
                         );
                     }

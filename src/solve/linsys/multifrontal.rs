@@ -150,7 +150,15 @@ pub(crate) struct Multifrontal {
     pub analysis_seconds: Option<f64>,
     /// A kept analysis to be checked against the next matrix's pairs.
     pub check_pairs: bool,
+    /// Analyses of this pattern under other pairs, most recent first, each
+    /// with its fronts' buffers: the solves of a closed loop alternate
+    /// among a few pairings, and each comes back to its own analysis.
+    others: Vec<(Arc<Tree>, Vec<Mutex<NodeState>>)>,
 }
+
+/// How many analyses with other pairs a factorization keeps beside its own
+/// (each holds its factor's buffers: a few times the factor's memory).
+const KEPT_PAIRINGS: usize = 3;
 
 /// A poisoned lock means a panic elsewhere in the factorization: the data are
 /// plain numbers, rewritten by the next factorization, so go on with them.
@@ -295,6 +303,7 @@ impl Multifrontal {
             delayed: 0,
             analysis_seconds: None,
             check_pairs: false,
+            others: Vec::new(),
         })
     }
 
@@ -320,6 +329,21 @@ impl Multifrontal {
         self.tree.clone()
     }
 
+    /// Set the analysis in use aside and take the kept one `other`, if
+    /// given (else none: the next factorization analyses).
+    fn switch_to(&mut self, other: Option<usize>) {
+        let taken = other.map(|k| self.others.remove(k));
+        if let Some(tree) = self.tree.take() {
+            let states = std::mem::take(&mut self.states);
+            self.others.insert(0, (tree, states));
+        }
+        if let Some((tree, states)) = taken {
+            self.tree = Some(tree);
+            self.states = states;
+        }
+        self.others.truncate(KEPT_PAIRINGS);
+    }
+
     fn adopt(&mut self, tree: Arc<Tree>) {
         self.states = (0..tree.nodes.len())
             .map(|_| Mutex::new(NodeState::default()))
@@ -337,12 +361,14 @@ impl Multifrontal {
     pub fn factor(&mut self, values: &[f64], threshold: f64) -> Result<Inertia, String> {
         let pairing = threshold.max(PAIRING_THRESHOLD);
         if std::mem::take(&mut self.check_pairs) {
-            // A kept analysis whose pairs these values would not choose is
-            // analysed again: pairs chosen from other values (a cold start's
-            // for a warm one's) cost the warm solves iterations.
-            let pairs = ordering::pairs(self.pattern.as_ref(), values, pairing);
-            if self.tree.as_ref().is_some_and(|t| t.pairs != pairs) {
-                self.tree = None;
+            // A kept analysis whose pairs do not serve these values (a cold
+            // start's for a warm one's) is set aside for one that does, or
+            // analysed again: such pairs cost the warm solves iterations.
+            let serves =
+                |t: &Tree| ordering::serves(self.pattern.as_ref(), values, pairing, &t.pairs);
+            if !self.tree.as_deref().is_some_and(serves) {
+                let other = self.others.iter().position(|(t, _)| serves(t));
+                self.switch_to(other);
             }
         }
         if self.tree.is_none() {

@@ -45,15 +45,43 @@ fn pair_columns(adjacency: &Adjacency, n: usize, threshold: f64) -> Pairing {
     (rep, members)
 }
 
-/// The pairs `paired_amd` would order these values by: a kept ordering
-/// serves a new matrix of the pattern only where they are the same.
-pub(crate) fn pairs(
+/// Whether an ordering by `kept` pairs serves a matrix of the pattern with
+/// these values as well as its own pairs would: every column that fails the
+/// threshold and that these values would pair has a kept partner whose
+/// entry is within [`PARTNER_FRACTION`] of the partner these values choose.
+/// Other differences (pairs of two strong columns, another partner as
+/// good) move fill, not stability; demanding the very same pairs analysed
+/// most warm solves of a closed loop again.
+pub(crate) fn serves(
     pattern: SymbolicSparseColMatRef<'_, usize>,
     values: &[f64],
     threshold: f64,
-) -> Vec<[usize; 2]> {
+    kept: &[[usize; 2]],
+) -> bool {
+    let n = pattern.nrows();
     let adjacency = Adjacency::new(pattern, values);
-    pair_columns(&adjacency, pattern.nrows(), threshold).1
+    let chosen = match_weak_columns(&adjacency, threshold);
+    let mut mate = vec![NONE; n];
+    for &[a, b] in kept {
+        if b != NONE {
+            mate[a] = b;
+            mate[b] = a;
+        }
+    }
+    let entry = |j: usize, k: usize| {
+        adjacency
+            .of(j)
+            .iter()
+            .find(|&&(r, _)| r == k)
+            .map_or(0.0, |&(_, a)| a)
+    };
+    (0..n).all(|j| {
+        let (f, k) = (chosen[j], mate[j]);
+        f == NONE
+            || k == f
+            || adjacency.diag_ratio(j) >= threshold
+            || (k != NONE && entry(j, k) >= PARTNER_FRACTION * entry(j, f))
+    })
 }
 
 /// `fwd[new] = old`, `inv[old] = new`, and the pairs ordered.
@@ -221,4 +249,40 @@ fn match_weak_columns(adj: &Adjacency, threshold: f64) -> Vec<usize> {
         }
     }
     mate
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{serves, NONE};
+    use faer::sparse::SymbolicSparseColMatRef;
+
+    /// Two variables (diagonal 1) and a constraint row with a zero diagonal
+    /// and entries `a0`, `a1` in their columns: the upper triangle by
+    /// columns, and its values.
+    fn kkt(a0: f64, a1: f64) -> (Vec<usize>, Vec<usize>, Vec<f64>) {
+        (
+            vec![0, 1, 2, 5],
+            vec![0, 1, 0, 1, 2],
+            vec![1.0, 1.0, a0, a1, 0.0],
+        )
+    }
+
+    fn check(a0: f64, a1: f64, kept: &[[usize; 2]]) -> bool {
+        let (cp, ri, values) = kkt(a0, a1);
+        let pattern = SymbolicSparseColMatRef::new_checked(3, 3, &cp, None, &ri);
+        serves(pattern, &values, 0.5, kept)
+    }
+
+    #[test]
+    fn a_kept_partner_as_good_as_the_chosen_one_serves() {
+        assert!(check(1.0, 1.0, &[[0, 2], [1, NONE]]));
+        assert!(check(1.0, 1.0, &[[1, 2], [0, NONE]]));
+    }
+
+    #[test]
+    fn a_weak_column_left_alone_or_with_a_weak_partner_does_not() {
+        assert!(!check(1.0, 1.0, &[[0, NONE], [1, NONE], [2, NONE]]));
+        assert!(!check(1.0, 1e-3, &[[1, 2], [0, NONE]]));
+        assert!(check(1.0, 1e-3, &[[0, 2], [1, NONE]]));
+    }
 }
