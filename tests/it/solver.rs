@@ -236,6 +236,26 @@ fn a_warm_start_from_the_solution_converges_in_a_few_iterations() {
     );
 }
 
+/// The derivatives both two-variable test problems share: one row
+/// x0 + x1 (constant Jacobian) and an objective of curvature 2 in each
+/// variable.
+macro_rules! sum_row_and_unit_curvature {
+    () => {
+        fn jacobian_structure(&self) -> Vec<(usize, usize)> {
+            vec![(0, 0), (0, 1)]
+        }
+        fn jacobian(&mut self, _x: &[f64], values: &mut [f64]) {
+            values.copy_from_slice(&[1.0, 1.0]);
+        }
+        fn hessian_structure(&self) -> Vec<(usize, usize)> {
+            vec![(0, 0), (1, 1)]
+        }
+        fn hessian(&mut self, _x: &[f64], sigma: f64, _lambda: &[f64], values: &mut [f64]) {
+            values.copy_from_slice(&[2.0 * sigma, 2.0 * sigma]);
+        }
+    };
+}
+
 /// min (x0 - 1)^2 + (x1 - 2)^2 s.t. x0 + x1 = 3, x >= 0, whose functions turn
 /// NaN everywhere after `healthy` objective evaluations: a solver that breaks
 /// down on its way.
@@ -281,18 +301,7 @@ impl solve::Problem for BreaksDown {
             x[0] + x[1] - 3.0
         };
     }
-    fn jacobian_structure(&self) -> Vec<(usize, usize)> {
-        vec![(0, 0), (0, 1)]
-    }
-    fn jacobian(&mut self, _x: &[f64], values: &mut [f64]) {
-        values.copy_from_slice(&[1.0, 1.0]);
-    }
-    fn hessian_structure(&self) -> Vec<(usize, usize)> {
-        vec![(0, 0), (1, 1)]
-    }
-    fn hessian(&mut self, _x: &[f64], sigma: f64, _lambda: &[f64], values: &mut [f64]) {
-        values.copy_from_slice(&[2.0 * sigma, 2.0 * sigma]);
-    }
+    sum_row_and_unit_curvature!();
 }
 
 #[test]
@@ -492,18 +501,7 @@ impl solve::Problem for Degenerate {
     fn constraints(&mut self, x: &[f64], c: &mut [f64]) {
         c[0] = x[0] + x[1];
     }
-    fn jacobian_structure(&self) -> Vec<(usize, usize)> {
-        vec![(0, 0), (0, 1)]
-    }
-    fn jacobian(&mut self, _x: &[f64], values: &mut [f64]) {
-        values.copy_from_slice(&[1.0, 1.0]);
-    }
-    fn hessian_structure(&self) -> Vec<(usize, usize)> {
-        vec![(0, 0), (1, 1)]
-    }
-    fn hessian(&mut self, _x: &[f64], sigma: f64, _lambda: &[f64], values: &mut [f64]) {
-        values.copy_from_slice(&[2.0 * sigma, 2.0 * sigma]);
-    }
+    sum_row_and_unit_curvature!();
 }
 
 #[test]
