@@ -106,7 +106,7 @@ impl Default for LoopSettings {
                 acceptable_constr_viol_tol: 1e-6,
                 // The shifted plan stays where it was (1e-9 inside its
                 // bounds, not IPOPT's 1e-3, which costs the soft
-                // constraints' slacks their penalty), and the pairs far
+                // constraints' slacks their penalty), and the pairs
                 // below μ's central path are moved onto it: without that,
                 // pairs with both near zero leave the first Newton step no
                 // room (docs/performance.md, tuning decisions).

@@ -64,9 +64,10 @@ pub struct Options {
     /// begins with, in place of `mu_init`: small, as the start is near the
     /// solution (IPOPT users set `mu_init` so for a warm start).
     pub warm_start_mu_init: f64,
-    /// A warm start's bound pairs far below the central path of `mu_init`
-    /// are moved onto it (`start::recentre`), so that a warm start may begin
-    /// at a small `mu_init` with a small push (`warm_start_recentre yes`).
+    /// A warm start's bound pairs below the central path of its barrier
+    /// parameter (s z < μ) are moved onto it (`start::recentre`), so that a
+    /// warm start may begin at a small `warm_start_mu_init` with a small push
+    /// (`warm_start_recentre yes`).
     pub warm_start_recentre: bool,
     pub scaling: ScalingMethod,
     /// Gradient-based scaling scales a row or the objective whose largest
@@ -196,7 +197,7 @@ pub const NAMES: &[(&str, &str)] = &[
     ),
     (
         "warm_start_recentre",
-        "yes: a warm start's pairs far below mu_init moved onto its central path",
+        "yes: a warm start's pairs below warm_start_mu_init's central path moved onto it",
     ),
     ("nlp_scaling_method", "gradient-based, user-scaling or none"),
     (

@@ -103,7 +103,7 @@ pub(super) fn multipliers<P: Problem + ?Sized>(
 }
 
 /// Moves a warm start's bound pairs onto the central path of `mu` where
-/// they are far below it: a pair (slack `s`, multiplier `z`) with `s z < mu`
+/// they are below it: a pair (slack `s`, multiplier `z`) with `s z < mu`
 /// whose multiplier is large (a bound the last solve held) gets its slack
 /// raised to `mu / z`; one whose slack is large (a bound it left) gets its
 /// multiplier raised to `mu / s`; and a pair with both below `sqrt(mu)` (a
