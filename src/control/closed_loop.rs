@@ -117,6 +117,11 @@ impl Default for LoopSettings {
                 // saves one or two barrier stages a step over 1e-3
                 // (docs/performance.md, tuning decisions).
                 warm_start_mu_init: 1e-6,
+                // ... and from the second step on, at the μ the step before
+                // ended at: 1e-6 is large against small objectives (do-mpc's
+                // CSTR, 1e-5: 13.4 iterations a step at 1e-6, 3.3 at its
+                // final μ; docs/performance.md, tuning decisions).
+                warm_start_mu_previous: true,
                 ..Default::default()
             },
             plant: PlantOptions::default(),
@@ -681,6 +686,9 @@ struct Loop<'a> {
     /// next solve.
     plan: Vec<Vec<f64>>,
     warm: Option<WarmStart>,
+    /// The barrier parameter the solve that gave `warm` ended at (the next
+    /// warm start's, with `warm_start_mu_previous`).
+    warm_mu: Option<f64>,
     /// eNMPC-sc: V and L_tr of the last step (None: the row is left out at
     /// the next solve, as at k = 0 and after a setpoint change or reset).
     stabilizing_prev: Option<(f64, f64)>,
@@ -808,6 +816,7 @@ impl<'a> Loop<'a> {
             setpoint,
             plan: Vec::new(),
             warm: None,
+            warm_mu: None,
             stabilizing_prev: None,
             recompute_bound: false,
             economic_running: 0.0,
@@ -919,6 +928,11 @@ impl<'a> Loop<'a> {
     fn decide(&mut self, k: usize, from: &State) -> Result<Decision, LoopError> {
         let mut opts = self.settings.solver.clone();
         opts.keep_factorization = self.adaptive.is_some() || self.realtime.is_some();
+        // A solve may end at a μ above warm_start_mu_init (its scaled KKT
+        // error small beside large multipliers): the ceiling stands.
+        if let Some(mu) = self.warm_mu.filter(|_| opts.warm_start_mu_previous) {
+            opts.warm_start_mu_init = opts.warm_start_mu_init.min(mu);
+        }
         let retry_opts = opts.clone();
         if self.settings.inject_failures.contains(&k) {
             opts.max_iter = 0;
@@ -957,6 +971,7 @@ impl<'a> Loop<'a> {
             Some(us) => {
                 self.plan = us;
                 self.warm = Some(WarmStart::from_solution(&sol));
+                self.warm_mu = sol.final_barrier();
                 self.plan[0].clone()
             }
             None => {

@@ -159,6 +159,14 @@ pub struct Solution {
     pub times: SolveTimes,
 }
 
+impl Solution {
+    /// The barrier parameter of the solve's last iteration (the log keeps
+    /// log10 μ, which round-trips to within an ulp); `None` without one.
+    pub fn final_barrier(&self) -> Option<f64> {
+        self.log.last().map(|line| 10f64.powf(line.lg_mu))
+    }
+}
+
 /// Where a solve's time went, in seconds, and how often the costly steps
 /// ran. `other` is the rest of `seconds`: the iterate's updates, the
 /// termination tests, the multipliers' start, the restoration phase's own

@@ -652,3 +652,56 @@ fn another_model_file_as_the_plant() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// With `warm_start_mu_previous` (the loop's default) a warm step begins at
+/// the barrier parameter the step before ended at (at most
+/// `warm_start_mu_init`), not at `warm_start_mu_init` itself. On do-mpc's
+/// CSTR, whose objective is about 1e-5, the barrier solutions at μ = 1e-6
+/// and at the final 1e-9 lie far apart, and beginning at 1e-6 costs most of
+/// a warm step's iterations.
+#[test]
+fn a_warm_step_begins_at_the_barrier_parameter_the_step_before_ended_at() {
+    let run = |previous: bool| {
+        let mut settings = LoopSettings {
+            steps: Some(6),
+            ..Default::default()
+        };
+        settings.solver.warm_start_mu_previous = previous;
+        simulate("models/external/dompc_cstr.nmpc", "dompc", &settings)
+    };
+    let (fixed, previous) = (run(false), run(true));
+    let ceiling = settings_ceiling();
+    for w in previous.records.windows(2) {
+        let ended = w[0].log.last().expect("a logged solve").lg_mu;
+        let began = w[1].log[0].lg_mu;
+        assert!(
+            (began - ended.min(ceiling)).abs() < 1e-12,
+            "step {}: began at lg mu {began}, the step before ended at {ended}",
+            w[1].step
+        );
+    }
+    for r in &fixed.records[1..] {
+        assert!((r.log[0].lg_mu - ceiling).abs() < 1e-12, "step {}", r.step);
+    }
+    let warm_mean = |r: &LoopRun| {
+        let warm = &r.records[1..];
+        warm.iter().map(|s| s.iterations).sum::<usize>() as f64 / warm.len() as f64
+    };
+    assert!(
+        2.0 * warm_mean(&previous) < warm_mean(&fixed),
+        "{} against {}",
+        warm_mean(&previous),
+        warm_mean(&fixed)
+    );
+    // The same controller, up to the solver's tolerance: the objective is
+    // flat in Q_dot near its bound 0 (both runs' Q_dot end a few kJ/h apart
+    // of its range of 8500), and the runs' costs agree.
+    let cost = |r: &LoopRun| r.records.iter().map(|s| s.tracking_cost).sum::<f64>();
+    let (a, b) = (cost(&fixed), cost(&previous));
+    assert!((a - b).abs() <= 1e-3 * a.abs(), "{a} against {b}");
+}
+
+/// log10 of the loop's `warm_start_mu_init`.
+fn settings_ceiling() -> f64 {
+    LoopSettings::default().solver.warm_start_mu_init.log10()
+}

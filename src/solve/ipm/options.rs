@@ -69,6 +69,15 @@ pub struct Options {
     /// warm start may begin at a small `warm_start_mu_init` with a small push
     /// (`warm_start_recentre yes`).
     pub warm_start_recentre: bool,
+    /// A closed loop's warm start begins at the barrier parameter its
+    /// previous solve ended at where that is below `warm_start_mu_init`
+    /// (the ceiling, for solves that end at a larger μ): the shifted
+    /// plan is that solve's point, and the μ it was found at is the scale
+    /// on which it lies near the central path (a fixed 1e-6 is large for an
+    /// objective of 1e-5, whose barrier solutions at 1e-6 and 1e-9 lie far
+    /// apart). The solver itself reads only `warm_start_mu_init`; the loop
+    /// sets it (`warm_start_mu_previous yes`).
+    pub warm_start_mu_previous: bool,
     pub scaling: ScalingMethod,
     /// Gradient-based scaling scales a row or the objective whose largest
     /// gradient entry at the start exceeds this down to it
@@ -138,6 +147,7 @@ impl Default for Options {
             warm_start_bound_push: 1e-9,
             warm_start_recentre: false,
             warm_start_mu_init: 1e-6,
+            warm_start_mu_previous: false,
             scaling: ScalingMethod::default(),
             scaling_max_gradient: 100.0,
             scaling_min_value: 1e-8,
@@ -198,6 +208,10 @@ pub const NAMES: &[(&str, &str)] = &[
     (
         "warm_start_recentre",
         "yes: a warm start's pairs below warm_start_mu_init's central path moved onto it",
+    ),
+    (
+        "warm_start_mu_previous",
+        "yes: a closed loop's warm start begins at the step before's final barrier parameter, at most warm_start_mu_init",
     ),
     ("nlp_scaling_method", "gradient-based, user-scaling or none"),
     (
@@ -301,6 +315,7 @@ impl Options {
             "warm_start_bound_push" => self.warm_start_bound_push = positive(name, value)?,
             "warm_start_mu_init" => self.warm_start_mu_init = positive(name, value)?,
             "warm_start_recentre" => self.warm_start_recentre = yes_no(name, value)?,
+            "warm_start_mu_previous" => self.warm_start_mu_previous = yes_no(name, value)?,
             "nlp_scaling_method" => {
                 self.scaling = match value.trim() {
                     "gradient-based" => ScalingMethod::GradientBased,
