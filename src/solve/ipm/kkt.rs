@@ -62,6 +62,8 @@ impl Kkt {
         self.ldlt
             .restart(opts.pivot_threshold, opts.pivot_threshold_max);
         self.ldlt.set_check_inertia(opts.check_inertia);
+        self.ldlt
+            .set_min_refinement_steps(opts.min_refinement_steps);
         self.ldlt.set_dump(opts.kkt_dump_dir.clone());
         self.delta_w_last = 0.0;
         self.seconds = 0.0;
@@ -226,6 +228,7 @@ fn assemble_kkt(
     )?;
     ldlt.set_check_inertia(opts.check_inertia);
     ldlt.set_pivot_threshold(opts.pivot_threshold, opts.pivot_threshold_max);
+    ldlt.set_min_refinement_steps(opts.min_refinement_steps);
     ldlt.set_dump(opts.kkt_dump_dir.clone());
     let nnz = pattern.nnz();
     Ok(Kkt {

@@ -115,6 +115,13 @@ pub struct Options {
     pub pivot_threshold: f64,
     /// How far it may be raised (IPOPT's `mumps_pivtolmax`).
     pub pivot_threshold_max: f64,
+    /// Iterative refinement steps every KKT solve takes, even when its first
+    /// residual ratio is below 1e-10 already (IPOPT's `min_refinement_steps`,
+    /// its default 1). 0 saves a triangular solve and a product per system:
+    /// on the train about 40 % of the backsolves' time, the same iterates to
+    /// round-off, which the nonconvex stabilized NLPs of the periodic CSTR
+    /// turn into other local optima (docs/performance.md).
+    pub min_refinement_steps: usize,
     /// A constraint regularization δc = this · μ^¼ on every Newton step, not
     /// only where the KKT matrix is singular (IPOPT: 0). It made the KKT
     /// matrix quasi-definite for the factorization without pivoting, which a
@@ -161,6 +168,7 @@ impl Default for Options {
             always_delta_c: 0.0,
             pivot_threshold: crate::solve::linsys::DEFAULT_THRESHOLD,
             pivot_threshold_max: crate::solve::linsys::front_max_threshold(),
+            min_refinement_steps: crate::solve::linsys::MIN_REFINEMENT_STEPS,
             check_inertia: false,
             kkt_dump_dir: None,
         }
@@ -235,6 +243,10 @@ pub const NAMES: &[(&str, &str)] = &[
     ),
     ("pivtolmax", "the largest threshold pivtol may be raised to"),
     (
+        "min_refinement_steps",
+        "iterative refinement steps every KKT solve takes",
+    ),
+    (
         "always_delta_c",
         "regularization of the constraint block in every factorization",
     ),
@@ -306,6 +318,7 @@ impl Options {
                 self.acceptable_constr_viol_tol = positive(name, value)?
             }
             "max_iter" => self.max_iter = count(name, value)?,
+            "min_refinement_steps" => self.min_refinement_steps = count(name, value)?,
             "max_wall_time" | "max_cpu_time" => self.max_seconds = positive(name, value)?,
             "mu_init" => self.mu_init = positive(name, value)?,
             "constr_viol_tol" => self.constr_viol_tol = positive(name, value)?,

@@ -100,6 +100,7 @@ pub(crate) struct Ldlt {
     /// `increase_quality` may raise it.
     threshold: f64,
     max_threshold: f64,
+    min_refinement_steps: usize,
 }
 
 /// The largest pivot threshold (IPOPT's `mumps_pivtolmax`).
@@ -110,8 +111,9 @@ pub(crate) fn front_max_threshold() -> f64 {
 /// The pivot threshold a solve starts with.
 pub(crate) const DEFAULT_THRESHOLD: f64 = 1e-6;
 
-/// IPOPT's `min_refinement_steps` and `residual_ratio_max`.
-const MIN_REFINEMENT_STEPS: usize = 1;
+/// IPOPT's `min_refinement_steps` (the default of the option) and
+/// `residual_ratio_max`.
+pub(crate) const MIN_REFINEMENT_STEPS: usize = 1;
 const RESIDUAL_RATIO_MAX: f64 = 1e-10;
 
 /// Matrices up to this dimension are checked by `check_inertia`.
@@ -171,6 +173,7 @@ impl Ldlt {
             dumped: 0,
             threshold: DEFAULT_THRESHOLD,
             max_threshold: front::MAX_THRESHOLD,
+            min_refinement_steps: MIN_REFINEMENT_STEPS,
         })
     }
 
@@ -236,6 +239,12 @@ impl Ldlt {
         if let Err(e) = std::fs::write(&path, text) {
             eprintln!("cannot write {}: {e}", path.display());
         }
+    }
+
+    /// Refinement steps every solve takes even when its first residual is
+    /// small enough (IPOPT's `min_refinement_steps`).
+    pub(crate) fn set_min_refinement_steps(&mut self, steps: usize) {
+        self.min_refinement_steps = steps;
     }
 
     /// The pivot threshold u (IPOPT's `mumps_pivtol`): small pivots for
@@ -433,7 +442,8 @@ impl Ldlt {
     }
 
     /// Solve A x = rhs in place with iterative refinement against the matrix
-    /// as given, IPOPT's way: at least one step, at most `refine`, until the
+    /// as given, IPOPT's way: at least `min_refinement_steps` (one unless
+    /// set), at most `refine`, until the
     /// residual ratio ‖A x − b‖ / (min(‖x‖, 10⁶‖b‖) + ‖b‖) (max norms) is below
     /// 1e-10. Returns that ratio.
     pub fn solve(&mut self, rhs: &mut [f64], refine: usize) -> f64 {
@@ -458,7 +468,7 @@ impl Ldlt {
             } else {
                 f64::INFINITY
             };
-            let enough = step >= MIN_REFINEMENT_STEPS && ratio < RESIDUAL_RATIO_MAX;
+            let enough = step >= self.min_refinement_steps && ratio < RESIDUAL_RATIO_MAX;
             if step == refine || enough || !ratio.is_finite() {
                 break;
             }
@@ -575,6 +585,31 @@ mod tests {
             v[p.position[k]] += x;
         }
         (p, v)
+    }
+
+    /// `min_refinement_steps` 0: a solve whose first residual ratio is below
+    /// 1e-10 stops there (x is the unrefined solve's, to the bit); with the
+    /// default 1 it takes a step, whose correction changes x by round-off.
+    #[test]
+    fn a_solve_refines_at_least_min_refinement_steps_times() {
+        let (p, vals) = kkt(400, 150);
+        let n = p.n;
+        let mut l = Ldlt::new(n, p.col_ptr.clone(), p.row_idx.clone()).unwrap();
+        l.factor(&vals);
+        let b: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
+        let solved = |l: &mut Ldlt, refine: usize| {
+            let mut x = b.clone();
+            let ratio = l.solve(&mut x, refine);
+            (x, ratio)
+        };
+        let (raw, raw_ratio) = solved(&mut l, 0);
+        assert!(raw_ratio < 1e-10, "{raw_ratio}");
+        let (refined, _) = solved(&mut l, 3);
+        assert_ne!(raw, refined, "the default refines once");
+        l.set_min_refinement_steps(0);
+        let (skipped, ratio) = solved(&mut l, 3);
+        assert_eq!(raw, skipped);
+        assert_eq!(ratio, raw_ratio);
     }
 
     #[test]
