@@ -118,9 +118,9 @@ impl Default for LoopSettings {
                 // (docs/performance.md, tuning decisions).
                 warm_start_mu_init: 1e-6,
                 // ... and from the second step on, at the μ the step before
-                // ended at: 1e-6 is large against small objectives (do-mpc's
-                // CSTR, 1e-5: 13.4 iterations a step at 1e-6, 3.3 at its
-                // final μ; docs/performance.md, tuning decisions).
+                // ended at: 1e-6 is large against a small objective, whose
+                // barrier optima at 1e-6 and at the final μ lie far apart
+                // (docs/performance.md, tuning decisions).
                 warm_start_mu_previous: true,
                 ..Default::default()
             },

@@ -117,10 +117,10 @@ pub struct Options {
     pub pivot_threshold_max: f64,
     /// Iterative refinement steps every KKT solve takes, even when its first
     /// residual ratio is below 1e-10 already (IPOPT's `min_refinement_steps`,
-    /// its default 1). 0 saves a triangular solve and a product per system:
-    /// on the train about 40 % of the backsolves' time, the same iterates to
-    /// round-off, which the nonconvex stabilized NLPs of the periodic CSTR
-    /// turn into other local optima (docs/performance.md).
+    /// its default 1). 0 saves a triangular solve and a product per system
+    /// and changes the iterates by round-off, which the nonconvex stabilized
+    /// NLPs of the periodic CSTR turn into other local optima: the default
+    /// stays IPOPT's (docs/performance.md).
     pub min_refinement_steps: usize,
     /// A constraint regularization δc = this · μ^¼ on every Newton step, not
     /// only where the KKT matrix is singular (IPOPT: 0). It made the KKT
