@@ -47,6 +47,9 @@ TRAIN = [
 # The train's QIH scenarios take the nonlinearity bound fitted once
 # (docs/results.md) instead of sampling it on every command.
 EXTRA = {"models/distillation_train.nmpc": ["--bound", "0.0688,1.992"]}
+# `--option NAME=VALUE` for nmpcc's solves and closed loops (the grid of
+# docs/performance.md's warm-start subsections); IPOPT's side is unchanged.
+OPTIONS = []
 PARTS = ["evaluations", "kkt_assembly", "factorization", "backsolves", "line_search", "other"]
 
 
@@ -60,7 +63,8 @@ def run(cmd):
 
 
 def nmpcc_cold(exe, model, scenario):
-    out, _ = run([exe, "solve", model, "--scenario", scenario, "--json"] + EXTRA.get(model, []))
+    out, _ = run([exe, "solve", model, "--scenario", scenario, "--json"] + EXTRA.get(model, [])
+                 + OPTIONS)
     return json.loads(out)
 
 
@@ -74,7 +78,7 @@ def ipopt_cold(nl):
 def closed_loop(exe, model, scenario, steps, tmp):
     path = os.path.join(tmp, f"{scenario}.csv")
     cmd = [exe, "simulate", model, "--scenario", scenario, "--steps", str(steps),
-           "--csv", path, "-q"] + EXTRA.get(model, [])
+           "--csv", path, "-q"] + EXTRA.get(model, []) + OPTIONS
     run(cmd)
     with open(path) as f:
         rows = list(csv.DictReader(f))
@@ -167,7 +171,11 @@ def main():
     ap.add_argument("--rows", choices=["small", "train", "all"], default="small")
     ap.add_argument("--only", help="scenarios whose 'model:scenario' contains this")
     ap.add_argument("--json")
+    ap.add_argument("--option", action="append", default=[], metavar="NAME=VALUE",
+                    help="a solver option for nmpcc's solves and closed loops (repeatable)")
     a = ap.parse_args()
+    for o in a.option:
+        OPTIONS.extend(["--option", o])
     table = {"small": SMALL, "train": TRAIN, "all": SMALL + TRAIN}[a.rows]
     if a.only:
         table = [t for t in table if a.only in f"{t[0]}:{t[1]}"]

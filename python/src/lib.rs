@@ -371,9 +371,7 @@ impl Model {
                         "start: `{what}` has {got} values, the NLP needs {want}: was it solved for this scenario and these overrides?"
                     )));
                 }
-                // As `solve --start`: pushed little, the barrier begins at
-                // warm_start_mu_init.
-                opts.warm_start_bound_push = 1e-6;
+                opts.for_given_start();
                 Some(WarmStart {
                     x,
                     lambda,

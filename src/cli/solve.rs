@@ -100,9 +100,7 @@ fn solve_scenario(args: &Args, name: &str) -> Result<bool, String> {
     let mut sopts = with_iteration_log(sopts);
     let warm = match &args.start {
         Some(path) => {
-            // IPOPT's practice for a start near the solution (the barrier
-            // begins at warm_start_mu_init, 1e-6 unless set).
-            sopts.warm_start_bound_push = 1e-6;
+            sopts.for_given_start();
             Some(read_start(path, Problem::n(&nlp), Problem::m(&nlp))?)
         }
         None => None,

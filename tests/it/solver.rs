@@ -515,7 +515,7 @@ fn a_recentred_warm_start_at_a_small_barrier_parameter_takes_the_few_iterations(
     assert_eq!(cold.status, Status::Optimal, "{}", cold.message);
     let warm = |recentre: bool, p: &mut Degenerate| {
         let opts = solve::Options {
-            mu_init: 1e-6,
+            warm_start_mu_init: 1e-6,
             warm_start_bound_push: 1e-9,
             warm_start_recentre: recentre,
             ..Default::default()

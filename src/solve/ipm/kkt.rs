@@ -61,10 +61,7 @@ impl Kkt {
     fn restart(&mut self, opts: &Options) {
         self.ldlt
             .restart(opts.pivot_threshold, opts.pivot_threshold_max);
-        self.ldlt.set_check_inertia(opts.check_inertia);
-        self.ldlt
-            .set_min_refinement_steps(opts.min_refinement_steps);
-        self.ldlt.set_dump(opts.kkt_dump_dir.clone());
+        set_solve_options(&mut self.ldlt, opts);
         self.delta_w_last = 0.0;
         self.seconds = 0.0;
         self.delayed_pivots = 0;
@@ -214,6 +211,14 @@ impl Kkt {
     }
 }
 
+/// What a solve's options set in its factorization, on a new KKT system and
+/// on one kept from the solve before.
+fn set_solve_options(ldlt: &mut Ldlt, opts: &Options) {
+    ldlt.set_check_inertia(opts.check_inertia);
+    ldlt.set_min_refinement_steps(opts.min_refinement_steps);
+    ldlt.set_dump(opts.kkt_dump_dir.clone());
+}
+
 fn assemble_kkt(
     opts: &Options,
     pattern: Arc<Pattern>,
@@ -226,10 +231,8 @@ fn assemble_kkt(
         opts.linear_solver,
         analysis,
     )?;
-    ldlt.set_check_inertia(opts.check_inertia);
     ldlt.set_pivot_threshold(opts.pivot_threshold, opts.pivot_threshold_max);
-    ldlt.set_min_refinement_steps(opts.min_refinement_steps);
-    ldlt.set_dump(opts.kkt_dump_dir.clone());
+    set_solve_options(&mut ldlt, opts);
     let nnz = pattern.nnz();
     Ok(Kkt {
         pattern,

@@ -305,6 +305,13 @@ fn yes_no(name: &str, value: &str) -> Result<bool, String> {
 }
 
 impl Options {
+    /// For a start the user gives (`solve --start`, Python's `start=`): a
+    /// point read back from a solution, pushed only 1e-6 inside its bounds
+    /// (IPOPT's practice for a start near the solution); the barrier begins
+    /// at `warm_start_mu_init`.
+    pub fn for_given_start(&mut self) {
+        self.warm_start_bound_push = 1e-6;
+    }
     /// Set an option by its IPOPT name. An unknown name or a bad value is an
     /// error that says what would do; a value nmpcc maps onto one of its own
     /// comes back as a note.

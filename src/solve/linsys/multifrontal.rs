@@ -154,6 +154,9 @@ pub(crate) struct Multifrontal {
     /// with its fronts' buffers: the solves of a closed loop alternate
     /// among a few pairings, and each comes back to its own analysis.
     others: Vec<(Arc<Tree>, Vec<Mutex<NodeState>>)>,
+    /// The last checked matrix's weak columns, found once for it and
+    /// checked against the analysis in use and each one kept aside.
+    weak: ordering::WeakColumns,
 }
 
 /// How many analyses with other pairs a factorization keeps beside its own
@@ -304,6 +307,7 @@ impl Multifrontal {
             analysis_seconds: None,
             check_pairs: false,
             others: Vec::new(),
+            weak: ordering::WeakColumns::default(),
         })
     }
 
@@ -364,10 +368,17 @@ impl Multifrontal {
             // A kept analysis whose pairs do not serve these values (a cold
             // start's for a warm one's) is set aside for one that does, or
             // analysed again: such pairs cost the warm solves iterations.
-            let serves =
-                |t: &Tree| ordering::serves(self.pattern.as_ref(), values, pairing, &t.pairs);
-            if !self.tree.as_deref().is_some_and(serves) {
-                let other = self.others.iter().position(|(t, _)| serves(t));
+            let weak = &mut self.weak;
+            weak.update(self.pattern.as_ref(), values, pairing);
+            if !self
+                .tree
+                .as_deref()
+                .is_some_and(|t| weak.served_by(&t.pairs))
+            {
+                let other = self
+                    .others
+                    .iter()
+                    .position(|(t, _)| weak.served_by(&t.pairs));
                 self.switch_to(other);
             }
         }

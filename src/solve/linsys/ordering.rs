@@ -25,7 +25,8 @@ const PARTNER_FRACTION: f64 = 0.1;
 type Pairing = (Vec<usize>, Vec<[usize; 2]>);
 
 fn pair_columns(adjacency: &Adjacency, n: usize, threshold: f64) -> Pairing {
-    let mate = match_weak_columns(adjacency, threshold);
+    let mut mate = Vec::new();
+    match_weak_columns(adjacency, threshold, &mut mate);
     let mut rep = vec![NONE; n];
     let mut members: Vec<[usize; 2]> = Vec::new();
     for j in 0..n {
@@ -45,43 +46,62 @@ fn pair_columns(adjacency: &Adjacency, n: usize, threshold: f64) -> Pairing {
     (rep, members)
 }
 
-/// Whether an ordering by `kept` pairs serves a matrix of the pattern with
-/// these values as well as its own pairs would: every column that fails the
-/// threshold and that these values would pair has a kept partner whose
-/// entry is within [`PARTNER_FRACTION`] of the partner these values choose.
-/// Other differences (pairs of two strong columns, another partner as
-/// good) move fill, not stability; demanding the very same pairs analysed
-/// most warm solves of a closed loop again.
-pub(crate) fn serves(
-    pattern: SymbolicSparseColMatRef<'_, usize>,
-    values: &[f64],
+/// A matrix's weak columns and the partners its values would pair them
+/// with, found once for the matrix and checked against each kept analysis
+/// ([`WeakColumns::served_by`]), in buffers kept from matrix to matrix.
+#[derive(Default)]
+pub(crate) struct WeakColumns {
+    adjacency: Adjacency,
+    chosen: Vec<usize>,
+    mate: Vec<usize>,
     threshold: f64,
-    kept: &[[usize; 2]],
-) -> bool {
-    let n = pattern.nrows();
-    let adjacency = Adjacency::new(pattern, values);
-    let chosen = match_weak_columns(&adjacency, threshold);
-    let mut mate = vec![NONE; n];
-    for &[a, b] in kept {
-        if b != NONE {
-            mate[a] = b;
-            mate[b] = a;
-        }
+}
+
+impl WeakColumns {
+    /// For the matrix of the pattern with these values.
+    pub(crate) fn update(
+        &mut self,
+        pattern: SymbolicSparseColMatRef<'_, usize>,
+        values: &[f64],
+        threshold: f64,
+    ) {
+        self.adjacency.fill(pattern, values);
+        match_weak_columns(&self.adjacency, threshold, &mut self.chosen);
+        self.threshold = threshold;
     }
-    let entry = |j: usize, k: usize| {
-        adjacency
-            .of(j)
-            .iter()
-            .find(|&&(r, _)| r == k)
-            .map_or(0.0, |&(_, a)| a)
-    };
-    (0..n).all(|j| {
-        let (f, k) = (chosen[j], mate[j]);
-        f == NONE
-            || k == f
-            || adjacency.diag_ratio(j) >= threshold
-            || (k != NONE && entry(j, k) >= PARTNER_FRACTION * entry(j, f))
-    })
+
+    /// Whether an ordering by `kept` pairs serves the matrix as well as its
+    /// own pairs would: every column that fails the threshold and that its
+    /// values would pair has a kept partner whose entry is within
+    /// [`PARTNER_FRACTION`] of the partner these values choose. Other
+    /// differences (pairs of two strong columns, another partner as good)
+    /// move fill, not stability; demanding the very same pairs analysed most
+    /// warm solves of a closed loop again.
+    pub(crate) fn served_by(&mut self, kept: &[[usize; 2]]) -> bool {
+        let n = self.chosen.len();
+        refill(&mut self.mate, n, NONE);
+        for &[a, b] in kept {
+            if b != NONE {
+                self.mate[a] = b;
+                self.mate[b] = a;
+            }
+        }
+        let adjacency = &self.adjacency;
+        let entry = |j: usize, k: usize| {
+            adjacency
+                .of(j)
+                .iter()
+                .find(|&&(r, _)| r == k)
+                .map_or(0.0, |&(_, a)| a)
+        };
+        (0..n).all(|j| {
+            let (f, k) = (self.chosen[j], self.mate[j]);
+            f == NONE
+                || k == f
+                || adjacency.diag_ratio(j) >= self.threshold
+                || (k != NONE && entry(j, k) >= PARTNER_FRACTION * entry(j, f))
+        })
+    }
 }
 
 /// `fwd[new] = old`, `inv[old] = new`, and the pairs ordered.
@@ -143,56 +163,61 @@ pub(crate) fn paired_amd(
 
 /// Every column's off-diagonal entries (row, |value|), both triangles, and
 /// its diagonal.
+#[derive(Default)]
 struct Adjacency {
     ptr: Vec<usize>,
     entries: Vec<(usize, f64)>,
     diag: Vec<f64>,
     col_max: Vec<f64>,
+    /// Where each column's next entry goes while filling.
+    cursor: Vec<usize>,
 }
 
 impl Adjacency {
     fn new(pattern: SymbolicSparseColMatRef<'_, usize>, values: &[f64]) -> Adjacency {
+        let mut adjacency = Adjacency::default();
+        adjacency.fill(pattern, values);
+        adjacency
+    }
+
+    /// The pattern's symmetric adjacency with these values' magnitudes, in
+    /// the buffers this one has.
+    fn fill(&mut self, pattern: SymbolicSparseColMatRef<'_, usize>, values: &[f64]) {
         let n = pattern.nrows();
         let (cp, ri) = (pattern.col_ptr(), pattern.row_idx());
-        let mut count = vec![0usize; n];
-        let mut diag = vec![0.0; n];
+        refill(&mut self.ptr, n + 1, 0);
+        refill(&mut self.diag, n, 0.0);
         for c in 0..n {
             for p in cp[c]..cp[c + 1] {
                 let r = ri[p];
                 if r == c {
-                    diag[c] = values[p].abs();
+                    self.diag[c] = values[p].abs();
                 } else {
-                    count[r] += 1;
-                    count[c] += 1;
+                    self.ptr[r + 1] += 1;
+                    self.ptr[c + 1] += 1;
                 }
             }
         }
-        let mut ptr = vec![0usize; n + 1];
         for j in 0..n {
-            ptr[j + 1] = ptr[j] + count[j];
+            self.ptr[j + 1] += self.ptr[j];
         }
-        let mut fill = ptr[..n].to_vec();
-        let mut entries = vec![(0usize, 0.0f64); ptr[n]];
-        let mut col_max = vec![0.0f64; n];
+        self.cursor.clear();
+        self.cursor.extend_from_slice(&self.ptr[..n]);
+        refill(&mut self.entries, self.ptr[n], (0, 0.0));
+        refill(&mut self.col_max, n, 0.0);
         for c in 0..n {
             for p in cp[c]..cp[c + 1] {
                 let r = ri[p];
                 if r != c {
                     let a = values[p].abs();
-                    entries[fill[r]] = (c, a);
-                    fill[r] += 1;
-                    entries[fill[c]] = (r, a);
-                    fill[c] += 1;
-                    col_max[r] = col_max[r].max(a);
-                    col_max[c] = col_max[c].max(a);
+                    self.entries[self.cursor[r]] = (c, a);
+                    self.cursor[r] += 1;
+                    self.entries[self.cursor[c]] = (r, a);
+                    self.cursor[c] += 1;
+                    self.col_max[r] = self.col_max[r].max(a);
+                    self.col_max[c] = self.col_max[c].max(a);
                 }
             }
-        }
-        Adjacency {
-            ptr,
-            entries,
-            diag,
-            col_max,
         }
     }
 
@@ -213,9 +238,9 @@ impl Adjacency {
 
 /// Pair each column whose diagonal fails the pivot threshold with the
 /// unpaired neighbour of its largest entry (greedy, in column order).
-fn match_weak_columns(adj: &Adjacency, threshold: f64) -> Vec<usize> {
+fn match_weak_columns(adj: &Adjacency, threshold: f64, mate: &mut Vec<usize>) {
     let n = adj.diag.len();
-    let mut mate = vec![NONE; n];
+    refill(mate, n, NONE);
     for j in 0..n {
         if mate[j] != NONE || adj.diag_ratio(j) >= threshold {
             continue;
@@ -248,12 +273,17 @@ fn match_weak_columns(adj: &Adjacency, threshold: f64) -> Vec<usize> {
             mate[best] = j;
         }
     }
-    mate
+}
+
+/// `v` as `len` copies of `value`, in its allocation where that is large enough.
+fn refill<T: Copy>(v: &mut Vec<T>, len: usize, value: T) {
+    v.clear();
+    v.resize(len, value);
 }
 
 #[cfg(test)]
 mod tests {
-    use super::{serves, NONE};
+    use super::{WeakColumns, NONE};
     use faer::sparse::SymbolicSparseColMatRef;
 
     /// Two variables (diagonal 1) and a constraint row with a zero diagonal
@@ -270,7 +300,9 @@ mod tests {
     fn check(a0: f64, a1: f64, kept: &[[usize; 2]]) -> bool {
         let (cp, ri, values) = kkt(a0, a1);
         let pattern = SymbolicSparseColMatRef::new_checked(3, 3, &cp, None, &ri);
-        serves(pattern, &values, 0.5, kept)
+        let mut weak = WeakColumns::default();
+        weak.update(pattern, &values, 0.5);
+        weak.served_by(kept)
     }
 
     #[test]
