@@ -11,8 +11,8 @@ use crate::lang::resolve::{Reported, ScenarioCx};
 use crate::model::{
     Adaptive, ControlHold, CostSampling, Distribution, Guess, HorizonEntry, HorizonTest, MultiStep,
     MultiStepVariant, Noise, OnDisturbance, OnSetpointChange, PlantModel, Realtime, RealtimeMode,
-    RowsAt, Scenario, Scheduled, Series, SetpointSpec, SigmaRule, SolveClock, SolverSetting,
-    Stabilizing, Terminal, VarId,
+    RowSlack, RowsAt, Scenario, Scheduled, Series, SetpointSpec, SigmaRule, SolveClock,
+    SolverSetting, Stabilizing, Terminal, VarId,
 };
 use std::collections::HashMap;
 
@@ -738,7 +738,7 @@ fn stabilizing<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Stabilizi
         cx,
         name,
         &args[1..],
-        &["delta", "terminal_cost", "on_change"],
+        &["delta", "terminal_cost", "on_change", "slack"],
     )?;
     let Some(d) = a.get("delta") else {
         return Err(cx.error(
@@ -786,12 +786,27 @@ fn stabilizing<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Stabilizi
             }
         },
     };
+    let slack =
+        match a.get("slack") {
+            None => RowSlack::Soft,
+            Some(e) => match bare(e) {
+                Some("soft") => RowSlack::Soft,
+                Some("hard") => RowSlack::Hard,
+                _ => return Err(shape(
+                    cx,
+                    e.span,
+                    "stabilizing",
+                    "`slack = soft` (the row's slack penalized, 5.6g) or `hard` (no slack, 5.4f)",
+                )),
+            },
+        };
     Ok(Stabilizing {
         cost,
         delta,
         delta_span: d.span,
         terminal_cost,
         on_change,
+        slack,
     })
 }
 

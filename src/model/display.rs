@@ -325,7 +325,7 @@ impl Model {
             push(
                 "stabilizing",
                 format!(
-                    "sc({}, delta = {}{}{})",
+                    "sc({}, delta = {}{}{}{})",
                     fmt_name(&self.costs[st.cost.index()].name),
                     fmt_num(st.delta),
                     if st.terminal_cost {
@@ -336,6 +336,10 @@ impl Model {
                     match st.on_change {
                         OnSetpointChange::Drop => "",
                         OnSetpointChange::Recompute => ", on_change = recompute",
+                    },
+                    match st.slack {
+                        RowSlack::Soft => "",
+                        RowSlack::Hard => ", slack = hard",
                     }
                 ),
             );

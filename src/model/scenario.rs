@@ -105,6 +105,19 @@ pub struct Stabilizing {
     /// 5.36); `false` follows (5.37g) as printed, which leaves it out.
     pub terminal_cost: bool,
     pub on_change: OnSetpointChange,
+    pub slack: RowSlack,
+}
+
+/// Whether the stabilizing row may be violated at a price.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RowSlack {
+    /// With the slack ξ^S, penalized by the scenario's penalty (5.6g): the NLP
+    /// stays feasible whatever Δ_k, noise and setpoint changes do.
+    Soft,
+    /// Without a slack (5.4f as written): Δ_k is a hard bound on the plan's
+    /// tracking cost. Under noise the NLP can be infeasible, and the loop then
+    /// applies its fallback.
+    Hard,
 }
 
 /// What the stabilizing row does at a setpoint change or state reset, where

@@ -18,7 +18,7 @@ use super::{
     TerminalCondition, TranscribeError,
 };
 use crate::expr::kernel::{Kernel, KernelKind, KernelSet};
-use crate::model::{ControlHold, CostSampling, Guess, Model, RowsAt, VarId, VarKind};
+use crate::model::{ControlHold, CostSampling, Guess, Model, RowSlack, RowsAt, VarId, VarKind};
 use std::collections::HashMap;
 
 /// What every step reads: the model, its kernels, the spec and the layout.
@@ -629,15 +629,16 @@ pub(super) fn terminal_region_row(cx: &Context, vars: &mut Vars, rows: &mut Rows
 
 /// eNMPC-sc's stabilizing row (5.6g): Σ_{i=0}^{N-1} L_tr(z_i, v_i) - ξ^S,
 /// at most Δ_k, the sum over element starts as V_k (5.5) is written; the
-/// slack penalized by the scenario's penalty. Its upper bound starts
-/// infinite (the row left out, as at k = 0). Returns (row, slack).
+/// slack penalized by the scenario's penalty, or none for a hard row. Its
+/// upper bound starts infinite (the row left out, as at k = 0). Returns
+/// (row, slack).
 pub(super) fn stabilizing_row(
     cx: &Context,
     pts: &KernelPoints,
     vars: &mut Vars,
     rows: &mut Rows,
     blocks: &mut Vec<Block>,
-) -> Option<(usize, usize)> {
+) -> Option<(usize, Option<usize>)> {
     let st = cx.spec.stabilizing?;
     let row = rows.push(
         f64::NEG_INFINITY,
@@ -646,8 +647,11 @@ pub(super) fn stabilizing_row(
         1.0,
         None,
     );
-    let slack = vars.slack("slack stabilizing".into(), 1.0, None, cx.spec.penalty);
-    rows.linear.push((row, vec![(slack, -1.0)], 0.0));
+    let slack = (st.slack == RowSlack::Soft).then(|| {
+        let slack = vars.slack("slack stabilizing".into(), 1.0, None, cx.spec.penalty);
+        rows.linear.push((row, vec![(slack, -1.0)], 0.0));
+        slack
+    });
     blocks.extend(pts.starts.iter().map(|&point| Block {
         point,
         kernel: st.kernel.index(),

@@ -36,7 +36,9 @@ pub mod steady;
 use crate::expr::kernel::{KernelId, KernelSet};
 use crate::jit::evaluator::{Evaluator, Part};
 pub use crate::model::Guess;
-use crate::model::{ControlHold, CostSampling, Model, OnSetpointChange, RowsAt, VarId, VarKind};
+use crate::model::{
+    ControlHold, CostSampling, Model, OnSetpointChange, RowSlack, RowsAt, VarId, VarKind,
+};
 use crate::solve::{self, ParamDerivatives, Problem};
 use radau::Radau;
 use std::sync::Arc;
@@ -126,6 +128,8 @@ pub struct StabilizingSpec {
     pub terminal_cost: bool,
     /// What Δ_k is after a setpoint change or state reset.
     pub on_change: OnSetpointChange,
+    /// With ξ^S (penalized) or without.
+    pub slack: RowSlack,
 }
 
 /// The conditions on the horizon's last state z_N.
@@ -384,7 +388,7 @@ pub struct CollocatedNlp {
     end_vars: Vec<usize>,
     terminal_row: Option<usize>,
     /// The stabilizing constraint's row and its slack ξ^S.
-    stabilizing_row: Option<(usize, usize)>,
+    stabilizing_row: Option<(usize, Option<usize>)>,
     /// The endpoint's or terminal region's slacks.
     terminal_slacks: Vec<usize>,
     terminal_jac: Vec<usize>,
@@ -752,14 +756,17 @@ impl CollocatedNlp {
         lambda: &[f64],
     ) -> Option<(f64, f64)> {
         let (row, slack) = self.stabilizing_row?;
-        Some((x[slack], lambda[row]))
+        Some((slack.map_or(0.0, |j| x[j]), lambda[row]))
     }
 
     /// The slacks of a point, summed by kind (thesis 5.6: Σξ^x, ξ^ss or
     /// ξ^N, ξ^S), unscaled as the variables are.
     pub fn slack_sums(&self, x: &[f64]) -> SlackSums {
         let terminal: f64 = self.terminal_slacks.iter().map(|&j| x[j]).sum();
-        let stabilizing = self.stabilizing_row.map_or(0.0, |(_, j)| x[j]);
+        let stabilizing = self
+            .stabilizing_row
+            .and_then(|(_, j)| j)
+            .map_or(0.0, |j| x[j]);
         let all: f64 = x[self.first_slack..self.n].iter().sum();
         SlackSums {
             constraints: all - terminal - stabilizing,

@@ -175,6 +175,7 @@ fn spec_of(code: &ModelCode, sc: &Scenario) -> Result<OcpSpec, Error> {
             // Only QIH conditions have a terminal cost to put in the row.
             terminal_cost: st.terminal_cost && matches!(terminal, TerminalCondition::Qih { .. }),
             on_change: st.on_change,
+            slack: st.slack,
         }),
     };
     // The horizon of the first NLP: N_0 = N_max (Algorithm 48, step 2).

@@ -424,6 +424,59 @@ fn the_shifted_plan_meets_the_stabilizing_row_with_equality_at_delta_1() {
     }
 }
 
+/// `sc(..., slack = hard)` (5.4f as written): the row has no slack, so the
+/// NLP has one variable fewer, and in Lemma 36's nominal loop (δ = 1), where
+/// the shifted plan meets the row, every step solves with the row holding
+/// without one (V_k ≤ Δ_k); a bad `slack` value names its place. (The moves
+/// are not compared with the soft row's: the economic NLP is nonconvex and
+/// the two NLPs' iterates, one variable apart, may end at different local
+/// optima.)
+#[test]
+fn a_hard_stabilizing_row_has_no_slack_and_holds_in_the_nominal_loop() {
+    let settings = LoopSettings::default();
+    let nlp_size = |slack: &str| {
+        let extra = format!(
+            "scenario lemma extends esc \"delta = 1\" {{ stabilizing = sc(tracking, delta = 1{slack})\n starts = [shifted]\n steps = 4 }}"
+        );
+        let problem = with_scenario("models/cstr_periodic.nmpc", &extra, "lemma");
+        (nmpcc::solve::Problem::n(&problem.nlp().unwrap()), problem)
+    };
+    let (n_soft, _) = nlp_size("");
+    let (n_hard, hard) = nlp_size(", slack = hard");
+    assert_eq!(n_hard + 1, n_soft, "no ξ^S");
+    let run = hard.closed_loop(&settings, &mut |_| {}).unwrap();
+    let mut in_force = 0;
+    for r in &run.records {
+        assert!(
+            r.status.is_success() && !r.fallback,
+            "step {}: {:?}",
+            r.step,
+            r.status
+        );
+        let st = r.stabilizing.unwrap();
+        assert_eq!((st.slack, r.slacks.stabilizing), (0.0, 0.0));
+        if let Some(bound) = st.bound {
+            in_force += 1;
+            assert!(
+                st.value <= bound + 1e-6 * bound.abs().max(1.0),
+                "step {}: V = {} above Δ = {bound}",
+                r.step,
+                st.value
+            );
+        }
+    }
+    assert_eq!(in_force, 3, "the row is in force after k = 0");
+    let base = std::fs::read_to_string(common::root().join("models/cstr_periodic.nmpc")).unwrap();
+    let text = format!(
+        "{base}\nscenario bad extends esc {{ stabilizing = sc(tracking, delta = 0.5, slack = firm) }}\n"
+    );
+    let c = common::compile_at("models/cstr_periodic_bad.nmpc", text, &Default::default());
+    assert!(c.model.is_none());
+    let shown = common::rendered(&c);
+    assert!(shown.contains("`slack = soft`"), "{shown}");
+    assert!(shown.contains("cstr_periodic_bad.nmpc:"), "{shown}");
+}
+
 /// Starts solved on separate threads give the sequential run's steps: the
 /// same kept start, the same controls and the same iteration counts.
 #[test]
