@@ -435,6 +435,26 @@ fn word<'a, T: Copy>(cx: &mut ScenarioCx<'_, 'a>, s: &'a Setting, choices: &[(&s
     Err(shape(cx, e.span, &s.key.name, &want.join(" or ")))
 }
 
+/// A named argument of a call whose value is one of a few bare words (as
+/// [`word`] for a setting), `default` where it is not given; `at` is the
+/// setting and the argument's name.
+fn arg_word<'a, T: Copy>(
+    cx: &mut ScenarioCx<'_, 'a>,
+    args: &HashMap<&'a str, &'a ast::Expr>,
+    at: (&str, &str),
+    default: T,
+    choices: &[(&str, T)],
+    want: &str,
+) -> R<T> {
+    let Some(e) = args.get(at.1) else {
+        return Ok(default);
+    };
+    match bare(e).and_then(|w| choices.iter().find(|(c, _)| *c == w)) {
+        Some(&(_, value)) => Ok(value),
+        None => Err(shape(cx, e.span, at.0, want)),
+    }
+}
+
 fn bare(e: &ast::Expr) -> Option<&str> {
     bare_ident(e).map(|n| n.name.as_str())
 }
@@ -756,50 +776,30 @@ fn stabilizing<'a>(cx: &mut ScenarioCx<'_, 'a>, e: &'a ast::Expr) -> R<Stabilizi
                 ),
         ));
     }
-    let terminal_cost = match a.get("terminal_cost") {
-        None => true,
-        Some(e) => match bare(e) {
-            Some("include") => true,
-            Some("drop") => false,
-            _ => {
-                return Err(shape(
-                    cx,
-                    e.span,
-                    "stabilizing",
-                    "`terminal_cost = include` (psi(z_N) in the row, 5.35f) or `drop` (5.37g as printed)",
-                ))
-            }
-        },
-    };
-    let on_change = match a.get("on_change") {
-        None => OnSetpointChange::Drop,
-        Some(e) => match bare(e) {
-            Some("drop") => OnSetpointChange::Drop,
-            Some("recompute") => OnSetpointChange::Recompute,
-            _ => {
-                return Err(shape(
-                    cx,
-                    e.span,
-                    "stabilizing",
-                    "`on_change = drop` (the row left out once) or `recompute` (Delta from the shifted plan against the new setpoint)",
-                ))
-            }
-        },
-    };
-    let slack =
-        match a.get("slack") {
-            None => RowSlack::Soft,
-            Some(e) => match bare(e) {
-                Some("soft") => RowSlack::Soft,
-                Some("hard") => RowSlack::Hard,
-                _ => return Err(shape(
-                    cx,
-                    e.span,
-                    "stabilizing",
-                    "`slack = soft` (the row's slack penalized, 5.6g) or `hard` (no slack, 5.4f)",
-                )),
-            },
-        };
+    let terminal_cost = arg_word(
+        cx,
+        &a,
+        ("stabilizing", "terminal_cost"),
+        true,
+        &[("include", true), ("drop", false)],
+        "`terminal_cost = include` (psi(z_N) in the row, 5.35f) or `drop` (5.37g as printed)",
+    )?;
+    let on_change = arg_word(
+        cx,
+        &a,
+        ("stabilizing", "on_change"),
+        OnSetpointChange::Drop,
+        &[("drop", OnSetpointChange::Drop), ("recompute", OnSetpointChange::Recompute)],
+        "`on_change = drop` (the row left out once) or `recompute` (Delta from the shifted plan against the new setpoint)",
+    )?;
+    let slack = arg_word(
+        cx,
+        &a,
+        ("stabilizing", "slack"),
+        RowSlack::Soft,
+        &[("penalized", RowSlack::Soft), ("hard", RowSlack::Hard)],
+        "`slack = penalized` (the row's slack penalized, 5.6g; the default) or `hard` (no slack, 5.4f)",
+    )?;
     Ok(Stabilizing {
         cost,
         delta,

@@ -473,7 +473,7 @@ fn a_hard_stabilizing_row_has_no_slack_and_holds_in_the_nominal_loop() {
     let c = common::compile_at("models/cstr_periodic_bad.nmpc", text, &Default::default());
     assert!(c.model.is_none());
     let shown = common::rendered(&c);
-    assert!(shown.contains("`slack = soft`"), "{shown}");
+    assert!(shown.contains("`slack = penalized`"), "{shown}");
     assert!(shown.contains("cstr_periodic_bad.nmpc:"), "{shown}");
 }
 
