@@ -29,7 +29,7 @@ mod restoration;
 mod start;
 mod termination;
 pub use options::{OnIteration, OptionNote, Options, ScalingMethod, NAMES as OPTION_NAMES};
-pub use parametric::{ParametricChange, ParametricStep};
+pub use parametric::{ParametricChange, ParametricStep, RowSensitivity};
 use serde::Serialize;
 use std::time::Instant;
 

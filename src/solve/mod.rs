@@ -8,6 +8,7 @@ mod scaled;
 
 pub use ipm::{
     solve, IterLog, KktCache, OnIteration, Options, ParametricChange, ParametricStep,
-    ScalingMethod, Sensitivity, Solution, SolveTimes, Status, WarmStart, OPTION_NAMES,
+    RowSensitivity, ScalingMethod, Sensitivity, Solution, SolveTimes, Status, WarmStart,
+    OPTION_NAMES,
 };
 pub use problem::{ParamDerivatives, Problem};

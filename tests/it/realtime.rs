@@ -289,6 +289,134 @@ fn the_advanced_step_correction_is_exact_to_first_order() {
     assert!(errors[1] < 0.03 * errors[0], "{errors:?}");
 }
 
+/// The first move's sensitivity matrix, built by one backsolve per control
+/// (K is symmetric) before the measurement, gives the correction the loop's
+/// backsolve for Δp gives: on the quad tank, and on do-mpc's CSTR (a model
+/// written elsewhere) with scale factors on its heat duty and temperatures,
+/// so that the rows are turned back into the model's units.
+#[test]
+fn the_first_move_sensitivity_matrix_gives_the_backsolves_correction() {
+    let dompc = "models/external/dompc_cstr.nmpc";
+    let text = std::fs::read_to_string(common::root().join(dompc))
+        .unwrap()
+        .replace("init -4495.7 unit", "init -4495.7 scale 1e-3 unit")
+        .replace("init 134.14 unit", "init 134.14 scale 0.01 unit")
+        .replace("init 130.0 unit", "init 130.0 scale 0.01 unit");
+    assert_eq!(
+        text.matches(" scale ").count(),
+        3,
+        "the three declarations changed"
+    );
+    let c = common::compile_at(dompc, text, &Default::default());
+    let model = c.model.clone().expect("compiles");
+    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
+    let cstr = ScenarioProblem::prepare(&compiled, "dompc", &Prepare::default()).unwrap();
+    let cases = [
+        (
+            quad_tank("nmpc"),
+            vec![15.0, 13.0, 15.0, 20.0],
+            vec![0.4, -0.2, 0.1, 0.3],
+        ),
+        (
+            cstr,
+            vec![0.8, 0.5, 134.14, 130.0],
+            vec![0.02, -0.01, 0.5, -0.3],
+        ),
+    ];
+    for (problem, x_bar, dp) in cases {
+        let mut nlp = problem.nlp().unwrap();
+        nlp.set_initial_state(&x_bar);
+        let opts = solve::Options {
+            keep_factorization: true,
+            ..Default::default()
+        };
+        let base = solve::solve(&mut nlp, &opts, None);
+        assert!(base.status.is_success(), "{:?}", base.status);
+        let (_, controls) = nlp.stage_indices(0).unwrap();
+        let rows: Vec<usize> = controls.clone().collect();
+        let step = base.parametric.clone().unwrap();
+        let mut step = step.lock().unwrap();
+        let matrix = step.primal_rows(&rows).expect("rows in range");
+        let from_matrix = matrix.apply(&dp).expect("dp has n_x entries");
+        let backsolve = step.step_refined(&dp, 3).unwrap().dx[controls].to_vec();
+        let size = backsolve.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(size > 1e-6, "the correction is not trivial: {backsolve:?}");
+        for (a, b) in from_matrix.iter().zip(&backsolve) {
+            assert!(
+                (a - b).abs() <= 1e-8 * size,
+                "{from_matrix:?} against {backsolve:?}"
+            );
+        }
+        assert!(
+            matrix.apply(&dp[1..]).is_none(),
+            "a wrong length is refused"
+        );
+        assert!(
+            step.primal_rows(&[usize::MAX]).is_none(),
+            "a row out of range is refused"
+        );
+    }
+}
+
+/// A correction the control bounds cut goes out at once; its model check
+/// runs while it is in force, so its seconds are recorded apart from the
+/// delay. The quad tank with its pumps narrowed to ±5 cm³/s around the
+/// steady flows, so that the reset at k = 50 drives the correction into a
+/// bound.
+#[test]
+fn a_clipped_correction_goes_out_before_its_model_check() {
+    let rel = "models/quad_tank.nmpc";
+    let text = std::fs::read_to_string(common::root().join(rel))
+        .unwrap()
+        .replace("[u1ss - 43.4, u1ss + 16.6]", "[u1ss - 5, u1ss + 5]")
+        .replace("[u2ss - 35.4, u2ss + 24.6]", "[u2ss - 5, u2ss + 5]");
+    let c = common::compile_at(rel, text, &Default::default());
+    let model = c.model.clone().expect("compiles");
+    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
+    let how = Prepare {
+        region: BOUND,
+        ..Default::default()
+    };
+    let problem = ScenarioProblem::prepare(&compiled, "nmpc", &how).unwrap();
+    let rt = realtime(RealtimeMode::Advanced, SolveClock::Wall);
+    let run_with = |check: bool| {
+        let settings = LoopSettings {
+            steps: Some(52),
+            realtime: Some(rt),
+            check_clipped_corrections: check,
+            ..Default::default()
+        };
+        problem.closed_loop(&settings, &mut |_| {}).unwrap()
+    };
+    let (checked, unchecked) = (run_with(true), run_with(false));
+    let clipped: Vec<usize> = (0..52).filter(|&k| records(&checked)[k].clipped).collect();
+    assert!(
+        clipped.contains(&50),
+        "the reset's correction is cut: {clipped:?}"
+    );
+    for (k, r) in records(&checked).iter().enumerate() {
+        assert_eq!(
+            r.delay_seconds, r.correction_seconds,
+            "step {k}: the delay is the correction's"
+        );
+        assert_eq!(
+            r.correction_check_seconds > 0.0,
+            r.clipped,
+            "step {k}: checked iff clipped"
+        );
+        assert!(!r.rejected_correction, "step {k}: the check passes here");
+    }
+    assert!(records(&unchecked)
+        .iter()
+        .all(|r| r.correction_check_seconds == 0.0));
+    // A check that passes changes nothing: the same moves, at a bound.
+    assert_eq!(largest_move_difference(&checked, &unchecked), 0.0);
+    let u = &checked.records[50].u;
+    let bounds = [38.4, 48.4, 30.4, 40.4];
+    let at_bound = |v: &f64| bounds.iter().any(|b| (v - b).abs() < 1e-9);
+    assert!(u.iter().any(at_bound), "a control at its bound: {u:?}");
+}
+
 /// Serial amsNMPC's stage correction: stage j's planned move plus the
 /// solution's first-stage sensitivity applied to the deviation Δ of z_j.
 /// By the principle of optimality the solution from z_j is the NLP at

@@ -19,7 +19,7 @@
 
 use super::{distance, Decision, Loop, Simulated, State};
 use crate::model::{MultiStepVariant, Realtime, RealtimeMode, SolveClock};
-use crate::solve::{self, ParametricStep, WarmStart};
+use crate::solve::{self, ParametricStep, RowSensitivity, WarmStart};
 use serde::Serialize;
 use std::collections::{BTreeMap, VecDeque};
 use std::sync::{Arc, Mutex};
@@ -46,9 +46,12 @@ pub struct RealtimeRecord {
     /// From measurement to move, by the clock (the correction's measured
     /// seconds with `clock = wall`, 0 with a deterministic clock).
     pub delay_seconds: f64,
-    /// The correction's backsolve and clipping (and the model check of a
-    /// clipped one), measured.
+    /// The correction (the kept sensitivity times Δp, or a backsolve) and
+    /// its clipping, measured.
     pub correction_seconds: f64,
+    /// The model check of a clipped correction, measured: it runs while
+    /// the corrected move is already in force, so it is not in the delay.
+    pub correction_check_seconds: f64,
     /// |x − x̄|: the measured state against the state the move was solved
     /// for (None where it was solved from the measurement).
     pub state_error: Option<f64>,
@@ -62,7 +65,7 @@ pub struct RealtimeRecord {
     /// n_s exceeded `max_background`.
     pub bound_exceeded: bool,
     /// A clipped correction failed the one-step model check from the
-    /// measured state: the planned move was applied.
+    /// measured state: the planned move replaced it when the check ended.
     pub rejected_correction: bool,
     /// Background solves in flight after this step.
     pub background: usize,
@@ -85,6 +88,12 @@ pub(super) struct RealtimeState {
     /// The factorization of the last solution used, for the corrections
     /// of the serving solution's stages.
     last: Option<Arc<Mutex<ParametricStep>>>,
+    /// The first move's sensitivity to the initial state on that
+    /// factorization, built in the background after the solve: the
+    /// correction at the sampling instant is then a product of n_u × n_x,
+    /// microseconds where a backsolve on the train takes tens of
+    /// milliseconds.
+    first_move: Option<RowSensitivity>,
     /// The last move applied: the one held while a delayed solve runs.
     pub applied: Option<Vec<f64>>,
     /// The status of the solve whose plan is in force (for the steps that
@@ -136,6 +145,7 @@ impl RealtimeState {
             times: BTreeMap::new(),
             total: (0.0, 0),
             last: None,
+            first_move: None,
             applied: None,
             status: solve::Status::Optimal,
         }
@@ -335,7 +345,9 @@ impl Loop<'_> {
         let predicted_seconds = rt.predicted(horizon);
         let seconds = rt.seconds_of(&d.sol, d.check_seconds, horizon);
         rt.remember(horizon, seconds);
-        rt.last = d.sol.parametric.clone().filter(|_| d.ok);
+        // Its stages serve the next steps (serial) only after the move.
+        self.keep_for_corrections(&d, serial);
+        let rt = self.realtime.as_mut().expect("realtime state");
         let mut record = RealtimeRecord {
             mode,
             predicted_seconds,
@@ -379,10 +391,12 @@ impl Loop<'_> {
             self.warm = own;
         }
         let horizon = self.nlp.spec.horizon;
+        // The first move's sensitivity is background work, before t_k.
+        let sensitivity_seconds = self.keep_for_corrections(&d, true);
         let rt = self.realtime.as_mut().expect("realtime state");
-        let seconds = rt.seconds_of(&d.sol, d.check_seconds, horizon);
+        let seconds = rt.seconds_of(&d.sol, d.check_seconds, horizon)
+            + rt.delay_of_correction(sensitivity_seconds);
         rt.remember(horizon, seconds);
-        rt.last = d.sol.parametric.clone().filter(|_| d.ok);
         rt.status = d.sol.status;
         let mut record = RealtimeRecord {
             mode: if p.periods > 1 { "amsnmpc" } else { "asnmpc" },
@@ -427,39 +441,64 @@ impl Loop<'_> {
         record: &mut RealtimeRecord,
     ) {
         let clock = Instant::now();
-        if let Some(du) = self.first_move_change(predicted) {
-            let planned = d.u_elem.clone();
-            for (u, du) in d.u_elem.iter_mut().zip(&du) {
-                *u += du;
-            }
-            self.finish_correction(&mut d.u_elem, &planned, record);
-            if let Some(first) = self.plan.first_mut() {
-                first.clone_from(&d.u_elem);
-            }
+        let planned = d.u_elem.clone();
+        let Some(du) = self.first_move_change(predicted) else {
+            return;
+        };
+        for (u, du) in d.u_elem.iter_mut().zip(&du) {
+            *u += du;
         }
+        self.clip_correction(&mut d.u_elem, &planned, record);
         record.correction_seconds = clock.elapsed().as_secs_f64();
         record.delay_seconds = self.correction_delay(record.correction_seconds);
+        d.held = self.guard_clipped(&mut d.u_elem, &planned, record);
+        if let Some(first) = self.plan.first_mut() {
+            first.clone_from(&d.u_elem);
+        }
+    }
+
+    /// Keep a solution's factorization for the corrections of the steps it
+    /// serves and, when `sensitivity`, build its first move's sensitivity
+    /// on it (n_u backsolves); returns the seconds that took.
+    fn keep_for_corrections(&mut self, d: &Decision, sensitivity: bool) -> f64 {
+        let controls = self
+            .nlp
+            .stage_indices(0)
+            .map(|(_, c)| c.collect::<Vec<_>>());
+        let Some(rt) = self.realtime.as_mut() else {
+            return 0.0;
+        };
+        rt.last = d.sol.parametric.clone().filter(|_| d.ok);
+        rt.first_move = match (&rt.last, controls) {
+            (Some(last), Some(rows)) if sensitivity => {
+                last.lock().ok().and_then(|mut p| p.primal_rows(&rows))
+            }
+            _ => None,
+        };
+        rt.first_move.as_ref().map_or(0.0, |s| s.seconds)
     }
 
     /// The first move's first-order change for the measured state against
-    /// `reference` (the state the serving solution assumed there): one
-    /// backsolve on the last solution's kept factorization. None without one.
+    /// `reference` (the state the serving solution assumed there): the
+    /// kept sensitivity times Δp, or else one backsolve on the last
+    /// solution's kept factorization. None without either.
     fn first_move_change(&self, reference: &[f64]) -> Option<Vec<f64>> {
         let dp: Vec<f64> = self.x.iter().zip(reference).map(|(a, b)| a - b).collect();
+        let rt = self.realtime.as_ref()?;
+        if let Some(change) = rt.first_move.as_ref().and_then(|s| s.apply(&dp)) {
+            return Some(change);
+        }
         let (_, controls) = self.nlp.stage_indices(0)?;
-        let last = self.realtime.as_ref()?.last.clone()?;
+        let last = rt.last.clone()?;
         let change = last.lock().ok()?.step_refined(&dp, CORRECTION_REFINEMENT)?;
         Some(change.dx[controls].to_vec())
     }
 
-    /// Clip a corrected move, guard it (see [`Self::guard_clipped`]), and
-    /// record how far it moved.
-    fn finish_correction(&mut self, u: &mut [f64], planned: &[f64], record: &mut RealtimeRecord) {
+    /// Clip a corrected move to the control bounds and record how far it
+    /// moved.
+    fn clip_correction(&self, u: &mut [f64], planned: &[f64], record: &mut RealtimeRecord) {
         let bounds = self.control_bounds();
         record.clipped = clip(u, &bounds);
-        if record.clipped {
-            self.guard_clipped(u, planned, record);
-        }
         record.correction = Some(distance(u, planned));
     }
 
@@ -497,36 +536,55 @@ impl Loop<'_> {
             state_error: Some(distance(&self.x, &reference)),
             ..Default::default()
         };
-        self.finish_correction(&mut u, &planned, &mut record);
+        self.clip_correction(&mut u, &planned, &mut record);
         if change.is_none() {
             record.correction = None;
         }
         record.correction_seconds = clock.elapsed().as_secs_f64();
         record.delay_seconds = self.correction_delay(record.correction_seconds);
+        let held = self.guard_clipped(&mut u, &planned, &mut record);
         if self.plan.len() > 1 {
             self.plan.remove(0);
         }
         if let Some(first) = self.plan.first_mut() {
             first.clone_from(&u);
         }
-        self.no_solve_decision(u, status, true, record)
+        let mut d = self.no_solve_decision(u, status, true, record);
+        d.held = held;
+        d
     }
 
     /// A correction the control bounds cut is a linearization used beyond
     /// its reach (a state reset, a large disturbance): with the plan check
-    /// on, it is simulated on the model from the measured state first, and
-    /// where that fails the planned move is applied instead. Its seconds are
-    /// part of the delay.
-    fn guard_clipped(&mut self, u: &mut [f64], planned: &[f64], record: &mut RealtimeRecord) {
-        if !self.settings.check_plan || !self.settings.check_clipped_corrections {
-            return;
+    /// on, it is simulated on the model from the measured state. The move
+    /// goes out first and the check runs while it is in force (a simulation
+    /// of the step at the plant's tolerance, on the train far longer than
+    /// the delay a move may have); where
+    /// the check fails, the planned move replaces it for the rest of the
+    /// step. Returns the corrected move and the fraction of the step it was
+    /// in force (by the clock: none with a deterministic one, whose planned
+    /// move then holds from the sampling instant), to hold before `u`.
+    fn guard_clipped(
+        &mut self,
+        u: &mut [f64],
+        planned: &[f64],
+        record: &mut RealtimeRecord,
+    ) -> Option<(Vec<f64>, f64)> {
+        let checked = self.settings.check_plan && self.settings.check_clipped_corrections;
+        if !record.clipped || !checked {
+            return None;
         }
         let from = self.measured_state();
-        let (rejected, _) = self.check_plan(u, &from);
-        if rejected.is_some() {
-            u.copy_from_slice(planned);
-            record.rejected_correction = true;
-        }
+        let (rejected, seconds) = self.check_plan(u, &from);
+        record.correction_check_seconds = seconds;
+        rejected.as_ref()?;
+        record.rejected_correction = true;
+        let corrected = u.to_vec();
+        u.copy_from_slice(planned);
+        let rt = self.realtime.as_ref()?;
+        let fraction =
+            (rt.delay_of_correction(record.delay_seconds + seconds) / rt.period).min(1.0);
+        (fraction > 0.0).then_some((corrected, fraction))
     }
 
     /// No solution is ready (a parallel solve not yet due): the shifted plan.

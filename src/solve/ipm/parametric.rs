@@ -40,6 +40,38 @@ pub struct ParametricChange {
     pub seconds: f64,
 }
 
+/// d x_r / d p for a few primal variables r and every parameter, in the
+/// problem's units: what a correction known to need only those variables
+/// (a controller's first move) computes before its parameter change is
+/// known, so that applying it is a product, not a backsolve.
+#[derive(Debug, Clone)]
+pub struct RowSensitivity {
+    /// rows × n_params, row-major.
+    matrix: Vec<f64>,
+    rows: usize,
+    n_params: usize,
+    /// The backsolves that built it.
+    pub seconds: f64,
+}
+
+impl RowSensitivity {
+    /// The rows' first-order change for `dp`; None when its length is wrong.
+    pub fn apply(&self, dp: &[f64]) -> Option<Vec<f64>> {
+        if dp.len() != self.n_params {
+            return None;
+        }
+        if self.n_params == 0 {
+            return Some(vec![0.0; self.rows]);
+        }
+        let change = self.matrix.chunks_exact(self.n_params);
+        Some(
+            change
+                .map(|row| row.iter().zip(dp).map(|(s, d)| s * d).sum())
+                .collect(),
+        )
+    }
+}
+
 impl std::fmt::Debug for ParametricStep {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("ParametricStep")
@@ -103,6 +135,45 @@ impl ParametricStep {
         Some(ParametricChange {
             dx,
             dlambda,
+            seconds: clock.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// The sensitivity of the primal variables `rows` to every parameter,
+    /// by one backsolve per row rather than one per parameter: K is
+    /// symmetric, so row r of K⁻¹B is (K⁻¹e_r)ᵀB. A controller's first move
+    /// has a few controls and hundreds of state parameters. Each backsolve
+    /// is refined as [`step`](Self::step)'s: the matrix is built before the
+    /// measurement, when time is not short. None when a row is out of range.
+    pub fn primal_rows(&mut self, rows: &[usize]) -> Option<RowSensitivity> {
+        if rows.iter().any(|&r| r >= self.n) {
+            return None;
+        }
+        let clock = Instant::now();
+        let (nw, m, np) = (self.nw, self.m, self.n_params);
+        let mut matrix = vec![0.0; rows.len() * np];
+        let mut w = vec![0.0; nw + m];
+        for (row, &r) in matrix.chunks_exact_mut(np.max(1)).zip(rows) {
+            // (np = 0: no chunks, nothing to solve.)
+            w.fill(0.0);
+            w[r] = 1.0;
+            self.kkt.ldlt.solve(&mut w, 3);
+            for &(j, k, v) in &self.derivatives.mixed {
+                row[k] -= w[j] * v;
+            }
+            for &(i, k, v) in &self.derivatives.jacobian {
+                row[k] -= w[nw + i] * self.con_scale[i] * v;
+            }
+            if let Some((sx, _)) = &self.user_scaling {
+                for value in row.iter_mut() {
+                    *value /= sx[r];
+                }
+            }
+        }
+        Some(RowSensitivity {
+            matrix,
+            rows: rows.len(),
+            n_params: np,
             seconds: clock.elapsed().as_secs_f64(),
         })
     }
