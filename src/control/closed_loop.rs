@@ -276,11 +276,14 @@ pub struct RealtimeSummary {
     /// By the clock, and the corrections' measured seconds.
     pub delay_seconds: Stat,
     pub correction_seconds: Stat,
+    /// The model checks of clipped corrections, run while the corrected
+    /// move is in force (not in the delay).
+    pub correction_check_seconds: Stat,
     pub late: usize,
     pub bound_exceeded: usize,
     pub clipped: usize,
     /// Clipped corrections that failed the model check (the planned move
-    /// was applied).
+    /// replaced them when it ended).
     pub rejected_corrections: usize,
 }
 
@@ -552,10 +555,18 @@ fn solve_step(
     let same = opts.warm_start_mu_init == cautious.warm_start_mu_init
         && opts.warm_start_bound_push == cautious.warm_start_bound_push
         && !opts.warm_start_recentre;
+    // The first try's budget serves only where a second try follows.
+    let first = solve::Options {
+        max_iter: match opts.warm_start_max_iter {
+            0 => opts.max_iter,
+            budget => opts.max_iter.min(budget),
+        },
+        ..opts.clone()
+    };
     let tries = if same {
         &[opts][..]
     } else {
-        &[opts, &cautious][..]
+        &[&first, &cautious][..]
     };
     let mut spent: Option<solve::Solution> = None;
     for warm_opts in tries {
@@ -576,6 +587,26 @@ fn solve_step(
 /// the shifted plan than the first try, it takes more iterations, and
 /// solves some NLPs whose first try's line search failed.
 const CAUTIOUS_WARM_START: f64 = 1e-3;
+
+/// The first warm try's budget: four times the median of the loop's last
+/// successful steps, at least 30; none (0) until three steps are known. A
+/// loop whose steps take hundreds of iterations keeps them; a step far
+/// beyond its loop's usual is a shifted plan far from its optimum at a μ
+/// too small for it: the train's setpoint change at N = 15 took 244
+/// iterations from μ = 1e-9 (docs/performance.md).
+fn warm_budget(recent: &std::collections::VecDeque<usize>) -> usize {
+    if recent.len() < 3 {
+        return 0;
+    }
+    let mut sorted: Vec<usize> = recent.iter().copied().collect();
+    sorted.sort_unstable();
+    (WARM_BUDGET_FACTOR * sorted[sorted.len() / 2]).max(WARM_BUDGET_FLOOR)
+}
+
+/// The steps [`warm_budget`] looks back over, and its factor and floor.
+const RECENT_STEPS: usize = 9;
+const WARM_BUDGET_FACTOR: usize = 4;
+const WARM_BUDGET_FLOOR: usize = 30;
 
 /// `sol` with the iterations, time and log of the failed tries before it.
 fn with_tries_before(before: Option<solve::Solution>, mut sol: solve::Solution) -> solve::Solution {
@@ -689,6 +720,9 @@ struct Loop<'a> {
     /// The barrier parameter the solve that gave `warm` ended at (the next
     /// warm start's, with `warm_start_mu_previous`).
     warm_mu: Option<f64>,
+    /// The iterations of the last successful steps, for the first warm
+    /// try's budget ([`warm_budget`]).
+    recent_iterations: std::collections::VecDeque<usize>,
     /// eNMPC-sc: V and L_tr of the last step (None: the row is left out at
     /// the next solve, as at k = 0 and after a setpoint change or reset).
     stabilizing_prev: Option<(f64, f64)>,
@@ -817,6 +851,7 @@ impl<'a> Loop<'a> {
             plan: Vec::new(),
             warm: None,
             warm_mu: None,
+            recent_iterations: Default::default(),
             stabilizing_prev: None,
             recompute_bound: false,
             economic_running: 0.0,
@@ -933,6 +968,9 @@ impl<'a> Loop<'a> {
         if let Some(mu) = self.warm_mu.filter(|_| opts.warm_start_mu_previous) {
             opts.warm_start_mu_init = opts.warm_start_mu_init.min(mu);
         }
+        if opts.warm_start_max_iter == 0 {
+            opts.warm_start_max_iter = warm_budget(&self.recent_iterations);
+        }
         let retry_opts = opts.clone();
         if self.settings.inject_failures.contains(&k) {
             opts.max_iter = 0;
@@ -972,6 +1010,10 @@ impl<'a> Loop<'a> {
                 self.plan = us;
                 self.warm = Some(WarmStart::from_solution(&sol));
                 self.warm_mu = sol.final_barrier();
+                if self.recent_iterations.len() == RECENT_STEPS {
+                    self.recent_iterations.pop_front();
+                }
+                self.recent_iterations.push_back(sol.iterations);
                 self.plan[0].clone()
             }
             None => {
@@ -1529,10 +1571,27 @@ impl LoopRun {
             }),
             delay_seconds: stat(&|r| r.delay_seconds),
             correction_seconds: stat(&|r| r.correction_seconds),
+            correction_check_seconds: stat(&|r| r.correction_check_seconds),
             late: count(&|r| r.late),
             bound_exceeded: count(&|r| r.bound_exceeded),
             clipped: count(&|r| r.clipped),
             rejected_corrections: count(&|r| r.rejected_correction),
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::warm_budget;
+
+    #[test]
+    fn the_warm_budget_is_four_medians_of_the_recent_steps_and_at_least_thirty() {
+        let budget = |v: &[usize]| warm_budget(&v.iter().copied().collect());
+        assert_eq!(budget(&[]), 0, "no budget before three steps");
+        assert_eq!(budget(&[3, 400]), 0);
+        assert_eq!(budget(&[3, 4, 3]), 30, "the floor");
+        // One long step does not move the median.
+        assert_eq!(budget(&[19, 20, 244, 21, 18]), 80);
+        assert_eq!(budget(&[200, 217, 180, 666]), 4 * 217);
     }
 }

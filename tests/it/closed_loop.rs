@@ -758,3 +758,44 @@ fn a_warm_step_begins_at_the_barrier_parameter_the_step_before_ended_at() {
 fn settings_ceiling() -> f64 {
     LoopSettings::default().solver.warm_start_mu_init.log10()
 }
+
+/// A first warm try that runs past `warm_start_max_iter` hands the step to
+/// the cautious second try from the same shifted plan (μ and push 1e-3),
+/// and the loop's moves stay those of the unbudgeted run. do-mpc's CSTR
+/// (a model written elsewhere) with a budget of two iterations, which most
+/// of its warm steps exceed.
+#[test]
+fn a_warm_try_past_its_budget_hands_the_step_to_the_cautious_try() {
+    let run = |budget: usize| {
+        let mut settings = LoopSettings {
+            steps: Some(8),
+            ..Default::default()
+        };
+        settings.solver.warm_start_max_iter = budget;
+        simulate("models/external/dompc_cstr.nmpc", "dompc", &settings)
+    };
+    let (free, budgeted) = (run(100_000), run(2));
+    let mut handed = 0;
+    for r in &budgeted.records[1..] {
+        assert_eq!(r.status, nmpcc::solve::Status::Optimal, "step {}", r.step);
+        // The second try's first line is the one that begins at 1e-3.
+        let restarts: Vec<usize> = (1..r.log.len())
+            .filter(|&i| r.log[i].iter == 0 && (r.log[i].lg_mu + 3.0).abs() < 1e-9)
+            .collect();
+        match restarts[..] {
+            [] => assert!(
+                r.iterations <= 2,
+                "step {}: {} iterations",
+                r.step,
+                r.iterations
+            ),
+            // Iterations 0, 1, 2 of the first try, then the second's.
+            [3] => handed += 1,
+            _ => panic!("step {}: tries begin at log lines {restarts:?}", r.step),
+        }
+    }
+    assert!(handed >= 3, "only {handed} steps went past the budget");
+    let cost = |r: &LoopRun| r.records.iter().map(|s| s.tracking_cost).sum::<f64>();
+    let (a, b) = (cost(&free), cost(&budgeted));
+    assert!((a - b).abs() <= 1e-3 * a.abs(), "{a} against {b}");
+}

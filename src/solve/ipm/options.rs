@@ -78,6 +78,15 @@ pub struct Options {
     /// apart). The solver itself reads only `warm_start_mu_init`; the loop
     /// sets it (`warm_start_mu_previous yes`).
     pub warm_start_mu_previous: bool,
+    /// A closed loop's first warm try stops after this many iterations and
+    /// the step goes on with its second, cautious try (μ and push 1e-3)
+    /// from the same shifted plan; 0: no budget, and the loop chooses one
+    /// from its own recent steps (`control::closed_loop`). A small μ is
+    /// right for a shifted plan near the next optimum and a trap for one
+    /// far from it (a setpoint change: hundreds of iterations of short
+    /// steps), and which of the two a step is shows only in how it goes
+    /// (`warm_start_max_iter`).
+    pub warm_start_max_iter: usize,
     pub scaling: ScalingMethod,
     /// Gradient-based scaling scales a row or the objective whose largest
     /// gradient entry at the start exceeds this down to it
@@ -155,6 +164,7 @@ impl Default for Options {
             warm_start_recentre: false,
             warm_start_mu_init: 1e-6,
             warm_start_mu_previous: false,
+            warm_start_max_iter: 0,
             scaling: ScalingMethod::default(),
             scaling_max_gradient: 100.0,
             scaling_min_value: 1e-8,
@@ -220,6 +230,10 @@ pub const NAMES: &[(&str, &str)] = &[
     (
         "warm_start_mu_previous",
         "yes: a closed loop's warm start begins at the step before's final barrier parameter, at most warm_start_mu_init",
+    ),
+    (
+        "warm_start_max_iter",
+        "iterations of a closed loop's first warm try before its cautious second (0: chosen by the loop)",
     ),
     ("nlp_scaling_method", "gradient-based, user-scaling or none"),
     (
@@ -336,6 +350,7 @@ impl Options {
             "warm_start_mu_init" => self.warm_start_mu_init = positive(name, value)?,
             "warm_start_recentre" => self.warm_start_recentre = yes_no(name, value)?,
             "warm_start_mu_previous" => self.warm_start_mu_previous = yes_no(name, value)?,
+            "warm_start_max_iter" => self.warm_start_max_iter = count(name, value)?,
             "nlp_scaling_method" => {
                 self.scaling = match value.trim() {
                     "gradient-based" => ScalingMethod::GradientBased,
