@@ -589,13 +589,13 @@ fn solve_step(
 const CAUTIOUS_WARM_START: f64 = 1e-3;
 
 /// The first warm try's budget: four times the median of the loop's last
-/// successful steps, at least 30; none (0) until three steps are known. A
-/// loop whose steps take hundreds of iterations keeps them; a step far
-/// beyond its loop's usual is a shifted plan far from its optimum at a μ
-/// too small for it: the train's setpoint change at N = 15 took 244
-/// iterations from μ = 1e-9 (docs/performance.md).
+/// successful steps (the cold first solve among them), at least 30; none
+/// (0) before the first. A loop whose steps take hundreds of iterations
+/// keeps them; a step far beyond its loop's usual is a shifted plan far
+/// from its optimum at a μ too small for it: the train's setpoint change at
+/// N = 15 took 244 iterations from μ = 1e-9 (docs/performance.md).
 fn warm_budget(recent: &std::collections::VecDeque<usize>) -> usize {
-    if recent.len() < 3 {
+    if recent.is_empty() {
         return 0;
     }
     let mut sorted: Vec<usize> = recent.iter().copied().collect();
@@ -1587,8 +1587,8 @@ mod tests {
     #[test]
     fn the_warm_budget_is_four_medians_of_the_recent_steps_and_at_least_thirty() {
         let budget = |v: &[usize]| warm_budget(&v.iter().copied().collect());
-        assert_eq!(budget(&[]), 0, "no budget before three steps");
-        assert_eq!(budget(&[3, 400]), 0);
+        assert_eq!(budget(&[]), 0, "no budget before the first solve");
+        assert_eq!(budget(&[54]), 216, "four cold solves");
         assert_eq!(budget(&[3, 4, 3]), 30, "the floor");
         // One long step does not move the median.
         assert_eq!(budget(&[19, 20, 244, 21, 18]), 80);
