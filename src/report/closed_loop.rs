@@ -70,7 +70,7 @@ pub fn csv_header(
         );
     }
     out.push_str(
-        ",tracking_cost,economic_cost,economic_cost_running,economic_stage,economic_setpoint,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected,start,slack_constraints,slack_terminal,sc_bound,sc_value,sc_stage_cost,sc_slack,sc_multiplier,nlp_variables,nlp_constraints,horizon_reason,entry,predicted_end_distance,region_radius,in_region,sensitivity_seconds,prediction_error,retried_after,switch_seconds,mode,stage,periods,predicted_seconds,clock_seconds,delay_seconds,correction_seconds,correction_check_seconds,state_error,correction,clipped,rejected_correction,late,bound_exceeded,background,scaled_distance\n",
+        ",tracking_cost,economic_cost,economic_cost_running,economic_stage,economic_setpoint,distance,solve_seconds,check_seconds,iterations,horizon,status,fallback,rejected,start,slack_constraints,slack_terminal,sc_bound,sc_value,sc_stage_cost,sc_slack,sc_multiplier,nlp_variables,nlp_constraints,horizon_reason,entry,predicted_end_distance,region_radius,in_region,sensitivity_seconds,prediction_error,retried_after,switch_seconds,mode,stage,periods,predicted_seconds,clock_seconds,first_move_sensitivity_seconds,delay_seconds,correction_seconds,correction_check_seconds,state_error,correction,clipped,rejected_correction,late,bound_exceeded,background,scaled_distance\n",
     );
     out
 }
@@ -165,12 +165,13 @@ pub fn csv_row(r: &StepRecord) -> String {
         Some(t) => {
             let _ = write!(
                 out,
-                ",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                ",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 t.mode,
                 t.stage,
                 t.periods,
                 opt(t.predicted_seconds),
                 t.clock_seconds,
+                t.sensitivity_seconds,
                 t.delay_seconds,
                 t.correction_seconds,
                 t.correction_check_seconds,
@@ -183,7 +184,7 @@ pub fn csv_row(r: &StepRecord) -> String {
                 t.background
             );
         }
-        None => out.push_str(",,,,,,,,,,,,,,,"),
+        None => out.push_str(",,,,,,,,,,,,,,,,"),
     }
     let _ = write!(out, ",{}", r.scaled_distance);
     out.push('\n');

@@ -43,6 +43,9 @@ pub struct RealtimeRecord {
     /// its time by the clock.
     pub predicted_seconds: Option<f64>,
     pub clock_seconds: f64,
+    /// Building the first move's sensitivity matrix after the solve
+    /// (measured; in the clock's seconds of a background solve).
+    pub sensitivity_seconds: f64,
     /// From measurement to move, by the clock (the correction's measured
     /// seconds with `clock = wall`, 0 with a deterministic clock).
     pub delay_seconds: f64,
@@ -346,12 +349,13 @@ impl Loop<'_> {
         let seconds = rt.seconds_of(&d.sol, d.check_seconds, horizon);
         rt.remember(horizon, seconds);
         // Its stages serve the next steps (serial) only after the move.
-        self.keep_for_corrections(&d, serial);
+        let sensitivity_seconds = self.keep_for_corrections(&d, serial);
         let rt = self.realtime.as_mut().expect("realtime state");
         let mut record = RealtimeRecord {
             mode,
             predicted_seconds,
             clock_seconds: seconds,
+            sensitivity_seconds,
             ..Default::default()
         };
         if mode == "delayed" {
@@ -403,6 +407,7 @@ impl Loop<'_> {
             periods: p.periods,
             predicted_seconds: p.predicted_seconds,
             clock_seconds: seconds,
+            sensitivity_seconds,
             bound_exceeded: p.bound_exceeded,
             state_error: Some(distance(&self.x, &p.predicted.x)),
             ..Default::default()
