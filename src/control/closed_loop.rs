@@ -588,9 +588,9 @@ fn solve_step(
 /// solves some NLPs whose first try's line search failed.
 const CAUTIOUS_WARM_START: f64 = 1e-3;
 
-/// The first warm try's budget: four times the median of the loop's last
-/// successful steps (the cold first solve among them), at least 30; none
-/// (0) before the first. A loop whose steps take hundreds of iterations
+/// The first warm try's budget: four times the (lower) median of the
+/// loop's last successful steps (the cold first solve among them, each at
+/// most its own budget), at least 30; none (0) before the first. A loop whose steps take hundreds of iterations
 /// keeps them; a step far beyond its loop's usual is a shifted plan far
 /// from its optimum at a μ too small for it: the train's setpoint change at
 /// N = 15 took 244 iterations from μ = 1e-9 (docs/performance.md).
@@ -600,7 +600,7 @@ fn warm_budget(recent: &std::collections::VecDeque<usize>) -> usize {
     }
     let mut sorted: Vec<usize> = recent.iter().copied().collect();
     sorted.sort_unstable();
-    (WARM_BUDGET_FACTOR * sorted[sorted.len() / 2]).max(WARM_BUDGET_FLOOR)
+    (WARM_BUDGET_FACTOR * sorted[(sorted.len() - 1) / 2]).max(WARM_BUDGET_FLOOR)
 }
 
 /// The steps [`warm_budget`] looks back over, and its factor and floor.
@@ -1013,7 +1013,15 @@ impl<'a> Loop<'a> {
                 if self.recent_iterations.len() == RECENT_STEPS {
                     self.recent_iterations.pop_front();
                 }
-                self.recent_iterations.push_back(sol.iterations);
+                // A step handed to the cautious try counts as its budget: a
+                // trap does not raise the budget of the steps after it.
+                let budget = opts.warm_start_max_iter;
+                let counted = if budget > 0 {
+                    sol.iterations.min(budget)
+                } else {
+                    sol.iterations
+                };
+                self.recent_iterations.push_back(counted);
                 self.plan[0].clone()
             }
             None => {
@@ -1592,6 +1600,11 @@ mod tests {
         assert_eq!(budget(&[3, 4, 3]), 30, "the floor");
         // One long step does not move the median.
         assert_eq!(budget(&[19, 20, 244, 21, 18]), 80);
-        assert_eq!(budget(&[200, 217, 180, 666]), 4 * 217);
+        assert_eq!(budget(&[200, 217, 180, 666]), 4 * 200, "the lower median");
+        assert_eq!(
+            budget(&[54, 216]),
+            216,
+            "a trap, counted as its budget, does not raise it"
+        );
     }
 }
