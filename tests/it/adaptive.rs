@@ -5,7 +5,7 @@
 use crate::common;
 
 use nmpcc::control::closed_loop::{LoopRun, LoopSettings};
-use nmpcc::pipeline::{CompiledModel, Prepare, RegionSource, ScenarioProblem};
+use nmpcc::pipeline::{Prepare, RegionSource, ScenarioProblem};
 use nmpcc::solve::{self, Problem, WarmStart};
 use nmpcc::transcribe::CollocatedNlp;
 
@@ -110,20 +110,7 @@ scenario with_effort extends nominal {
 /// taken in the solver's scaled units and turned back into the model's.
 #[test]
 fn the_sensitivity_prediction_is_second_order_on_do_mpcs_cstr_with_scale_factors() {
-    let rel = "models/external/dompc_cstr.nmpc";
-    let text = std::fs::read_to_string(common::root().join(rel))
-        .unwrap()
-        .replace("init -4495.7 unit", "init -4495.7 scale 1e-3 unit")
-        .replace("init 134.14 unit", "init 134.14 scale 0.01 unit")
-        .replace("init 130.0 unit", "init 130.0 scale 0.01 unit")
-        + EFFORT;
-    assert_eq!(
-        text.matches(" scale ").count(),
-        3,
-        "the three declarations changed"
-    );
-    let c = common::compile_at(rel, text, &Default::default());
-    let compiled = CompiledModel::new(c.model.clone().expect("compiles"), c.sources, true).unwrap();
+    let compiled = common::dompc_cstr_with_scale_factors(EFFORT);
     let problem = ScenarioProblem::prepare(&compiled, "with_effort", &Prepare::default()).unwrap();
     let mut nlp = problem.nlp().unwrap();
     // do-mpc's initial state (main.py); a direction in every state.

@@ -296,20 +296,7 @@ fn the_advanced_step_correction_is_exact_to_first_order() {
 /// so that the rows are turned back into the model's units.
 #[test]
 fn the_first_move_sensitivity_matrix_gives_the_backsolves_correction() {
-    let dompc = "models/external/dompc_cstr.nmpc";
-    let text = std::fs::read_to_string(common::root().join(dompc))
-        .unwrap()
-        .replace("init -4495.7 unit", "init -4495.7 scale 1e-3 unit")
-        .replace("init 134.14 unit", "init 134.14 scale 0.01 unit")
-        .replace("init 130.0 unit", "init 130.0 scale 0.01 unit");
-    assert_eq!(
-        text.matches(" scale ").count(),
-        3,
-        "the three declarations changed"
-    );
-    let c = common::compile_at(dompc, text, &Default::default());
-    let model = c.model.clone().expect("compiles");
-    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
+    let compiled = common::dompc_cstr_with_scale_factors("");
     let cstr = ScenarioProblem::prepare(&compiled, "dompc", &Prepare::default()).unwrap();
     let cases = [
         (
@@ -370,9 +357,7 @@ fn a_clipped_correction_goes_out_before_its_model_check() {
         .unwrap()
         .replace("[u1ss - 43.4, u1ss + 16.6]", "[u1ss - 5, u1ss + 5]")
         .replace("[u2ss - 35.4, u2ss + 24.6]", "[u2ss - 5, u2ss + 5]");
-    let c = common::compile_at(rel, text, &Default::default());
-    let model = c.model.clone().expect("compiles");
-    let compiled = nmpcc::pipeline::CompiledModel::new(model, c.sources, true).unwrap();
+    let compiled = common::compiled_at(rel, text);
     let how = Prepare {
         region: BOUND,
         ..Default::default()

@@ -32,6 +32,25 @@ pub fn compiled_at(path: &str, text: String) -> nmpcc::pipeline::CompiledModel {
     nmpcc::pipeline::CompiledModel::new(model, c.sources, true).expect("native code")
 }
 
+/// do-mpc's CSTR (models/external/dompc_cstr.nmpc) with scale factors on
+/// its heat duty and temperatures, so that the solver works in scaled units
+/// and its steps are turned back into the model's; `extra` is appended.
+pub fn dompc_cstr_with_scale_factors(extra: &str) -> nmpcc::pipeline::CompiledModel {
+    let rel = "models/external/dompc_cstr.nmpc";
+    let text = std::fs::read_to_string(root().join(rel))
+        .expect("repository file")
+        .replace("init -4495.7 unit", "init -4495.7 scale 1e-3 unit")
+        .replace("init 134.14 unit", "init 134.14 scale 0.01 unit")
+        .replace("init 130.0 unit", "init 130.0 scale 0.01 unit")
+        + extra;
+    assert_eq!(
+        text.matches(" scale ").count(),
+        3,
+        "the three declarations changed"
+    );
+    compiled_at(rel, text)
+}
+
 pub fn rendered(c: &Compiled) -> String {
     diag::render(&c.sources, &c.diags, false)
 }
