@@ -546,12 +546,7 @@ fn solve_step(
     let Some(start) = start else {
         return solve::solve(nlp, opts, None);
     };
-    let cautious = solve::Options {
-        warm_start_mu_init: CAUTIOUS_WARM_START,
-        warm_start_bound_push: CAUTIOUS_WARM_START,
-        warm_start_recentre: false,
-        ..opts.clone()
-    };
+    let cautious = cautious(opts);
     let same = opts.warm_start_mu_init == cautious.warm_start_mu_init
         && opts.warm_start_bound_push == cautious.warm_start_bound_push
         && !opts.warm_start_recentre;
@@ -579,6 +574,16 @@ fn solve_step(
     // A shifted plan can start the solver in a bad region; the cold guess
     // from the measured state is the last try.
     with_tries_before(spent, solve::solve(nlp, opts, None))
+}
+
+/// `opts` with the second try's warm start (below).
+fn cautious(opts: &solve::Options) -> solve::Options {
+    solve::Options {
+        warm_start_mu_init: CAUTIOUS_WARM_START,
+        warm_start_bound_push: CAUTIOUS_WARM_START,
+        warm_start_recentre: false,
+        ..opts.clone()
+    }
 }
 
 /// The barrier parameter and push of a step's second try: IPOPT's
@@ -723,6 +728,12 @@ struct Loop<'a> {
     /// The iterations of the last successful steps, for the first warm
     /// try's budget ([`warm_budget`]).
     recent_iterations: std::collections::VecDeque<usize>,
+    /// The next step begins with the cautious try: the last one was handed
+    /// on to it, or began with it and still took more than the budget's
+    /// floor. Far from the optimum for several steps (the start of a loop
+    /// far from its setpoint, the steps after a setpoint change), a first
+    /// try at a small μ fails its budget every step.
+    cautious_first: bool,
     /// eNMPC-sc: V and L_tr of the last step (None: the row is left out at
     /// the next solve, as at k = 0 and after a setpoint change or reset).
     stabilizing_prev: Option<(f64, f64)>,
@@ -852,6 +863,7 @@ impl<'a> Loop<'a> {
             warm: None,
             warm_mu: None,
             recent_iterations: Default::default(),
+            cautious_first: false,
             stabilizing_prev: None,
             recompute_bound: false,
             economic_running: 0.0,
@@ -955,6 +967,29 @@ impl<'a> Loop<'a> {
         self.nlp.stabilizing_value(&shifted)
     }
 
+    /// What a successful step tells the next one's warm start (`budget` 0
+    /// for a cold solve, which has no first warm try): its iterations for
+    /// the budget (a step handed on counts as its budget, so
+    /// that a trap does not raise the budget of the steps after it;
+    /// cautious-first steps do not count), and whether the next begins
+    /// cautious ([`Loop::cautious_first`]).
+    fn after_success(&mut self, sol: &solve::Solution, budget: usize, cautious_first: bool) {
+        let handed_on = !cautious_first && budget > 0 && sol.iterations > budget;
+        self.cautious_first = handed_on || (cautious_first && sol.iterations > WARM_BUDGET_FLOOR);
+        if cautious_first {
+            return;
+        }
+        if self.recent_iterations.len() == RECENT_STEPS {
+            self.recent_iterations.pop_front();
+        }
+        let counted = if budget > 0 {
+            sol.iterations.min(budget)
+        } else {
+            sol.iterations
+        };
+        self.recent_iterations.push_back(counted);
+    }
+
     /// Solve from the plant's state (warm from the shifted solution), check
     /// the plan, and choose the element's controls: the new plan's first, or
     /// the shifted previous plan's after a failure (the initial controls
@@ -963,9 +998,17 @@ impl<'a> Loop<'a> {
     fn decide(&mut self, k: usize, from: &State) -> Result<Decision, LoopError> {
         let mut opts = self.settings.solver.clone();
         opts.keep_factorization = self.adaptive.is_some() || self.realtime.is_some();
+        let cautious_first = self.cautious_first;
+        let warm = self.warm.is_some();
+        if cautious_first {
+            opts = cautious(&opts);
+        }
         // A solve may end at a μ above warm_start_mu_init (its scaled KKT
         // error small beside large multipliers): the ceiling stands.
-        if let Some(mu) = self.warm_mu.filter(|_| opts.warm_start_mu_previous) {
+        if let Some(mu) = self
+            .warm_mu
+            .filter(|_| opts.warm_start_mu_previous && !cautious_first)
+        {
             opts.warm_start_mu_init = opts.warm_start_mu_init.min(mu);
         }
         if opts.warm_start_max_iter == 0 {
@@ -1010,18 +1053,8 @@ impl<'a> Loop<'a> {
                 self.plan = us;
                 self.warm = Some(WarmStart::from_solution(&sol));
                 self.warm_mu = sol.final_barrier();
-                if self.recent_iterations.len() == RECENT_STEPS {
-                    self.recent_iterations.pop_front();
-                }
-                // A step handed to the cautious try counts as its budget: a
-                // trap does not raise the budget of the steps after it.
-                let budget = opts.warm_start_max_iter;
-                let counted = if budget > 0 {
-                    sol.iterations.min(budget)
-                } else {
-                    sol.iterations
-                };
-                self.recent_iterations.push_back(counted);
+                let budget = if warm { opts.warm_start_max_iter } else { 0 };
+                self.after_success(&sol, budget, cautious_first);
                 self.plan[0].clone()
             }
             None => {

@@ -760,41 +760,58 @@ fn settings_ceiling() -> f64 {
 }
 
 /// A first warm try that runs past `warm_start_max_iter` hands the step to
-/// the cautious second try from the same shifted plan (μ and push 1e-3),
-/// and the loop's moves stay those of the unbudgeted run. do-mpc's CSTR
-/// (a model written elsewhere) with a budget of two iterations, which most
-/// of its warm steps exceed.
+/// the cautious second try from the same shifted plan (μ and push 1e-3);
+/// the next step then begins cautious, until a cautious step takes no more
+/// than the budget's floor (30). The loop's moves stay those of the
+/// unbudgeted run. do-mpc's CSTR (a model written elsewhere) with a budget
+/// of two iterations, which most of its warm steps exceed.
 #[test]
 fn a_warm_try_past_its_budget_hands_the_step_to_the_cautious_try() {
     let run = |budget: usize| {
         let mut settings = LoopSettings {
-            steps: Some(8),
+            steps: Some(10),
             ..Default::default()
         };
         settings.solver.warm_start_max_iter = budget;
         simulate("models/external/dompc_cstr.nmpc", "dompc", &settings)
     };
     let (free, budgeted) = (run(100_000), run(2));
-    let mut handed = 0;
+    let at_1e_3 = |line: &nmpcc::solve::IterLog| (line.lg_mu + 3.0).abs() < 1e-9;
+    let (mut handed, mut cautious) = (0, 0);
+    let mut expect_cautious = false;
     for r in &budgeted.records[1..] {
         assert_eq!(r.status, nmpcc::solve::Status::Optimal, "step {}", r.step);
-        // The second try's first line is the one that begins at 1e-3.
+        let began_cautious = at_1e_3(&r.log[0]);
+        assert_eq!(began_cautious, expect_cautious, "step {}", r.step);
         let restarts: Vec<usize> = (1..r.log.len())
-            .filter(|&i| r.log[i].iter == 0 && (r.log[i].lg_mu + 3.0).abs() < 1e-9)
+            .filter(|&i| r.log[i].iter == 0 && at_1e_3(&r.log[i]))
             .collect();
-        match restarts[..] {
-            [] => assert!(
-                r.iterations <= 2,
-                "step {}: {} iterations",
-                r.step,
-                r.iterations
-            ),
+        expect_cautious = match (began_cautious, &restarts[..]) {
+            (true, []) => {
+                cautious += 1;
+                r.iterations > 30
+            }
+            (false, []) => {
+                assert!(
+                    r.iterations <= 2,
+                    "step {}: {} iterations",
+                    r.step,
+                    r.iterations
+                );
+                false
+            }
             // Iterations 0, 1, 2 of the first try, then the second's.
-            [3] => handed += 1,
+            (false, [3]) => {
+                handed += 1;
+                true
+            }
             _ => panic!("step {}: tries begin at log lines {restarts:?}", r.step),
-        }
+        };
     }
-    assert!(handed >= 3, "only {handed} steps went past the budget");
+    assert!(
+        handed >= 2 && cautious >= 2,
+        "{handed} handed on, {cautious} cautious"
+    );
     let cost = |r: &LoopRun| r.records.iter().map(|s| s.tracking_cost).sum::<f64>();
     let (a, b) = (cost(&free), cost(&budgeted));
     assert!((a - b).abs() <= 1e-3 * a.abs(), "{a} against {b}");
