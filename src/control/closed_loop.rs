@@ -576,6 +576,21 @@ fn solve_step(
     with_tries_before(spent, solve::solve(nlp, opts, None))
 }
 
+/// The solve's log shows a try begun at the cautious μ after a first one
+/// that was not: the step was handed on. (Its iterations alone do not
+/// say so: a step with several starts sums theirs.)
+fn began_a_cautious_try(sol: &solve::Solution) -> bool {
+    let cautious = CAUTIOUS_WARM_START.log10();
+    let at_cautious = |l: &solve::IterLog| (l.lg_mu - cautious).abs() < 1e-9;
+    let first_not = sol.log.first().is_some_and(|l| !at_cautious(l));
+    first_not
+        && sol
+            .log
+            .iter()
+            .skip(1)
+            .any(|l| l.iter == 0 && at_cautious(l))
+}
+
 /// `opts` with the second try's warm start (below).
 fn cautious(opts: &solve::Options) -> solve::Options {
     solve::Options {
@@ -974,7 +989,7 @@ impl<'a> Loop<'a> {
     /// cautious-first steps do not count), and whether the next begins
     /// cautious ([`Loop::cautious_first`]).
     fn after_success(&mut self, sol: &solve::Solution, budget: usize, cautious_first: bool) {
-        let handed_on = !cautious_first && budget > 0 && sol.iterations > budget;
+        let handed_on = !cautious_first && budget > 0 && began_a_cautious_try(sol);
         self.cautious_first = handed_on || (cautious_first && sol.iterations > WARM_BUDGET_FLOOR);
         if cautious_first {
             return;
