@@ -171,7 +171,7 @@ pub fn csv_row(r: &StepRecord) -> String {
                 t.periods,
                 opt(t.predicted_seconds),
                 t.clock_seconds,
-                t.sensitivity_seconds,
+                t.first_move_sensitivity_seconds,
                 t.delay_seconds,
                 t.correction_seconds,
                 t.correction_check_seconds,

@@ -706,6 +706,17 @@ fn another_model_file_as_the_plant() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// do-mpc's CSTR, scenario `dompc`, for `steps` steps with the loop's
+/// solver options changed by `set`.
+fn dompc(steps: usize, set: impl Fn(&mut nmpcc::solve::Options)) -> LoopRun {
+    let mut settings = LoopSettings {
+        steps: Some(steps),
+        ..Default::default()
+    };
+    set(&mut settings.solver);
+    simulate("models/external/dompc_cstr.nmpc", "dompc", &settings)
+}
+
 /// With `warm_start_mu_previous` (the loop's default) a warm step begins at
 /// the barrier parameter the step before ended at (at most
 /// `warm_start_mu_init`), not at `warm_start_mu_init` itself. On do-mpc's
@@ -714,14 +725,7 @@ fn another_model_file_as_the_plant() {
 /// a warm step's iterations.
 #[test]
 fn a_warm_step_begins_at_the_barrier_parameter_the_step_before_ended_at() {
-    let run = |previous: bool| {
-        let mut settings = LoopSettings {
-            steps: Some(6),
-            ..Default::default()
-        };
-        settings.solver.warm_start_mu_previous = previous;
-        simulate("models/external/dompc_cstr.nmpc", "dompc", &settings)
-    };
+    let run = |previous: bool| dompc(6, |o| o.warm_start_mu_previous = previous);
     let (fixed, previous) = (run(false), run(true));
     let ceiling = settings_ceiling();
     for w in previous.records.windows(2) {
@@ -767,14 +771,7 @@ fn settings_ceiling() -> f64 {
 /// of two iterations, which most of its warm steps exceed.
 #[test]
 fn a_warm_try_past_its_budget_hands_the_step_to_the_cautious_try() {
-    let run = |budget: usize| {
-        let mut settings = LoopSettings {
-            steps: Some(10),
-            ..Default::default()
-        };
-        settings.solver.warm_start_max_iter = budget;
-        simulate("models/external/dompc_cstr.nmpc", "dompc", &settings)
-    };
+    let run = |budget: usize| dompc(10, |o| o.warm_start_max_iter = budget);
     let (free, budgeted) = (run(100_000), run(2));
     let at_1e_3 = |line: &nmpcc::solve::IterLog| (line.lg_mu + 3.0).abs() < 1e-9;
     let (mut handed, mut cautious) = (0, 0);

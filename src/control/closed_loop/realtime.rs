@@ -45,7 +45,7 @@ pub struct RealtimeRecord {
     pub clock_seconds: f64,
     /// Building the first move's sensitivity matrix after the solve
     /// (measured; in the clock's seconds of a background solve).
-    pub sensitivity_seconds: f64,
+    pub first_move_sensitivity_seconds: f64,
     /// From measurement to move, by the clock (the correction's measured
     /// seconds with `clock = wall`, 0 with a deterministic clock).
     pub delay_seconds: f64,
@@ -355,7 +355,7 @@ impl Loop<'_> {
             mode,
             predicted_seconds,
             clock_seconds: seconds,
-            sensitivity_seconds,
+            first_move_sensitivity_seconds: sensitivity_seconds,
             ..Default::default()
         };
         if mode == "delayed" {
@@ -407,7 +407,7 @@ impl Loop<'_> {
             periods: p.periods,
             predicted_seconds: p.predicted_seconds,
             clock_seconds: seconds,
-            sensitivity_seconds,
+            first_move_sensitivity_seconds: sensitivity_seconds,
             bound_exceeded: p.bound_exceeded,
             state_error: Some(distance(&self.x, &p.predicted.x)),
             ..Default::default()
