@@ -1371,11 +1371,12 @@ pub(crate) fn point_spec<'a>(
             }
             Ok(SetpointSpec::Steady { cost, fixed })
         }
-        SValue::List(_, span) | SValue::Text(_, span) => Err(shape(
+        SValue::Text(path, span) => Ok(SetpointSpec::Values(cx.point_file(path, *span)?)),
+        SValue::List(_, span) => Err(shape(
             cx,
             *span,
             key,
-            "`steady(COST)` or `{x = value, ...}`",
+            "`steady(COST)`, `{x = value, ...}` or a CSV file `\"point.csv\"`",
         )),
     }
 }

@@ -813,3 +813,43 @@ fn a_warm_try_past_its_budget_hands_the_step_to_the_cautious_try() {
     let (a, b) = (cost(&free), cost(&budgeted));
     assert!((a - b).abs() <= 1e-3 * a.abs(), "{a} against {b}");
 }
+
+/// A point read from a CSV file (`point p = "p.csv"`) is the plant's
+/// initial state: comments and a header line are skipped, a name may be
+/// quoted (as the run CSVs quote `col1.x[1,A]`), and what the file leaves
+/// out keeps its `init` value.
+#[test]
+fn a_point_from_a_file_is_the_initial_state() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_point_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("start.csv"),
+        "# measured at 06:00\nname,value\nx[1], 0.75\n\"x[2]\",-0.5\n",
+    )
+    .unwrap();
+    let text = "model two \"x' = u - x\"
+set I = {1, 2, 3}
+state x[i in I] in [-10, 10] init 0.1
+control u in [-1, 1] init 0
+der(x[i]) = u - x[i]          for i in I
+cost c = sum{i in I} x[i]^2 + u^2
+point start = \"start.csv\"
+scenario s \"\" {
+  horizon = 3
+  step = 1
+  collocation = 2
+  objective = c
+  terminal = none
+  steps = 2
+  initial = start
+}
+";
+    let path = dir.join("two.nmpc");
+    std::fs::write(&path, text).unwrap();
+    let compiled = common::compiled_at(path.to_str().unwrap(), text.into());
+    let problem = ScenarioProblem::prepare(&compiled, "s", &Prepare::default()).unwrap();
+    let run = problem
+        .closed_loop(&LoopSettings::default(), &mut |_| {})
+        .unwrap();
+    assert_eq!(run.records[0].x, vec![0.75, -0.5, 0.1]);
+}

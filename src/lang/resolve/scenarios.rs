@@ -179,17 +179,29 @@ impl<'r, 'a> ScenarioCx<'r, 'a> {
         dir.join(path).to_string_lossy().to_string()
     }
 
+    /// A file beside the model, read whole; a failure points at the file name
+    /// in the model (`label` says what the file is for).
+    fn read_beside_model(
+        &mut self,
+        path: &str,
+        span: Span,
+        label: &str,
+    ) -> R<(std::path::PathBuf, String)> {
+        let full = std::path::PathBuf::from(self.beside_model(path, span));
+        match std::fs::read_to_string(&full) {
+            Ok(text) => Ok((full, text)),
+            Err(e) => Err(self.r.err(
+                Diagnostic::error(span, format!("cannot read `{}`: {e}", full.display()))
+                    .with_label(label.to_string())
+                    .with_hint("the path is relative to the model file's folder"),
+            )),
+        }
+    }
+
     /// A profile's (time, value) points from a CSV file beside the model
     /// (two columns; a first line that is not numbers is a header).
     pub(crate) fn series_file(&mut self, path: &str, span: Span) -> R<Vec<(f64, f64)>> {
-        let full = std::path::PathBuf::from(self.beside_model(path, span));
-        let text = std::fs::read_to_string(&full).map_err(|e| {
-            self.r.err(
-                Diagnostic::error(span, format!("cannot read `{}`: {e}", full.display()))
-                    .with_label("profile file")
-                    .with_hint("the path is relative to the model file's folder"),
-            )
-        })?;
+        let (full, text) = self.read_beside_model(path, span, "profile file")?;
         let mut points = Vec::new();
         for (n, line) in text.lines().enumerate() {
             let fields: Vec<&str> = line.split(',').map(str::trim).collect();
@@ -225,6 +237,101 @@ impl<'r, 'a> ScenarioCx<'r, 'a> {
             ));
         }
         Ok(points)
+    }
+
+    /// A point's values from a CSV file beside the model: one `name, value`
+    /// line per variable, the name as the run CSVs' columns spell it
+    /// (`col1.x[1,A]`, so the value is what follows the last comma); `#`
+    /// lines are comments and a first line whose value is not a number is a
+    /// header. For operating points that come as data (a historian's
+    /// snapshot, another tool's initial state) rather than as equations.
+    pub(crate) fn point_file(&mut self, path: &str, span: Span) -> R<Vec<(VarId, f64)>> {
+        let (full, text) = self.read_beside_model(path, span, "point file")?;
+        let mut out: Vec<(VarId, f64)> = Vec::new();
+        let mut missing_indices: Vec<String> = Vec::new();
+        for (n, line) in text.lines().enumerate() {
+            let line = line.trim();
+            if line.is_empty() || line.starts_with('#') {
+                continue;
+            }
+            let at = |what: String| format!("{}:{}: {what}", full.display(), n + 1);
+            let Some((name, value)) = line.rsplit_once(',') else {
+                return Err(self.r.err(
+                    Diagnostic::error(span, at(format!("expected `name, value`, found `{line}`")))
+                        .with_label("in this point file"),
+                ));
+            };
+            let name = name.trim().trim_matches('"').trim();
+            let Ok(x) = value.trim().parse::<f64>() else {
+                if out.is_empty() && n == first_content_line(&text) {
+                    continue; // a header
+                }
+                return Err(self.r.err(
+                    Diagnostic::error(
+                        span,
+                        at(format!(
+                            "`{}` is not a number (the value of `{name}`)",
+                            value.trim()
+                        )),
+                    )
+                    .with_label("in this point file"),
+                ));
+            };
+            if !x.is_finite() {
+                return Err(self.r.err(
+                    Diagnostic::error(span, at(format!("the value of `{name}` is not finite")))
+                        .with_label("in this point file"),
+                ));
+            }
+            let vars = &self.r.model.vars;
+            let Some(v) = vars.iter().position(|v| v.name == name) else {
+                if name.contains('[') && vars.iter().any(|v| same_family(&v.name, name)) {
+                    // An index this model does not have at these parameter
+                    // values (a file written for NT = 41 read with NT = 11).
+                    missing_indices.push(name.to_string());
+                    continue;
+                }
+                let mut d =
+                    Diagnostic::error(span, at(format!("the model has no variable `{name}`")))
+                        .with_label("in this point file");
+                if let Some(c) = closest(name, vars.iter().map(|v| v.name.as_str())) {
+                    d = d.with_hint(format!("did you mean `{c}`?"));
+                }
+                return Err(self.r.err(d));
+            };
+            let v = VarId(v as u32);
+            if out.iter().any(|(w, _)| *w == v) {
+                return Err(self.r.err(
+                    Diagnostic::error(span, at(format!("`{name}` is given twice")))
+                        .with_label("in this point file"),
+                ));
+            }
+            out.push((v, x));
+        }
+        if let Some(first) = missing_indices.first() {
+            self.warn(
+                Diagnostic::warning(
+                    span,
+                    format!(
+                        "`{}`: {} of its names are of indices the model does not have at these parameter values (the first: `{first}`); they are left out",
+                        full.display(),
+                        missing_indices.len()
+                    ),
+                )
+                .with_label("in this point file")
+                .with_hint("the file was written for other parameter values (a `--param` override?)"),
+            );
+        }
+        if out.is_empty() {
+            return Err(self.r.err(
+                Diagnostic::error(
+                    span,
+                    format!("`{}` has no `name, value` lines", full.display()),
+                )
+                .with_label("empty point file"),
+            ));
+        }
+        Ok(out)
     }
 
     /// A parameter named by a reference in the file scope: its flat name.
@@ -297,5 +404,21 @@ impl<'r, 'a> ScenarioCx<'r, 'a> {
             None => d.with_hint(format!("the costs are: {}", names.join(", "))),
         };
         Err(self.r.err(d))
+    }
+}
+
+/// The index of the first line that is neither blank nor a `#` comment.
+fn first_content_line(text: &str) -> usize {
+    text.lines()
+        .position(|l| !l.trim().is_empty() && !l.trim().starts_with('#'))
+        .unwrap_or(0)
+}
+
+/// Whether two indexed names are of one family (`col1.x[12,A]` and
+/// `col1.x[1,A]`): the same name before the brackets.
+fn same_family(a: &str, b: &str) -> bool {
+    match (a.split_once('['), b.split_once('[')) {
+        (Some((fa, _)), Some((fb, _))) => fa == fb,
+        _ => false,
     }
 }
