@@ -8,11 +8,14 @@ Per file: the steps, the sum of L_ec - L_ss over them (the last row's
 iterations and solve seconds (mean / max; for eNMPC-sc both starts summed, as
 the loop records them), their statuses, which start won how often, and at how
 many steps the stabilizing row was active (multiplier above 1e-6). With
---markdown, one table row per file.
+--markdown, one table row per file; with --columns REGEX, per step the sum
+and the smallest value of the columns whose names match (the train's
+inventory: `--columns '^col[12]\.M\['`, its setpoint's `'^ss\(col[12]\.M\['`).
 """
 import argparse
 import csv
 import os
+import re
 
 
 def summary(path):
@@ -43,6 +46,17 @@ def summary(path):
     return out
 
 
+def column_steps(path, pattern):
+    """Per step (k, sum, min) of the columns whose names match `pattern`."""
+    rows = list(csv.DictReader(open(path)))
+    rx = re.compile(pattern)
+    names = [n for n in (rows[0].keys() if rows else []) if rx.search(n)]
+    return [
+        (int(r["step"]), sum(float(r[n]) for n in names), min(float(r[n]) for n in names))
+        for r in rows
+    ] if names else []
+
+
 def markdown(s):
     name = os.path.splitext(os.path.basename(s["file"]))[0]
     if not s["steps"]:
@@ -60,6 +74,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("csv", nargs="+")
     ap.add_argument("--markdown", action="store_true", help="one table row per file")
+    ap.add_argument("--columns", metavar="REGEX", help="per step, the sum and min of the matching columns")
     args = ap.parse_args()
     if args.markdown:
         print("| run | steps | sum (L_ec - L_ss) | iterations (mean / max) | s per NLP (mean / max) | statuses |")
@@ -67,6 +82,9 @@ def main():
     for path in args.csv:
         s = summary(path)
         print(markdown(s) if args.markdown else s)
+        if args.columns:
+            for k, total, low in column_steps(path, args.columns):
+                print(f"  k = {k}: sum {total:.2f}, min {low:.4f}")
 
 
 if __name__ == "__main__":

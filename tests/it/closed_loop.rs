@@ -852,4 +852,27 @@ scenario s \"\" {
         .closed_loop(&LoopSettings::default(), &mut |_| {})
         .unwrap();
     assert_eq!(run.records[0].x, vec![0.75, -0.5, 0.1]);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The same on a model written elsewhere, do-mpc's CSTR
+/// (models/external/dompc_cstr.nmpc): a point file with two of its four
+/// states starts its `dompc` loop there, the others at their `init`.
+#[test]
+fn a_point_file_starts_do_mpcs_cstr() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_point_dompc_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("start.csv"), "C_a,1.2\nT_R,120.5\n").unwrap();
+    let text = std::fs::read_to_string(common::root().join("models/external/dompc_cstr.nmpc"))
+        .unwrap()
+        + "point start = \"start.csv\"\nscenario from_file extends dompc \"\" { initial = start  steps = 1 }\n";
+    let path = dir.join("dompc_cstr.nmpc");
+    std::fs::write(&path, &text).unwrap();
+    let compiled = common::compiled_at(path.to_str().unwrap(), text);
+    let problem = ScenarioProblem::prepare(&compiled, "from_file", &Prepare::default()).unwrap();
+    let run = problem
+        .closed_loop(&LoopSettings::default(), &mut |_| {})
+        .unwrap();
+    assert_eq!(run.records[0].x, vec![1.2, 0.5, 120.5, 130.0]);
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -280,6 +280,9 @@ struct Resolver<'a> {
     setpoint_used: Option<Span>,
     /// Named operating points (`point NAME = ...`).
     points: HashMap<String, &'a PointDecl>,
+    /// Points read from files, by path: each file is read and checked once,
+    /// however many scenarios name its point (so its warnings come once).
+    point_files: HashMap<String, R<Vec<(VarId, f64)>>>,
 }
 
 /// A key as a table writes it: `A`, `(1, 2)`.
@@ -347,6 +350,7 @@ impl<'a> Resolver<'a> {
             equation_names: HashSet::new(),
             setpoint_used: None,
             points: HashMap::new(),
+            point_files: HashMap::new(),
         }
     }
 

@@ -240,20 +240,36 @@ impl<'r, 'a> ScenarioCx<'r, 'a> {
     }
 
     /// A point's values from a CSV file beside the model: one `name, value`
-    /// line per variable, the name as the run CSVs' columns spell it
-    /// (`col1.x[1,A]`, so the value is what follows the last comma); `#`
+    /// line per variable, the variable's own name (`col1.x[1,A]`, the run
+    /// CSVs' column without its unit, so the value is what follows the last
+    /// comma); `#`
     /// lines are comments and a first line whose value is not a number is a
     /// header. For operating points that come as data (a historian's
     /// snapshot, another tool's initial state) rather than as equations.
     pub(crate) fn point_file(&mut self, path: &str, span: Span) -> R<Vec<(VarId, f64)>> {
+        let key = self.beside_model(path, span);
+        if let Some(done) = self.r.point_files.get(&key) {
+            return done.clone();
+        }
+        let read = self.read_point_file(path, span);
+        self.r.point_files.insert(key, read.clone());
+        read
+    }
+
+    fn read_point_file(&mut self, path: &str, span: Span) -> R<Vec<(VarId, f64)>> {
         let (full, text) = self.read_beside_model(path, span, "point file")?;
+        let index: HashMap<&str, usize> = (self.r.model.vars.iter().enumerate())
+            .map(|(i, v)| (v.name.as_str(), i))
+            .collect();
         let mut out: Vec<(VarId, f64)> = Vec::new();
         let mut missing_indices: Vec<String> = Vec::new();
+        let mut header_possible = true;
         for (n, line) in text.lines().enumerate() {
             let line = line.trim();
             if line.is_empty() || line.starts_with('#') {
                 continue;
             }
+            let first_line = std::mem::replace(&mut header_possible, false);
             let at = |what: String| format!("{}:{}: {what}", full.display(), n + 1);
             let Some((name, value)) = line.rsplit_once(',') else {
                 return Err(self.r.err(
@@ -263,7 +279,7 @@ impl<'r, 'a> ScenarioCx<'r, 'a> {
             };
             let name = name.trim().trim_matches('"').trim();
             let Ok(x) = value.trim().parse::<f64>() else {
-                if out.is_empty() && n == first_content_line(&text) {
+                if first_line {
                     continue; // a header
                 }
                 return Err(self.r.err(
@@ -284,7 +300,7 @@ impl<'r, 'a> ScenarioCx<'r, 'a> {
                 ));
             }
             let vars = &self.r.model.vars;
-            let Some(v) = vars.iter().position(|v| v.name == name) else {
+            let Some(&v) = index.get(name) else {
                 if name.contains('[') && vars.iter().any(|v| same_family(&v.name, name)) {
                     // An index this model does not have at these parameter
                     // values (a file written for NT = 41 read with NT = 11).
@@ -405,13 +421,6 @@ impl<'r, 'a> ScenarioCx<'r, 'a> {
         };
         Err(self.r.err(d))
     }
-}
-
-/// The index of the first line that is neither blank nor a `#` comment.
-fn first_content_line(text: &str) -> usize {
-    text.lines()
-        .position(|l| !l.trim().is_empty() && !l.trim().starts_with('#'))
-        .unwrap_or(0)
 }
 
 /// Whether two indexed names are of one family (`col1.x[12,A]` and
