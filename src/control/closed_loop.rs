@@ -58,7 +58,10 @@ pub struct LoopSettings {
     /// (see the module's doc). Off only to measure what the check costs.
     pub check_plan: bool,
     /// Solve a step's starts (`starts = [...]`) on separate threads, one
-    /// each (default: when the machine has more than one core).
+    /// each. Default: when rayon's pool has more than one thread (the
+    /// machine's cores, or `RAYON_NUM_THREADS`), so that a user who runs one
+    /// loop per core with `RAYON_NUM_THREADS=1` does not get two threads per
+    /// loop.
     pub parallel_starts: bool,
     /// eNMPC-sc: at one step, also solve the NLP for other δ with the run's
     /// V_{k-1}, l_{k-1} (thesis Table 5.1); the loop itself goes on with the
@@ -127,7 +130,7 @@ impl Default for LoopSettings {
             plant: PlantOptions::default(),
             seed: None,
             inject_failures: Vec::new(),
-            parallel_starts: std::thread::available_parallelism().is_ok_and(|n| n.get() > 1),
+            parallel_starts: rayon::current_num_threads() > 1,
             check_plan: true,
             delta_sweep: None,
             realtime: None,
