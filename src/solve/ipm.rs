@@ -695,10 +695,11 @@ fn gradient_scaling<P: Problem + ?Sized>(
             1.0
         }
     };
-    // Elastic slacks are left out: their penalty (1e8 in the thesis's CSTR)
-    // would scale the objective the model is about down to below the tolerance.
+    // Elastic slacks are left out unless asked for (`scaling_elastic`): their
+    // penalty (1e8 in the thesis's CSTR) would scale the objective the model
+    // is about down to below the tolerance.
     let gmax = (0..p.n())
-        .filter(|&j| !p.exact_bound(j))
+        .filter(|&j| opts.scaling_elastic || !p.exact_bound(j))
         .fold(0.0f64, |a, j| a.max(grad0[j].abs()));
     let obj_scale = opts.obj_scaling_factor * factor(gmax);
     let mut row_max = vec![0.0f64; m];

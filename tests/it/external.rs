@@ -168,8 +168,32 @@ fn the_inertia_agrees_with_the_eigenvalues_on_every_factorization() {
     assert!(checked > 500, "only {checked} factorizations checked");
 }
 
-/// IPOPT's gradient-based scaling of the objective, as its log shows it
-/// (the scaled against the unscaled objective), on corpus problems whose
+/// The factor IPOPT scaled `nl`'s objective by, read off its log (the scaled
+/// against the unscaled objective).
+fn ipopts_objective_scaling(nl: &str, log: &std::path::Path) -> f64 {
+    let out = std::process::Command::new("python3")
+        .args(["benches/ipopt_nl.py", nl, "--log", log.to_str().unwrap()])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("python3 (pip install casadi)");
+    assert!(
+        out.status.success(),
+        "{nl}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(log).unwrap();
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("Objective...."))
+        .unwrap_or_else(|| panic!("{nl}: no objective line in IPOPT's log"));
+    let nums: Vec<f64> = line
+        .split_whitespace()
+        .filter_map(|w| w.parse().ok())
+        .collect();
+    nums[0] / nums[1]
+}
+
+/// IPOPT's gradient-based scaling of the objective on corpus problems whose
 /// gradients exceed nlp_scaling_max_gradient; nmpcc's factor is the same.
 #[test]
 fn the_objective_scaling_is_ipopts() {
@@ -179,33 +203,62 @@ fn the_objective_scaling_is_ipopts() {
         let nl = format!("tests/external/nl/{name}.nl");
         let ours = nmpcc_json(&["solve", &nl]);
         let factor = ours["objective_scaling"].as_f64().unwrap();
-        let log = dir.join(format!("{name}.log"));
-        let out = std::process::Command::new("python3")
-            .args(["benches/ipopt_nl.py", &nl, "--log", log.to_str().unwrap()])
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
-            .expect("python3 (pip install casadi)");
-        assert!(
-            out.status.success(),
-            "{name}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let text = std::fs::read_to_string(&log).unwrap();
-        let line = text
-            .lines()
-            .find(|l| l.starts_with("Objective...."))
-            .unwrap_or_else(|| panic!("{name}: no objective line in IPOPT's log"));
-        let nums: Vec<f64> = line
-            .split_whitespace()
-            .filter_map(|w| w.parse().ok())
-            .collect();
-        let ipopt = nums[0] / nums[1];
+        let ipopt = ipopts_objective_scaling(&nl, &dir.join(format!("{name}.log")));
         assert!(
             (factor - ipopt).abs() <= 1e-6 * ipopt.abs(),
             "{name}: nmpcc scales the objective by {factor}, IPOPT by {ipopt}"
         );
         assert!(factor < 1.0, "{name}: a problem that needs no scaling");
     }
+}
+
+/// IPOPT counts the elastic slacks' penalty (1e4 in the quad tank) in the
+/// objective's gradient scaling; nmpcc does so only with
+/// `nlp_scaling_elastic=yes`, and then by IPOPT's factor on the `.nl`
+/// export of the same NLP, to the same optimum.
+#[test]
+fn with_nlp_scaling_elastic_the_objective_scaling_counts_the_penalties_as_ipopts() {
+    let dir = std::env::temp_dir().join(format!("nmpcc_elastic_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let nl = dir.join("quad_tank.nl");
+    let nl = nl.to_str().unwrap();
+    let file = "models/quad_tank.nmpc";
+    let (code, _, err) = nmpcc(&[
+        "compile",
+        file,
+        "--emit",
+        "nl",
+        "--scenario",
+        "nmpc",
+        "-o",
+        nl,
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let solve = |elastic: &str| {
+        let option = format!("nlp_scaling_elastic={elastic}");
+        nmpcc_json(&["solve", file, "--scenario", "nmpc", "--option", &option])
+    };
+    let (without, with) = (solve("no"), solve("yes"));
+    let factor = |v: &serde_json::Value| v["objective_scaling"].as_f64().unwrap();
+    let ipopt = ipopts_objective_scaling(nl, &dir.join("quad_tank.log"));
+    assert!(
+        (factor(&with) - ipopt).abs() <= 1e-9 * ipopt,
+        "with the option nmpcc scales by {}, IPOPT by {ipopt}",
+        factor(&with)
+    );
+    assert!(
+        factor(&without) > 10.0 * ipopt,
+        "without the option the penalty must not set the factor: {}",
+        factor(&without)
+    );
+    for v in [&without, &with] {
+        assert_eq!(v["status"], "optimal", "{v}");
+    }
+    let (a, b) = (
+        without["objective"].as_f64().unwrap(),
+        with["objective"].as_f64().unwrap(),
+    );
+    assert!((a - b).abs() <= 1e-6 * a.abs(), "objectives {a} and {b}");
 }
 
 /// Every built-in function in one collocated NLP: IPOPT on nmpcc's `.nl`

@@ -94,6 +94,14 @@ pub struct Options {
     pub scaling_max_gradient: f64,
     /// No gradient-based factor is smaller than this (`nlp_scaling_min_value`).
     pub scaling_min_value: f64,
+    /// Count the elastic slacks' penalties in the objective's largest
+    /// gradient, as IPOPT counts every variable (`nlp_scaling_elastic`). Off
+    /// by default: a penalty of 1e8 (the periodic CSTR's) would scale the
+    /// objective the model is about below the tolerance. On, a penalty of
+    /// 1e4 scales the objective by 1e-2, which makes the barrier's first μ
+    /// large against it and keeps the least-squares multipliers; the train's
+    /// economic NLPs take fewer iterations so (docs/performance.md).
+    pub scaling_elastic: bool,
     /// A factor on the objective before any other scaling (`obj_scaling_factor`;
     /// negative maximizes).
     pub obj_scaling_factor: f64,
@@ -167,6 +175,7 @@ impl Default for Options {
             warm_start_max_iter: 0,
             scaling: ScalingMethod::default(),
             scaling_max_gradient: 100.0,
+            scaling_elastic: false,
             scaling_min_value: 1e-8,
             obj_scaling_factor: 1.0,
             sensitivity: false,
@@ -243,6 +252,10 @@ pub const NAMES: &[(&str, &str)] = &[
     (
         "nlp_scaling_min_value",
         "smallest gradient-based scale factor",
+    ),
+    (
+        "nlp_scaling_elastic",
+        "yes: the elastic slacks' penalties count in the objective's gradient scaling (as IPOPT counts every variable)",
     ),
     ("obj_scaling_factor", "factor on the objective"),
     ("print_level", "0 quiet, 5 the iteration log"),
@@ -366,6 +379,7 @@ impl Options {
             }
             "nlp_scaling_max_gradient" => self.scaling_max_gradient = positive(name, value)?,
             "nlp_scaling_min_value" => self.scaling_min_value = nonnegative(name, value)?,
+            "nlp_scaling_elastic" => self.scaling_elastic = yes_no(name, value)?,
             "obj_scaling_factor" => {
                 let v = number(name, value)?;
                 if v == 0.0 || !v.is_finite() {
